@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.25)
+project(usv_engine VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Batched USV simulation and DRL collision avoidance")
+
+include(cmake/UsvOptions.cmake)
+include(cmake/UsvDependencies.cmake)
+
+add_subdirectory(engine)
+
+if(PROJECT_IS_TOP_LEVEL)
+  if(USV_BUILD_TOOLS)
+    add_subdirectory(tools)
+  endif()
+  if(USV_BUILD_BENCH)
+    add_subdirectory(python-free-bench)
+  endif()
+  if(USV_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+endif()

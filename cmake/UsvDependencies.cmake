@@ -1,0 +1,12 @@
+# Every dependency comes from a Debian 12 package (README: quick start); nothing is downloaded
+# at build time.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+if(USV_BUILD_TOOLS OR USV_BUILD_BENCH)
+  find_package(CLI11 2 REQUIRED)
+endif()
+if(USV_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

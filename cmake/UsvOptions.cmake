@@ -1,0 +1,45 @@
+# Build options (docs/architecture.md#build). Every option is prefixed USV_.
+option(USV_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(USV_BUILD_TOOLS "Build the usv command-line program" ON)
+option(USV_BUILD_BENCH "Build python-free-bench" ON)
+option(USV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(USV_NATIVE_ISA "Compile for the build machine's instruction set (-march=native)" ON)
+option(USV_DOUBLE "Use double instead of float for the engine's Real type" OFF)
+option(USV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# Compile flags shared by every target of the project.
+add_library(usv_build_flags INTERFACE)
+add_library(usv::build_flags ALIAS usv_build_flags)
+# -ffp-contract=off: no fused multiply-add unless written, so results do not depend on the
+# compiler's contraction choices (Box2D's determinism rule).
+target_compile_options(usv_build_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
+                                                 -fno-math-errno)
+if(USV_WARNINGS_AS_ERRORS)
+  target_compile_options(usv_build_flags INTERFACE -Werror)
+endif()
+if(USV_NATIVE_ISA)
+  target_compile_options(usv_build_flags INTERFACE -march=native)
+endif()
+if(USV_DOUBLE)
+  target_compile_definitions(usv_build_flags INTERFACE USV_DOUBLE=1)
+endif()
+if(USV_SANITIZE)
+  target_compile_options(usv_build_flags INTERFACE -fsanitize=address,undefined
+                                                   -fno-omit-frame-pointer)
+  target_link_options(usv_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+# GCC 12 reports a false -Wmaybe-uninitialized inside avx512fintrin.h for Eigen code
+# (GCC PR 105593, fixed in GCC 13); silence that one warning only where it fires.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+   AND USV_NATIVE_ISA)
+  target_compile_options(usv_build_flags INTERFACE -Wno-maybe-uninitialized)
+endif()

@@ -1,0 +1,24 @@
+add_library(usv_engine
+  src/model/compile_model.cpp
+  src/model/vessel_file.cpp
+  src/model/water.cpp
+  src/state/state.cpp
+  src/dynamics/step.cpp
+  src/dynamics/wave_forces.cpp
+  src/trials/braking.cpp
+  src/trials/turning.cpp
+  src/trials/calibration.cpp
+  src/trials/trial_data.cpp
+  src/util/toml_fields.cpp
+)
+add_library(usv::engine ALIAS usv_engine)
+target_include_directories(usv_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(usv_engine
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE usv::build_flags tomlplusplus::tomlplusplus)
+# Tests reach the private headers, as Box2D's do (style.md 8.1).
+add_library(usv_engine_private INTERFACE)
+target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(usv_engine_private INTERFACE usv::engine tomlplusplus::tomlplusplus)

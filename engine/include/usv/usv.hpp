@@ -1,0 +1,13 @@
+#pragma once
+/// @file usv.hpp
+/// Umbrella header of the engine's public API.
+
+#include "usv/dynamics.hpp"
+#include "usv/error.hpp"
+#include "usv/model.hpp"
+#include "usv/real.hpp"
+#include "usv/rng.hpp"
+#include "usv/state.hpp"
+#include "usv/trials.hpp"
+#include "usv/vessel.hpp"
+#include "usv/water.hpp"

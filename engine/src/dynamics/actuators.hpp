@@ -1,0 +1,27 @@
+#pragma once
+// Action -> water-jet commands (docs/physics.md#actuators).
+
+#include "usv/model.hpp"
+#include "util/fast_math.hpp"
+
+namespace usv {
+
+template <class T>
+struct JetCommand {
+  T thrust_port;       // [N]
+  T thrust_starboard;  // [N]
+  T nozzle_angle;      // [rad] thrust direction from body +x, CCW positive
+};
+
+/// push in [0, 1], turn in [-1, 1]; turn > 0 yaws to port (CCW). Both nozzles deflect by
+/// -turn * max_angle, and the thrust splits T = push (1 -/+ gain * turn) between port and
+/// starboard, each clipped to [0, max_thrust]: nozzle steering and differential thrust add.
+template <class T>
+inline JetCommand<T> jet_command(const Model& m, T push, T turn) {
+  const T split = m.jet_differential_gain * turn;
+  return JetCommand<T>{math::clamp<T>(m.jet_max_thrust * push * (Real(1) - split), 0, m.jet_max_thrust),
+                       math::clamp<T>(m.jet_max_thrust * push * (Real(1) + split), 0, m.jet_max_thrust),
+                       -turn * m.jet_max_nozzle_angle};
+}
+
+}  // namespace usv

@@ -1,0 +1,67 @@
+#pragma once
+// A block of kLanes worlds copied out of the State for the duration of one action step, so that
+// every physics operation acts on all of them at once. Lanes past the last world repeat the
+// block's first world and are never stored back.
+
+#include "usv/model.hpp"
+#include "usv/state.hpp"
+#include "util/fast_math.hpp"
+
+namespace usv::detail {
+
+// X(block member, State field)
+#define USV_LANE_FIELDS(X)                                                      \
+  X(x, hull_x) X(y, hull_y) X(psi, hull_psi) X(u, hull_u) X(v, hull_v)         \
+  X(r, hull_r) X(thrust_port, jet_thrust_port) X(thrust_starboard, jet_thrust_starboard) \
+  X(nozzle, jet_nozzle_angle) X(push, command_push) X(turn, command_turn)       \
+  X(time, world_time) X(stokes_x, wave_stokes_x) X(stokes_y, wave_stokes_y)
+
+#define USV_LANE_WAVE_FIELDS(X)                                                  \
+  X(wave_omega) X(wave_number) X(wave_dir_cos) X(wave_dir_sin) X(wave_phase)    \
+  X(wave_force) X(wave_orbital)
+
+struct LaneBlock {
+  int first = 0;  // first world of the block
+  int count = 0;  // worlds in the block, 1..kLanes
+#define USV_DECLARE_LANE(member, field) Lanes member;
+  USV_LANE_FIELDS(USV_DECLARE_LANE)
+#undef USV_DECLARE_LANE
+#define USV_DECLARE_WAVE_LANE(field) Lanes field[kMaxWaveComponents];
+  USV_LANE_WAVE_FIELDS(USV_DECLARE_WAVE_LANE)
+#undef USV_DECLARE_WAVE_LANE
+};
+
+/// Copies worlds [first, first + count) into `block`; wave components are transposed from
+/// (world x component) to (component x lane).
+inline void load_block(const Model& model, const State& state, int first, int count,
+                       LaneBlock& block) {
+  block.first = first;
+  block.count = count;
+  for (int l = 0; l < kLanes; ++l) {
+    const int w = first + (l < count ? l : 0);
+#define USV_LOAD_LANE(member, field) block.member[l] = state.field[w];
+    USV_LANE_FIELDS(USV_LOAD_LANE)
+#undef USV_LOAD_LANE
+    for (int i = 0; i < model.num_wave_components; ++i) {
+      const int index = w * kMaxWaveComponents + i;
+#define USV_LOAD_WAVE_LANE(field) block.field[i][l] = state.field[index];
+      USV_LANE_WAVE_FIELDS(USV_LOAD_WAVE_LANE)
+#undef USV_LOAD_WAVE_LANE
+    }
+  }
+}
+
+/// Writes the block's kinematic and actuator lanes back (waves are constant within an episode).
+inline void store_block(const LaneBlock& block, State& state) {
+  for (int l = 0; l < block.count; ++l) {
+    const int w = block.first + l;
+#define USV_STORE_LANE(member, field) state.field[w] = block.member[l];
+    USV_LANE_FIELDS(USV_STORE_LANE)
+#undef USV_STORE_LANE
+  }
+}
+
+/// One physics step of model.dt for every lane of the block.
+void substep_block(const Model& model, LaneBlock& block);
+
+}  // namespace usv::detail

@@ -1,0 +1,102 @@
+// One physics step of a block of worlds, and the batched, OpenMP-parallel action step.
+#include <cmath>
+
+#include "dynamics/actuators.hpp"
+#include "dynamics/hull_forces.hpp"
+#include "dynamics/lane_block.hpp"
+#include "dynamics/wave_forces.hpp"
+#include "usv/dynamics.hpp"
+
+namespace usv {
+namespace detail {
+
+void substep_block(const Model& m, LaneBlock& b) {
+  // first-order lag of the jets toward the held command (exact over dt)
+  const JetCommand<Lanes> target = jet_command<Lanes>(m, b.push, b.turn);
+  const Real blend = m.actuator_blend;
+  b.thrust_port += blend * (target.thrust_port - b.thrust_port);
+  b.thrust_starboard += blend * (target.thrust_starboard - b.thrust_starboard);
+  b.nozzle += blend * (target.nozzle_angle - b.nozzle);
+
+  Lanes sin_psi, cos_psi;
+  math::sincos(b.psi, sin_psi, cos_psi);
+  // current + Stokes drift in the body frame
+  const Lanes current_x = m.current_x + b.stokes_x;
+  const Lanes current_y = m.current_y + b.stokes_y;
+  const Lanes current_u = current_x * cos_psi + current_y * sin_psi;
+  const Lanes current_v = -current_x * sin_psi + current_y * cos_psi;
+
+  // The hull damps against the water's velocity, including the waves' orbital velocity at its
+  // centre (a Morison drag term, usv_physics.md 3.4 step 6).
+  const WaveLoad waves = wave_load(m, b, cos_psi, sin_psi);
+  const Lanes u_rel = b.u - current_u;
+  const Lanes v_rel = b.v - current_v;
+  Lanes hull_y, hull_n;
+  sway_yaw_damping<Lanes>(m, v_rel - waves.orbital_v, b.r, hull_y, hull_n);
+  const Lanes hull_x = surge_damping<Lanes>(m, u_rel - waves.orbital_u);
+
+  // jets: total thrust along the nozzle direction, differential thrust as a couple
+  Lanes sin_nozzle, cos_nozzle;
+  math::sincos(b.nozzle, sin_nozzle, cos_nozzle);
+  const Lanes thrust = b.thrust_port + b.thrust_starboard;
+  const Lanes jet_y = thrust * sin_nozzle;
+  const Lanes jet_x = thrust * cos_nozzle;
+  const Lanes jet_n = m.jet_x * jet_y + m.jet_y * cos_nozzle * (b.thrust_starboard - b.thrust_port);
+
+  // wind on the topsides (VRX USVWind form), air velocity relative to the moving hull
+  const Lanes air_x = m.wind_x - (b.u * cos_psi - b.v * sin_psi);
+  const Lanes air_y = m.wind_y - (b.u * sin_psi + b.v * cos_psi);
+  const Lanes air_u = air_x * cos_psi + air_y * sin_psi;
+  const Lanes air_v = -air_x * sin_psi + air_y * cos_psi;
+
+  const Lanes fx = hull_x + waves.x + jet_x + m.wind_coef_x * air_u * math::abs(air_u);
+  const Lanes fy = hull_y + waves.y + jet_y + m.wind_coef_y * air_v * math::abs(air_v);
+  const Lanes fn = hull_n + waves.n + jet_n - Real(2) * m.wind_coef_n * air_u * air_v;
+
+  // Eq. (3) in velocities relative to the current, with the Munk moment (Fossen's C_A);
+  // a constant world current rotates in the body frame: d(nu_c)/dt = (r v_c, -r u_c, 0).
+  const Lanes du = (fx + m.mass_sway * v_rel * b.r) / m.mass_surge + b.r * current_v;
+  const Lanes dv = (fy - m.mass_surge * u_rel * b.r) / m.mass_sway - b.r * current_u;
+  const Lanes dr = (fn - m.munk_coefficient * u_rel * v_rel) / m.inertia_yaw;
+
+  // semi-implicit Euler: velocities first, then the pose with the new velocities
+  const Real dt = m.dt;
+  b.u += du * dt;
+  b.v += dv * dt;
+  b.r += dr * dt;
+  b.psi = math::wrap_angle<Lanes>(b.psi + b.r * dt);
+  math::sincos(b.psi, sin_psi, cos_psi);
+  b.x += (b.u * cos_psi - b.v * sin_psi) * dt;
+  b.y += (b.u * sin_psi + b.v * cos_psi) * dt;
+  b.time += dt;
+}
+
+}  // namespace detail
+
+bool apply_action(State& s, int w, Real push, Real turn) {
+  if (!std::isfinite(push) || !std::isfinite(turn)) {
+    s.world_invalid_actions[w] += 1;
+    return false;
+  }
+  s.command_push[w] = math::clamp<Real>(push, 0, 1);
+  s.command_turn[w] = math::clamp<Real>(turn, -1, 1);
+  return true;
+}
+
+Real surge_resistance(const Model& m, Real u) { return -surge_damping<Real>(m, u); }
+
+void step_dynamics(const Model& m, State& s, const Real* actions, int num_threads) {
+  const int num_blocks = (s.num_worlds + kLanes - 1) / kLanes;
+#pragma omp parallel for schedule(static) num_threads(num_threads)
+  for (int block_index = 0; block_index < num_blocks; ++block_index) {
+    const int first = block_index * kLanes;
+    const int count = std::min(kLanes, s.num_worlds - first);
+    for (int w = first; w < first + count; ++w) apply_action(s, w, actions[2 * w], actions[2 * w + 1]);
+    detail::LaneBlock block;
+    detail::load_block(m, s, first, count, block);
+    for (int sub = 0; sub < m.substeps; ++sub) detail::substep_block(m, block);
+    detail::store_block(block, s);
+  }
+}
+
+}  // namespace usv

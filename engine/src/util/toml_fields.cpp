@@ -1,0 +1,202 @@
+#include "util/toml_fields.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "usv/error.hpp"
+
+namespace usv::detail {
+
+TomlFields::TomlFields(const toml::table& table, std::string source, std::string path)
+    : table_(table), source_(std::move(source)), path_(std::move(path)) {}
+
+std::string TomlFields::where(const toml::node* node) const {
+  const toml::node* located = node != nullptr ? node : &table_;
+  const auto line = located->source().begin.line;
+  if (line == 0) return source_ + ": ";
+  return source_ + ":" + std::to_string(line) + ": ";
+}
+
+std::string TomlFields::key_path(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void TomlFields::fail(std::string_view key, const std::string& rule) const {
+  throw InputError(where(table_.get(key)) + key_path(key) + ": " + rule);
+}
+
+const toml::node* TomlFields::get(std::string_view key) {
+  used_.emplace(key);
+  return table_.get(key);
+}
+
+bool TomlFields::has(std::string_view key) const { return table_.contains(key); }
+
+static std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+double TomlFields::number(std::string_view key, double min, double max) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required number)");
+  double value = 0;
+  if (const auto* f = node->as_floating_point()) {
+    value = f->get();
+  } else if (const auto* i = node->as_integer()) {
+    value = static_cast<double>(i->get());
+  } else {
+    fail(key, "expected a number, got " + std::string(toml::impl::node_type_friendly_names[
+                                                static_cast<int>(node->type())]));
+  }
+  if (!std::isfinite(value)) fail(key, "must be finite, got " + format_number(value));
+  if (value < min || value > max) {
+    fail(key, "value " + format_number(value) + " out of range [" + format_number(min) + ", " +
+                  format_number(max) + "]");
+  }
+  return value;
+}
+
+double TomlFields::number_or(std::string_view key, double fallback, double min, double max) {
+  if (!has(key)) {
+    used_.emplace(key);
+    return fallback;
+  }
+  return number(key, min, max);
+}
+
+long long TomlFields::integer(std::string_view key, long long min, long long max) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required integer)");
+  const auto* i = node->as_integer();
+  if (i == nullptr) fail(key, "expected an integer");
+  const long long value = i->get();
+  if (value < min || value > max) {
+    fail(key, "value " + std::to_string(value) + " out of range [" + std::to_string(min) + ", " +
+                  std::to_string(max) + "]");
+  }
+  return value;
+}
+
+long long TomlFields::integer_or(std::string_view key, long long fallback, long long min,
+                                 long long max) {
+  if (!has(key)) {
+    used_.emplace(key);
+    return fallback;
+  }
+  return integer(key, min, max);
+}
+
+std::string TomlFields::string(std::string_view key) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required string)");
+  const auto* s = node->as_string();
+  if (s == nullptr) fail(key, "expected a string");
+  return s->get();
+}
+
+std::string TomlFields::string_or(std::string_view key, std::string fallback) {
+  if (!has(key)) {
+    used_.emplace(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+bool TomlFields::boolean_or(std::string_view key, bool fallback) {
+  const toml::node* node = get(key);
+  if (node == nullptr) return fallback;
+  const auto* b = node->as_boolean();
+  if (b == nullptr) fail(key, "expected true or false");
+  return b->get();
+}
+
+TomlFields TomlFields::table(std::string_view key) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required table [" + key_path(key) + "])");
+  const auto* t = node->as_table();
+  if (t == nullptr) fail(key, "expected a table");
+  return TomlFields(*t, source_, key_path(key));
+}
+
+void TomlFields::finish() const {
+  for (const auto& [key, node] : table_) {
+    if (used_.find(key.str()) == used_.end()) {
+      throw InputError(where(&node) + key_path(key.str()) + ": unknown key");
+    }
+  }
+}
+
+toml::table parse_toml(const std::string& text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& error) {
+    const auto& begin = error.source().begin;
+    throw InputError(source + ":" + std::to_string(begin.line) + ":" +
+                     std::to_string(begin.column) + ": TOML syntax error: " +
+                     std::string(error.description()));
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  return buffer.str();
+}
+
+void write_text_file_atomic(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::FILE* file = std::fopen(temporary.c_str(), "wb");
+    if (file == nullptr) throw InputError(path + ": cannot open for writing");
+    const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+    const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+    const bool closed = std::fclose(file) == 0;
+    if (!written || !flushed || !closed) {
+      std::remove(temporary.c_str());
+      throw InputError(path + ": write failed");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": cannot rename temporary file into place");
+  }
+}
+
+}  // namespace usv::detail
+
+namespace usv::detail {
+
+std::vector<double> TomlFields::number_list(std::string_view key, double min, double max) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required array of numbers)");
+  const auto* array = node->as_array();
+  if (array == nullptr || array->empty()) fail(key, "expected a non-empty array of numbers");
+  std::vector<double> values;
+  for (const toml::node& item : *array) {
+    double value = 0;
+    if (const auto* f = item.as_floating_point()) {
+      value = f->get();
+    } else if (const auto* i = item.as_integer()) {
+      value = static_cast<double>(i->get());
+    } else {
+      fail(key, "element " + std::to_string(values.size()) + " is not a number");
+    }
+    if (!std::isfinite(value) || value < min || value > max) {
+      fail(key, "element " + std::to_string(values.size()) + " = " + format_number(value) +
+                    " out of range [" + format_number(min) + ", " + format_number(max) + "]");
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
+}  // namespace usv::detail

@@ -1,0 +1,63 @@
+#pragma once
+// Strict reading of TOML tables: every key must be known, present (unless optional), of the
+// right type and in range. Errors name "<source>:<line>: <path>.<key>: <rule>" so a user can go
+// straight to the line.
+
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace usv::detail {
+
+class TomlFields {
+ public:
+  TomlFields(const toml::table& table, std::string source, std::string path);
+
+  /// A required number in [min, max]; integers are accepted for real-valued keys.
+  double number(std::string_view key, double min, double max);
+  /// An optional number; `fallback` when the key is absent.
+  double number_or(std::string_view key, double fallback, double min, double max);
+  /// A required non-empty array of numbers, each in [min, max].
+  std::vector<double> number_list(std::string_view key, double min, double max);
+  long long integer(std::string_view key, long long min, long long max);
+  long long integer_or(std::string_view key, long long fallback, long long min, long long max);
+  std::string string(std::string_view key);
+  std::string string_or(std::string_view key, std::string fallback);
+  bool boolean_or(std::string_view key, bool fallback);
+  bool has(std::string_view key) const;
+  /// A required sub-table.
+  TomlFields table(std::string_view key);
+  /// Rejects every key that no accessor asked for.
+  void finish() const;
+
+  /// "<source>:<line>: " for a node, "<source>: " when the line is unknown.
+  std::string where(const toml::node* node) const;
+  /// Throws InputError at `key` (or at the table when the key is absent).
+  [[noreturn]] void fail(std::string_view key, const std::string& rule) const;
+
+  const std::string& path() const { return path_; }
+  const std::string& source() const { return source_; }
+
+ private:
+  const toml::node* get(std::string_view key);
+  std::string key_path(std::string_view key) const;
+
+  const toml::table& table_;
+  std::string source_;
+  std::string path_;
+  std::set<std::string, std::less<>> used_;
+};
+
+/// Parses TOML text; a syntax error becomes InputError "<source>:<line>:<column>: ...".
+toml::table parse_toml(const std::string& text, const std::string& source);
+
+/// Reads a whole file; throws InputError if it cannot be opened.
+std::string read_text_file(const std::string& path);
+
+/// Writes `text` to `path` atomically: a temporary file in the same folder, flushed, renamed.
+void write_text_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace usv::detail
