@@ -43,3 +43,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
    AND USV_NATIVE_ISA)
   target_compile_options(usv_build_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
+
+# Default data paths compiled into the tools, so `build/usv` works from any directory.
+target_compile_definitions(usv_build_flags INTERFACE
+  USV_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  USV_DEFAULT_VESSEL="${PROJECT_SOURCE_DIR}/scenarios/vessels/usv100.toml")

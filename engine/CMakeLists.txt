@@ -22,3 +22,8 @@ target_link_libraries(usv_engine
 add_library(usv_engine_private INTERFACE)
 target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_engine_private INTERFACE usv::engine tomlplusplus::tomlplusplus)
+# The wave kernel is ~80 % of a Level II step. Fused multiply-adds there are still bitwise
+# reproducible for any thread count or batch size (every world runs the same lane code of the
+# same binary); they only make results depend on the ISA, which -march=native does anyway.
+set_source_files_properties(src/dynamics/wave_forces.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=fast)

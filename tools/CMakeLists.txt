@@ -1,5 +1,11 @@
+# The `usv` command-line program: one subcommand per file.
 add_executable(usv
   usv/main.cpp
+  usv/cli_support.cpp
+  usv/cmd_maneuver.cpp
+  usv/cmd_calibrate.cpp
+  usv/cmd_bench.cpp
 )
-target_link_libraries(usv PRIVATE usv::engine usv::build_flags CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(usv PRIVATE usv::engine usv_bench_support usv::build_flags CLI11::CLI11
+                                  nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,10 +3,10 @@
 /// The batched vessel step: water-jets, strip-theory hull and wave forces, Eq. (3) with the
 /// Munk moment and current, integrated by semi-implicit Euler (docs/physics.md).
 
-#include <cstdint>
-
 #include "usv/model.hpp"
 #include "usv/state.hpp"
+
+#include <cstdint>
 
 namespace usv {
 

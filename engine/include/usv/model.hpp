@@ -20,7 +20,7 @@ struct StepSpec {
 
 /// Compiled model. All arrays are sized up front; fields are read-only during a step.
 struct Model {
-  VesselSpec vessel;      // the spec it was compiled from (cold: names, provenance)
+  VesselSpec vessel;  // the spec it was compiled from (cold: names, provenance)
   WaterSpec water;
   StepSpec step;
 
@@ -34,14 +34,14 @@ struct Model {
 
   // strip-theory hull (midpoint rule)
   int num_strips;
-  Real strip_length;                // [m] dx
-  Real strip_x[kMaxStrips];         // [m] body-frame x of strip centres
-  Real strip_beam[kMaxStrips];      // [m] sectional beam B_j
+  Real strip_length;                       // [m] dx
+  Real strip_x[kMaxStrips];                // [m] body-frame x of strip centres
+  Real strip_beam[kMaxStrips];             // [m] sectional beam B_j
   Real strip_beam_sq_quarter[kMaxStrips];  // [m^2] B_j^2 / 4, argument of the sinc factor
-  Real sway_linear, sway_yaw;       // [N s/m], [N s] Y_v, Y_r
-  Real crossflow_per_strip;         // [kg/m] 0.5 rho T C_D dx
-  Real sway_diffraction;            // [-] 1 + m_v / (rho V): long-wave diffraction in sway
-  Real surge_diffraction;           // [-] 1 + m_u / (rho V)
+  Real sway_linear, sway_yaw;              // [N s/m], [N s] Y_v, Y_r
+  Real crossflow_per_strip;                // [kg/m] 0.5 rho T C_D dx
+  Real sway_diffraction;                   // [-] 1 + m_v / (rho V): long-wave diffraction in sway
+  Real surge_diffraction;                  // [-] 1 + m_u / (rho V)
 
   // lumped damping
   Real surge_linear;      // [N s/m]
@@ -51,25 +51,25 @@ struct Model {
   Real yaw_sway;          // [N s] N_v
 
   // water-jets
-  Real jet_x, jet_y;                // [m]
-  Real jet_max_thrust;              // [N] per jet
-  Real jet_max_nozzle_angle;        // [rad]
-  Real jet_differential_gain;       // [-]
-  Real actuator_blend;              // [-] 1 - exp(-dt / tau): exact first-order lag per substep
+  Real jet_x, jet_y;           // [m]
+  Real jet_max_thrust;         // [N] per jet
+  Real jet_max_nozzle_angle;   // [rad]
+  Real jet_differential_gain;  // [-]
+  Real actuator_blend;         // [-] 1 - exp(-dt / tau): exact first-order lag per substep
 
   // environment (world frame)
-  Real current_x, current_y;        // [m/s]
-  Real wind_x, wind_y;              // [m/s]
-  Real wind_coef_x, wind_coef_y;    // [N s^2/m^2] 0.5 rho_air C_D A
-  Real wind_coef_n;                 // [N s^2/m] yaw coefficient, VRX form
+  Real current_x, current_y;      // [m/s]
+  Real wind_x, wind_y;            // [m/s]
+  Real wind_coef_x, wind_coef_y;  // [N s^2/m^2] 0.5 rho_air C_D A
+  Real wind_coef_n;               // [N s^2/m] yaw coefficient, VRX form
   bool stokes_drift;
 
   // wave band: component i has frequency uniform in [omega_lo + i domega, + domega)
-  int num_wave_components;          // 0 when calm
-  double wave_omega_lo;             // [rad/s]
-  double wave_domega;               // [rad/s]
+  int num_wave_components;  // 0 when calm
+  double wave_omega_lo;     // [rad/s]
+  double wave_domega;       // [rad/s]
 
-  Real dt;                          // [s] physics step
+  Real dt;  // [s] physics step
   int substeps;
 };
 

@@ -13,8 +13,8 @@ using Real = double;
 using Real = float;
 #endif
 
-inline constexpr double kGravity = 9.81;           // [m/s^2]
+inline constexpr double kGravity = 9.81;  // [m/s^2]
 inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kAirDensity = 1.225;       // [kg/m^3]
+inline constexpr double kAirDensity = 1.225;  // [kg/m^3]
 
 }  // namespace usv

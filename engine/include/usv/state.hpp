@@ -3,13 +3,13 @@
 /// Mutable batch state: structure of arrays, world index first. One field table
 /// (USV_DYNAMICS_FIELDS) drives allocation and hashing.
 
+#include "usv/model.hpp"
+#include "usv/real.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <new>
 #include <vector>
-
-#include "usv/model.hpp"
-#include "usv/real.hpp"
 
 namespace usv {
 
@@ -35,29 +35,29 @@ using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 // X(name, type, width, unit/meaning). width is elements per world.
 #define USV_DYNAMICS_FIELDS(X)                                                       \
-  X(hull_x, Real, 1)                           /* [m] world position, east */         \
-  X(hull_y, Real, 1)                           /* [m] world position, north */        \
-  X(hull_psi, Real, 1)                         /* [rad] heading, CCW from +x */       \
-  X(hull_u, Real, 1)                           /* [m/s] surge, over ground */         \
-  X(hull_v, Real, 1)                           /* [m/s] sway (to port), over ground */ \
-  X(hull_r, Real, 1)                           /* [rad/s] yaw rate, CCW */            \
-  X(jet_thrust_port, Real, 1)                  /* [N] lagged thrust, port jet */      \
-  X(jet_thrust_starboard, Real, 1)             /* [N] lagged thrust, starboard jet */ \
-  X(jet_nozzle_angle, Real, 1)                 /* [rad] lagged nozzle angle */        \
-  X(command_push, Real, 1)                     /* [-] last valid push in [0, 1] */    \
-  X(command_turn, Real, 1)                     /* [-] last valid turn in [-1, 1] */   \
-  X(world_time, Real, 1)                       /* [s] since the episode began */      \
-  X(world_episode, std::uint32_t, 1)           /* [-] episodes begun in this world */ \
-  X(world_invalid_actions, std::uint32_t, 1)   /* [-] NaN/inf actions refused */      \
-  X(wave_omega, Real, kMaxWaveComponents)      /* [rad/s] component frequency */      \
-  X(wave_number, Real, kMaxWaveComponents)     /* [rad/m] k = omega^2 / g */          \
-  X(wave_dir_cos, Real, kMaxWaveComponents)    /* [-] cos of travel direction */      \
-  X(wave_dir_sin, Real, kMaxWaveComponents)    /* [-] sin of travel direction */      \
-  X(wave_phase, Real, kMaxWaveComponents)      /* [rad] random phase */               \
-  X(wave_force, Real, kMaxWaveComponents)      /* [N/m^2] rho g a (1 - e^-kT) / k */  \
-  X(wave_orbital, Real, kMaxWaveComponents)    /* [m/s] omega a e^(-kT/2) */          \
-  X(wave_stokes_x, Real, 1)                    /* [m/s] Stokes drift at z = -T/2 */   \
-  X(wave_stokes_y, Real, 1)                    /* [m/s] */
+  X(hull_x, Real, 1)                         /* [m] world position, east */          \
+  X(hull_y, Real, 1)                         /* [m] world position, north */         \
+  X(hull_psi, Real, 1)                       /* [rad] heading, CCW from +x */        \
+  X(hull_u, Real, 1)                         /* [m/s] surge, over ground */          \
+  X(hull_v, Real, 1)                         /* [m/s] sway (to port), over ground */ \
+  X(hull_r, Real, 1)                         /* [rad/s] yaw rate, CCW */             \
+  X(jet_thrust_port, Real, 1)                /* [N] lagged thrust, port jet */       \
+  X(jet_thrust_starboard, Real, 1)           /* [N] lagged thrust, starboard jet */  \
+  X(jet_nozzle_angle, Real, 1)               /* [rad] lagged nozzle angle */         \
+  X(command_push, Real, 1)                   /* [-] last valid push in [0, 1] */     \
+  X(command_turn, Real, 1)                   /* [-] last valid turn in [-1, 1] */    \
+  X(world_time, Real, 1)                     /* [s] since the episode began */       \
+  X(world_episode, std::uint32_t, 1)         /* [-] episodes begun in this world */  \
+  X(world_invalid_actions, std::uint32_t, 1) /* [-] NaN/inf actions refused */       \
+  X(wave_omega, Real, kMaxWaveComponents)    /* [rad/s] component frequency */       \
+  X(wave_number, Real, kMaxWaveComponents)   /* [rad/m] k = omega^2 / g */           \
+  X(wave_dir_cos, Real, kMaxWaveComponents)  /* [-] cos of travel direction */       \
+  X(wave_dir_sin, Real, kMaxWaveComponents)  /* [-] sin of travel direction */       \
+  X(wave_phase, Real, kMaxWaveComponents)    /* [rad] random phase */                \
+  X(wave_force, Real, kMaxWaveComponents)    /* [N/m^2] rho g a (1 - e^-kT) / k */   \
+  X(wave_orbital, Real, kMaxWaveComponents)  /* [m/s] omega a e^(-kT/2) */           \
+  X(wave_stokes_x, Real, 1)                  /* [m/s] Stokes drift at z = -T/2 */    \
+  X(wave_stokes_y, Real, 1)                  /* [m/s] */
 
 /// The batch state of `num_worlds` vessels. Allocated once by make_state; no step allocates.
 struct State {
@@ -85,5 +85,9 @@ void reset_world(const Model& model, State& state, int w, const WorldStart& star
 
 /// FNV-1a hash over every field of every world, in field-table order (determinism tests).
 std::uint64_t hash_state(const State& state);
+
+/// FNV-1a hash over every field of world w alone: equal for the same world whatever the batch
+/// size or thread count that stepped it.
+std::uint64_t hash_world(const State& state, int w);
 
 }  // namespace usv

@@ -4,11 +4,11 @@
 /// reference data, and the least-squares identification of vessel parameters from them.
 /// Protocols: docs/maneuvering.md.
 
-#include <string>
-#include <vector>
-
 #include "usv/model.hpp"
 #include "usv/vessel.hpp"
+
+#include <string>
+#include <vector>
 
 namespace usv {
 
@@ -26,9 +26,9 @@ inline constexpr const char* kTurningMetrics[4] = {"advance", "tactical_diameter
 /// One turning ("spin") trial, identified by its steady yaw rate.
 struct TurningReference {
   int scenario = 0;
-  double yaw_rate = 0;         // [rad/s] steady yaw rate that defines the scenario
-  double actual[4] = {};       // [m] per kTurningMetrics, real boat
-  double simulated[4] = {};    // [m] the paper's simulator; 0 if unknown
+  double yaw_rate = 0;       // [rad/s] steady yaw rate that defines the scenario
+  double actual[4] = {};     // [m] per kTurningMetrics, real boat
+  double simulated[4] = {};  // [m] the paper's simulator; 0 if unknown
 };
 
 /// Reference trial data: the paper's Tables 1 and 2 by default, or a user's CSV.
@@ -36,7 +36,7 @@ struct TrialData {
   std::string source;
   std::vector<BrakingReference> braking;
   std::vector<TurningReference> turning;
-  double top_speed = 1.5;      // [m/s] straight-line speed at full push (Sec. 2.2.1, "1.5")
+  double top_speed = 1.5;  // [m/s] straight-line speed at full push (Sec. 2.2.1, "1.5")
 };
 
 /// Tables 1 and 2 of the paper, and its stated top speed (read as m/s, usv_physics.md 2.4).
@@ -50,33 +50,34 @@ std::string format_trial_csv(const TrialData& data);
 
 /// Trial protocol constants.
 struct TrialProtocol {
-  double stop_speed = 0.02;    // [m/s] the boat counts as stopped below this surge speed
-  double max_time = 120.0;     // [s] limit of one trial run
+  double stop_speed = 0.02;  // [m/s] the boat counts as stopped below this surge speed
+  double max_time = 120.0;   // [s] limit of one trial run
 };
 
-/// Push that holds surge speed u in calm water on a straight course (0..1; > 1 if unreachable).
+/// Push that holds surge speed u on a straight course in calm water and still air (0..1; > 1 if
+/// unreachable).
 double push_for_speed(const Model& model, double u);
 
-/// Straight-line calm-water speed at full push [m/s].
+/// Straight-line speed at full push in calm water and still air [m/s].
 double top_speed(const Model& model);
 
 struct BrakingResult {
-  double speed = 0;            // [m/s] approach speed
-  double glide = 0;            // [m] distance run from thrust cut until u < stop_speed
-  double time = 0;             // [s] time until u < stop_speed
-  std::vector<double> x, y;    // [m] sampled track, one point per 0.1 s
+  double speed = 0;          // [m/s] approach speed
+  double glide = 0;          // [m] distance run from thrust cut until u < stop_speed
+  double time = 0;           // [s] time until u < stop_speed
+  std::vector<double> x, y;  // [m] sampled track, one point per 0.1 s
 };
 
 /// Emergency braking from a steady `speed`: push drops to 0 at t = 0, the boat glides.
 BrakingResult run_braking(const Model& model, double speed, const TrialProtocol& protocol = {});
 
 struct TurningResult {
-  double approach_speed = 0;   // [m/s]
-  double push = 0, turn = 0;   // commands held through the turn
-  double yaw_rate = 0;         // [rad/s] steady yaw rate reached
-  double speed = 0;            // [m/s] steady speed in the turn
-  double metric[4] = {};       // [m] per kTurningMetrics
-  std::vector<double> x, y;    // [m] sampled track, one point per 0.1 s
+  double approach_speed = 0;  // [m/s]
+  double push = 0, turn = 0;  // commands held through the turn
+  double yaw_rate = 0;        // [rad/s] steady yaw rate reached
+  double speed = 0;           // [m/s] steady speed in the turn
+  double metric[4] = {};      // [m] per kTurningMetrics
+  std::vector<double> x, y;   // [m] sampled track, one point per 0.1 s
 };
 
 /// Steady yaw rate under (push, turn) held from a straight approach [rad/s].
@@ -84,7 +85,8 @@ double steady_yaw_rate(const Model& model, double push, double turn);
 
 /// Turning circle from a straight, steady approach at `approach_speed` (push held), with the
 /// turn command solved so that the steady yaw rate is `yaw_rate` (|turn| <= 1; the closest
-/// reachable rate otherwise). Sign of yaw_rate picks the side (> 0: to port).
+/// reachable rate otherwise). Sign of yaw_rate picks the side (> 0: to port). An approach above
+/// the top speed runs at full push; approach_speed in the result is the speed actually run.
 TurningResult run_turning(const Model& model, double approach_speed, double yaw_rate,
                           const TrialProtocol& protocol = {});
 
@@ -98,7 +100,7 @@ struct CalibrationResult {
   std::vector<double> approach_speeds;  // [m/s] per turning trial (the paper does not give them)
   double cost = 0;                      // sum of squared relative errors
   int evaluations = 0;
-  std::string report;                   // human-readable summary of the fit
+  std::string report;  // human-readable summary of the fit
 };
 
 /// Identifies surge damping, sway/yaw damping, cross-flow drag, jet thrust and nozzle angle,

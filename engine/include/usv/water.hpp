@@ -26,13 +26,13 @@ struct WaveSpec {
 
 /// Water, current and wind of a scene.
 struct WaterSpec {
-  double density = 1000.0;           // [kg/m^3] fresh water (lake, pool)
+  double density = 1000.0;  // [kg/m^3] fresh water (lake, pool)
   WaveSpec waves;
-  double current_speed = 0.0;        // [m/s] uniform current
-  double current_direction = 0.0;    // [rad] direction the current flows toward (world)
-  double wind_speed = 0.0;           // [m/s] mean wind at 1 m
-  double wind_direction = 0.0;       // [rad] direction the wind blows toward (world)
-  bool stokes_drift = true;          // add the waves' Stokes drift to the current (3.4)
+  double current_speed = 0.0;      // [m/s] uniform current
+  double current_direction = 0.0;  // [rad] direction the current flows toward (world)
+  double wind_speed = 0.0;         // [m/s] mean wind at 1 m
+  double wind_direction = 0.0;     // [rad] direction the wind blows toward (world)
+  bool stokes_drift = true;        // add the waves' Stokes drift to the current (3.4)
 };
 
 /// Wave level presets: 0 = calm, 1..3 = the paper's Levels I..III scaled to a 1 m boat on a

@@ -1,8 +1,9 @@
 #pragma once
 // Action -> water-jet commands (docs/physics.md#actuators).
 
-#include "usv/model.hpp"
 #include "util/fast_math.hpp"
+
+#include "usv/model.hpp"
 
 namespace usv {
 
@@ -19,9 +20,10 @@ struct JetCommand {
 template <class T>
 inline JetCommand<T> jet_command(const Model& m, T push, T turn) {
   const T split = m.jet_differential_gain * turn;
-  return JetCommand<T>{math::clamp<T>(m.jet_max_thrust * push * (Real(1) - split), 0, m.jet_max_thrust),
-                       math::clamp<T>(m.jet_max_thrust * push * (Real(1) + split), 0, m.jet_max_thrust),
-                       -turn * m.jet_max_nozzle_angle};
+  return JetCommand<T>{
+      math::clamp<T>(m.jet_max_thrust * push * (Real(1) - split), 0, m.jet_max_thrust),
+      math::clamp<T>(m.jet_max_thrust * push * (Real(1) + split), 0, m.jet_max_thrust),
+      -turn * m.jet_max_nozzle_angle};
 }
 
 }  // namespace usv

@@ -2,8 +2,9 @@
 // Calm-water hull forces: surge resistance, linear manoeuvring derivatives and strip-wise
 // cross-flow drag (usv_physics.md 2.5, 2.6).
 
-#include "usv/model.hpp"
 #include "util/fast_math.hpp"
+
+#include "usv/model.hpp"
 
 namespace usv {
 

@@ -3,22 +3,40 @@
 // every physics operation acts on all of them at once. Lanes past the last world repeat the
 // block's first world and are never stored back.
 
+#include "util/fast_math.hpp"
+
 #include "usv/model.hpp"
 #include "usv/state.hpp"
-#include "util/fast_math.hpp"
 
 namespace usv::detail {
 
 // X(block member, State field)
-#define USV_LANE_FIELDS(X)                                                      \
-  X(x, hull_x) X(y, hull_y) X(psi, hull_psi) X(u, hull_u) X(v, hull_v)         \
-  X(r, hull_r) X(thrust_port, jet_thrust_port) X(thrust_starboard, jet_thrust_starboard) \
-  X(nozzle, jet_nozzle_angle) X(push, command_push) X(turn, command_turn)       \
-  X(time, world_time) X(stokes_x, wave_stokes_x) X(stokes_y, wave_stokes_y)
+// clang-format off
+#define USV_LANE_FIELDS(X)                        \
+  X(x, hull_x)                                    \
+  X(y, hull_y)                                    \
+  X(psi, hull_psi)                                \
+  X(u, hull_u)                                    \
+  X(v, hull_v)                                    \
+  X(r, hull_r)                                    \
+  X(thrust_port, jet_thrust_port)                 \
+  X(thrust_starboard, jet_thrust_starboard)       \
+  X(nozzle, jet_nozzle_angle)                     \
+  X(push, command_push)                           \
+  X(turn, command_turn)                           \
+  X(time, world_time)                             \
+  X(stokes_x, wave_stokes_x)                      \
+  X(stokes_y, wave_stokes_y)
 
-#define USV_LANE_WAVE_FIELDS(X)                                                  \
-  X(wave_omega) X(wave_number) X(wave_dir_cos) X(wave_dir_sin) X(wave_phase)    \
-  X(wave_force) X(wave_orbital)
+#define USV_LANE_WAVE_FIELDS(X)                   \
+  X(wave_omega)                                   \
+  X(wave_number)                                  \
+  X(wave_dir_cos)                                 \
+  X(wave_dir_sin)                                 \
+  X(wave_phase)                                   \
+  X(wave_force)                                   \
+  X(wave_orbital)
+// clang-format on
 
 struct LaneBlock {
   int first = 0;  // first world of the block

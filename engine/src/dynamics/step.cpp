@@ -1,11 +1,12 @@
 // One physics step of a block of worlds, and the batched, OpenMP-parallel action step.
-#include <cmath>
-
 #include "dynamics/actuators.hpp"
 #include "dynamics/hull_forces.hpp"
 #include "dynamics/lane_block.hpp"
 #include "dynamics/wave_forces.hpp"
+
 #include "usv/dynamics.hpp"
+
+#include <cmath>
 
 namespace usv {
 namespace detail {
@@ -91,7 +92,8 @@ void step_dynamics(const Model& m, State& s, const Real* actions, int num_thread
   for (int block_index = 0; block_index < num_blocks; ++block_index) {
     const int first = block_index * kLanes;
     const int count = std::min(kLanes, s.num_worlds - first);
-    for (int w = first; w < first + count; ++w) apply_action(s, w, actions[2 * w], actions[2 * w + 1]);
+    for (int w = first; w < first + count; ++w)
+      apply_action(s, w, actions[2 * w], actions[2 * w + 1]);
     detail::LaneBlock block;
     detail::load_block(m, s, first, count, block);
     for (int sub = 0; sub < m.substeps; ++sub) detail::substep_block(m, block);

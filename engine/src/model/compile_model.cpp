@@ -1,10 +1,10 @@
 // Spec -> Model: validation, unit conversion and the constants a step needs.
+#include "usv/error.hpp"
+#include "usv/model.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "usv/error.hpp"
-#include "usv/model.hpp"
 
 namespace usv {
 namespace {
@@ -68,9 +68,9 @@ void compile_jets(const VesselSpec& vessel, const StepSpec& step, Model& m) {
   m.jet_max_nozzle_angle = static_cast<Real>(j.max_nozzle_angle);
   m.jet_differential_gain = static_cast<Real>(j.differential_gain);
   // Exact discretisation of T_dot = (T_cmd - T) / tau over one physics step.
-  m.actuator_blend =
-      j.time_constant > 0.0 ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.time_constant))
-                            : Real(1);
+  m.actuator_blend = j.time_constant > 0.0
+                         ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.time_constant))
+                         : Real(1);
 }
 
 void compile_environment(const VesselSpec& vessel, const WaterSpec& water, Model& m) {
@@ -98,8 +98,7 @@ void compile_waves(const WaveSpec& waves, const VesselSpec& vessel, Model& m) {
           "must be in (0.1, 30) s");
   require(waves.components >= 1 && waves.components <= kMaxWaveComponents, "waves.components",
           "must be in [1, " + std::to_string(kMaxWaveComponents) + "]");
-  require(waves.min_frequency_ratio > 0.0 &&
-              waves.min_frequency_ratio < waves.max_frequency_ratio,
+  require(waves.min_frequency_ratio > 0.0 && waves.min_frequency_ratio < waves.max_frequency_ratio,
           "waves.min_frequency_ratio", "must be positive and below max_frequency_ratio");
   require(waves.spreading >= 0.0 && waves.spreading <= 50.0, "waves.spreading",
           "must be in [0, 50]");

@@ -1,12 +1,13 @@
 // Vessel parameter files: docs/vessel-format.md. Keys carry their unit in the name.
-#include <cmath>
-#include <iomanip>
-#include <sstream>
+#include "util/toml_fields.hpp"
 
 #include "usv/error.hpp"
 #include "usv/real.hpp"
 #include "usv/vessel.hpp"
-#include "util/toml_fields.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace usv {
 namespace {

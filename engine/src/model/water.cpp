@@ -1,12 +1,13 @@
 // Wave spectra (usv_physics.md 3.2, after MSS waveSpectrum.m) and the wave-level presets.
-#include <algorithm>
-#include <cctype>
-#include <cmath>
+#include "usv/water.hpp"
 
 #include "usv/error.hpp"
 #include "usv/model.hpp"
 #include "usv/real.hpp"
-#include "usv/water.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 
 namespace usv {
 
@@ -77,8 +78,8 @@ double wave_spectral_density(const WaveSpec& waves, double omega) {
   if (waves.spectrum == WaveSpectrum::kPiersonMoskowitz) return pm;
   // JONSWAP with the normalisation (1 - 0.287 ln gamma) that keeps Hs (MSS waveSpectrum.m).
   const double sigma = omega <= omega_p ? 0.07 : 0.09;
-  const double shape = std::exp(-(omega - omega_p) * (omega - omega_p) /
-                                (2.0 * sigma * sigma * omega_p * omega_p));
+  const double shape =
+      std::exp(-(omega - omega_p) * (omega - omega_p) / (2.0 * sigma * sigma * omega_p * omega_p));
   return (1.0 - 0.287 * std::log(waves.jonswap_gamma)) * pm * std::pow(waves.jonswap_gamma, shape);
 }
 

@@ -1,10 +1,12 @@
 // Batch state allocation, episode resets with keyed wave sampling, and state hashing.
-#include <cmath>
-#include <cstring>
+#include "usv/state.hpp"
 
 #include "dynamics/actuators.hpp"
+
 #include "usv/rng.hpp"
-#include "usv/state.hpp"
+
+#include <cmath>
+#include <cstring>
 
 namespace usv {
 
@@ -13,7 +15,7 @@ State make_state(int num_worlds, std::uint64_t seed) {
   s.num_worlds = num_worlds;
   s.seed = seed;
   const auto n = static_cast<std::size_t>(num_worlds);
-#define USV_ALLOCATE_FIELD(name, type, width) s.name.assign(n * (width), type{});
+#define USV_ALLOCATE_FIELD(name, type, width) s.name.assign(n*(width), type{});
   USV_DYNAMICS_FIELDS(USV_ALLOCATE_FIELD)
 #undef USV_ALLOCATE_FIELD
   return s;
@@ -60,7 +62,8 @@ void sample_waves(const Model& model, State& state, int w) {
     state.wave_force[base + i] =
         static_cast<Real>(model.density * kGravity * amplitude * depth_factor);
     // Airy orbital speed at mid-draft, z = -T/2.
-    state.wave_orbital[base + i] = static_cast<Real>(omega * amplitude * std::exp(-0.5 * k * draft));
+    state.wave_orbital[base + i] =
+        static_cast<Real>(omega * amplitude * std::exp(-0.5 * k * draft));
     // Stokes drift U_s = sum omega k a^2 e^(2kz) at z = -T/2 (usv_physics.md 3.4).
     const double drift = omega * k * amplitude * amplitude * std::exp(-k * draft);
     stokes_x += drift * std::cos(dir);
@@ -91,20 +94,37 @@ void reset_world(const Model& model, State& state, int w, const WorldStart& star
   sample_waves(model, state, w);
 }
 
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+
+void fnv1a(std::uint64_t& h, const void* data, std::size_t bytes) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < bytes; ++i) {
+    h ^= p[i];
+    h *= 1099511628211ull;
+  }
+}
+
+}  // namespace
+
 std::uint64_t hash_state(const State& state) {
-  std::uint64_t h = 1469598103934665603ull;
-  const auto mix = [&h](const void* data, std::size_t bytes) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < bytes; ++i) {
-      h ^= p[i];
-      h *= 1099511628211ull;
-    }
-  };
+  std::uint64_t h = kFnvOffset;
   const std::int64_t worlds = state.num_worlds;
-  mix(&worlds, sizeof worlds);
-#define USV_HASH_FIELD(name, type, width) mix(state.name.data(), state.name.size() * sizeof(type));
+  fnv1a(h, &worlds, sizeof worlds);
+#define USV_HASH_FIELD(name, type, width) \
+  fnv1a(h, state.name.data(), state.name.size() * sizeof(type));
   USV_DYNAMICS_FIELDS(USV_HASH_FIELD)
 #undef USV_HASH_FIELD
+  return h;
+}
+
+std::uint64_t hash_world(const State& state, int w) {
+  std::uint64_t h = kFnvOffset;
+#define USV_HASH_WORLD_FIELD(name, type, width) \
+  fnv1a(h, state.name.data() + static_cast<std::size_t>(w) * (width), (width) * sizeof(type));
+  USV_DYNAMICS_FIELDS(USV_HASH_WORLD_FIELD)
+#undef USV_HASH_WORLD_FIELD
   return h;
 }
 

@@ -1,14 +1,17 @@
 // Emergency braking trial (Sec. 2.3.1, Table 1) and straight-line speed relations.
-#include <cmath>
-
 #include "trials/trial_runner.hpp"
+
 #include "usv/trials.hpp"
+
+#include <cmath>
 
 namespace usv {
 
 double push_for_speed(const Model& model, double u) {
-  // Straight, calm, settled: the two jets' thrust 2 T_max push balances the surge resistance.
-  return surge_resistance(model, static_cast<Real>(u)) / (2.0 * model.jet_max_thrust);
+  // Straight, calm, still air, settled: the two jets' thrust 2 T_max push balances the surge
+  // resistance and the air drag of the topsides moving at u.
+  const double air_drag = model.wind_coef_x * u * std::fabs(u);
+  return (surge_resistance(model, static_cast<Real>(u)) + air_drag) / (2.0 * model.jet_max_thrust);
 }
 
 double top_speed(const Model& model) {

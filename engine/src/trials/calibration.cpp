@@ -1,14 +1,13 @@
 // Identification of the vessel's damping and actuator parameters from the trials by
 // Levenberg-Marquardt (Eigen's MINPACK port) on relative errors (docs/maneuvering.md).
+#include "usv/trials.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
-
 #include <unsupported/Eigen/NonLinearOptimization>
-
-#include "usv/trials.hpp"
 
 namespace usv {
 namespace {
@@ -32,17 +31,17 @@ struct Range {
 struct Parameterisation {
   static constexpr int kVessel = 11;
   static constexpr Range kRanges[kVessel] = {
-      {0.0, 20.0},         // surge_linear [N s/m]
-      {0.0, 20.0},         // surge_quadratic [N s^2/m^2]
-      {0.01, 0.6},         // surge_tail_speed [m/s]
-      {1.0, 500.0},        // sway_linear Y_v [N s/m]
-      {-50.0, 50.0},       // sway_yaw Y_r [N s]
-      {-50.0, 50.0},       // yaw_sway N_v [N s]
-      {0.01, 30.0},        // yaw_linear N_r [N m s]
-      {0.05, 5.0},         // crossflow_drag [-]
-      {0.5, 50.0},         // max_thrust [N]
-      {0.0, kMaxNozzle},   // max_nozzle_angle [rad]
-      {0.0, 1.0},          // differential_gain [-]
+      {0.0, 20.0},        // surge_linear [N s/m]
+      {0.0, 20.0},        // surge_quadratic [N s^2/m^2]
+      {0.01, 0.6},        // surge_tail_speed [m/s]
+      {1.0, 500.0},       // sway_linear Y_v [N s/m]
+      {-50.0, 50.0},      // sway_yaw Y_r [N s]
+      {-50.0, 50.0},      // yaw_sway N_v [N s]
+      {0.01, 30.0},       // yaw_linear N_r [N m s]
+      {0.05, 5.0},        // crossflow_drag [-]
+      {0.5, 50.0},        // max_thrust [N]
+      {0.0, kMaxNozzle},  // max_nozzle_angle [rad]
+      {0.0, 1.0},         // differential_gain [-]
   };
   static constexpr Range kSpeed = {0.2, 3.0};  // approach speed [m/s]
   int num_turning = 0;
@@ -51,9 +50,17 @@ struct Parameterisation {
 
   static std::array<double*, kVessel> fields(VesselSpec& v) {
     DampingSpec& d = v.damping;
-    return {&d.surge_linear,   &d.surge_quadratic, &d.surge_tail_speed,   &d.sway_linear,
-            &d.sway_yaw,       &d.yaw_sway,        &d.yaw_linear,         &d.crossflow_drag,
-            &v.jets.max_thrust, &v.jets.max_nozzle_angle, &v.jets.differential_gain};
+    return {&d.surge_linear,
+            &d.surge_quadratic,
+            &d.surge_tail_speed,
+            &d.sway_linear,
+            &d.sway_yaw,
+            &d.yaw_sway,
+            &d.yaw_linear,
+            &d.crossflow_drag,
+            &v.jets.max_thrust,
+            &v.jets.max_nozzle_angle,
+            &v.jets.differential_gain};
   }
 
   Eigen::VectorXd encode(VesselSpec v, const std::vector<double>& speeds) const {
@@ -88,9 +95,7 @@ struct TrialResiduals {
   mutable int evaluations = 0;
 
   int inputs() const { return parameterisation.size(); }
-  int values() const {
-    return static_cast<int>(data.braking.size() + 5 * data.turning.size()) + 1;
-  }
+  int values() const { return static_cast<int>(data.braking.size() + 5 * data.turning.size()) + 1; }
 
   int operator()(const Eigen::VectorXd& p, Eigen::VectorXd& residual) const {
     ++evaluations;
@@ -130,36 +135,76 @@ struct TrialResiduals {
   }
 };
 
+// Starting points of the multi-start search: the residuals have several local minima (e.g. one
+// where the tightest turn saturates the nozzle), so LM starts from the caller's values and from
+// spreads of the sway/yaw coupling and nozzle authority around them.
+std::vector<VesselSpec> starting_points(const VesselSpec& initial) {
+  std::vector<VesselSpec> starts;
+  for (const double sway : {1.0, 2.0}) {
+    for (const double nozzle : {1.0, 0.6, 1.6}) {
+      VesselSpec v = initial;
+      v.damping.sway_linear *= sway;
+      v.damping.yaw_sway *= sway;
+      v.jets.max_nozzle_angle = std::min(v.jets.max_nozzle_angle * nozzle, 0.9 * kMaxNozzle);
+      starts.push_back(v);
+    }
+  }
+  return starts;
+}
+
 }  // namespace
 
 CalibrationResult calibrate_vessel(const VesselSpec& initial, const WaterSpec& water,
                                    const TrialData& data, const TrialProtocol& protocol) {
-  TrialResiduals residuals{initial, water, data, protocol, {}, 0};
-  residuals.parameterisation.num_turning = static_cast<int>(data.turning.size());
   std::vector<double> speeds = initial.trial_approach_speeds;
   // Without a prior, start each turn from the steady speed its diameter and yaw rate imply.
   for (std::size_t t = speeds.size(); t < data.turning.size(); ++t) {
     speeds.push_back(0.5 * data.turning[t].yaw_rate * data.turning[t].actual[3]);
   }
-  Eigen::VectorXd p = residuals.parameterisation.encode(initial, speeds);
+  const std::vector<VesselSpec> starts = starting_points(initial);
+  const int num_starts = static_cast<int>(starts.size());
+  std::vector<Eigen::VectorXd> solutions(num_starts);
+  std::vector<double> costs(num_starts);
+  std::vector<int> evaluations(num_starts);
+  // Independent fits; the winner is the lowest cost, ties to the earlier start, so the result
+  // does not depend on the thread count.
+#pragma omp parallel for schedule(dynamic)
+  for (int s = 0; s < num_starts; ++s) {
+    TrialResiduals residuals{starts[s], water, data, protocol, {}, 0};
+    residuals.parameterisation.num_turning = static_cast<int>(data.turning.size());
+    Eigen::VectorXd p = residuals.parameterisation.encode(starts[s], speeds);
+    Eigen::LevenbergMarquardt<TrialResiduals> solver(residuals);
+    solver.parameters.maxfev = 400;
+    solver.parameters.xtol = 1e-6;
+    solver.parameters.ftol = 1e-8;
+    solver.minimize(p);
+    Eigen::VectorXd residual(residuals.values());
+    residuals(p, residual);
+    solutions[s] = p;
+    costs[s] = residual.squaredNorm();
+    evaluations[s] = residuals.evaluations;
+  }
+  const int best = static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
 
-  Eigen::LevenbergMarquardt<TrialResiduals> solver(residuals);
-  solver.parameters.maxfev = 400;
-  solver.parameters.xtol = 1e-6;
-  solver.parameters.ftol = 1e-8;
-  solver.minimize(p);
-
+  TrialResiduals residuals{initial, water, data, protocol, {}, 0};
+  residuals.parameterisation.num_turning = static_cast<int>(data.turning.size());
   CalibrationResult result;
-  result.vessel = residuals.parameterisation.decode(p, initial, result.approach_speeds);
+  result.vessel =
+      residuals.parameterisation.decode(solutions[best], initial, result.approach_speeds);
+  // A requested approach above the top speed runs at full push, i.e. at the top speed: store
+  // the speed the trial actually uses.
+  const double fastest = top_speed(compile_model(result.vessel, water));
+  for (double& speed : result.approach_speeds) speed = std::min(speed, fastest);
   result.vessel.trial_approach_speeds = result.approach_speeds;
   Eigen::VectorXd final_residual(residuals.values());
-  residuals(p, final_residual);
-  result.cost = final_residual.squaredNorm();
-  result.evaluations = residuals.evaluations;
+  residuals(solutions[best], final_residual);
+  result.cost = costs[best];
+  for (const int e : evaluations) result.evaluations += e;
   std::ostringstream report;
-  report << std::setprecision(4) << "Levenberg-Marquardt: " << residuals.evaluations
-         << " trial evaluations, sum of squared relative errors " << result.cost
-         << ", largest |relative error| " << final_residual.cwiseAbs().maxCoeff();
+  report << std::setprecision(4) << "Levenberg-Marquardt from " << num_starts
+         << " starting points: " << result.evaluations << " trial evaluations; best start " << best
+         << ", sum of squared relative errors " << result.cost << ", largest |relative error| "
+         << final_residual.cwiseAbs().maxCoeff();
   result.report = report.str();
   return result;
 }

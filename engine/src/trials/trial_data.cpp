@@ -1,13 +1,13 @@
 // Reference trial data: the paper's Tables 1 and 2, and the CSV form for a user's own trials.
+#include "usv/error.hpp"
+#include "usv/trials.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
-
-#include "usv/error.hpp"
-#include "usv/trials.hpp"
 
 namespace usv {
 

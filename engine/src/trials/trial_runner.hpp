@@ -3,6 +3,7 @@
 // block), so the trials validate exactly the code that training runs.
 
 #include "dynamics/lane_block.hpp"
+
 #include "usv/dynamics.hpp"
 #include "usv/state.hpp"
 

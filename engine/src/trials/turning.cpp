@@ -1,13 +1,14 @@
 // Turning-circle ("spin") trial (Sec. 2.3.2, Table 2). Advance and transfer are read at 90
 // degrees of heading change and the tactical diameter at 180 (MSS turncircle.m); the steady
 // diameter is the extent of the track over the third full revolution.
+#include "trials/trial_runner.hpp"
+#include "util/fast_math.hpp"
+
+#include "usv/trials.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include "trials/trial_runner.hpp"
-#include "usv/trials.hpp"
-#include "util/fast_math.hpp"
 
 namespace usv {
 namespace {
@@ -132,9 +133,7 @@ TurningResult run_turning(const Model& model, double approach_speed, double yaw_
       }
     }
   }
-  TurningResult result = run_turning_with_commands(model, push, side * turn, protocol);
-  result.approach_speed = approach_speed;
-  return result;
+  return run_turning_with_commands(model, push, side * turn, protocol);
 }
 
 }  // namespace usv

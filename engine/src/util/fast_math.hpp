@@ -3,10 +3,10 @@
 // Built only from +, -, *, / and selects, so every lane, and the scalar path, computes bitwise
 // the same result (std::sin would not: libmvec and libm differ, and neither is ours to pin).
 
+#include "usv/real.hpp"
+
 #include <cstdint>
 #include <type_traits>
-
-#include "usv/real.hpp"
 
 namespace usv {
 
@@ -41,9 +41,9 @@ inline void sincos(T x, T& s, T& c) {
   const T q = round_nearest<T>(x * Real(0.636619772367581343));
   const T r = (x - q * Real(1.5707963705062866)) - q * Real(-4.37113900018624283e-8);
   const T r2 = r * r;
-  const T sp = r + r * r2 *
-                       (Real(-1.6666654611e-1) +
-                        r2 * (Real(8.3321608736e-3) + r2 * Real(-1.9515295891e-4)));
+  const T sp =
+      r + r * r2 *
+              (Real(-1.6666654611e-1) + r2 * (Real(8.3321608736e-3) + r2 * Real(-1.9515295891e-4)));
   const T cp = Real(1) - Real(0.5) * r2 +
                r2 * r2 *
                    (Real(4.166664568298827e-2) +
@@ -69,11 +69,10 @@ inline void sincos(T x, T& s, T& c) {
 /// wave components inside that range, compile_waves).
 template <class T>
 inline T sinc_from_square(T z2) {
-  return Real(1) +
-         z2 * (Real(-1.0 / 6.0) +
-               z2 * (Real(1.0 / 120.0) +
-                     z2 * (Real(-1.0 / 5040.0) +
-                           z2 * (Real(1.0 / 362880.0) + z2 * Real(-1.0 / 39916800.0)))));
+  return Real(1) + z2 * (Real(-1.0 / 6.0) +
+                         z2 * (Real(1.0 / 120.0) +
+                               z2 * (Real(-1.0 / 5040.0) +
+                                     z2 * (Real(1.0 / 362880.0) + z2 * Real(-1.0 / 39916800.0)))));
 }
 
 template <class T>

@@ -1,13 +1,12 @@
 #include "util/toml_fields.hpp"
 
+#include "usv/error.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-
 #include <unistd.h>
-
-#include "usv/error.hpp"
 
 namespace usv::detail {
 
@@ -51,8 +50,9 @@ double TomlFields::number(std::string_view key, double min, double max) {
   } else if (const auto* i = node->as_integer()) {
     value = static_cast<double>(i->get());
   } else {
-    fail(key, "expected a number, got " + std::string(toml::impl::node_type_friendly_names[
-                                                static_cast<int>(node->type())]));
+    fail(key,
+         "expected a number, got " +
+             std::string(toml::impl::node_type_friendly_names[static_cast<int>(node->type())]));
   }
   if (!std::isfinite(value)) fail(key, "must be finite, got " + format_number(value));
   if (value < min || value > max) {
@@ -138,8 +138,8 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
   } catch (const toml::parse_error& error) {
     const auto& begin = error.source().begin;
     throw InputError(source + ":" + std::to_string(begin.line) + ":" +
-                     std::to_string(begin.column) + ": TOML syntax error: " +
-                     std::string(error.description()));
+                     std::to_string(begin.column) +
+                     ": TOML syntax error: " + std::string(error.description()));
   }
 }
 

@@ -3,12 +3,12 @@
 // right type and in range. Errors name "<source>:<line>: <path>.<key>: <rule>" so a user can go
 // straight to the line.
 
+#include <toml++/toml.h>
+
 #include <set>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace usv::detail {
 

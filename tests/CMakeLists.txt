@@ -1,0 +1,49 @@
+# GoogleTest suites via CTest. Sources mirror the tree they test (style.md 8.7).
+include(GoogleTest)
+
+# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+function(usv_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE usv_engine_private usv::build_flags GTest::gtest_main
+                                        ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+usv_add_test(model_test SOURCES
+  engine/model/vessel_file_test.cpp
+  engine/model/water_test.cpp
+  engine/model/compile_model_test.cpp)
+usv_add_test(state_test SOURCES
+  engine/state/rng_test.cpp
+  engine/state/state_test.cpp)
+usv_add_test(dynamics_test SOURCES
+  engine/dynamics/step_test.cpp
+  engine/dynamics/wave_forces_test.cpp
+  engine/dynamics/fast_math_test.cpp)
+usv_add_test(allocation_test SOURCES engine/dynamics/allocation_test.cpp)
+usv_add_test(trials_test SOURCES
+  engine/trials/braking_test.cpp
+  engine/trials/turning_test.cpp
+  engine/trials/trial_data_test.cpp
+  engine/trials/calibration_test.cpp)
+usv_add_test(determinism_test SOURCES determinism/step_determinism_test.cpp)
+if(USV_BUILD_TOOLS)
+  usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(cli_test usv)
+endif()
+
+# Formatting is part of the suite, so CI checks it on the one test path.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE USV_FORMATTED_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
+       ${PROJECT_SOURCE_DIR}/rl/*.cpp ${PROJECT_SOURCE_DIR}/rl/*.hpp
+       ${PROJECT_SOURCE_DIR}/tools/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+       ${PROJECT_SOURCE_DIR}/python-free-bench/*.cpp ${PROJECT_SOURCE_DIR}/python-free-bench/*.hpp)
+  add_test(NAME clang_format_check
+           COMMAND ${CLANG_FORMAT} --dry-run --Werror ${USV_FORMATTED_SOURCES})
+endif()

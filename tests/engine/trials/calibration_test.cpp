@@ -1,0 +1,57 @@
+// Tests engine/src/trials/calibration.cpp: the shipped USV100 file is calibrate's output, and the
+// identification recovers a known vessel from its own trial data.
+#include "support/scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace usv {
+namespace {
+
+TEST(Calibration, FromThePriorsReproducesTheShippedParameters) {
+  const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, paper_trial_data());
+  const VesselSpec shipped = test::usv100();
+  const auto close = [](double ours, double shipped_value, const char* name) {
+    EXPECT_NEAR(ours, shipped_value, 0.02 * std::fabs(shipped_value) + 1e-3) << name;
+  };
+  close(r.vessel.damping.surge_linear, shipped.damping.surge_linear, "surge_linear");
+  close(r.vessel.damping.surge_quadratic, shipped.damping.surge_quadratic, "surge_quadratic");
+  close(r.vessel.damping.sway_linear, shipped.damping.sway_linear, "sway_linear");
+  close(r.vessel.damping.yaw_linear, shipped.damping.yaw_linear, "yaw_linear");
+  close(r.vessel.jets.max_thrust, shipped.jets.max_thrust, "max_thrust");
+  close(r.vessel.jets.max_nozzle_angle, shipped.jets.max_nozzle_angle, "max_nozzle_angle");
+  ASSERT_EQ(r.approach_speeds.size(), 3u);
+  for (int t = 0; t < 3; ++t)
+    close(r.approach_speeds[t], shipped.trial_approach_speeds[t], "speed");
+  EXPECT_LT(r.cost, 0.02);
+}
+
+TEST(Calibration, RecoversAKnownVesselFromItsOwnTrials) {
+  // Trial data made by a vessel with other damping and thrust, then identified from the priors.
+  VesselSpec truth = test::usv100();
+  truth.damping.surge_linear *= 1.25;
+  truth.damping.sway_linear *= 0.8;
+  truth.jets.max_thrust *= 1.2;
+  const Model model = compile_model(truth, WaterSpec{});
+  TrialData data = paper_trial_data();
+  data.source = "synthetic";
+  for (BrakingReference& b : data.braking) b.actual = run_braking(model, b.speed).glide;
+  for (std::size_t t = 0; t < data.turning.size(); ++t) {
+    const TurningResult r =
+        run_turning(model, truth.trial_approach_speeds[t], data.turning[t].yaw_rate);
+    data.turning[t].yaw_rate = r.yaw_rate;
+    for (int k = 0; k < 4; ++k) data.turning[t].actual[k] = r.metric[k];
+  }
+  data.top_speed = top_speed(model);
+  const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, data);
+  const Model fitted = compile_model(r.vessel, WaterSpec{});
+  for (const BrakingReference& b : data.braking) {
+    EXPECT_NEAR(run_braking(fitted, b.speed).glide, b.actual, 0.02 * b.actual);
+  }
+  EXPECT_NEAR(top_speed(fitted), data.top_speed, 0.01 * data.top_speed);
+  EXPECT_LT(r.cost, 5e-3);
+}
+
+}  // namespace
+}  // namespace usv

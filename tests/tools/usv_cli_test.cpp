@@ -1,0 +1,126 @@
+// Tests tools/usv: JSON output of the subcommands, --help, and errors with non-zero exits.
+#include "usv/vessel.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult usv(const std::string& arguments) {
+  const std::string command =
+      std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = pclose(pipe);
+  return CommandResult{WEXITSTATUS(status), output};
+}
+
+TEST(UsvCli, ManeuverBrakingJson) {
+  const CommandResult r = usv("maneuver braking --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  ASSERT_EQ(json["trials"].size(), 4u);
+  for (const auto& trial : json["trials"]) {
+    for (const char* key : {"speed_mps", "actual_m", "ours_m", "rel_err"}) {
+      EXPECT_TRUE(trial.contains(key)) << key;
+    }
+    EXPECT_LT(trial["rel_err"].get<double>(), 0.06);
+  }
+  EXPECT_LT(json["mean_rel_err"].get<double>(), 0.0556);
+}
+
+TEST(UsvCli, ManeuverTurningJson) {
+  const CommandResult r = usv("maneuver turning --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  ASSERT_EQ(json["trials"].size(), 12u);
+  const char* metrics[] = {"advance", "tactical_diameter", "transfer", "steady_diameter"};
+  for (int i = 0; i < 12; ++i) {
+    const auto& trial = json["trials"][i];
+    EXPECT_EQ(trial["scenario"].get<int>(), i / 4 + 1);
+    EXPECT_EQ(trial["metric"].get<std::string>(), metrics[i % 4]);
+    EXPECT_LT(trial["rel_err"].get<double>(), 0.08);
+    EXPECT_TRUE(trial.contains("actual_m") && trial.contains("ours_m"));
+  }
+  EXPECT_LT(json["mean_rel_err"].get<double>(), 0.0477);
+}
+
+TEST(UsvCli, BenchDynamicsJson) {
+  const CommandResult r =
+      usv("bench dynamics --worlds 64 --threads 1 --level II --seconds 0.02 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["worlds"].get<int>(), 64);
+  EXPECT_EQ(json["threads"].get<int>(), 1);
+  EXPECT_EQ(json["level"].get<std::string>(), "II");
+  EXPECT_GT(json["world_steps_per_s"].get<double>(), 0.0);
+}
+
+TEST(UsvCli, CalibrateWritesALoadableVesselFile) {
+  const auto path = std::filesystem::temp_directory_path() / "usv_cli_calibrated.toml";
+  const CommandResult r = usv("calibrate --out " + path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("mean relative error"), std::string::npos);
+  const usv::VesselSpec v = usv::load_vessel_file(path.string());
+  EXPECT_EQ(v.trial_approach_speeds.size(), 3u);
+  std::filesystem::remove(path);
+}
+
+TEST(UsvCli, EverySubcommandHasHelp) {
+  for (const char* sub : {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate",
+                          "bench", "bench dynamics"}) {
+    const CommandResult r = usv(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
+  }
+}
+
+TEST(UsvCli, BadInputFailsWithAClearMessage) {
+  CommandResult r = usv("maneuver braking --bogus");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--bogus"), std::string::npos) << r.output;
+
+  r = usv("bench dynamics --worlds 0");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--worlds"), std::string::npos) << r.output;
+
+  r = usv("bench dynamics --level IV");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("wave level 'IV'"), std::string::npos) << r.output;
+
+  const auto bad = std::filesystem::temp_directory_path() / "usv_cli_bad.toml";
+  std::ifstream in(USV_DEFAULT_VESSEL);
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  text.replace(text.find("mass_kg = 15"), 12, "mass_kg = -15");
+  std::ofstream(bad) << text;
+  r = usv("maneuver braking --vessel " + bad.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(bad.string() + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hull.mass_kg"), std::string::npos) << r.output;
+  std::filesystem::remove(bad);
+
+  r = usv("maneuver turning --trials /nonexistent.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent.csv: cannot open"), std::string::npos) << r.output;
+
+  r = usv("calibrate");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# One-command set-up on a fresh Debian 12 machine (README: quick start).
+#   tools/quickstart.sh run    install what is missing, build, run the main job
+#   tools/quickstart.sh test   install what is missing, build, run every test
+# .ci/run calls `tools/quickstart.sh test`: CI and a developer take the same path.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+readonly packages=(
+  cmake ninja-build g++ pkg-config clang-format
+  libeigen3-dev libfcl-dev libccd-dev libbox2d-dev
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
+)
+
+install_missing() {
+  local missing=()
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "quickstart: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}"
+}
+
+build() {
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j "$(nproc)"
+}
+
+case "${1:-}" in
+  run)
+    install_missing
+    build
+    # The main job on its default scenario: the paper's validation trials (Sec. 2.3).
+    build/usv maneuver braking
+    echo
+    build/usv maneuver turning
+    ;;
+  test)
+    install_missing
+    build
+    ctest --preset release -j "$(nproc)"
+    ;;
+  *)
+    echo "usage: tools/quickstart.sh run|test" >&2
+    exit 2
+    ;;
+esac

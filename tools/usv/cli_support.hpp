@@ -1,0 +1,45 @@
+#pragma once
+// Helpers shared by the subcommands.
+
+#include "usv/model.hpp"
+#include "usv/trials.hpp"
+#include "usv/vessel.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace usv::cli {
+
+/// Relative error of `ours` against `reference`.
+inline double relative_error(double ours, double reference) {
+  return (ours - reference) / reference;
+}
+
+/// The reference trials: the paper's tables when `path` is "paper", a CSV file otherwise.
+TrialData load_trials(const std::string& path);
+
+/// A calm-water model of the vessel file at `path`.
+Model calm_model(const VesselSpec& vessel);
+
+/// Prints JSON with a trailing newline.
+void print_json(const nlohmann::json& value);
+
+}  // namespace usv::cli
+
+namespace usv::cli {
+
+/// Runs the braking trials of `data` on `model`; JSON per `usv maneuver braking --json`.
+nlohmann::json braking_report(const Model& model, const TrialData& data);
+
+/// Runs the turning trials of `data` with the given approach speeds; JSON per
+/// `usv maneuver turning --json`.
+nlohmann::json turning_report(const Model& model, const TrialData& data,
+                              const std::vector<double>& approach_speeds);
+
+/// Prints a report of braking_report or turning_report as a table.
+void print_braking_table(const nlohmann::json& report);
+void print_turning_table(const nlohmann::json& report);
+
+}  // namespace usv::cli

@@ -1,0 +1,12 @@
+#pragma once
+// Subcommands of the `usv` program. Each add_* registers its options and a callback.
+
+#include <CLI/CLI.hpp>
+
+namespace usv::cli {
+
+void add_maneuver_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace usv::cli
