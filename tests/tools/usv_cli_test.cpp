@@ -83,7 +83,7 @@ TEST(UsvCli, CalibrateWritesALoadableVesselFile) {
 
 TEST(UsvCli, EverySubcommandHasHelp) {
   for (const char* sub : {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate",
-                          "bench", "bench dynamics"}) {
+                          "bench", "bench dynamics", "waves"}) {
     const CommandResult r = usv(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;

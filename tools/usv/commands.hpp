@@ -8,5 +8,6 @@ namespace usv::cli {
 void add_maneuver_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_waves_command(CLI::App& app);
 
 }  // namespace usv::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   usv::cli::add_maneuver_command(app);
   usv::cli::add_calibrate_command(app);
   usv::cli::add_bench_command(app);
+  usv::cli::add_waves_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

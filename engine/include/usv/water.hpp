@@ -46,3 +46,19 @@ int parse_wave_level(const std::string& text);
 std::string wave_level_name(int level);
 
 }  // namespace usv
+
+namespace usv {
+
+/// Derived statistics of a sea state (for the level table in docs/physics.md).
+struct WaveStatistics {
+  double peak_wavelength = 0;       // [m] deep water, g Tp^2 / (2 pi)
+  double steepness = 0;             // [-] Hs / peak_wavelength
+  double band_energy_fraction = 0;  // [-] variance inside the model's frequency band
+  double orbital_speed = 0;         // [m/s] significant orbital speed at depth, 2 sqrt(m2(z))
+  double stokes_drift = 0;          // [m/s] Stokes drift at depth, 2 int omega^3 S e^(2kz) / g
+};
+
+/// Statistics of `waves` at depth `depth` [m] below the surface (>= 0).
+WaveStatistics wave_statistics(const WaveSpec& waves, double depth);
+
+}  // namespace usv

@@ -6,6 +6,7 @@
 
 #include "usv/dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace usv {
@@ -88,7 +89,9 @@ Real surge_resistance(const Model& m, Real u) { return -surge_damping<Real>(m, u
 
 void step_dynamics(const Model& m, State& s, const Real* actions, int num_threads) {
   const int num_blocks = (s.num_worlds + kLanes - 1) / kLanes;
-#pragma omp parallel for schedule(static) num_threads(num_threads)
+  // more threads than blocks would only add fork/join cost
+  const int team = std::max(1, std::min(num_threads, num_blocks));
+#pragma omp parallel for schedule(static) num_threads(team)
   for (int block_index = 0; block_index < num_blocks; ++block_index) {
     const int first = block_index * kLanes;
     const int count = std::min(kLanes, s.num_worlds - first);

@@ -101,3 +101,30 @@ double wave_band_energy_fraction(const WaveSpec& waves) {
 }
 
 }  // namespace usv
+
+namespace usv {
+
+WaveStatistics wave_statistics(const WaveSpec& waves, double depth) {
+  WaveStatistics s;
+  if (waves.spectrum == WaveSpectrum::kNone) return s;
+  s.peak_wavelength = kGravity * waves.peak_period * waves.peak_period / (2.0 * kPi);
+  s.steepness = waves.significant_height / s.peak_wavelength;
+  s.band_energy_fraction = wave_band_energy_fraction(waves);
+  const double omega_p = 2.0 * kPi / waves.peak_period;
+  const double lo = 0.05 * omega_p, hi = 20.0 * omega_p;
+  constexpr int kSamples = 20000;
+  const double h = (hi - lo) / kSamples;
+  double velocity_variance = 0, drift = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double omega = lo + (i + 0.5) * h;
+    const double k = omega * omega / kGravity;
+    const double density = wave_spectral_density(waves, omega) * h;
+    velocity_variance += omega * omega * std::exp(-2.0 * k * depth) * density;
+    drift += 2.0 * omega * omega * omega / kGravity * std::exp(-2.0 * k * depth) * density;
+  }
+  s.orbital_speed = 2.0 * std::sqrt(velocity_variance);
+  s.stokes_drift = drift;
+  return s;
+}
+
+}  // namespace usv

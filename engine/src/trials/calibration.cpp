@@ -12,7 +12,7 @@
 namespace usv {
 namespace {
 
-constexpr double kMaxNozzle = 60.0 * kPi / 180.0;
+constexpr double kDegree = kPi / 180.0;
 
 double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 double logit(double p) { return std::log(p / (1.0 - p)); }
@@ -30,18 +30,20 @@ struct Range {
 
 struct Parameterisation {
   static constexpr int kVessel = 11;
+  // Physically plausible ranges for a 1 m, 15 kg monohull. Wider ranges fit the trials a little
+  // better with unphysical values (C_D = 5, 60 degree nozzles): the ranges are part of the model.
   static constexpr Range kRanges[kVessel] = {
-      {0.0, 20.0},        // surge_linear [N s/m]
-      {0.0, 20.0},        // surge_quadratic [N s^2/m^2]
-      {0.01, 0.6},        // surge_tail_speed [m/s]
-      {1.0, 500.0},       // sway_linear Y_v [N s/m]
-      {-50.0, 50.0},      // sway_yaw Y_r [N s]
-      {-50.0, 50.0},      // yaw_sway N_v [N s]
-      {0.01, 30.0},       // yaw_linear N_r [N m s]
-      {0.05, 5.0},        // crossflow_drag [-]
-      {0.5, 50.0},        // max_thrust [N]
-      {0.0, kMaxNozzle},  // max_nozzle_angle [rad]
-      {0.0, 1.0},         // differential_gain [-]
+      {0.5, 20.0},                      // surge_linear [N s/m]
+      {0.0, 10.0},                      // surge_quadratic [N s^2/m^2]
+      {0.02, 0.5},                      // surge_tail_speed [m/s]
+      {5.0, 300.0},                     // sway_linear Y_v [N s/m]
+      {-30.0, 30.0},                    // sway_yaw Y_r [N s]
+      {-30.0, 30.0},                    // yaw_sway N_v [N s]
+      {0.05, 10.0},                     // yaw_linear N_r [N m s]
+      {0.3, 2.0},                       // crossflow_drag [-], Hoerner's range for flat sections
+      {0.5, 50.0},                      // max_thrust [N]
+      {5.0 * kDegree, 35.0 * kDegree},  // max_nozzle_angle [rad]: jet nozzles deflect <= ~30 deg
+      {0.0, 1.0},                       // differential_gain [-]
   };
   static constexpr Range kSpeed = {0.2, 3.0};  // approach speed [m/s]
   int num_turning = 0;
@@ -145,7 +147,7 @@ std::vector<VesselSpec> starting_points(const VesselSpec& initial) {
       VesselSpec v = initial;
       v.damping.sway_linear *= sway;
       v.damping.yaw_sway *= sway;
-      v.jets.max_nozzle_angle = std::min(v.jets.max_nozzle_angle * nozzle, 0.9 * kMaxNozzle);
+      v.jets.max_nozzle_angle = std::min(v.jets.max_nozzle_angle * nozzle, 30.0 * kDegree);
       starts.push_back(v);
     }
   }
