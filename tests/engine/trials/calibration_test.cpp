@@ -1,5 +1,6 @@
-// Tests engine/src/trials/calibration.cpp: the shipped USV100 file is calibrate's output, and the
-// identification recovers a known vessel from its own trial data.
+// Tests engine/src/trials/calibration.cpp: calibrating from the priors meets the paper's bounds,
+// the shipped USV100 file is calibrate's output, and the identification recovers a known vessel
+// from its own trial data.
 #include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -9,7 +10,36 @@
 namespace usv {
 namespace {
 
-TEST(Calibration, FromThePriorsReproducesTheShippedParameters) {
+TEST(Calibration, FromThePriorsMeetsTheValidationBounds) {
+  const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, paper_trial_data());
+  const Model m = compile_model(r.vessel, WaterSpec{});
+  const TrialData paper = paper_trial_data();
+  double braking_sum = 0, turning_sum = 0;
+  for (const BrakingReference& b : paper.braking) {
+    const double error = std::fabs(run_braking(m, b.speed).glide / b.actual - 1);
+    EXPECT_LT(error, 0.06) << b.speed;
+    braking_sum += error;
+  }
+  for (std::size_t t = 0; t < paper.turning.size(); ++t) {
+    const TurningResult turn = run_turning(m, r.approach_speeds[t], paper.turning[t].yaw_rate);
+    EXPECT_NEAR(turn.yaw_rate, paper.turning[t].yaw_rate, 0.01 * paper.turning[t].yaw_rate);
+    for (int k = 0; k < 4; ++k) {
+      const double error = std::fabs(turn.metric[k] / paper.turning[t].actual[k] - 1);
+      EXPECT_LT(error, 0.08) << t << " " << kTurningMetrics[k];
+      turning_sum += error;
+    }
+  }
+  EXPECT_LT(braking_sum / 4, 0.0556);
+  EXPECT_LT(turning_sum / 12, 0.0477);
+  EXPECT_LT(r.cost, 0.02);
+}
+
+TEST(Calibration, ShippedFileIsCalibratesOutput) {
+#if defined(USV_DOUBLE)
+  // The trials do not pin the parameters uniquely (docs/maneuvering.md): a double build follows
+  // another descent path to another minimum of similar cost. The file was made by a float build.
+  GTEST_SKIP() << "the shipped file comes from the float build";
+#endif
   const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, paper_trial_data());
   const VesselSpec shipped = test::usv100();
   const auto close = [](double ours, double shipped_value, const char* name) {
