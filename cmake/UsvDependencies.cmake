@@ -10,3 +10,6 @@ endif()
 if(USV_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
+# Geometry: FCL (with libccd as its narrowphase) for hull contact, Box2D for the reference lidar.
+find_package(fcl 0.7 REQUIRED)
+find_package(box2d 2.4 REQUIRED)

@@ -10,6 +10,12 @@ add_library(usv_engine
   src/trials/calibration.cpp
   src/trials/trial_data.cpp
   src/util/toml_fields.cpp
+  src/scenario/scenario_file.cpp
+  src/collision/shapes.cpp
+  src/sensors/lidar.cpp
+  src/sensors/lidar_box2d.cpp
+  src/tasks/resets.cpp
+  src/env/batch_env.cpp
 )
 add_library(usv::engine ALIAS usv_engine)
 target_include_directories(usv_engine
@@ -17,7 +23,7 @@ target_include_directories(usv_engine
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE usv::build_flags tomlplusplus::tomlplusplus)
+  PRIVATE usv::build_flags tomlplusplus::tomlplusplus fcl box2d::box2d)
 # Tests reach the private headers, as Box2D's do (style.md 8.1).
 add_library(usv_engine_private INTERFACE)
 target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)

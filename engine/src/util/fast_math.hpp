@@ -86,6 +86,22 @@ inline T clamp(T x, Real lo, Real hi) {
   return low > hi ? T{} + hi : low;
 }
 
+/// atan2 to ~1e-5 rad: octant reduction and a degree-11 odd minimax polynomial for atan on [0, 1].
+inline Real atan2(Real y, Real x) {
+  const Real ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  const Real big = ax > ay ? ax : ay, small = ax > ay ? ay : ax;
+  if (big == 0) return 0;
+  const Real t = small / big, t2 = t * t;
+  Real a = t * (Real(0.99997726) +
+                t2 * (Real(-0.33262347) +
+                      t2 * (Real(0.19354346) +
+                            t2 * (Real(-0.11643287) +
+                                  t2 * (Real(0.05265332) + t2 * Real(-0.01172120))))));
+  if (ay > ax) a = Real(0.5 * kPi) - a;
+  if (x < 0) a = Real(kPi) - a;
+  return y < 0 ? -a : a;
+}
+
 /// Angle wrapped to (-pi, pi].
 template <class T>
 inline T wrap_angle(T a) {

@@ -200,3 +200,26 @@ std::vector<double> TomlFields::number_list(std::string_view key, double min, do
 }
 
 }  // namespace usv::detail
+
+namespace usv::detail {
+
+std::vector<TomlFields> TomlFields::table_array(std::string_view key) {
+  std::vector<TomlFields> tables;
+  const toml::node* node = get(key);
+  if (node == nullptr) return tables;
+  const auto* array = node->as_array();
+  if (array == nullptr) fail(key, "expected an array of tables [[" + key_path(key) + "]]");
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const auto* t = array->get(i)->as_table();
+    if (t == nullptr) fail(key, "element " + std::to_string(i) + " is not a table");
+    tables.emplace_back(*t, source_, key_path(key) + "[" + std::to_string(i) + "]");
+  }
+  return tables;
+}
+
+bool TomlFields::has_table(std::string_view key) const {
+  const toml::node* node = table_.get(key);
+  return node != nullptr && node->is_table();
+}
+
+}  // namespace usv::detail

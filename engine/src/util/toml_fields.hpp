@@ -30,6 +30,10 @@ class TomlFields {
   bool has(std::string_view key) const;
   /// A required sub-table.
   TomlFields table(std::string_view key);
+  /// An optional array of tables ([[key]]); empty when absent.
+  std::vector<TomlFields> table_array(std::string_view key);
+  /// An optional sub-table; nullopt-like: returns false when absent.
+  bool has_table(std::string_view key) const;
   /// Rejects every key that no accessor asked for.
   void finish() const;
 

@@ -1,0 +1,94 @@
+#pragma once
+/// @file env.hpp
+/// The batched environment: N worlds of a scenario stepped in lockstep. Observations, rewards
+/// and flags are written into preallocated world-major buffers; an episode that ends is reset in
+/// the same step, its last observation kept in final_observations (docs/environment.md).
+
+#include <cstdint>
+#include <memory>
+
+#include "usv/scenario.hpp"
+#include "usv/state.hpp"
+
+namespace usv {
+
+enum class LidarBackend {
+  kVectorized,  // windowed ray casting against the FCL-derived cross-sections
+  kBox2D,       // the reference: one b2World::RayCast per beam
+};
+
+/// Run-time settings, separate from the scenario (style.md 8.9).
+struct EnvConfig {
+  int num_worlds = 1;
+  int num_threads = 1;
+  std::uint64_t seed = 0;
+  LidarBackend lidar = LidarBackend::kVectorized;
+};
+
+enum class Outcome : std::uint8_t { kNone = 0, kSuccess = 1, kCollision = 2, kLost = 3 };
+
+/// Reward terms of Eqs. 13-18, in this order everywhere (records, metrics).
+enum RewardTerm { kGoalTerm, kCollisionTerm, kAvoidanceTerm, kHeadingTerm, kDistanceTerm,
+                  kTimeTerm, kNumRewardTerms };
+inline constexpr const char* kRewardTermNames[kNumRewardTerms] = {
+    "goal", "collision", "avoidance", "heading", "distance", "time"};
+
+/// A finished episode of one world.
+struct EpisodeRecord {
+  float episode_return = 0;            // sum of rewards
+  std::int32_t length = 0;             // steps
+  Outcome outcome = Outcome::kNone;
+  float terms[kNumRewardTerms] = {};   // each term summed over the episode
+};
+
+class BatchEnv {
+ public:
+  /// Compiles the scenario and allocates every buffer; throws InputError for a bad scenario.
+  BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config);
+  ~BatchEnv();
+  BatchEnv(BatchEnv&&) noexcept;
+  BatchEnv& operator=(BatchEnv&&) noexcept;
+
+  /// Starts a new episode in every world and writes their first observations.
+  void reset();
+  /// Applies `actions` [num_worlds x 2] of (push, turn), advances one action period, writes
+  /// observations, rewards and flags, and resets the worlds whose episode ended. A NaN or
+  /// infinite action is refused for its world only (it keeps its last command). No allocation.
+  void step(const float* actions);
+
+  int num_worlds() const;
+  int obs_dim() const;   // 4 + rings x sectors
+  const ScenarioSpec& scenario() const;
+  const Model& model() const;
+
+  /// [num_worlds x obs_dim]: (d, theta, u, r, lidar features), scaled per the scenario.
+  const float* observations() const;
+  /// [num_worlds x obs_dim]: where an episode ended this step, its last observation.
+  const float* final_observations() const;
+  const float* rewards() const;               // [num_worlds]
+  const std::uint8_t* terminated() const;     // [num_worlds] goal or collision this step
+  const std::uint8_t* truncated() const;      // [num_worlds] step limit this step
+  /// [num_worlds]: the episode that ended this step where terminated or truncated is set.
+  const EpisodeRecord* episode_records() const;
+
+  /// Noise-free pooled ranges [num_worlds x rings x sectors] [m] (reward, termination, tests).
+  const float* true_features() const;
+  /// Goal positions [num_worlds] [m].
+  const float* goal_x() const;
+  const float* goal_y() const;
+  /// Obstacle positions [num_worlds x num_obstacles] [m] and yaws [rad].
+  const float* obstacle_x() const;
+  const float* obstacle_y() const;
+  const float* obstacle_yaw() const;
+  int num_obstacles() const;
+  /// The vessel dynamics state (pose, velocities, actuators, waves).
+  const State& state() const;
+  /// Steps taken in the current episode of each world.
+  const std::int32_t* episode_steps() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace usv

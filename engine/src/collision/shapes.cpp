@@ -1,0 +1,71 @@
+#include "collision/shapes.hpp"
+
+#include <cmath>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+
+namespace usv::detail {
+namespace {
+
+fcl::Transform3d pose(double x, double y, double z, double yaw) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.translation() = fcl::Vector3d(x, y, z);
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+CollisionShapes make_collision_shapes(const ScenarioSpec& scenario, double draft) {
+  CollisionShapes c;
+  const HullSpec& h = scenario.vessel.hull;
+  c.hull = std::make_shared<fcl::Boxd>(h.length, h.beam, h.height);
+  c.hull_center_z = 0.5 * h.height - draft;
+  c.hull_bound_radius = static_cast<Real>(0.5 * std::hypot(h.length, h.beam));
+  for (const ObstacleSpec& o : scenario.obstacles) {
+    const double vertical = o.height + kObstacleDepth;
+    if (o.kind == ObstacleKind::kReef) {
+      c.obstacles.push_back(std::make_shared<fcl::Boxd>(o.length, o.width, vertical));
+    } else {
+      c.obstacles.push_back(std::make_shared<fcl::Cylinderd>(o.radius, vertical));
+    }
+    c.obstacle_center_z.push_back(0.5 * (o.height - kObstacleDepth));
+  }
+  return c;
+}
+
+ObstacleShape lidar_shape(const CollisionShapes& shapes, const ObstacleSpec& obstacle, int i) {
+  ObstacleShape s{};
+  s.kind = obstacle.kind;
+  const fcl::CollisionGeometryd& geometry = *shapes.obstacles[i];
+  // the top of the 3D shape above the water
+  if (const auto* box = dynamic_cast<const fcl::Boxd*>(&geometry)) {
+    s.half_length = static_cast<Real>(0.5 * box->side[0]);
+    s.half_width = static_cast<Real>(0.5 * box->side[1]);
+    s.height = static_cast<Real>(shapes.obstacle_center_z[i] + 0.5 * box->side[2]);
+    s.bound_radius = static_cast<Real>(std::hypot(0.5 * box->side[0], 0.5 * box->side[1]));
+  } else {
+    const auto& cylinder = dynamic_cast<const fcl::Cylinderd&>(geometry);
+    s.radius = static_cast<Real>(cylinder.radius);
+    s.height = static_cast<Real>(shapes.obstacle_center_z[i] + 0.5 * cylinder.lz);
+    s.bound_radius = s.radius;
+  }
+  return s;
+}
+
+bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, int i, Real x,
+                  Real y, Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result) {
+  const Real dx = ox - x, dy = oy - y;
+  const Real reach = shapes.hull_bound_radius + obstacle.bound_radius;
+  if (dx * dx + dy * dy > reach * reach) return false;
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
+  request.num_max_contacts = 1;
+  result.clear();
+  fcl::collide(shapes.hull.get(), pose(x, y, shapes.hull_center_z, psi), shapes.obstacles[i].get(),
+               pose(ox, oy, shapes.obstacle_center_z[i], yaw), request, result);
+  return result.isCollision();
+}
+
+}  // namespace usv::detail

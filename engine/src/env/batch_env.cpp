@@ -1,0 +1,322 @@
+// The batched environment: dynamics in lane blocks, then per world drums, lidar, contact,
+// reward, observation and same-step auto-reset (docs/environment.md).
+#include "usv/env.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "collision/shapes.hpp"
+#include "dynamics/drums.hpp"
+#include "dynamics/lane_block.hpp"
+#include "sensors/lidar.hpp"
+#include "sensors/lidar_box2d.hpp"
+#include "tasks/resets.hpp"
+#include "tasks/reward.hpp"
+#include "usv/dynamics.hpp"
+#include "usv/error.hpp"
+#include "usv/rng.hpp"
+#include "usv/trials.hpp"
+#include "util/fast_math.hpp"
+
+namespace usv {
+
+struct BatchEnv::Impl {
+  // compiled scenario (immutable after construction)
+  ScenarioSpec spec;
+  EnvConfig config;
+  Model model;
+  detail::LidarModel lidar;
+  detail::CollisionShapes collision;
+  std::vector<detail::ObstacleShape> shapes;
+  std::vector<Real> base_x, base_y, base_yaw;  // (num_obstacles) [m], [m], [rad]
+  std::vector<int> drums;                      // indices of the drifting obstacles
+  detail::EpisodeStart fallback{};
+  detail::DrumDrift drift{};
+  int num_obstacles = 0, num_features = 0, obs_dim = 0;
+  float scale_distance = 1, scale_angle = 1, scale_speed = 1, scale_rate = 1, scale_range = 1;
+
+  // batch state, world-major
+  State state;
+  AlignedVector<float> obs;           // (nworld x obs_dim)
+  AlignedVector<float> final_obs;     // (nworld x obs_dim)
+  AlignedVector<float> reward;        // (nworld)
+  AlignedVector<float> true_features; // (nworld x rings x sectors) [m]
+  AlignedVector<float> goal_x, goal_y;        // (nworld) [m]
+  AlignedVector<float> goal_distance;         // (nworld) [m] at the previous step
+  AlignedVector<float> obstacle_x, obstacle_y, obstacle_yaw;  // (nworld x nobstacle)
+  AlignedVector<float> obstacle_vx, obstacle_vy;              // (nworld x nobstacle) [m/s]
+  std::vector<std::uint8_t> terminated, truncated;           // (nworld)
+  std::vector<std::int32_t> steps;                           // (nworld) in this episode
+  std::vector<EpisodeRecord> records, running;               // (nworld) finished, current
+
+  // per-thread scratch
+  struct Scratch {
+    detail::LidarScan scan;
+    AlignedVector<Real> noisy_features;  // (rings x sectors) [m]
+    fcl::CollisionResultd contact;
+    std::unique_ptr<detail::Box2dLidar> box2d;
+  };
+  std::vector<Scratch> scratch;
+
+  detail::ResetContext reset_context() const {
+    return detail::ResetContext{spec,          shapes.data(),    base_x.data(), base_y.data(),
+                                base_yaw.data(), num_obstacles, fallback};
+  }
+  detail::ObstacleView obstacles_of(int w) const {
+    const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+    return detail::ObstacleView{shapes.data(), obstacle_x.data() + o, obstacle_y.data() + o,
+                                obstacle_yaw.data() + o, num_obstacles};
+  }
+
+  void begin_episode(int w);
+  void observe(int w, Scratch& scratch);
+  bool hull_in_contact(int w, Scratch& scratch);
+  void step_world(int w, Scratch& scratch);
+  void drift_block(const detail::LaneBlock& block);
+};
+
+void BatchEnv::Impl::begin_episode(int w) {
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
+  const detail::EpisodeStart e =
+      detail::sample_episode(reset_context(), config.seed, static_cast<std::uint32_t>(w), episode,
+                             obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
+  std::fill_n(obstacle_vx.data() + o, num_obstacles, 0.0f);
+  std::fill_n(obstacle_vy.data() + o, num_obstacles, 0.0f);
+  WorldStart start;
+  start.x = e.start_x;
+  start.y = e.start_y;
+  start.psi = e.start_heading;
+  reset_world(model, state, w, start);
+  goal_x[w] = e.goal_x;
+  goal_y[w] = e.goal_y;
+  goal_distance[w] = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
+  steps[w] = 0;
+  running[w] = EpisodeRecord{};
+}
+
+void BatchEnv::Impl::observe(int w, Scratch& s) {
+  const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+  if (config.lidar == LidarBackend::kBox2D) {
+    s.box2d->set_poses(obstacles_of(w));
+    s.box2d->cast(x, y, psi, s.scan);
+  } else {
+    detail::cast_lidar(lidar, obstacles_of(w), x, y, psi, s.scan);
+  }
+  float* truth = true_features.data() + static_cast<std::size_t>(w) * num_features;
+  detail::pool_sectors(lidar, s.scan, s.scan.ranges.data(), truth);
+  const float* seen = truth;
+  // Noise changes what the policy observes only: returns are perturbed before pooling, beams
+  // without a return stay at max range (there is no point to perturb).
+  if (lidar.noise_sigma > 0) {
+    Rng rng(config.seed, static_cast<std::uint32_t>(w), state.world_episode[w],
+            static_cast<std::uint32_t>(steps[w]), RngStream::kSensorNoise);
+    detail::add_noise(lidar, s.scan, [&rng] { return rng.normal(); });
+    detail::pool_sectors(lidar, s.scan, s.scan.noisy.data(), s.noisy_features.data());
+    seen = s.noisy_features.data();
+  }
+  detail::clear_scan(lidar, s.scan);
+  float* out = obs.data() + static_cast<std::size_t>(w) * obs_dim;
+  const Real dx = goal_x[w] - x, dy = goal_y[w] - y;
+  out[0] = std::sqrt(dx * dx + dy * dy) * scale_distance;
+  out[1] = math::wrap_angle<Real>(math::atan2(dy, dx) - psi) * scale_angle;
+  out[2] = state.hull_u[w] * scale_speed;
+  out[3] = state.hull_r[w] * scale_rate;
+  for (int f = 0; f < num_features; ++f) out[4 + f] = seen[f] * scale_range;
+}
+
+bool BatchEnv::Impl::hull_in_contact(int w, Scratch& s) {
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  for (int i = 0; i < num_obstacles; ++i) {
+    if (detail::hull_contact(collision, shapes[i], i, state.hull_x[w], state.hull_y[w],
+                             state.hull_psi[w], obstacle_x[o + i], obstacle_y[o + i],
+                             obstacle_yaw[o + i], s.contact)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
+  for (const int i : drums) {
+    Lanes x, y, vx, vy;
+    for (int l = 0; l < kLanes; ++l) {
+      const std::size_t o = static_cast<std::size_t>(block.first + (l < block.count ? l : 0)) *
+                                num_obstacles +
+                            i;
+      x[l] = obstacle_x[o], y[l] = obstacle_y[o], vx[l] = obstacle_vx[o], vy[l] = obstacle_vy[o];
+    }
+    detail::drift_drums(model, block, drift, x, y, vx, vy);
+    for (int l = 0; l < block.count; ++l) {
+      const std::size_t o = static_cast<std::size_t>(block.first + l) * num_obstacles + i;
+      obstacle_x[o] = x[l], obstacle_y[o] = y[l], obstacle_vx[o] = vx[l], obstacle_vy[o] = vy[l];
+    }
+  }
+}
+
+void BatchEnv::Impl::step_world(int w, Scratch& s) {
+  steps[w] += 1;
+  observe(w, s);
+
+  // Eqs. 13-18 on the noise-free ranges and the true geometry
+  const float* truth = true_features.data() + static_cast<std::size_t>(w) * num_features;
+  const Real dx = goal_x[w] - state.hull_x[w], dy = goal_y[w] - state.hull_y[w];
+  detail::StepFacts facts;
+  facts.goal_distance = std::sqrt(dx * dx + dy * dy);
+  facts.previous_distance = goal_distance[w];
+  facts.goal_bearing = math::wrap_angle<Real>(math::atan2(dy, dx) - state.hull_psi[w]);
+  facts.min_range = *std::min_element(truth, truth + num_features);
+  facts.hull_contact = hull_in_contact(w, s);
+  const detail::StepReward r = detail::compute_reward(spec.reward, spec.episode.collision, facts);
+  goal_distance[w] = static_cast<float>(facts.goal_distance);
+  reward[w] = r.total;
+  EpisodeRecord& episode = running[w];
+  episode.episode_return += r.total;
+  episode.length = steps[w];
+  for (int t = 0; t < kNumRewardTerms; ++t) episode.terms[t] += r.terms[t];
+
+  const bool ended_by_limit = steps[w] >= spec.episode.max_steps;
+  terminated[w] = r.success || r.collision;
+  truncated[w] = !terminated[w] && ended_by_limit;
+  if (terminated[w] || truncated[w]) {
+    episode.outcome = r.success     ? Outcome::kSuccess
+                      : r.collision ? Outcome::kCollision
+                                    : Outcome::kLost;
+    records[w] = episode;
+    std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
+                obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
+    begin_episode(w);
+    observe(w, s);
+  }
+}
+
+BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (config.num_worlds < 1) throw InputError("env: num_worlds must be at least 1");
+  if (config.num_threads < 1) throw InputError("env: num_threads must be at least 1");
+  m.spec = scenario;
+  m.config = config;
+  m.model = compile_model(scenario.vessel, scenario.water, scenario.step);
+  m.lidar = detail::compile_lidar(scenario.lidar);
+  m.collision = detail::make_collision_shapes(scenario, m.model.draft);
+  m.num_obstacles = static_cast<int>(scenario.obstacles.size());
+  for (int i = 0; i < m.num_obstacles; ++i) {
+    const ObstacleSpec& spec = scenario.obstacles[i];
+    m.shapes.push_back(detail::lidar_shape(m.collision, spec, i));
+    m.base_x.push_back(static_cast<Real>(spec.x));
+    m.base_y.push_back(static_cast<Real>(spec.y));
+    m.base_yaw.push_back(static_cast<Real>(spec.kind == ObstacleKind::kReef ? spec.yaw : 0.0));
+    if (spec.kind == ObstacleKind::kDrum) m.drums.push_back(i);
+  }
+  m.fallback = detail::find_fallback(m.reset_context());
+  const double period = scenario.step.physics_dt * scenario.step.substeps;
+  m.drift.dt = static_cast<Real>(period);
+  m.drift.blend = static_cast<Real>(1.0 - std::exp(-period / scenario.drums.time_constant));
+  m.drift.wind_x = static_cast<Real>(m.model.wind_x * scenario.drums.windage);
+  m.drift.wind_y = static_cast<Real>(m.model.wind_y * scenario.drums.windage);
+  m.num_features = m.lidar.num_rings * m.lidar.sectors;
+  m.obs_dim = 4 + m.num_features;
+  if (scenario.observation.normalize) {
+    m.scale_distance = static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
+    m.scale_angle = static_cast<float>(1.0 / kPi);
+    m.scale_speed = static_cast<float>(1.0 / top_speed(m.model));
+    m.scale_rate = 1.0f;
+    m.scale_range = static_cast<float>(1.0 / scenario.lidar.max_range);
+  }
+
+  const auto n = static_cast<std::size_t>(config.num_worlds);
+  const auto no = n * m.num_obstacles;
+  m.state = make_state(config.num_worlds, config.seed);
+  m.obs.assign(n * m.obs_dim, 0.0f);
+  m.final_obs.assign(n * m.obs_dim, 0.0f);
+  m.reward.assign(n, 0.0f);
+  m.true_features.assign(n * m.num_features, 0.0f);
+  m.goal_x.assign(n, 0.0f);
+  m.goal_y.assign(n, 0.0f);
+  m.goal_distance.assign(n, 0.0f);
+  m.obstacle_x.assign(no, 0.0f);
+  m.obstacle_y.assign(no, 0.0f);
+  m.obstacle_yaw.assign(no, 0.0f);
+  m.obstacle_vx.assign(no, 0.0f);
+  m.obstacle_vy.assign(no, 0.0f);
+  m.terminated.assign(n, 0);
+  m.truncated.assign(n, 0);
+  m.steps.assign(n, 0);
+  m.records.assign(n, EpisodeRecord{});
+  m.running.assign(n, EpisodeRecord{});
+  m.scratch.resize(config.num_threads);
+  for (Impl::Scratch& s : m.scratch) {
+    s.scan = detail::make_scan(m.lidar);
+    s.noisy_features.assign(m.num_features, 0);
+    if (config.lidar == LidarBackend::kBox2D) {
+      s.box2d = std::make_unique<detail::Box2dLidar>(m.lidar, m.shapes);
+    }
+  }
+  reset();
+}
+
+BatchEnv::~BatchEnv() = default;
+BatchEnv::BatchEnv(BatchEnv&&) noexcept = default;
+BatchEnv& BatchEnv::operator=(BatchEnv&&) noexcept = default;
+
+void BatchEnv::reset() {
+  Impl& m = *impl_;
+  const int n = m.config.num_worlds;
+#pragma omp parallel for schedule(static) num_threads(m.config.num_threads)
+  for (int w = 0; w < n; ++w) {
+    m.begin_episode(w);
+    m.observe(w, m.scratch[omp_get_thread_num()]);
+    m.terminated[w] = m.truncated[w] = 0;
+    m.reward[w] = 0;
+  }
+}
+
+void BatchEnv::step(const float* actions) {
+  Impl& m = *impl_;
+  const int n = m.config.num_worlds;
+  const int num_blocks = (n + kLanes - 1) / kLanes;
+  const int team = std::max(1, std::min(m.config.num_threads, num_blocks));
+  // Blocks with resets or hull contacts cost more: dynamic chunks balance the two threads.
+  // Results do not depend on which thread steps a world.
+#pragma omp parallel for schedule(dynamic, 4) num_threads(team)
+  for (int block_index = 0; block_index < num_blocks; ++block_index) {
+    const int first = block_index * kLanes;
+    const int count = std::min(kLanes, n - first);
+    for (int w = first; w < first + count; ++w) {
+      apply_action(m.state, w, actions[2 * w], actions[2 * w + 1]);
+    }
+    detail::LaneBlock block;
+    detail::load_block(m.model, m.state, first, count, block);
+    for (int sub = 0; sub < m.model.substeps; ++sub) detail::substep_block(m.model, block);
+    detail::store_block(block, m.state);
+    m.drift_block(block);
+    Impl::Scratch& scratch = m.scratch[omp_get_thread_num()];
+    for (int w = first; w < first + count; ++w) m.step_world(w, scratch);
+  }
+}
+
+int BatchEnv::num_worlds() const { return impl_->config.num_worlds; }
+int BatchEnv::obs_dim() const { return impl_->obs_dim; }
+const ScenarioSpec& BatchEnv::scenario() const { return impl_->spec; }
+const Model& BatchEnv::model() const { return impl_->model; }
+const float* BatchEnv::observations() const { return impl_->obs.data(); }
+const float* BatchEnv::final_observations() const { return impl_->final_obs.data(); }
+const float* BatchEnv::rewards() const { return impl_->reward.data(); }
+const std::uint8_t* BatchEnv::terminated() const { return impl_->terminated.data(); }
+const std::uint8_t* BatchEnv::truncated() const { return impl_->truncated.data(); }
+const EpisodeRecord* BatchEnv::episode_records() const { return impl_->records.data(); }
+const float* BatchEnv::true_features() const { return impl_->true_features.data(); }
+const float* BatchEnv::goal_x() const { return impl_->goal_x.data(); }
+const float* BatchEnv::goal_y() const { return impl_->goal_y.data(); }
+const float* BatchEnv::obstacle_x() const { return impl_->obstacle_x.data(); }
+const float* BatchEnv::obstacle_y() const { return impl_->obstacle_y.data(); }
+const float* BatchEnv::obstacle_yaw() const { return impl_->obstacle_yaw.data(); }
+int BatchEnv::num_obstacles() const { return impl_->num_obstacles; }
+const State& BatchEnv::state() const { return impl_->state; }
+const std::int32_t* BatchEnv::episode_steps() const { return impl_->steps.data(); }
+
+}  // namespace usv

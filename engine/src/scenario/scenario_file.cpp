@@ -1,0 +1,223 @@
+// Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
+// are refused, and the combination is checked (start clear of obstacles, goal ranges).
+#include <cmath>
+#include <filesystem>
+
+#include "usv/error.hpp"
+#include "usv/scenario.hpp"
+#include "util/toml_fields.hpp"
+
+namespace usv {
+namespace {
+
+constexpr double kDegree = kPi / 180.0;
+constexpr double kFar = 1e5;  // [m] coordinate bound
+
+void read_water(detail::TomlFields t, WaterSpec& water) {
+  const std::string level = t.string_or("level", "calm");
+  try {
+    water.waves = wave_level(parse_wave_level(level));
+  } catch (const InputError& error) {
+    t.fail("level", error.what());
+  }
+  WaveSpec& w = water.waves;
+  w.direction = t.number_or("wave_direction_deg", 0.0, -360.0, 360.0) * kDegree;
+  w.significant_height = t.number_or("significant_height_m", w.significant_height, 0.0, 5.0);
+  w.peak_period = t.number_or("peak_period_s", w.peak_period, 0.2, 30.0);
+  w.spreading = t.number_or("spreading", w.spreading, 0.0, 50.0);
+  w.components =
+      static_cast<int>(t.integer_or("components", w.components, 1, kMaxWaveComponents));
+  if (w.significant_height > 0 && w.spectrum == WaveSpectrum::kNone) {
+    w.spectrum = WaveSpectrum::kJonswap;
+  }
+  water.density = t.number_or("density_kgpm3", water.density, 900.0, 1100.0);
+  water.current_speed = t.number_or("current_speed_mps", 0.0, 0.0, 5.0);
+  water.current_direction = t.number_or("current_direction_deg", 0.0, -360.0, 360.0) * kDegree;
+  water.wind_speed = t.number_or("wind_speed_mps", 0.0, 0.0, 40.0);
+  water.wind_direction = t.number_or("wind_direction_deg", 0.0, -360.0, 360.0) * kDegree;
+  water.stokes_drift = t.boolean_or("stokes_drift", true);
+  t.finish();
+}
+
+ObstacleSpec read_obstacle(detail::TomlFields t, ObstacleKind kind) {
+  ObstacleSpec o;
+  o.kind = kind;
+  o.x = t.number("x_m", -kFar, kFar);
+  o.y = t.number("y_m", -kFar, kFar);
+  if (kind == ObstacleKind::kReef) {
+    o.length = t.number("length_m", 0.05, 100.0);
+    o.width = t.number("width_m", 0.05, 100.0);
+    o.yaw = t.number_or("yaw_deg", 0.0, -360.0, 360.0) * kDegree;
+    o.height = t.number("height_m", 0.0, 1.0);
+  } else {
+    o.radius = t.number("radius_m", 0.02, 20.0);
+    o.height = t.number("height_m", 0.01, 20.0);
+  }
+  t.finish();
+  return o;
+}
+
+void read_lidar(detail::TomlFields t, LidarSpec& l) {
+  l.ring_elevations = t.number_list("rings_deg", -60.0, 60.0);
+  for (double& e : l.ring_elevations) e *= kDegree;
+  if (l.ring_elevations.size() > 16) t.fail("rings_deg", "at most 16 rings");
+  l.fan = t.number("fan_deg", 6.0, 360.0) * kDegree;
+  l.beam_spacing = t.number("beam_spacing_deg", 0.05, 30.0) * kDegree;
+  l.sectors = static_cast<int>(t.integer("sectors", 1, 360));
+  l.max_range = t.number("max_range_m", 0.5, 500.0);
+  l.mount_height = t.number("mount_height_m", 0.01, 10.0);
+  l.noise_variance = t.number_or("noise_variance_m2", 0.0, 0.0, 100.0);
+  const double beams = l.fan / l.beam_spacing;
+  if (std::fabs(beams - std::round(beams)) > 1e-6 ||
+      static_cast<long>(std::round(beams)) % l.sectors != 0) {
+    t.fail("beam_spacing_deg", "the fan must split into a whole number of beams per sector");
+  }
+  if (std::round(beams) > 4096) t.fail("beam_spacing_deg", "more than 4096 beams per ring");
+  t.finish();
+}
+
+void read_reward(detail::TomlFields t, RewardSpec& r) {
+  r.goal_radius = t.number_or("goal_radius_m", r.goal_radius, 0.05, 100.0);
+  r.goal_reward = t.number_or("goal_reward", r.goal_reward, -1e6, 1e6);
+  r.collision_range = t.number_or("collision_range_m", r.collision_range, 0.0, 100.0);
+  r.collision_reward = t.number_or("collision_reward", r.collision_reward, -1e6, 1e6);
+  r.avoid_inner = t.number_or("avoid_inner_m", r.avoid_inner, 0.01, 100.0);
+  r.avoid_outer = t.number_or("avoid_outer_m", r.avoid_outer, 0.01, 100.0);
+  r.heading_window = t.number_or("heading_window_rad", r.heading_window, 0.0, kPi);
+  r.heading_reward = t.number_or("heading_reward", r.heading_reward, -1e6, 1e6);
+  r.distance_coefficient = t.number_or("distance_coefficient", r.distance_coefficient, -1e6, 1e6);
+  r.time_reward = t.number_or("time_reward", r.time_reward, -1e6, 1e6);
+  if (r.avoid_inner >= r.avoid_outer) t.fail("avoid_inner_m", "must be below avoid_outer_m");
+  t.finish();
+}
+
+void read_episode(detail::TomlFields t, EpisodeSpec& e) {
+  e.max_steps = static_cast<int>(t.integer_or("max_steps", e.max_steps, 1, 1000000));
+  const std::string collision = t.string_or("collision", "hull_or_lidar");
+  if (collision == "hull") {
+    e.collision = CollisionRule::kHull;
+  } else if (collision == "hull_or_lidar") {
+    e.collision = CollisionRule::kHullOrLidar;
+  } else {
+    t.fail("collision", "'" + collision + "' unknown (hull, hull_or_lidar)");
+  }
+  const std::string start = t.string("start");
+  if (start == "fixed") {
+    e.start = StartRule::kFixed;
+    e.start_x = t.number("start_x_m", -kFar, kFar);
+    e.start_y = t.number("start_y_m", -kFar, kFar);
+    e.start_heading = t.number_or("start_heading_deg", 45.0, -360.0, 360.0) * kDegree;
+  } else if (start == "random") {
+    e.start = StartRule::kRandom;
+  } else {
+    t.fail("start", "'" + start + "' unknown (fixed, random)");
+  }
+  e.clearance = t.number_or("clearance_m", e.clearance, 0.0, 100.0);
+  e.margin = t.number_or("margin_m", e.margin, 0.0, 100.0);
+  e.min_goal_distance = t.number_or("min_goal_distance_m", e.min_goal_distance, 0.0, 1e4);
+  e.max_goal_distance = t.number_or("max_goal_distance_m", e.max_goal_distance, 0.1, 1e4);
+  e.obstacle_jitter = t.number_or("obstacle_jitter_m", 0.0, 0.0, 100.0);
+  if (e.min_goal_distance >= e.max_goal_distance) {
+    t.fail("min_goal_distance_m", "must be below max_goal_distance_m");
+  }
+  t.finish();
+}
+
+// Horizontal distance from a point to an obstacle's footprint (negative inside).
+double footprint_distance(const ObstacleSpec& o, double x, double y) {
+  const double dx = x - o.x, dy = y - o.y;
+  if (o.kind != ObstacleKind::kReef) return std::hypot(dx, dy) - o.radius;
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  const double lx = std::fabs(c * dx + s * dy) - 0.5 * o.length;
+  const double ly = std::fabs(-s * dx + c * dy) - 0.5 * o.width;
+  const double outside = std::hypot(std::max(lx, 0.0), std::max(ly, 0.0));
+  return outside > 0 ? outside : std::max(lx, ly);
+}
+
+}  // namespace
+
+ScenarioSpec parse_scenario(const std::string& text, const std::string& source_name,
+                            const std::string& base_dir) {
+  const toml::table root = detail::parse_toml(text, source_name);
+  detail::TomlFields top(root, source_name, "");
+  ScenarioSpec s;
+  s.source = source_name;
+  {
+    detail::TomlFields t = top.table("scenario");
+    s.name = t.string("name");
+    const std::string vessel = t.string("vessel");
+    const std::string vessel_path = std::filesystem::path(vessel).is_absolute()
+                                        ? vessel
+                                        : (std::filesystem::path(base_dir) / vessel).string();
+    try {
+      s.vessel = load_vessel_file(vessel_path);
+    } catch (const InputError& error) {
+      t.fail("vessel", std::string("cannot load the vessel file: ") + error.what());
+    }
+    t.finish();
+  }
+  read_water(top.table("water"), s.water);
+  if (top.has_table("step")) {
+    detail::TomlFields t = top.table("step");
+    s.step.physics_dt = t.number_or("physics_dt_s", s.step.physics_dt, 1e-4, 0.1);
+    s.step.substeps = static_cast<int>(t.integer_or("substeps", s.step.substeps, 1, 1000));
+    t.finish();
+  }
+  {
+    detail::TomlFields t = top.table("arena");
+    s.arena_width = t.number("width_m", 1.0, kFar);
+    s.arena_height = t.number("height_m", 1.0, kFar);
+    t.finish();
+  }
+  for (auto& t : top.table_array("buoy")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kBuoy));
+  for (auto& t : top.table_array("drum")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kDrum));
+  for (auto& t : top.table_array("reef")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
+  if (s.obstacles.size() > 64) top.fail("buoy", "at most 64 obstacles");
+  read_lidar(top.table("lidar"), s.lidar);
+  if (top.has_table("reward")) read_reward(top.table("reward"), s.reward);
+  read_episode(top.table("episode"), s.episode);
+  if (top.has_table("drums")) {
+    detail::TomlFields t = top.table("drums");
+    s.drums.windage = t.number_or("windage", s.drums.windage, 0.0, 1.0);
+    s.drums.time_constant = t.number_or("time_constant_s", s.drums.time_constant, 0.01, 100.0);
+    t.finish();
+  }
+  if (top.has_table("observation")) {
+    detail::TomlFields t = top.table("observation");
+    s.observation.normalize = t.boolean_or("normalize", true);
+    t.finish();
+  }
+  top.finish();
+
+  // combinations that no single key can check
+  const EpisodeSpec& e = s.episode;
+  if (e.margin * 2 >= std::min(s.arena_width, s.arena_height)) {
+    throw InputError(source_name + ": episode.margin_m: leaves no room inside the arena");
+  }
+  if (e.start == StartRule::kFixed) {
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+      const double gap = footprint_distance(s.obstacles[i], e.start_x, e.start_y);
+      if (gap < e.clearance + 0.5 * s.vessel.hull.length) {
+        throw InputError(source_name + ": episode.start_x_m: the fixed start (" +
+                         std::to_string(e.start_x) + ", " + std::to_string(e.start_y) +
+                         ") overlaps obstacle " + std::to_string(i) + " (gap " +
+                         std::to_string(gap) + " m < clearance + half hull length)");
+      }
+    }
+  }
+  return s;
+}
+
+ScenarioSpec load_scenario_file(const std::string& path) {
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return parse_scenario(detail::read_text_file(path), path, base.empty() ? "." : base);
+}
+
+std::string resolve_scenario_path(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
+    return name_or_path;
+  }
+  return std::string(USV_SCENARIO_DIR) + "/" + name_or_path + ".toml";
+}
+
+}  // namespace usv

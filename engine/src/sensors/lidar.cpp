@@ -1,0 +1,215 @@
+#include "sensors/lidar.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/fast_math.hpp"
+
+namespace usv::detail {
+
+LidarModel compile_lidar(const LidarSpec& spec) {
+  LidarModel l;
+  l.num_rings = static_cast<int>(spec.ring_elevations.size());
+  l.beams = static_cast<int>(std::lround(spec.fan / spec.beam_spacing));
+  l.sectors = spec.sectors;
+  l.beams_per_sector = l.beams / l.sectors;
+  l.max_range = static_cast<Real>(spec.max_range);
+  l.mount_height = static_cast<Real>(spec.mount_height);
+  l.noise_sigma = static_cast<Real>(std::sqrt(spec.noise_variance));
+  l.spacing = static_cast<Real>(spec.beam_spacing);
+  // beams at the centres of equal slices of the fan, from starboard (-fan/2) to port
+  l.first_angle = static_cast<Real>(-0.5 * spec.fan + 0.5 * spec.beam_spacing);
+  for (const double elevation : spec.ring_elevations) {
+    const double slope = std::tan(elevation);
+    double limit = spec.max_range;
+    if (slope < 0) limit = std::min(limit, spec.mount_height / -slope);
+    l.ring_slope.push_back(static_cast<Real>(slope));
+    l.ring_limit.push_back(static_cast<Real>(limit));
+  }
+  for (int b = 0; b < l.beams; ++b) {
+    const double angle = -0.5 * spec.fan + (b + 0.5) * spec.beam_spacing;
+    l.beam_cos.push_back(static_cast<Real>(std::cos(angle)));
+    l.beam_sin.push_back(static_cast<Real>(std::sin(angle)));
+  }
+  return l;
+}
+
+bool ray_footprint(const ObstacleShape& shape, Real ox, Real oy, Real cos_yaw, Real sin_yaw, Real c,
+                   Real s, Real& enter, Real& exit) {
+  if (shape.kind != ObstacleKind::kReef) {
+    const Real along = ox * c + oy * s;
+    const Real across = ox * s - oy * c;
+    const Real disc = shape.radius * shape.radius - across * across;
+    if (disc < 0) return false;
+    const Real half_chord = std::sqrt(disc);
+    exit = along + half_chord;
+    enter = std::max(Real(0), along - half_chord);
+    return exit >= 0;
+  }
+  // slab test in the box frame: origin at -o, direction (c, s), both rotated by -yaw
+  const Real px = -(ox * cos_yaw + oy * sin_yaw), py = -(-ox * sin_yaw + oy * cos_yaw);
+  const Real dx = c * cos_yaw + s * sin_yaw, dy = -c * sin_yaw + s * cos_yaw;
+  Real t_min = 0, t_max = Real(1e30);
+  const Real half[2] = {shape.half_length, shape.half_width};
+  const Real p[2] = {px, py}, d[2] = {dx, dy};
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::fabs(d[axis]) < Real(1e-12)) {
+      if (std::fabs(p[axis]) > half[axis]) return false;
+      continue;
+    }
+    const Real inverse = Real(1) / d[axis];
+    Real t1 = (-half[axis] - p[axis]) * inverse, t2 = (half[axis] - p[axis]) * inverse;
+    if (t1 > t2) std::swap(t1, t2);
+    t_min = std::max(t_min, t1);
+    t_max = std::min(t_max, t2);
+    if (t_min > t_max) return false;
+  }
+  enter = t_min;
+  exit = t_max;
+  return true;
+}
+
+LidarScan make_scan(const LidarModel& lidar) {
+  LidarScan scan;
+  scan.ranges.assign(static_cast<std::size_t>(lidar.num_rings) * lidar.beams, lidar.max_range);
+  scan.noisy = scan.ranges;
+  scan.enter.assign(lidar.beams, 0);
+  scan.exit.assign(lidar.beams, 0);
+  scan.window_first.reserve(64);
+  scan.window_last.reserve(64);
+  return scan;
+}
+
+namespace {
+
+// Sorts the windows and merges overlapping ones, so every beam is visited at most once.
+void merge_windows(LidarScan& scan) {
+  const std::size_t n = scan.window_first.size();
+  for (std::size_t i = 1; i < n; ++i) {  // insertion sort: a handful of windows
+    for (std::size_t j = i; j > 0 && scan.window_first[j] < scan.window_first[j - 1]; --j) {
+      std::swap(scan.window_first[j], scan.window_first[j - 1]);
+      std::swap(scan.window_last[j], scan.window_last[j - 1]);
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kept > 0 && scan.window_first[i] <= scan.window_last[kept - 1] + 1) {
+      scan.window_last[kept - 1] = std::max(scan.window_last[kept - 1], scan.window_last[i]);
+    } else {
+      scan.window_first[kept] = scan.window_first[i];
+      scan.window_last[kept] = scan.window_last[i];
+      ++kept;
+    }
+  }
+  scan.window_first.resize(kept);
+  scan.window_last.resize(kept);
+}
+
+}  // namespace
+
+void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, Real y, Real psi,
+                LidarScan& scan) {
+  const int beams = lidar.beams;
+  Real* ranges = scan.ranges.data();
+  scan.window_first.clear();
+  scan.window_last.clear();
+  Real sin_psi, cos_psi;
+  math::sincos<Real>(psi, sin_psi, cos_psi);
+  const Real half_fan = -lidar.first_angle + Real(0.5) * lidar.spacing;
+  for (int i = 0; i < obstacles.count; ++i) {
+    const ObstacleShape& shape = obstacles.shapes[i];
+    // obstacle centre in the lidar frame
+    const Real wx = obstacles.x[i] - x, wy = obstacles.y[i] - y;
+    const Real ox = wx * cos_psi + wy * sin_psi;
+    const Real oy = -wx * sin_psi + wy * cos_psi;
+    const Real distance = std::sqrt(ox * ox + oy * oy);
+    if (distance - shape.bound_radius >= lidar.max_range) continue;
+    // angular window of the bounding circle, clipped to the fan
+    int first = 0, last = beams - 1;
+    if (distance > shape.bound_radius) {
+      const Real bearing = math::atan2(oy, ox);
+      const Real ratio = shape.bound_radius / distance;
+      const Real half = math::atan2(ratio, std::sqrt(Real(1) - ratio * ratio)) + Real(1e-4);
+      if (std::fabs(bearing) - half > half_fan) continue;
+      first = std::max(0, static_cast<int>(std::floor((bearing - half - lidar.first_angle) /
+                                                      lidar.spacing)));
+      last = std::min(beams - 1, static_cast<int>(std::ceil((bearing + half - lidar.first_angle) /
+                                                            lidar.spacing)));
+      if (first > last) continue;
+    }
+    scan.window_first.push_back(first);
+    scan.window_last.push_back(last);
+    // footprint crossings of the window's beams, then the height rule ring by ring: two flat
+    // loops over the beams that the compiler vectorises
+    const int count = last - first + 1;
+    Real* enter = scan.enter.data();
+    Real* exit = scan.exit.data();
+    if (shape.kind == ObstacleKind::kReef) {
+      Real cos_yaw, sin_yaw;
+      math::sincos<Real>(obstacles.yaw[i] - psi, sin_yaw, cos_yaw);
+      for (int j = 0; j < count; ++j) {
+        if (!ray_footprint(shape, ox, oy, cos_yaw, sin_yaw, lidar.beam_cos[first + j],
+                           lidar.beam_sin[first + j], enter[j], exit[j])) {
+          enter[j] = exit[j] = lidar.max_range;
+        }
+      }
+    } else {
+      const Real radius_sq = shape.radius * shape.radius;
+#pragma omp simd
+      for (int j = 0; j < count; ++j) {
+        const Real c = lidar.beam_cos[first + j], s = lidar.beam_sin[first + j];
+        const Real along = ox * c + oy * s, across = ox * s - oy * c;
+        const Real disc = radius_sq - across * across;
+        const Real half_chord = std::sqrt(disc > 0 ? disc : Real(0));
+        const bool crosses = disc >= 0 && along + half_chord >= 0;
+        const Real in = along - half_chord;
+        enter[j] = crosses ? (in > 0 ? in : Real(0)) : lidar.max_range;
+        exit[j] = crosses ? along + half_chord : lidar.max_range;
+      }
+    }
+    for (int k = 0; k < lidar.num_rings; ++k) {
+      // downward rings meet the water within a few metres: farther obstacles are out of reach
+      if (distance - shape.bound_radius >= lidar.ring_limit[k]) continue;
+      Real* range = ranges + k * beams + first;
+      const Real slope = lidar.ring_slope[k], limit = lidar.ring_limit[k];
+#pragma omp simd
+      for (int j = 0; j < count; ++j) {
+        const Real hit = gate_height(enter[j], exit[j], shape.height, lidar.mount_height, slope,
+                                     limit);
+        range[j] = hit < range[j] ? hit : range[j];
+      }
+    }
+  }
+  merge_windows(scan);
+}
+
+void pool_sectors(const LidarModel& lidar, const LidarScan& scan, const Real* ranges,
+                  Real* features) {
+  const int per = lidar.beams_per_sector;
+  std::fill_n(features, lidar.num_rings * lidar.sectors, lidar.max_range);
+  for (std::size_t w = 0; w < scan.window_first.size(); ++w) {
+    const int first_sector = scan.window_first[w] / per, last_sector = scan.window_last[w] / per;
+    for (int k = 0; k < lidar.num_rings; ++k) {
+      for (int s = first_sector; s <= last_sector; ++s) {
+        const Real* beam = ranges + k * lidar.beams + s * per;
+        Real m = features[k * lidar.sectors + s];
+        for (int b = 0; b < per; ++b) m = std::min(m, beam[b]);
+        features[k * lidar.sectors + s] = m;
+      }
+    }
+  }
+}
+
+void clear_scan(const LidarModel& lidar, LidarScan& scan) {
+  for (std::size_t w = 0; w < scan.window_first.size(); ++w) {
+    const int first = scan.window_first[w], count = scan.window_last[w] - first + 1;
+    for (int k = 0; k < lidar.num_rings; ++k) {
+      std::fill_n(scan.ranges.data() + k * lidar.beams + first, count, lidar.max_range);
+      std::fill_n(scan.noisy.data() + k * lidar.beams + first, count, lidar.max_range);
+    }
+  }
+  scan.window_first.clear();
+  scan.window_last.clear();
+}
+
+}  // namespace usv::detail

@@ -1,0 +1,117 @@
+#pragma once
+// 2D ray casting of each lidar ring against the obstacles' cross-sections with height gating,
+// and the sector pooling of Sec. 3.4 (docs/scenario-format.md#lidar).
+
+#include <vector>
+
+#include "usv/scenario.hpp"
+#include "usv/state.hpp"
+
+namespace usv::detail {
+
+/// An obstacle's geometry as the lidar sees it, derived from its FCL shape (collision/shapes).
+struct ObstacleShape {
+  ObstacleKind kind;
+  Real radius;        // [m] cylinders
+  Real half_length;   // [m] boxes, along their yaw
+  Real half_width;    // [m] boxes
+  Real height;        // [m] top above the water
+  Real bound_radius;  // [m] horizontal bounding circle
+};
+
+/// Compiled lidar: beam directions in the lidar frame (x forward), ring slopes and the range at
+/// which each ring's beams reach the water.
+struct LidarModel {
+  int num_rings = 0;
+  int beams = 0;             // per ring
+  int sectors = 0;           // per ring
+  int beams_per_sector = 0;
+  Real max_range = 0;        // [m]
+  Real mount_height = 0;     // [m]
+  Real noise_sigma = 0;      // [m]
+  Real first_angle = 0;      // [rad] of beam 0, measured CCW from the bow
+  Real spacing = 0;          // [rad]
+  std::vector<Real> ring_slope;  // tan(elevation)
+  std::vector<Real> ring_limit;  // [m] min(max_range, range where the beam meets the water)
+  AlignedVector<Real> beam_cos, beam_sin;
+};
+
+LidarModel compile_lidar(const LidarSpec& spec);
+
+/// Obstacles in the world frame: positions and yaws, one entry per obstacle.
+struct ObstacleView {
+  const ObstacleShape* shapes;
+  const Real* x;
+  const Real* y;
+  const Real* yaw;
+  int count;
+};
+
+/// A scan in progress: beam ranges [rings x beams] that hold max_range everywhere except inside
+/// the windows of the obstacles cast this time, which is all that pooling and clearing touch.
+struct LidarScan {
+  AlignedVector<Real> ranges;  // (rings x beams) [m]
+  AlignedVector<Real> noisy;   // (rings x beams) [m] ranges with noise on the returns
+  std::vector<int> window_first, window_last;  // beam windows touched (same for every ring)
+  AlignedVector<Real> enter, exit;             // (beams) [m] scratch of one obstacle
+};
+
+/// Allocates a scan with every beam at max_range.
+LidarScan make_scan(const LidarModel& lidar);
+
+/// Noise-free horizontal range of every beam of every ring from a lidar at (x, y) with heading
+/// psi; max_range where a beam returns nothing (no obstacle, or it reached the water first).
+/// Each obstacle is tested only against the beams inside its bounding circle's angular window,
+/// so the cost grows with what is near, not with the beam count. The scan must be clear.
+void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, Real y, Real psi,
+                LidarScan& scan);
+
+/// Minimum over the beams of each sector [rings x sectors] of `ranges` (the scan's ranges or
+/// noisy), visiting only the scan's windows.
+void pool_sectors(const LidarModel& lidar, const LidarScan& scan, const Real* ranges,
+                  Real* features);
+
+/// Perturbs every return inside the windows by N(0, sigma^2), clipped to [0, max_range], into
+/// scan.noisy; `normal` draws standard normals.
+template <class Normal>
+void add_noise(const LidarModel& lidar, LidarScan& scan, Normal&& normal) {
+  for (std::size_t w = 0; w < scan.window_first.size(); ++w) {
+    for (int k = 0; k < lidar.num_rings; ++k) {
+      for (int b = scan.window_first[w]; b <= scan.window_last[w]; ++b) {
+        const int i = k * lidar.beams + b;
+        const Real r = scan.ranges[i];
+        Real noisy = r;
+        if (r < lidar.max_range) {
+          noisy = r + lidar.noise_sigma * static_cast<Real>(normal());
+          noisy = noisy < 0 ? Real(0) : (noisy > lidar.max_range ? lidar.max_range : noisy);
+        }
+        scan.noisy[i] = noisy;
+      }
+    }
+  }
+}
+
+/// Restores the windows of `scan` to max_range, ready for the next cast.
+void clear_scan(const LidarModel& lidar, LidarScan& scan);
+
+/// Horizontal entry and exit ranges of a ray from the origin along (c, s) through an obstacle
+/// centred at (ox, oy) (lidar frame), with box yaw `yaw` in that frame; false if it misses.
+bool ray_footprint(const ObstacleShape& shape, Real ox, Real oy, Real cos_yaw, Real sin_yaw, Real c,
+                   Real s, Real& enter, Real& exit);
+
+/// The height rule: a ring beam that crosses a footprint over [enter, exit] hits the side at
+/// `enter` if its height there is within [0, height], or the top where its height equals the top;
+/// returns the hit range or `limit` (no return) otherwise.
+inline Real gate_height(Real enter, Real exit, Real height, Real mount_height, Real slope,
+                        Real limit) {
+  const Real z_enter = mount_height + enter * slope;
+  Real hit = limit;
+  if (enter < limit && z_enter <= height) hit = enter;
+  if (z_enter > height && slope < 0) {
+    const Real top = (height - mount_height) / slope;
+    if (top <= exit && top < limit) hit = top;
+  }
+  return hit;
+}
+
+}  // namespace usv::detail
