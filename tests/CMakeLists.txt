@@ -47,3 +47,11 @@ if(CLANG_FORMAT)
   add_test(NAME clang_format_check
            COMMAND ${CLANG_FORMAT} --dry-run --Werror ${USV_FORMATTED_SOURCES})
 endif()
+
+usv_add_test(environment_test SOURCES
+  engine/sensors/lidar_test.cpp
+  engine/tasks/reward_test.cpp
+  engine/env/batch_env_test.cpp
+  engine/scenario/scenario_file_test.cpp
+  engine/collision/shapes_test.cpp)
+target_link_libraries(environment_test PRIVATE fcl box2d::box2d)

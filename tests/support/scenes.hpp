@@ -37,3 +37,35 @@ inline std::vector<Real> uniform_actions(int worlds, Real push, Real turn) {
 }
 
 }  // namespace usv::test
+
+namespace usv::test {
+
+/// A shipped scenario by name ("phase1", "phase2", "test").
+inline ScenarioSpec scenario(const std::string& name) {
+  return load_scenario_file(resolve_scenario_path(name));
+}
+
+/// Phase 1 emptied of obstacles, in calm water: a blank scene to place things in.
+inline ScenarioSpec open_water() {
+  ScenarioSpec s = scenario("phase1");
+  s.obstacles.clear();
+  s.water.waves = wave_level(0);
+  return s;
+}
+
+inline ObstacleSpec buoy(double x, double y, double radius = 0.3, double height = 0.6) {
+  ObstacleSpec o;
+  o.kind = ObstacleKind::kBuoy;
+  o.x = x, o.y = y, o.radius = radius, o.height = height;
+  return o;
+}
+
+inline ObstacleSpec reef(double x, double y, double length, double width, double yaw,
+                         double height = 0.08) {
+  ObstacleSpec o;
+  o.kind = ObstacleKind::kReef;
+  o.x = x, o.y = y, o.length = length, o.width = width, o.yaw = yaw, o.height = height;
+  return o;
+}
+
+}  // namespace usv::test

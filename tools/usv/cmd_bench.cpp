@@ -2,13 +2,17 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "support/dynamics_throughput.hpp"
+#include "support/env_throughput.hpp"
 
+#include "usv/scenario.hpp"
 #include "usv/water.hpp"
 
 #include <cstdio>
 #include <string>
 
 namespace usv::cli {
+
+void add_bench_env_command(CLI::App& bench);
 
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "throughput benchmarks (docs/benchmarks.md)");
@@ -39,6 +43,7 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 600.0))
       ->capture_default_str();
   dynamics->add_flag("--json", options->json, "print JSON");
+  add_bench_env_command(*bench);
   dynamics->callback([options] {
     const int level = parse_wave_level(options->level);
     WaterSpec water;
@@ -61,6 +66,75 @@ void add_bench_command(CLI::App& app) {
         "%.4g)\n",
         bench::machine_description().c_str(), r.worlds, r.threads, wave_level_name(level).c_str(),
         r.world_steps_per_s, r.repeats, r.best_world_steps_per_s);
+  });
+}
+
+}  // namespace usv::cli
+
+namespace usv::cli {
+
+void add_bench_env_command(CLI::App& bench) {
+  struct Options {
+    std::string scenario = "phase2";
+    int worlds = 4096;
+    int threads = 2;
+    long long steps = 200;
+    double beam_spacing_deg = 0;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* env = bench.add_subcommand(
+      "env",
+      "env-steps per second (observation, reward, resets) of the vectorized lidar and of "
+      "the Box2D reference in the same run");
+  env->add_option("--scenario", options->scenario, "scenario name or file")->capture_default_str();
+  env->add_option("--worlds", options->worlds, "number of worlds")
+      ->check(CLI::Range(1, 1 << 22))
+      ->capture_default_str();
+  env->add_option("--threads", options->threads, "OpenMP threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  env->add_option("--steps", options->steps, "steps per backend")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  env->add_option("--beam-spacing-deg", options->beam_spacing_deg,
+                  "override the lidar beam spacing (e.g. 0.2, the VLP-16's native)")
+      ->check(CLI::Range(0.05, 30.0));
+  env->add_flag("--json", options->json, "print JSON");
+  env->callback([options] {
+    const std::string path = resolve_scenario_path(options->scenario);
+    ScenarioSpec scenario = load_scenario_file(path);
+    if (options->beam_spacing_deg > 0) {
+      scenario.lidar.beam_spacing = options->beam_spacing_deg * kPi / 180;
+    }
+    EnvConfig config;
+    config.num_worlds = options->worlds;
+    config.num_threads = options->threads;
+    config.seed = 2025;
+    const bench::EnvThroughput fast = bench::measure_env_steps(scenario, config, options->steps);
+    config.lidar = LidarBackend::kBox2D;
+    const bench::EnvThroughput reference =
+        bench::measure_env_steps(scenario, config, options->steps);
+    const double speedup = fast.steps_per_s / reference.steps_per_s;
+    if (options->json) {
+      print_json({{"scenario", path},
+                  {"worlds", options->worlds},
+                  {"threads", options->threads},
+                  {"steps", options->steps},
+                  {"beam_spacing_deg", scenario.lidar.beam_spacing * 180 / kPi},
+                  {"steps_per_s", fast.steps_per_s},
+                  {"reference_steps_per_s", reference.steps_per_s},
+                  {"speedup", speedup},
+                  {"machine", bench::machine_description()}});
+      return;
+    }
+    std::printf(
+        "%s\n%s: %d worlds, %d threads, %lld steps, beams every %.2f deg\n"
+        "vectorized lidar: %.4g env-steps/s\nBox2D reference:  %.4g env-steps/s\n"
+        "speedup: %.1fx\n",
+        bench::machine_description().c_str(), path.c_str(), options->worlds, options->threads,
+        options->steps, scenario.lidar.beam_spacing * 180 / kPi, fast.steps_per_s,
+        reference.steps_per_s, speedup);
   });
 }
 

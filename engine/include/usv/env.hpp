@@ -4,11 +4,11 @@
 /// and flags are written into preallocated world-major buffers; an episode that ends is reset in
 /// the same step, its last observation kept in final_observations (docs/environment.md).
 
-#include <cstdint>
-#include <memory>
-
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"
+
+#include <cstdint>
+#include <memory>
 
 namespace usv {
 
@@ -28,17 +28,24 @@ struct EnvConfig {
 enum class Outcome : std::uint8_t { kNone = 0, kSuccess = 1, kCollision = 2, kLost = 3 };
 
 /// Reward terms of Eqs. 13-18, in this order everywhere (records, metrics).
-enum RewardTerm { kGoalTerm, kCollisionTerm, kAvoidanceTerm, kHeadingTerm, kDistanceTerm,
-                  kTimeTerm, kNumRewardTerms };
+enum RewardTerm {
+  kGoalTerm,
+  kCollisionTerm,
+  kAvoidanceTerm,
+  kHeadingTerm,
+  kDistanceTerm,
+  kTimeTerm,
+  kNumRewardTerms
+};
 inline constexpr const char* kRewardTermNames[kNumRewardTerms] = {
     "goal", "collision", "avoidance", "heading", "distance", "time"};
 
 /// A finished episode of one world.
 struct EpisodeRecord {
-  float episode_return = 0;            // sum of rewards
-  std::int32_t length = 0;             // steps
+  float episode_return = 0;  // sum of rewards
+  std::int32_t length = 0;   // steps
   Outcome outcome = Outcome::kNone;
-  float terms[kNumRewardTerms] = {};   // each term summed over the episode
+  float terms[kNumRewardTerms] = {};  // each term summed over the episode
 };
 
 class BatchEnv {
@@ -57,7 +64,7 @@ class BatchEnv {
   void step(const float* actions);
 
   int num_worlds() const;
-  int obs_dim() const;   // 4 + rings x sectors
+  int obs_dim() const;  // 4 + rings x sectors
   const ScenarioSpec& scenario() const;
   const Model& model() const;
 
@@ -65,9 +72,9 @@ class BatchEnv {
   const float* observations() const;
   /// [num_worlds x obs_dim]: where an episode ended this step, its last observation.
   const float* final_observations() const;
-  const float* rewards() const;               // [num_worlds]
-  const std::uint8_t* terminated() const;     // [num_worlds] goal or collision this step
-  const std::uint8_t* truncated() const;      // [num_worlds] step limit this step
+  const float* rewards() const;            // [num_worlds]
+  const std::uint8_t* terminated() const;  // [num_worlds] goal or collision this step
+  const std::uint8_t* truncated() const;   // [num_worlds] step limit this step
   /// [num_worlds]: the episode that ended this step where terminated or truncated is set.
   const EpisodeRecord* episode_records() const;
 

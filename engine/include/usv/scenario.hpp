@@ -3,12 +3,12 @@
 /// Scenario files (TOML, docs/scenario-format.md): the vessel, the water, the arena and its
 /// obstacles, the lidar, the reward of Eqs. 13-18 and the episode rules of Sec. 4.2.
 
-#include <string>
-#include <vector>
-
 #include "usv/model.hpp"
 #include "usv/vessel.hpp"
 #include "usv/water.hpp"
+
+#include <string>
+#include <vector>
 
 namespace usv {
 
@@ -29,38 +29,38 @@ struct ObstacleSpec {
 /// Lidar: VLP-16-like rings down-sampled to 2D scans and pooled into sectors (Sec. 3.4).
 struct LidarSpec {
   std::vector<double> ring_elevations = {1.0 * kPi / 180, -7.0 * kPi / 180, -15.0 * kPi / 180};
-  double fan = kPi;                   // [rad] frontal fan, centred on the bow
-  double beam_spacing = kPi / 180;    // [rad] horizontal beam spacing
-  int sectors = 30;                   // [-] per ring (6 degrees each for a 180-degree fan)
-  double max_range = 10.0;            // [m] horizontal range of "no return"
-  double mount_height = 0.35;         // [m] above the water, at the hull centre
-  double noise_variance = 0.0;        // [m^2] per-beam Gaussian noise on returns (observation only)
+  double fan = kPi;                 // [rad] frontal fan, centred on the bow
+  double beam_spacing = kPi / 180;  // [rad] horizontal beam spacing
+  int sectors = 30;                 // [-] per ring (6 degrees each for a 180-degree fan)
+  double max_range = 10.0;          // [m] horizontal range of "no return"
+  double mount_height = 0.35;       // [m] above the water, at the hull centre
+  double noise_variance = 0.0;      // [m^2] per-beam Gaussian noise on returns (observation only)
 };
 
 /// Reward of Eqs. 13-18; every coefficient can be set in the scenario file.
 struct RewardSpec {
-  double goal_radius = 1.0;           // [m] lambda, Eq. 13
-  double goal_reward = 100.0;         // Eq. 13
-  double collision_range = 0.5;       // [m] eta_c, Eq. 14
-  double collision_reward = -100.0;   // Eq. 14
-  double avoid_inner = 1.0;           // [m] eta_d, Eq. 15 (continuity of -1/min at 1 m)
-  double avoid_outer = 2.0;           // [m] eta_u, Eq. 15
-  double heading_window = 1.0;        // [rad] |theta| < window earns the heading reward, Eq. 16
-  double heading_reward = 0.5;        // Eq. 16 (its negative outside the window)
-  double distance_coefficient = -0.5; // Cr, Eq. 17, times the change of goal distance [m]
-  double time_reward = -0.1;          // Eq. 18, per step
+  double goal_radius = 1.0;            // [m] lambda, Eq. 13
+  double goal_reward = 100.0;          // Eq. 13
+  double collision_range = 0.5;        // [m] eta_c, Eq. 14
+  double collision_reward = -100.0;    // Eq. 14
+  double avoid_inner = 1.0;            // [m] eta_d, Eq. 15 (continuity of -1/min at 1 m)
+  double avoid_outer = 2.0;            // [m] eta_u, Eq. 15
+  double heading_window = 1.0;         // [rad] |theta| < window earns the heading reward, Eq. 16
+  double heading_reward = 0.5;         // Eq. 16 (its negative outside the window)
+  double distance_coefficient = -0.5;  // Cr, Eq. 17, times the change of goal distance [m]
+  double time_reward = -0.1;           // Eq. 18, per step
 };
 
 enum class CollisionRule {
-  kHull,           // hull box in contact with an obstacle (FCL)
-  kHullOrLidar,    // that, or the paper's Eq. 14: noise-free min(laser_data) < eta_c
+  kHull,         // hull box in contact with an obstacle (FCL)
+  kHullOrLidar,  // that, or the paper's Eq. 14: noise-free min(laser_data) < eta_c
 };
 
 enum class StartRule { kFixed, kRandom };
 
 /// Episode rules and reset distributions.
 struct EpisodeSpec {
-  int max_steps = 200;                // Table 3, max_ep_steps; then `truncated`
+  int max_steps = 200;  // Table 3, max_ep_steps; then `truncated`
   CollisionRule collision = CollisionRule::kHullOrLidar;
   StartRule start = StartRule::kFixed;
   double start_x = 1.5, start_y = 1.5;  // [m] fixed start
@@ -69,14 +69,14 @@ struct EpisodeSpec {
   double margin = 1.0;                  // [m] start and goal keep this far inside the arena
   double min_goal_distance = 3.0;       // [m] start-to-goal distance range
   double max_goal_distance = 20.0;
-  double obstacle_jitter = 0.0;         // [m] uniform offset of each obstacle per episode
+  double obstacle_jitter = 0.0;  // [m] uniform offset of each obstacle per episode
 };
 
 /// Drifting drums: first-order relaxation toward the local water velocity plus windage
 /// (usv_physics.md 3.6).
 struct DrumSpec {
-  double windage = 0.035;             // [-] drift speed / wind speed (drag balance, ~3 %)
-  double time_constant = 2.0;         // [s] relaxation of the drum's velocity
+  double windage = 0.035;      // [-] drift speed / wind speed (drag balance, ~3 %)
+  double time_constant = 2.0;  // [s] relaxation of the drum's velocity
 };
 
 /// Observation scaling (docs/scenario-format.md#observation).
@@ -87,7 +87,7 @@ struct ObservationSpec {
 /// A whole scenario as written in its file.
 struct ScenarioSpec {
   std::string name;
-  std::string source;                 // file it was read from
+  std::string source;  // file it was read from
   VesselSpec vessel;
   WaterSpec water;
   StepSpec step;

@@ -3,10 +3,10 @@
 /// Umbrella header of the engine's public API.
 
 #include "usv/dynamics.hpp"
+#include "usv/env.hpp"
 #include "usv/error.hpp"
 #include "usv/model.hpp"
 #include "usv/real.hpp"
-#include "usv/env.hpp"
 #include "usv/rng.hpp"
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"

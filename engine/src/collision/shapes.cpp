@@ -1,9 +1,10 @@
 #include "collision/shapes.hpp"
 
-#include <cmath>
-
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace usv::detail {
 namespace {
@@ -23,6 +24,8 @@ CollisionShapes make_collision_shapes(const ScenarioSpec& scenario, double draft
   c.hull = std::make_shared<fcl::Boxd>(h.length, h.beam, h.height);
   c.hull_center_z = 0.5 * h.height - draft;
   c.hull_bound_radius = static_cast<Real>(0.5 * std::hypot(h.length, h.beam));
+  c.hull_half_length = static_cast<Real>(0.5 * h.length);
+  c.hull_half_width = static_cast<Real>(0.5 * h.beam);
   for (const ObstacleSpec& o : scenario.obstacles) {
     const double vertical = o.height + kObstacleDepth;
     if (o.kind == ObstacleKind::kReef) {
@@ -54,11 +57,46 @@ ObstacleShape lidar_shape(const CollisionShapes& shapes, const ObstacleSpec& obs
   return s;
 }
 
+namespace {
+
+// Separated footprints, by a margin of 1 mm so that touching cases still go to FCL: circle vs
+// the hull rectangle by the closest point, box vs box by the four separating axes.
+bool footprints_apart(const CollisionShapes& shapes, const ObstacleShape& obstacle, Real x, Real y,
+                      Real psi, Real ox, Real oy, Real yaw) {
+  constexpr Real kMargin = Real(1e-3);
+  const Real hx = shapes.hull_half_length, hy = shapes.hull_half_width;
+  const Real c = std::cos(psi), s = std::sin(psi);
+  const Real dx = ox - x, dy = oy - y;
+  if (obstacle.kind != ObstacleKind::kReef) {
+    const Real lx = c * dx + s * dy, ly = -s * dx + c * dy;
+    const Real gx = std::max(std::fabs(lx) - hx, Real(0)),
+               gy = std::max(std::fabs(ly) - hy, Real(0));
+    const Real reach = obstacle.radius + kMargin;
+    return gx * gx + gy * gy > reach * reach;
+  }
+  const Real oc = std::cos(yaw), os = std::sin(yaw);
+  const Real axes[4][2] = {{c, s}, {-s, c}, {oc, os}, {-os, oc}};
+  for (const auto& axis : axes) {
+    const Real centre = std::fabs(dx * axis[0] + dy * axis[1]);
+    const Real hull =
+        hx * std::fabs(c * axis[0] + s * axis[1]) + hy * std::fabs(-s * axis[0] + c * axis[1]);
+    const Real box = obstacle.half_length * std::fabs(oc * axis[0] + os * axis[1]) +
+                     obstacle.half_width * std::fabs(-os * axis[0] + oc * axis[1]);
+    if (centre > hull + box + kMargin) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, int i, Real x,
                   Real y, Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result) {
   const Real dx = ox - x, dy = oy - y;
   const Real reach = shapes.hull_bound_radius + obstacle.bound_radius;
   if (dx * dx + dy * dy > reach * reach) return false;
+  // FCL allocates its libccd shapes inside collide(): call it only where the footprints meet,
+  // which ends the episode, so a step allocates at most at a contact.
+  if (footprints_apart(shapes, obstacle, x, y, psi, ox, oy, yaw)) return false;
   fcl::CollisionRequestd request;
   request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
   request.num_max_contacts = 1;

@@ -3,13 +3,14 @@
 // and drums, boxes for reefs. The lidar's cross-sections and the Box2D oracle are derived from
 // them; hull contact is decided by FCL with libccd as narrowphase.
 
-#include <memory>
-#include <vector>
+#include "sensors/lidar.hpp"
+
+#include "usv/scenario.hpp"
 
 #include <fcl/narrowphase/collision.h>
 
-#include "sensors/lidar.hpp"
-#include "usv/scenario.hpp"
+#include <memory>
+#include <vector>
 
 namespace usv::detail {
 
@@ -18,9 +19,10 @@ namespace usv::detail {
 inline constexpr double kObstacleDepth = 1.0;
 
 struct CollisionShapes {
-  std::shared_ptr<fcl::CollisionGeometryd> hull;  // box L x B x height
-  double hull_center_z = 0;                       // [m] hull box centre, z up from the water
-  Real hull_bound_radius = 0;                     // [m] horizontal half-diagonal
+  std::shared_ptr<fcl::CollisionGeometryd> hull;   // box L x B x height
+  double hull_center_z = 0;                        // [m] hull box centre, z up from the water
+  Real hull_bound_radius = 0;                      // [m] horizontal half-diagonal
+  Real hull_half_length = 0, hull_half_width = 0;  // [m]
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> obstacles;
   std::vector<double> obstacle_center_z;
 };
@@ -31,9 +33,9 @@ CollisionShapes make_collision_shapes(const ScenarioSpec& scenario, double draft
 /// The lidar's view of obstacle i, read back from its FCL shape.
 ObstacleShape lidar_shape(const CollisionShapes& shapes, const ObstacleSpec& obstacle, int i);
 
-/// Whether the hull at (x, y, psi) touches obstacle i at (ox, oy, yaw). Bounding circles are
-/// tested first; FCL runs only when they overlap. `result` is caller-owned scratch, so a step
-/// allocates nothing once its capacity is reached.
+/// Whether the hull at (x, y, psi) touches obstacle i at (ox, oy, yaw). FCL decides; bounding
+/// circles and an exact, conservative footprint test first rule out the pairs that are apart.
+/// `result` is caller-owned scratch, so a step allocates nothing once its capacity is reached.
 bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, int i, Real x,
                   Real y, Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result);
 

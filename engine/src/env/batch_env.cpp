@@ -1,13 +1,5 @@
 // The batched environment: dynamics in lane blocks, then per world drums, lidar, contact,
 // reward, observation and same-step auto-reset (docs/environment.md).
-#include "usv/env.hpp"
-
-#include <omp.h>
-
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-
 #include "collision/shapes.hpp"
 #include "dynamics/drums.hpp"
 #include "dynamics/lane_block.hpp"
@@ -15,11 +7,19 @@
 #include "sensors/lidar_box2d.hpp"
 #include "tasks/resets.hpp"
 #include "tasks/reward.hpp"
+#include "util/fast_math.hpp"
+
 #include "usv/dynamics.hpp"
+#include "usv/env.hpp"
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
 #include "usv/trials.hpp"
-#include "util/fast_math.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace usv {
 
@@ -40,17 +40,17 @@ struct BatchEnv::Impl {
 
   // batch state, world-major
   State state;
-  AlignedVector<float> obs;           // (nworld x obs_dim)
-  AlignedVector<float> final_obs;     // (nworld x obs_dim)
-  AlignedVector<float> reward;        // (nworld)
-  AlignedVector<float> true_features; // (nworld x rings x sectors) [m]
-  AlignedVector<float> goal_x, goal_y;        // (nworld) [m]
-  AlignedVector<float> goal_distance;         // (nworld) [m] at the previous step
+  AlignedVector<float> obs;                                   // (nworld x obs_dim)
+  AlignedVector<float> final_obs;                             // (nworld x obs_dim)
+  AlignedVector<float> reward;                                // (nworld)
+  AlignedVector<float> true_features;                         // (nworld x rings x sectors) [m]
+  AlignedVector<float> goal_x, goal_y;                        // (nworld) [m]
+  AlignedVector<float> goal_distance;                         // (nworld) [m] at the previous step
   AlignedVector<float> obstacle_x, obstacle_y, obstacle_yaw;  // (nworld x nobstacle)
   AlignedVector<float> obstacle_vx, obstacle_vy;              // (nworld x nobstacle) [m/s]
-  std::vector<std::uint8_t> terminated, truncated;           // (nworld)
-  std::vector<std::int32_t> steps;                           // (nworld) in this episode
-  std::vector<EpisodeRecord> records, running;               // (nworld) finished, current
+  std::vector<std::uint8_t> terminated, truncated;            // (nworld)
+  std::vector<std::int32_t> steps;                            // (nworld) in this episode
+  std::vector<EpisodeRecord> records, running;                // (nworld) finished, current
 
   // per-thread scratch
   struct Scratch {
@@ -62,8 +62,9 @@ struct BatchEnv::Impl {
   std::vector<Scratch> scratch;
 
   detail::ResetContext reset_context() const {
-    return detail::ResetContext{spec,          shapes.data(),    base_x.data(), base_y.data(),
-                                base_yaw.data(), num_obstacles, fallback};
+    return detail::ResetContext{spec,          shapes.data(),   base_x.data(),
+                                base_y.data(), base_yaw.data(), num_obstacles,
+                                fallback};
   }
   detail::ObstacleView obstacles_of(int w) const {
     const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
@@ -144,9 +145,8 @@ void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
   for (const int i : drums) {
     Lanes x, y, vx, vy;
     for (int l = 0; l < kLanes; ++l) {
-      const std::size_t o = static_cast<std::size_t>(block.first + (l < block.count ? l : 0)) *
-                                num_obstacles +
-                            i;
+      const std::size_t o =
+          static_cast<std::size_t>(block.first + (l < block.count ? l : 0)) * num_obstacles + i;
       x[l] = obstacle_x[o], y[l] = obstacle_y[o], vx[l] = obstacle_vx[o], vy[l] = obstacle_vy[o];
     }
     detail::drift_drums(model, block, drift, x, y, vx, vy);
@@ -221,7 +221,8 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.obs_dim = 4 + m.num_features;
   if (scenario.observation.normalize) {
-    m.scale_distance = static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
+    m.scale_distance =
+        static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
     m.scale_angle = static_cast<float>(1.0 / kPi);
     m.scale_speed = static_cast<float>(1.0 / top_speed(m.model));
     m.scale_rate = 1.0f;

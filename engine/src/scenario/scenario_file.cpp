@@ -1,11 +1,12 @@
 // Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
 // are refused, and the combination is checked (start clear of obstacles, goal ranges).
-#include <cmath>
-#include <filesystem>
+#include "util/toml_fields.hpp"
 
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
-#include "util/toml_fields.hpp"
+
+#include <cmath>
+#include <filesystem>
 
 namespace usv {
 namespace {
@@ -25,8 +26,7 @@ void read_water(detail::TomlFields t, WaterSpec& water) {
   w.significant_height = t.number_or("significant_height_m", w.significant_height, 0.0, 5.0);
   w.peak_period = t.number_or("peak_period_s", w.peak_period, 0.2, 30.0);
   w.spreading = t.number_or("spreading", w.spreading, 0.0, 50.0);
-  w.components =
-      static_cast<int>(t.integer_or("components", w.components, 1, kMaxWaveComponents));
+  w.components = static_cast<int>(t.integer_or("components", w.components, 1, kMaxWaveComponents));
   if (w.significant_height > 0 && w.spectrum == WaveSpectrum::kNone) {
     w.spectrum = WaveSpectrum::kJonswap;
   }
@@ -169,9 +169,12 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     s.arena_height = t.number("height_m", 1.0, kFar);
     t.finish();
   }
-  for (auto& t : top.table_array("buoy")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kBuoy));
-  for (auto& t : top.table_array("drum")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kDrum));
-  for (auto& t : top.table_array("reef")) s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
+  for (auto& t : top.table_array("buoy"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kBuoy));
+  for (auto& t : top.table_array("drum"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kDrum));
+  for (auto& t : top.table_array("reef"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
   if (s.obstacles.size() > 64) top.fail("buoy", "at most 64 obstacles");
   read_lidar(top.table("lidar"), s.lidar);
   if (top.has_table("reward")) read_reward(top.table("reward"), s.reward);

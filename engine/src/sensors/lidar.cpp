@@ -1,9 +1,9 @@
 #include "sensors/lidar.hpp"
 
+#include "util/fast_math.hpp"
+
 #include <algorithm>
 #include <cmath>
-
-#include "util/fast_math.hpp"
 
 namespace usv::detail {
 
@@ -131,8 +131,8 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
       const Real ratio = shape.bound_radius / distance;
       const Real half = math::atan2(ratio, std::sqrt(Real(1) - ratio * ratio)) + Real(1e-4);
       if (std::fabs(bearing) - half > half_fan) continue;
-      first = std::max(0, static_cast<int>(std::floor((bearing - half - lidar.first_angle) /
-                                                      lidar.spacing)));
+      first = std::max(
+          0, static_cast<int>(std::floor((bearing - half - lidar.first_angle) / lidar.spacing)));
       last = std::min(beams - 1, static_cast<int>(std::ceil((bearing + half - lidar.first_angle) /
                                                             lidar.spacing)));
       if (first > last) continue;
@@ -174,9 +174,9 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
       const Real slope = lidar.ring_slope[k], limit = lidar.ring_limit[k];
 #pragma omp simd
       for (int j = 0; j < count; ++j) {
-        const Real hit = gate_height(enter[j], exit[j], shape.height, lidar.mount_height, slope,
-                                     limit);
-        range[j] = hit < range[j] ? hit : range[j];
+        const Real hit =
+            gate_height(enter[j], exit[j], shape.height, lidar.mount_height, slope, limit);
+        range[j] = hit < limit && hit < range[j] ? hit : range[j];  // limit means no return
       }
     }
   }

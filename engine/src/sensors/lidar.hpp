@@ -2,10 +2,10 @@
 // 2D ray casting of each lidar ring against the obstacles' cross-sections with height gating,
 // and the sector pooling of Sec. 3.4 (docs/scenario-format.md#lidar).
 
-#include <vector>
-
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"
+
+#include <vector>
 
 namespace usv::detail {
 
@@ -23,14 +23,14 @@ struct ObstacleShape {
 /// which each ring's beams reach the water.
 struct LidarModel {
   int num_rings = 0;
-  int beams = 0;             // per ring
-  int sectors = 0;           // per ring
+  int beams = 0;    // per ring
+  int sectors = 0;  // per ring
   int beams_per_sector = 0;
-  Real max_range = 0;        // [m]
-  Real mount_height = 0;     // [m]
-  Real noise_sigma = 0;      // [m]
-  Real first_angle = 0;      // [rad] of beam 0, measured CCW from the bow
-  Real spacing = 0;          // [rad]
+  Real max_range = 0;            // [m]
+  Real mount_height = 0;         // [m]
+  Real noise_sigma = 0;          // [m]
+  Real first_angle = 0;          // [rad] of beam 0, measured CCW from the bow
+  Real spacing = 0;              // [rad]
   std::vector<Real> ring_slope;  // tan(elevation)
   std::vector<Real> ring_limit;  // [m] min(max_range, range where the beam meets the water)
   AlignedVector<Real> beam_cos, beam_sin;

@@ -1,9 +1,9 @@
 #include "sensors/lidar_box2d.hpp"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <box2d/box2d.h>
 
 namespace usv::detail {
 namespace {
@@ -63,7 +63,8 @@ void Box2dLidar::cast(Real x, Real y, Real psi, LidarScan& scan) const {
   AllHits<std::vector<Hit>> callback(hits_);
   for (int b = 0; b < beams; ++b) {
     const double angle = psi + lidar_.first_angle + b * lidar_.spacing;
-    const b2Vec2 end(x + lidar_.max_range * std::cos(angle), y + lidar_.max_range * std::sin(angle));
+    const b2Vec2 end(x + lidar_.max_range * std::cos(angle),
+                     y + lidar_.max_range * std::sin(angle));
     hits_.clear();
     world_->RayCast(&callback, origin, end);
     // a ray that starts inside a shape is not reported by Box2D: test the origin too

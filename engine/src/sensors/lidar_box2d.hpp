@@ -3,10 +3,10 @@
 // tree over the same shapes, each reported fixture then height-gated like the fast caster. Used
 // by the tests as an oracle and by `usv bench env` as the design to beat.
 
+#include "sensors/lidar.hpp"
+
 #include <memory>
 #include <vector>
-
-#include "sensors/lidar.hpp"
 
 class b2World;
 class b2Body;

@@ -1,13 +1,14 @@
 #include "tasks/resets.hpp"
 
+#include "util/fast_math.hpp"
+
+#include "usv/error.hpp"
+#include "usv/rng.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <queue>
 #include <vector>
-
-#include "usv/error.hpp"
-#include "usv/rng.hpp"
-#include "util/fast_math.hpp"
 
 namespace usv::detail {
 
@@ -53,7 +54,8 @@ bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, co
     out.goal_y = static_cast<Real>(rng.uniform(m, h - m));
     const double distance = std::hypot(out.goal_x - out.start_x, out.goal_y - out.start_y);
     if (distance < e.min_goal_distance || distance > e.max_goal_distance) continue;
-    if (!clear_of(c, x, y, yaw, out.start_x, out.start_y, static_cast<Real>(e.clearance + half_hull))) {
+    if (!clear_of(c, x, y, yaw, out.start_x, out.start_y,
+                  static_cast<Real>(e.clearance + half_hull))) {
       continue;
     }
     if (!clear_of(c, x, y, yaw, out.goal_x, out.goal_y, static_cast<Real>(e.clearance))) continue;
@@ -88,8 +90,8 @@ EpisodeStart sample_episode(const ResetContext& c, std::uint64_t seed, std::uint
 namespace {
 
 // Shortest 8-connected path on a grid of free cells, Dijkstra; -1 if unreachable.
-double grid_path(const std::vector<std::uint8_t>& free, int nx, int ny, double cell, int sx,
-                 int sy, int gx, int gy) {
+double grid_path(const std::vector<std::uint8_t>& free, int nx, int ny, double cell, int sx, int sy,
+                 int gx, int gy) {
   std::vector<double> cost(free.size(), 1e300);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
@@ -131,13 +133,14 @@ Feasibility reset_feasibility(const ResetContext& c, double speed, double action
   int feasible = 0, fallbacks = 0;
   double detour = 0;
   for (int s = 0; s < samples; ++s) {
-    const EpisodeStart e = sample_episode(c, seed, static_cast<std::uint32_t>(s), 1, x.data(),
-                                          y.data(), yaw.data());
+    const EpisodeStart e =
+        sample_episode(c, seed, static_cast<std::uint32_t>(s), 1, x.data(), y.data(), yaw.data());
     fallbacks += e.fallback;
     std::vector<std::uint8_t> free(static_cast<std::size_t>(nx) * ny, 1);
     for (int j = 0; j < ny; ++j) {
       for (int i = 0; i < nx; ++i) {
-        const Real px = static_cast<Real>((i + 0.5) * cell), py = static_cast<Real>((j + 0.5) * cell);
+        const Real px = static_cast<Real>((i + 0.5) * cell),
+                   py = static_cast<Real>((j + 0.5) * cell);
         free[j * nx + i] = clear_of(c, x.data(), y.data(), yaw.data(), px, py,
                                     static_cast<Real>(0.5 * c.scenario.vessel.hull.beam));
       }

@@ -3,6 +3,7 @@
 // (seed, world, episode) with bounded rejection sampling (Sec. 4.2).
 
 #include "sensors/lidar.hpp"
+
 #include "usv/scenario.hpp"
 
 namespace usv::detail {

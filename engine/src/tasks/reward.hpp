@@ -1,19 +1,19 @@
 #pragma once
 // The reward of Eqs. 13-18 (Sec. 3.6) for one step of one world.
 
-#include <cmath>
-
 #include "usv/env.hpp"
 #include "usv/scenario.hpp"
+
+#include <cmath>
 
 namespace usv::detail {
 
 struct StepFacts {
-  double goal_distance;       // [m] d_t
-  double previous_distance;   // [m] d_(t-1)
-  double goal_bearing;        // [rad] theta_t, goal direction relative to the heading
-  double min_range;           // [m] noise-free min(laser_data_t)
-  bool hull_contact;          // FCL contact of the hull with an obstacle
+  double goal_distance;      // [m] d_t
+  double previous_distance;  // [m] d_(t-1)
+  double goal_bearing;       // [rad] theta_t, goal direction relative to the heading
+  double min_range;          // [m] noise-free min(laser_data_t)
+  bool hull_contact;         // FCL contact of the hull with an obstacle
 };
 
 struct StepReward {
@@ -26,8 +26,8 @@ struct StepReward {
 /// Collision (Eq. 14, and hull contact) takes precedence over the goal when both happen.
 inline StepReward compute_reward(const RewardSpec& r, CollisionRule rule, const StepFacts& f) {
   StepReward out{};
-  out.collision = f.hull_contact ||
-                  (rule == CollisionRule::kHullOrLidar && f.min_range < r.collision_range);
+  out.collision =
+      f.hull_contact || (rule == CollisionRule::kHullOrLidar && f.min_range < r.collision_range);
   out.success = !out.collision && f.goal_distance < r.goal_radius;
   out.terms[kGoalTerm] = out.success ? static_cast<float>(r.goal_reward) : 0.0f;
   out.terms[kCollisionTerm] = out.collision ? static_cast<float>(r.collision_reward) : 0.0f;

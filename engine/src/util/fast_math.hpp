@@ -92,11 +92,12 @@ inline Real atan2(Real y, Real x) {
   const Real big = ax > ay ? ax : ay, small = ax > ay ? ay : ax;
   if (big == 0) return 0;
   const Real t = small / big, t2 = t * t;
-  Real a = t * (Real(0.99997726) +
-                t2 * (Real(-0.33262347) +
-                      t2 * (Real(0.19354346) +
-                            t2 * (Real(-0.11643287) +
-                                  t2 * (Real(0.05265332) + t2 * Real(-0.01172120))))));
+  Real a =
+      t *
+      (Real(0.99997726) +
+       t2 * (Real(-0.33262347) +
+             t2 * (Real(0.19354346) +
+                   t2 * (Real(-0.11643287) + t2 * (Real(0.05265332) + t2 * Real(-0.01172120))))));
   if (ay > ax) a = Real(0.5 * kPi) - a;
   if (x < 0) a = Real(kPi) - a;
   return y < 0 ? -a : a;

@@ -1,0 +1,75 @@
+#include "support/env_throughput.hpp"
+
+#include "usv/rng.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace usv::bench {
+
+namespace {
+
+EnvThroughput measure(const ScenarioSpec& scenario, const EnvConfig& config, double min_seconds,
+                      long long fixed_steps, int repeats) {
+  BatchEnv env(scenario, config);
+  const int worlds = config.num_worlds;
+  // seeded random actions, precomputed so that drawing them is not timed
+  constexpr int kActionSets = 8;
+  std::vector<float> actions(static_cast<std::size_t>(kActionSets) * worlds * 2);
+  for (int a = 0; a < kActionSets; ++a) {
+    for (int w = 0; w < worlds; ++w) {
+      Rng rng(config.seed, static_cast<std::uint32_t>(w), 0, static_cast<std::uint32_t>(a),
+              RngStream::kPolicy);
+      const std::size_t i = (static_cast<std::size_t>(a) * worlds + w) * 2;
+      actions[i] = static_cast<float>(rng.uniform(0.3, 1.0));
+      actions[i + 1] = static_cast<float>(rng.uniform(-1.0, 1.0));
+    }
+  }
+  using Clock = std::chrono::steady_clock;
+  long long step = 0, episodes = 0;
+  const auto run = [&](long long steps) {
+    for (long long i = 0; i < steps; ++i, ++step) {
+      env.step(actions.data() + static_cast<std::size_t>(step % kActionSets) * worlds * 2);
+      for (int w = 0; w < worlds; ++w) episodes += env.terminated()[w] | env.truncated()[w];
+    }
+  };
+  long long steps = fixed_steps > 0 ? fixed_steps : 1;
+  if (fixed_steps > 0) run(5);
+  for (; fixed_steps <= 0;) {
+    const auto t0 = Clock::now();
+    run(steps);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (seconds >= 0.05) {
+      steps = std::max<long long>(1, static_cast<long long>(steps * min_seconds / seconds));
+      break;
+    }
+    steps *= 4;
+  }
+  std::vector<double> rates;
+  double episode_rate = 0;
+  for (int r = 0; r < repeats; ++r) {
+    episodes = 0;
+    const auto t0 = Clock::now();
+    run(steps);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    rates.push_back(static_cast<double>(steps) * worlds / seconds);
+    episode_rate += episodes / seconds / repeats;
+  }
+  std::sort(rates.begin(), rates.end());
+  return EnvThroughput{rates[rates.size() / 2], rates.back(), episode_rate};
+}
+
+}  // namespace
+
+EnvThroughput measure_env(const ScenarioSpec& scenario, const EnvConfig& config, double min_seconds,
+                          int repeats) {
+  return measure(scenario, config, min_seconds, 0, repeats);
+}
+
+EnvThroughput measure_env_steps(const ScenarioSpec& scenario, const EnvConfig& config,
+                                long long steps, int repeats) {
+  return measure(scenario, config, 0, steps, repeats);
+}
+
+}  // namespace usv::bench

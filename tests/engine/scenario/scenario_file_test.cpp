@@ -1,0 +1,140 @@
+// Tests engine/src/scenario/scenario_file.cpp: the shipped scenarios, and every class of bad file
+// refused with file, line and key named.
+#include "support/scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace usv {
+namespace {
+
+std::string shipped_text(const std::string& name) {
+  std::ifstream in(resolve_scenario_path(name));
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.toml", USV_SCENARIO_DIR);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.find(needle); ++i) line += text[i] == '\n';
+  return line;
+}
+
+TEST(ScenarioFile, ShippedScenariosMatchThePaper) {
+  const ScenarioSpec p1 = test::scenario("phase1");
+  EXPECT_EQ(p1.arena_width, 15);
+  EXPECT_EQ(p1.obstacles.size(), 5u);
+  EXPECT_EQ(p1.water.waves.significant_height, wave_level(1).significant_height);
+  EXPECT_EQ(p1.episode.start, StartRule::kFixed);
+  EXPECT_EQ(p1.episode.max_steps, 200);
+  EXPECT_EQ(p1.lidar.ring_elevations.size(), 3u);
+  const ScenarioSpec p2 = test::scenario("phase2");
+  EXPECT_EQ(p2.arena_width, 30);
+  int buoys = 0, drums = 0, reefs = 0;
+  for (const auto& o : p2.obstacles) {
+    buoys += o.kind == ObstacleKind::kBuoy;
+    drums += o.kind == ObstacleKind::kDrum;
+    reefs += o.kind == ObstacleKind::kReef;
+  }
+  EXPECT_EQ(buoys, 5);
+  EXPECT_EQ(drums, 2);
+  EXPECT_EQ(reefs, 1);
+  EXPECT_EQ(p2.episode.start, StartRule::kRandom);
+  const ScenarioSpec t = test::scenario("test");
+  EXPECT_GT(t.obstacles.size(), p2.obstacles.size());
+  EXPECT_EQ(t.water.waves.significant_height, wave_level(3).significant_height);
+  // the reef sits below the +1 degree ring's lowest point and above the water
+  EXPECT_LT(p2.obstacles.back().height, p2.lidar.mount_height);
+}
+
+TEST(ScenarioFile, UnknownKeyIsRefusedWithItsLine) {
+  const std::string text = replaced(shipped_text("phase1"), "max_steps = 200", "max_step = 200");
+  const std::string message = error_of(text);
+  EXPECT_NE(message.find("bad.toml:" + std::to_string(line_of(text, "max_step =")) +
+                         ": episode.max_step: unknown key"),
+            std::string::npos)
+      << message;
+}
+
+TEST(ScenarioFile, WrongTypeIsRefused) {
+  const std::string message =
+      error_of(replaced(shipped_text("phase1"), "width_m = 15", "width_m = \"wide\""));
+  EXPECT_NE(message.find("arena.width_m: expected a number"), std::string::npos) << message;
+}
+
+TEST(ScenarioFile, OutOfRangeValueIsRefused) {
+  std::string message =
+      error_of(replaced(shipped_text("phase1"), "max_range_m = 10", "max_range_m = -3"));
+  EXPECT_NE(message.find("lidar.max_range_m: value -3 out of range"), std::string::npos) << message;
+  message = error_of(replaced(shipped_text("phase1"), "radius_m = 0.3", "radius_m = 0"));
+  EXPECT_NE(message.find("buoy[0].radius_m: value 0 out of range"), std::string::npos) << message;
+  message = error_of(replaced(shipped_text("phase1"), "level = \"I\"", "level = \"IV\""));
+  EXPECT_NE(message.find("water.level: wave level 'IV'"), std::string::npos) << message;
+  message = error_of(
+      replaced(shipped_text("phase1"), "beam_spacing_deg = 1.0", "beam_spacing_deg = 0.7"));
+  EXPECT_NE(message.find("lidar.beam_spacing_deg: the fan must split"), std::string::npos)
+      << message;
+}
+
+TEST(ScenarioFile, ObstacleOverlappingTheFixedStartIsRefused) {
+  const std::string message =
+      error_of(replaced(shipped_text("phase1"), "x_m = 5.0\ny_m = 5.5", "x_m = 2.0\ny_m = 2.0"));
+  EXPECT_NE(message.find("the fixed start (1.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("overlaps obstacle 0"), std::string::npos) << message;
+}
+
+TEST(ScenarioFile, MissingSectionOrKeyIsNamed) {
+  std::string text = shipped_text("phase1");
+  text = replaced(text, "[lidar]", "[lidarr]");
+  std::string message = error_of(text);
+  EXPECT_NE(message.find("lidar: missing (required table [lidar])"), std::string::npos) << message;
+  message = error_of(replaced(shipped_text("phase1"), "start = \"fixed\"", ""));
+  EXPECT_NE(message.find("episode.start: missing"), std::string::npos) << message;
+}
+
+TEST(ScenarioFile, BadVesselPathAndUnreadableFileAreNamed) {
+  const std::string message =
+      error_of(replaced(shipped_text("phase1"), "vessels/usv100.toml", "vessels/none.toml"));
+  EXPECT_NE(message.find("scenario.vessel: cannot load the vessel file"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("vessels/none.toml: cannot open"), std::string::npos) << message;
+  EXPECT_THROW(load_scenario_file("/nonexistent/scenario.toml"), InputError);
+}
+
+TEST(ScenarioFile, SyntaxErrorGivesLineAndColumn) {
+  const std::string message = error_of("[scenario]\nname = \"x\"\nvessel = \n");
+  EXPECT_NE(message.find("bad.toml:3:"), std::string::npos) << message;
+}
+
+TEST(ScenarioFile, ImpossibleResetRulesAreRefusedWhenTheEnvIsBuilt) {
+  ScenarioSpec s = test::scenario("phase1");
+  s.episode.min_goal_distance = 50;
+  s.episode.max_goal_distance = 60;
+  EnvConfig c;
+  try {
+    BatchEnv env(s, c);
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("no start and goal satisfy"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace usv
