@@ -6,6 +6,7 @@ add_executable(usv
   usv/cmd_calibrate.cpp
   usv/cmd_bench.cpp
   usv/cmd_waves.cpp
+  usv/cmd_scenario.cpp
 )
 target_link_libraries(usv PRIVATE usv::engine usv_bench_support usv::build_flags CLI11::CLI11
                                   nlohmann_json::nlohmann_json)

@@ -82,8 +82,9 @@ TEST(UsvCli, CalibrateWritesALoadableVesselFile) {
 }
 
 TEST(UsvCli, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate",
-                          "bench", "bench dynamics", "waves"}) {
+  for (const char* sub :
+       {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate", "bench",
+        "bench dynamics", "bench env", "waves", "scenario", "scenario check"}) {
     const CommandResult r = usv(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
@@ -121,6 +122,36 @@ TEST(UsvCli, BadInputFailsWithAClearMessage) {
   r = usv("calibrate");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--out"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(UsvCli, BenchEnvJsonHasBothBackendsAndTheRatio) {
+  const CommandResult r =
+      usv("bench env --scenario phase1 --worlds 64 --threads 1 --steps 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  for (const char* key :
+       {"scenario", "worlds", "threads", "steps_per_s", "reference_steps_per_s", "speedup"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_NEAR(json["speedup"].get<double>(),
+              json["steps_per_s"].get<double>() / json["reference_steps_per_s"].get<double>(),
+              1e-9);
+}
+
+TEST(UsvCli, ScenarioCheckReportsFeasibility) {
+  const CommandResult r = usv("scenario check --scenario phase2 --samples 40 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["obs_dim"].get<int>(), 94);
+  EXPECT_EQ(json["drums"].get<int>(), 2);
+  EXPECT_GT(json["feasible_fraction"].get<double>(), 0.9);
+  const CommandResult bad = usv("scenario check --scenario /nonexistent.toml");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("/nonexistent.toml: cannot open"), std::string::npos) << bad.output;
 }
 
 }  // namespace

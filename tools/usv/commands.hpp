@@ -9,5 +9,6 @@ void add_maneuver_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_waves_command(CLI::App& app);
+void add_scenario_command(CLI::App& app);
 
 }  // namespace usv::cli

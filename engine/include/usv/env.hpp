@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace usv {
 
@@ -92,6 +93,18 @@ class BatchEnv {
   const State& state() const;
   /// Steps taken in the current episode of each world.
   const std::int32_t* episode_steps() const;
+
+  /// Share of `samples` reset draws (worlds 0..samples-1, episode 1) whose goal a boat cruising
+  /// at `speed` [m/s] reaches within the step limit along the shortest grid path around the
+  /// obstacles; the mean ratio of that path to the straight line; and the share of draws that
+  /// fell back to the file's layout after 256 rejections.
+  struct ResetFeasibility {
+    double feasible = 0, mean_detour = 0, fallback = 0;
+  };
+  ResetFeasibility reset_feasibility(double speed, int samples) const;
+
+  /// Range [m] at which each lidar ring's beams meet the water (max_range for rising rings).
+  std::vector<float> ring_reach() const;
 
  private:
   struct Impl;

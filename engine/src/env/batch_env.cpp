@@ -321,3 +321,19 @@ const State& BatchEnv::state() const { return impl_->state; }
 const std::int32_t* BatchEnv::episode_steps() const { return impl_->steps.data(); }
 
 }  // namespace usv
+
+namespace usv {
+
+BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples) const {
+  const Impl& m = *impl_;
+  const double period = m.spec.step.physics_dt * m.spec.step.substeps;
+  const detail::Feasibility f =
+      detail::reset_feasibility(m.reset_context(), speed, period, samples, m.config.seed);
+  return ResetFeasibility{f.feasible_fraction, f.mean_detour, f.fallback_fraction};
+}
+
+std::vector<float> BatchEnv::ring_reach() const {
+  return std::vector<float>(impl_->lidar.ring_limit.begin(), impl_->lidar.ring_limit.end());
+}
+
+}  // namespace usv
