@@ -1,11 +1,12 @@
 #include "support/dynamics_throughput.hpp"
 
+#include "support/timed_repeats.hpp"
+
 #include "usv/dynamics.hpp"
 #include "usv/rng.hpp"
 #include "usv/state.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -34,7 +35,6 @@ DynamicsThroughput measure_dynamics(const Model& model, int level, int worlds, i
           static_cast<Real>(rng.uniform(-1.0, 1.0));
     }
   }
-  using Clock = std::chrono::steady_clock;
   long long step = 0;
   const auto run = [&](long long steps) {
     for (long long i = 0; i < steps; ++i, ++step) {
@@ -42,23 +42,10 @@ DynamicsThroughput measure_dynamics(const Model& model, int level, int worlds, i
       step_dynamics(model, state, set, threads);
     }
   };
-  // warm-up and calibration of the repeat length
-  long long steps = 1;
-  for (;;) {
-    const auto t0 = Clock::now();
-    run(steps);
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (seconds >= 0.05) {
-      steps = std::max<long long>(1, static_cast<long long>(steps * min_seconds / seconds));
-      break;
-    }
-    steps *= 4;
-  }
+  const Repeats timed = timed_repeats(run, min_seconds, 0, repeats);
+  const long long steps = timed.steps;
   std::vector<double> rates;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
-    run(steps);
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  for (const double seconds : timed.seconds) {
     rates.push_back(static_cast<double>(steps) * worlds / seconds);
   }
   std::sort(rates.begin(), rates.end());

@@ -1,9 +1,10 @@
 #include "support/env_throughput.hpp"
 
+#include "support/timed_repeats.hpp"
+
 #include "usv/rng.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <vector>
 
 namespace usv::bench {
@@ -26,7 +27,6 @@ EnvThroughput measure(const ScenarioSpec& scenario, const EnvConfig& config, dou
       actions[i + 1] = static_cast<float>(rng.uniform(-1.0, 1.0));
     }
   }
-  using Clock = std::chrono::steady_clock;
   long long step = 0, episodes = 0;
   const auto run = [&](long long steps) {
     for (long long i = 0; i < steps; ++i, ++step) {
@@ -34,28 +34,20 @@ EnvThroughput measure(const ScenarioSpec& scenario, const EnvConfig& config, dou
       for (int w = 0; w < worlds; ++w) episodes += env.terminated()[w] | env.truncated()[w];
     }
   };
-  long long steps = fixed_steps > 0 ? fixed_steps : 1;
-  if (fixed_steps > 0) run(5);
-  for (; fixed_steps <= 0;) {
-    const auto t0 = Clock::now();
-    run(steps);
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (seconds >= 0.05) {
-      steps = std::max<long long>(1, static_cast<long long>(steps * min_seconds / seconds));
-      break;
-    }
-    steps *= 4;
-  }
+  episodes = 0;
+  const Repeats timed = timed_repeats(
+      [&](long long steps) {
+        episodes = 0;
+        run(steps);
+      },
+      min_seconds, fixed_steps, repeats);
   std::vector<double> rates;
   double episode_rate = 0;
-  for (int r = 0; r < repeats; ++r) {
-    episodes = 0;
-    const auto t0 = Clock::now();
-    run(steps);
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    rates.push_back(static_cast<double>(steps) * worlds / seconds);
-    episode_rate += episodes / seconds / repeats;
+  for (const double seconds : timed.seconds) {
+    rates.push_back(static_cast<double>(timed.steps) * worlds / seconds);
   }
+  // episodes counts the last repeat
+  episode_rate = episodes / timed.seconds.back();
   std::sort(rates.begin(), rates.end());
   return EnvThroughput{rates[rates.size() / 2], rates.back(), episode_rate};
 }

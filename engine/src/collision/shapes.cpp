@@ -7,16 +7,6 @@
 #include <cmath>
 
 namespace usv::detail {
-namespace {
-
-fcl::Transform3d pose(double x, double y, double z, double yaw) {
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.translation() = fcl::Vector3d(x, y, z);
-  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return t;
-}
-
-}  // namespace
 
 CollisionShapes make_collision_shapes(const ScenarioSpec& scenario, double draft) {
   CollisionShapes c;
@@ -101,8 +91,9 @@ bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, 
   request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
   request.num_max_contacts = 1;
   result.clear();
-  fcl::collide(shapes.hull.get(), pose(x, y, shapes.hull_center_z, psi), shapes.obstacles[i].get(),
-               pose(ox, oy, shapes.obstacle_center_z[i], yaw), request, result);
+  fcl::collide(shapes.hull.get(), fcl_pose(x, y, shapes.hull_center_z, psi),
+               shapes.obstacles[i].get(), fcl_pose(ox, oy, shapes.obstacle_center_z[i], yaw),
+               request, result);
   return result.isCollision();
 }
 

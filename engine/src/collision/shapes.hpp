@@ -27,6 +27,14 @@ struct CollisionShapes {
   std::vector<double> obstacle_center_z;
 };
 
+/// A pose at (x, y, z) rotated by yaw about z.
+inline fcl::Transform3d fcl_pose(double x, double y, double z, double yaw) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.translation() = fcl::Vector3d(x, y, z);
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
 /// Builds the FCL shapes of a scenario; `draft` is the hull's draft [m].
 CollisionShapes make_collision_shapes(const ScenarioSpec& scenario, double draft);
 

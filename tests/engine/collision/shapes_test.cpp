@@ -13,13 +13,6 @@
 namespace usv::detail {
 namespace {
 
-fcl::Transform3d pose(double x, double y, double z, double yaw) {
-  fcl::Transform3d t = fcl::Transform3d::Identity();
-  t.translation() = fcl::Vector3d(x, y, z);
-  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return t;
-}
-
 TEST(CollisionShapes, LidarViewComesFromTheFclShapes) {
   ScenarioSpec s = test::open_water();
   s.obstacles = {test::buoy(3, 3, 0.4, 0.7), test::reef(8, 8, 2.0, 1.0, 0.3, 0.1)};
@@ -53,9 +46,9 @@ TEST(CollisionShapes, HullContactEqualsPlainFcl) {
     fcl::CollisionRequestd request;
     request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
     fcl::CollisionResultd plain;
-    fcl::collide(c.hull.get(), pose(x, y, c.hull_center_z, static_cast<float>(psi)),
-                 c.obstacles[i].get(), pose(0, 0, c.obstacle_center_z[i], static_cast<float>(yaw)),
-                 request, plain);
+    fcl::collide(c.hull.get(), fcl_pose(x, y, c.hull_center_z, static_cast<float>(psi)),
+                 c.obstacles[i].get(),
+                 fcl_pose(0, 0, c.obstacle_center_z[i], static_cast<float>(yaw)), request, plain);
     ASSERT_EQ(ours, plain.isCollision()) << "trial " << trial;
     contacts += ours;
     ++tested;
