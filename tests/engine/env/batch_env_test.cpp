@@ -233,3 +233,43 @@ TEST(BatchEnv, Box2DBackendGivesTheSameEpisodes) {
 
 }  // namespace
 }  // namespace usv
+
+namespace usv {
+namespace {
+
+TEST(BatchEnv, SameWorldSameTrajectoryForAnyBatchSize) {
+  const ScenarioSpec s = test::scenario("phase2");
+  BatchEnv small(s, config(17, 1, 8)), large(s, config(100, 2, 8));
+  std::vector<float> a17(34), a100(200);
+  for (int t = 0; t < 120; ++t) {
+    for (int w = 0; w < 100; ++w) {
+      const float push = 0.6f + 0.4f * std::sin(0.05f * t + w), turn = std::sin(0.11f * t * w);
+      a100[2 * w] = push, a100[2 * w + 1] = turn;
+      if (w < 17) a17[2 * w] = push, a17[2 * w + 1] = turn;
+    }
+    small.step(a17.data());
+    large.step(a100.data());
+    ASSERT_EQ(std::memcmp(small.observations(), large.observations(), 17 * 94 * 4), 0) << t;
+    ASSERT_EQ(std::memcmp(small.rewards(), large.rewards(), 17 * 4), 0) << t;
+  }
+  for (int w = 0; w < 17; ++w)
+    EXPECT_EQ(hash_world(small.state(), w), hash_world(large.state(), w));
+}
+
+TEST(BatchEnv, SingleLineLidarReproducesThePapersOneRingConfiguration) {
+  ScenarioSpec s = test::scenario("phase2");
+  s.lidar.ring_elevations = {1.0 * kPi / 180};
+  BatchEnv env(s, config(8));
+  EXPECT_EQ(env.obs_dim(), 4 + 30);
+  // the +1 degree ring alone never sees the reef (0.08 m high)
+  ScenarioSpec reef_only = test::open_water();
+  reef_only.lidar.ring_elevations = {1.0 * kPi / 180};
+  reef_only.obstacles = {test::reef(3.5, 1.5, 1.0, 3.0, 0.0)};
+  reef_only.episode.start_heading = 0;
+  reef_only.episode.clearance = 0.1;
+  BatchEnv blind(reef_only, config(1));
+  for (int f = 0; f < 30; ++f) EXPECT_EQ(blind.true_features()[f], 10.0f);
+}
+
+}  // namespace
+}  // namespace usv
