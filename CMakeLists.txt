@@ -6,6 +6,7 @@ include(cmake/UsvOptions.cmake)
 include(cmake/UsvDependencies.cmake)
 
 add_subdirectory(engine)
+add_subdirectory(rl)
 
 if(PROJECT_IS_TOP_LEVEL)
   # the benchmark support library also backs `usv bench`

@@ -55,3 +55,5 @@ usv_add_test(environment_test SOURCES
   engine/scenario/scenario_file_test.cpp
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
+
+usv_add_test(rl_test SOURCES rl/mlp_test.cpp LIBS usv::rl)
