@@ -1,7 +1,8 @@
 # python-free-bench: throughput benchmarks (never timed tests). docs/benchmarks.md records them.
-add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env_throughput.cpp)
+add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env_throughput.cpp
+            support/learner_throughput.cpp)
 target_include_directories(usv_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(usv_bench_support PUBLIC usv::engine PRIVATE usv::build_flags)
+target_link_libraries(usv_bench_support PUBLIC usv::engine usv::rl PRIVATE usv::build_flags)
 
 if(USV_BUILD_BENCH)
   add_executable(bench_dynamics bench_dynamics.cpp)

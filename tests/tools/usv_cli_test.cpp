@@ -155,3 +155,20 @@ TEST(UsvCli, ScenarioCheckReportsFeasibility) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(UsvCli, BenchLearnerJson) {
+  const CommandResult r = usv("bench learner --profile modern --threads 1 --samples 300 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["profile"].get<std::string>(), "modern");
+  EXPECT_EQ(json["threads"].get<int>(), 1);
+  EXPECT_EQ(json["epochs"].get<int>(), 10);
+  for (const char* key : {"update_s", "gflops", "gemm_ceiling_gflops"}) {
+    EXPECT_GT(json[key].get<double>(), 0.0) << key;
+  }
+  EXPECT_NE(usv("bench learner --profile fancy").exit_code, 0);
+}
+
+}  // namespace

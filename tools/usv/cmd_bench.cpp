@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "support/dynamics_throughput.hpp"
 #include "support/env_throughput.hpp"
+#include "support/learner_throughput.hpp"
 
 #include "usv/scenario.hpp"
 #include "usv/water.hpp"
@@ -13,6 +14,7 @@
 namespace usv::cli {
 
 void add_bench_env_command(CLI::App& bench);
+void add_bench_learner_command(CLI::App& bench);
 
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "throughput benchmarks (docs/benchmarks.md)");
@@ -44,6 +46,7 @@ void add_bench_command(CLI::App& app) {
       ->capture_default_str();
   dynamics->add_flag("--json", options->json, "print JSON");
   add_bench_env_command(*bench);
+  add_bench_learner_command(*bench);
   dynamics->callback([options] {
     const int level = parse_wave_level(options->level);
     WaterSpec water;
@@ -135,6 +138,61 @@ void add_bench_env_command(CLI::App& bench) {
         bench::machine_description().c_str(), path.c_str(), options->worlds, options->threads,
         options->steps, scenario.lidar.beam_spacing * 180 / kPi, fast.steps_per_s,
         reference.steps_per_s, speedup);
+  });
+}
+
+}  // namespace usv::cli
+
+namespace usv::cli {
+
+void add_bench_learner_command(CLI::App& bench) {
+  struct Options {
+    std::string profile = "paper";
+    int threads = 2;
+    int samples = 3000;
+    int repeats = 1;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* learner = bench.add_subcommand(
+      "learner",
+      "time of one PPO update on phase-2 data (paper: 80 full-batch epochs over 3,000 "
+      "samples) and its GFLOP/s beside the GEMM ceiling measured in the same run");
+  learner->add_option("--profile", options->profile, "paper or modern")
+      ->check(CLI::IsMember({"paper", "modern"}))
+      ->capture_default_str();
+  learner->add_option("--threads", options->threads, "Eigen threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  learner->add_option("--samples", options->samples, "samples in the update")
+      ->check(CLI::Range(32, 1000000))
+      ->capture_default_str();
+  learner->add_option("--repeats", options->repeats, "updates timed (median)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  learner->add_flag("--json", options->json, "print JSON");
+  learner->callback([options] {
+    const bench::LearnerThroughput r = bench::measure_learner(options->profile, options->threads,
+                                                              options->samples, options->repeats);
+    if (options->json) {
+      print_json({{"profile", r.profile},
+                  {"threads", r.threads},
+                  {"samples", r.samples},
+                  {"epochs", r.epochs},
+                  {"update_s", r.update_s},
+                  {"gflops", r.gflops},
+                  {"gemm_ceiling_gflops", r.gemm_ceiling_gflops},
+                  {"ceiling_fraction", r.gflops / r.gemm_ceiling_gflops},
+                  {"samples_per_s", r.samples_per_s},
+                  {"machine", bench::machine_description()}});
+      return;
+    }
+    std::printf(
+        "%s\n%s profile, %d threads: one update of %d epochs over %d samples in %.3f s, "
+        "%.1f GFLOP/s (GEMM ceiling %.1f GFLOP/s, %.0f %%), %.3g samples/s\n",
+        bench::machine_description().c_str(), r.profile.c_str(), r.threads, r.epochs, r.samples,
+        r.update_s, r.gflops, r.gemm_ceiling_gflops, 100 * r.gflops / r.gemm_ceiling_gflops,
+        r.samples_per_s);
   });
 }
 

@@ -55,6 +55,7 @@ class Mlp {
     gradients_ = Vector::Zero(offset);
     pre_.resize(layers());
     post_.resize(layers());
+    delta_.resize(layers());
   }
 
   int layers() const { return static_cast<int>(spec_.sizes.size()) - 1; }
@@ -82,10 +83,12 @@ class Mlp {
     return ConstVectorMap(parameters_.data() + bias_offset_[layer], spec_.sizes[layer + 1]);
   }
 
-  /// Forward pass over `input` [inputs x batch]; keeps the activations for backward().
-  const Matrix& forward(const Eigen::Ref<const Matrix>& input) {
-    input_ = input;
-    const Matrix* previous = &input_;
+  /// Forward pass over `input` [inputs x batch]; keeps the activations for backward(). `input`
+  /// must stay alive and unchanged until then (it is referenced, not copied).
+  const Matrix& forward(Matrix&& input) = delete;  // a temporary would dangle in backward()
+  const Matrix& forward(const Matrix& input) {
+    input_ = &input;
+    const Matrix* previous = input_;
     for (int l = 0; l < layers(); ++l) {
       pre_[l].noalias() = weight(l) * *previous;
       pre_[l].colwise() += bias(l);
@@ -103,20 +106,24 @@ class Mlp {
 
   /// Accumulates into gradients() the gradient of a loss whose derivative with respect to the
   /// last forward() output is `output_gradient` [outputs x batch]; returns nothing about the input.
-  void backward(const Eigen::Ref<const Matrix>& output_gradient) {
-    delta_ = output_gradient;
+  void backward(const Matrix& output_gradient) {
+    // one buffer per layer, so no step reallocates once the batch size is fixed
+    Matrix& top = delta_[layers() - 1];
+    top = output_gradient;
     if (spec_.output == OutputActivation::kTanh) {
-      delta_.array() *= Scalar(1) - post_.back().array().square();
+      top.array() *= Scalar(1) - post_.back().array().square();
     }
     for (int l = layers() - 1; l >= 0; --l) {
-      const Matrix& below = l == 0 ? input_ : post_[l - 1];
+      const Matrix& below = l == 0 ? *input_ : post_[l - 1];
+      const Matrix& delta = delta_[l];
       MatrixMap(gradients_.data() + weight_offset_[l], spec_.sizes[l + 1], spec_.sizes[l])
-          .noalias() += delta_ * below.transpose();
-      VectorMap(gradients_.data() + bias_offset_[l], spec_.sizes[l + 1]) += delta_.rowwise().sum();
+          .noalias() += delta * below.transpose();
+      VectorMap(gradients_.data() + bias_offset_[l], spec_.sizes[l + 1]) += delta.rowwise().sum();
       if (l > 0) {
         // ReLU: the gradient passes where the unit was active
-        back_.noalias() = weight(l).transpose() * delta_;
-        delta_ = (pre_[l - 1].array() > Scalar(0)).select(back_, Scalar(0));
+        Matrix& next = delta_[l - 1];
+        next.noalias() = weight(l).transpose() * delta;
+        next = (pre_[l - 1].array() > Scalar(0)).select(next, Scalar(0));
       }
     }
   }
@@ -141,8 +148,8 @@ class Mlp {
   MlpSpec spec_;
   std::vector<std::int64_t> weight_offset_, bias_offset_;
   Vector parameters_, gradients_;
-  Matrix input_, delta_, back_;
-  std::vector<Matrix> pre_, post_;  // per layer: W a + b, and its activation
+  const Matrix* input_ = nullptr;
+  std::vector<Matrix> pre_, post_, delta_;  // per layer: W a + b, its activation, dL/d(W a + b)
 };
 
 }  // namespace usv::rl

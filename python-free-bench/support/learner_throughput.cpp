@@ -1,0 +1,113 @@
+#include "support/learner_throughput.hpp"
+
+#include "usvrl/gaussian.hpp"
+#include "usvrl/ppo.hpp"
+
+#include "usv/env.hpp"
+#include "usv/error.hpp"
+#include "usv/rng.hpp"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace usv::bench {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double gemm_ceiling() {
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(512, 512),
+                        b = Eigen::MatrixXf::Random(512, 3000);
+  Eigen::MatrixXf c(512, 3000);
+  c.noalias() = a * b;  // warm-up
+  const int reps = 40;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < reps; ++i) c.noalias() = a * b;
+  return 2.0 * 512 * 512 * 3000 * reps / seconds_since(t0) / 1e9;
+}
+
+// `samples` transitions of the phase-2 scenario under the untrained policy.
+rl::Rollout phase2_rollout(rl::ActorCritic& model, int samples) {
+  const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path("phase2"));
+  EnvConfig config;
+  config.num_worlds = 15;
+  config.seed = 2025;
+  BatchEnv env(scenario, config);
+  rl::Rollout r;
+  r.worlds = config.num_worlds;
+  r.steps = samples / r.worlds;
+  r.obs_dim = env.obs_dim();
+  const int n = r.steps * r.worlds;
+  r.observations.resize(r.obs_dim, n);
+  r.actions.resize(2, n);
+  r.rewards.resize(n);
+  r.terminated.resize(n);
+  r.truncated.resize(n);
+  r.truncation_values = rl::RowVector::Zero(n);
+  r.last_values = rl::RowVector::Zero(r.worlds);
+  Rng rng(2025, 0, 0, 0, RngStream::kPolicy);
+  std::vector<float> actions(2 * r.worlds);
+  for (int t = 0; t < r.steps; ++t) {
+    const rl::Matrix obs = Eigen::Map<const rl::Matrix>(env.observations(), r.obs_dim, r.worlds);
+    r.observations.middleCols(t * r.worlds, r.worlds) = obs;
+    const rl::Matrix mean = model.actor.forward(obs);
+    for (int w = 0; w < r.worlds; ++w) {
+      for (int k = 0; k < 2; ++k) {
+        const float a = mean(k, w) + std::exp(model.log_std[k]) * static_cast<float>(rng.normal());
+        r.actions(k, t * r.worlds + w) = a;
+      }
+      actions[2 * w] = 0.5f * (r.actions(0, t * r.worlds + w) + 1.0f);
+      actions[2 * w + 1] = r.actions(1, t * r.worlds + w);
+    }
+    env.step(actions.data());
+    for (int w = 0; w < r.worlds; ++w) {
+      r.rewards[t * r.worlds + w] = env.rewards()[w];
+      r.terminated[t * r.worlds + w] = env.terminated()[w];
+      r.truncated[t * r.worlds + w] = env.truncated()[w];
+    }
+  }
+  const rl::Matrix mean = model.actor.forward(r.observations);
+  r.log_probs = rl::gaussian_log_prob(r.actions, mean, model.log_std);
+  r.values = model.critic.forward(r.observations).row(0);
+  return r;
+}
+
+}  // namespace
+
+LearnerThroughput measure_learner(const std::string& profile, int threads, int samples,
+                                  int repeats) {
+  if (profile != "paper" && profile != "modern") {
+    throw InputError("learner profile '" + profile + "': expected paper or modern");
+  }
+  Eigen::setNbThreads(threads);
+  const rl::PpoSpec spec = profile == "paper" ? rl::paper_profile() : rl::modern_profile();
+  rl::ActorCritic model(94, 2, spec, 0.1, 1);
+  const rl::Rollout rollout = phase2_rollout(model, samples);
+  rl::RowVector returns, advantages;
+  rl::compute_returns(spec, rollout, returns, advantages);
+  std::vector<double> times;
+  for (int i = 0; i < repeats; ++i) {
+    rl::ActorCritic fresh = model;
+    const auto t0 = std::chrono::steady_clock::now();
+    rl::ppo_update(spec, fresh, rollout, returns, advantages, 7);
+    times.push_back(seconds_since(t0));
+  }
+  std::sort(times.begin(), times.end());
+  LearnerThroughput r;
+  r.profile = profile;
+  r.threads = threads;
+  r.samples = rollout.steps * rollout.worlds;
+  r.epochs = spec.epochs;
+  r.update_s = times[times.size() / 2];
+  r.gflops = rl::ppo_update_flops(model, r.samples, spec.epochs) / r.update_s / 1e9;
+  r.gemm_ceiling_gflops = gemm_ceiling();
+  r.samples_per_s = static_cast<double>(r.samples) * spec.epochs / r.update_s;
+  return r;
+}
+
+}  // namespace usv::bench
