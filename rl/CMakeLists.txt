@@ -2,6 +2,7 @@
 add_library(usv_rl
   src/returns.cpp
   src/ppo_update.cpp
+  src/trainer.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

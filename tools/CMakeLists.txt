@@ -7,7 +7,8 @@ add_executable(usv
   usv/cmd_bench.cpp
   usv/cmd_waves.cpp
   usv/cmd_scenario.cpp
+  usv/cmd_train.cpp
 )
-target_link_libraries(usv PRIVATE usv::engine usv_bench_support usv::build_flags CLI11::CLI11
+target_link_libraries(usv PRIVATE usv::engine usv::rl usv_bench_support usv::build_flags CLI11::CLI11
                                   nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -82,9 +82,9 @@ TEST(UsvCli, CalibrateWritesALoadableVesselFile) {
 }
 
 TEST(UsvCli, EverySubcommandHasHelp) {
-  for (const char* sub :
-       {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate", "bench",
-        "bench dynamics", "bench env", "waves", "scenario", "scenario check"}) {
+  for (const char* sub : {"", "maneuver", "maneuver braking", "maneuver turning", "calibrate",
+                          "bench", "bench dynamics", "bench env", "bench learner", "waves",
+                          "scenario", "scenario check", "train"}) {
     const CommandResult r = usv(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << sub;
@@ -169,6 +169,27 @@ TEST(UsvCli, BenchLearnerJson) {
     EXPECT_GT(json[key].get<double>(), 0.0) << key;
   }
   EXPECT_NE(usv("bench learner --profile fancy").exit_code, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(UsvCli, TrainWritesMetricsCsv) {
+  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train";
+  std::filesystem::remove_all(dir);
+  const CommandResult r = usv(
+      "train --scenario phase1 --steps 6000 --worlds 30 --seed 2 --quiet --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(dir / "metrics.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("env_steps,wall_s,episodes,mean_return,success_rate", 0), 0u);
+  int rows = 0;
+  while (std::getline(csv, row)) ++rows;
+  EXPECT_EQ(rows, 2);  // 6000 steps / 3000 per update
+  EXPECT_NE(usv("train --algo sac --out " + dir.string()).exit_code, 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+// Batched on-policy training (docs/learner.md).
+#include "usvrl/trainer.hpp"
+
+#include "usvrl/gaussian.hpp"
+
+#include "usv/rng.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace usv::rl {
+
+Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
+    : spec_(spec),
+      env_(scenario, EnvConfig{spec.worlds, spec.threads, spec.seed, LidarBackend::kVectorized}),
+      model_(env_.obs_dim(), 2, spec.ppo, spec.initial_std, spec.seed) {
+  model_.learn_log_std = spec.learn_std;
+  Eigen::setNbThreads(spec.threads);
+  const int n = spec.worlds * spec.rollout_steps;
+  rollout_.steps = spec.rollout_steps;
+  rollout_.worlds = spec.worlds;
+  rollout_.obs_dim = env_.obs_dim();
+  rollout_.observations.resize(rollout_.obs_dim, n);
+  rollout_.actions.resize(2, n);
+  rollout_.rewards.resize(n);
+  rollout_.terminated.resize(n);
+  rollout_.truncated.resize(n);
+  rollout_.truncation_values = RowVector::Zero(n);
+  rollout_.last_values.resize(spec.worlds);
+}
+
+void Trainer::collect(UpdateMetrics& metrics) {
+  const int W = spec_.worlds, D = env_.obs_dim();
+  std::vector<float> env_actions(2 * W);
+  Matrix obs(D, W), final_obs(D, W);
+  for (int t = 0; t < spec_.rollout_steps; ++t) {
+    obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+    rollout_.observations.middleCols(t * W, W) = obs;
+    const Matrix mean = model_.actor.forward(obs);
+    for (int w = 0; w < W; ++w) {
+      // exploration noise keyed by (seed, world, update, step): reproducible for any threads
+      Rng rng(spec_.seed, static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(updates_),
+              static_cast<std::uint32_t>(t), RngStream::kPolicy);
+      for (int k = 0; k < 2; ++k) {
+        rollout_.actions(k, t * W + w) =
+            mean(k, w) + std::exp(model_.log_std[k]) * static_cast<float>(rng.normal());
+      }
+      to_env_action(&rollout_.actions(0, t * W + w), &env_actions[2 * w]);
+    }
+    env_.step(env_actions.data());
+    bool any_truncated = false;
+    for (int w = 0; w < W; ++w) {
+      const int i = t * W + w;
+      rollout_.rewards[i] = env_.rewards()[w];
+      rollout_.terminated[i] = env_.terminated()[w];
+      rollout_.truncated[i] = env_.truncated()[w];
+      any_truncated |= env_.truncated()[w] != 0;
+      if (env_.terminated()[w] || env_.truncated()[w]) {
+        const EpisodeRecord& e = env_.episode_records()[w];
+        ++metrics.episodes;
+        metrics.mean_return += e.episode_return;
+        metrics.success_rate += e.outcome == Outcome::kSuccess;
+        metrics.collision_rate += e.outcome == Outcome::kCollision;
+        metrics.lost_rate += e.outcome == Outcome::kLost;
+        for (int k = 0; k < kNumRewardTerms; ++k) metrics.terms[k] += e.terms[k];
+      }
+    }
+    if (any_truncated && spec_.ppo.bootstrap_truncation) {
+      final_obs = Eigen::Map<const Matrix>(env_.final_observations(), D, W);
+      const Matrix v = model_.critic.forward(final_obs);
+      for (int w = 0; w < W; ++w) rollout_.truncation_values[t * W + w] = v(0, w);
+    }
+  }
+  obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+  rollout_.last_values = model_.critic.forward(obs).row(0);
+  const Matrix mean = model_.actor.forward(rollout_.observations);
+  rollout_.log_probs = gaussian_log_prob(rollout_.actions, mean, model_.log_std);
+  rollout_.values = model_.critic.forward(rollout_.observations).row(0);
+  if (metrics.episodes > 0) {
+    metrics.mean_return /= metrics.episodes;
+    metrics.success_rate /= metrics.episodes;
+    metrics.collision_rate /= metrics.episodes;
+    metrics.lost_rate /= metrics.episodes;
+    for (double& term : metrics.terms) term /= metrics.episodes;
+  }
+}
+
+void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
+  const auto start = std::chrono::steady_clock::now();
+  RowVector returns, advantages;
+  while (steps_ < spec_.total_steps) {
+    UpdateMetrics metrics;
+    collect(metrics);
+    steps_ += static_cast<long long>(spec_.worlds) * spec_.rollout_steps;
+    compute_returns(spec_.ppo, rollout_, returns, advantages);
+    metrics.ppo = ppo_update(spec_.ppo, model_, rollout_, returns, advantages,
+                             spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_));
+    ++updates_;
+    metrics.env_steps = steps_;
+    metrics.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    metrics.steps_per_second = steps_ / metrics.wall_seconds;
+    on_update(metrics);
+  }
+}
+
+std::string metrics_header() {
+  std::string h = "env_steps,wall_s,episodes,mean_return,success_rate,collision_rate,lost_rate";
+  for (const char* name : kRewardTermNames) h += std::string(",term_") + name;
+  return h + ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s";
+}
+
+std::string metrics_row(const UpdateMetrics& m) {
+  std::ostringstream out;
+  out << m.env_steps << "," << m.wall_seconds << "," << m.episodes << "," << m.mean_return << ","
+      << m.success_rate << "," << m.collision_rate << "," << m.lost_rate;
+  for (const double term : m.terms) out << "," << term;
+  out << "," << m.ppo.policy_loss << "," << m.ppo.value_loss << "," << m.ppo.approx_kl << ","
+      << m.ppo.clip_fraction << "," << m.ppo.entropy << "," << m.steps_per_second;
+  return out.str();
+}
+
+}  // namespace usv::rl
