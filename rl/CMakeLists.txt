@@ -3,7 +3,10 @@ add_library(usv_rl
   src/returns.cpp
   src/ppo_update.cpp
   src/trainer.cpp
+  src/demos.cpp
+  src/expert.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags)
+target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
+                                    nlohmann_json::nlohmann_json)

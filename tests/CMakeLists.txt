@@ -56,4 +56,5 @@ usv_add_test(environment_test SOURCES
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 
-usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp LIBS usv::rl)
+usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
+  rl/demos_test.cpp LIBS usv::rl)

@@ -5,6 +5,7 @@
 #include "usv/dynamics.hpp"
 #include "usv/env.hpp"
 #include "usv/error.hpp"
+#include "usv/files.hpp"
 #include "usv/model.hpp"
 #include "usv/real.hpp"
 #include "usv/rng.hpp"

@@ -1,6 +1,7 @@
 #include "util/toml_fields.hpp"
 
 #include "usv/error.hpp"
+#include "usv/files.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -153,6 +154,14 @@ std::string read_text_file(const std::string& path) {
 }
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
+  write_file_atomic(path, text);
+}
+
+}  // namespace usv::detail
+
+namespace usv {
+
+void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   {
     std::FILE* file = std::fopen(temporary.c_str(), "wb");
@@ -171,7 +180,7 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
   }
 }
 
-}  // namespace usv::detail
+}  // namespace usv
 
 namespace usv::detail {
 

@@ -1,0 +1,144 @@
+// Tests rl/src/demos.cpp and rl/src/expert.cpp: both file forms round-trip, every kind of bad file
+// is refused with its file and field, writes are atomic, and the expert stores complete
+// successful episodes only.
+#include "usvrl/demos.hpp"
+
+#include "usv/error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace usv::rl {
+namespace {
+
+namespace fs = std::filesystem;
+
+DemoSet tiny() {
+  DemoSet d;
+  d.scenario = "phase1";
+  d.obs_dim = 3;
+  DemoEpisode e;
+  e.seed = 9, e.world = 2, e.episode = 4, e.outcome = DemoOutcome::kSuccess;
+  e.observations = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+  e.actions = {0.5f, -0.25f, 1.0f, 0.0f};
+  e.rewards = {0.4f, 100.0f};
+  e.dones = {0, 1};
+  d.episodes = {e, e};
+  d.episodes[1].outcome = DemoOutcome::kLost;
+  return d;
+}
+
+std::string error_of(const std::string& path, int expected_obs_dim = 0) {
+  try {
+    load_demos(path, expected_obs_dim);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+class Demos : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "usv_demos_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Demos, JsonAndBinaryRoundTripExactly) {
+  for (const char* name : {"set.json", "set.usvdemo"}) {
+    save_demos(tiny(), path(name));
+    const DemoSet d = load_demos(path(name), 3);
+    ASSERT_EQ(d.episodes.size(), 2u);
+    EXPECT_EQ(d.scenario, "phase1");
+    EXPECT_EQ(d.episodes[0].observations, tiny().episodes[0].observations);
+    EXPECT_EQ(d.episodes[0].actions, tiny().episodes[0].actions);
+    EXPECT_EQ(d.episodes[0].rewards, tiny().episodes[0].rewards);
+    EXPECT_EQ(d.episodes[1].outcome, DemoOutcome::kLost);
+    EXPECT_EQ(d.episodes[0].seed, 9u);
+    EXPECT_EQ(d.transitions(), 4);
+  }
+  // only the final files remain: the writes went through a temporary and a rename
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 2);
+}
+
+TEST_F(Demos, TruncatedOrCorruptedBinaryIsRefused) {
+  save_demos(tiny(), path("set.usvdemo"));
+  std::string bytes;
+  {
+    std::ifstream in(path("set.usvdemo"), std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(path("cut.usvdemo"), std::ios::binary) << bytes.substr(0, bytes.size() - 20);
+  EXPECT_NE(error_of(path("cut.usvdemo")).find("cut.usvdemo: checksum mismatch"),
+            std::string::npos);
+  bytes[40] ^= 0x5a;
+  std::ofstream(path("flip.usvdemo"), std::ios::binary) << bytes;
+  EXPECT_NE(error_of(path("flip.usvdemo")).find("checksum mismatch"), std::string::npos);
+  std::ofstream(path("short.usvdemo"), std::ios::binary) << "USVDEMO1";
+  EXPECT_NE(error_of(path("short.usvdemo")).find("truncated"), std::string::npos);
+}
+
+TEST_F(Demos, MalformedOrMismatchedJsonIsRefused) {
+  std::ofstream(path("bad.json")) << "{\"format\": \"usv-demos\", \"episodes\": [";
+  EXPECT_NE(error_of(path("bad.json")).find("bad.json: malformed JSON"), std::string::npos);
+  save_demos(tiny(), path("set.json"));
+  EXPECT_NE(error_of(path("set.json"), 94).find("obs_dim: 3 does not match"), std::string::npos);
+  std::string text;
+  {
+    std::ifstream in(path("set.json"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto at = text.find("[0.4");
+  std::ofstream(path("short_obs.json"))
+      << text.substr(0, at) + "[0.4" + text.substr(text.find(']', at));
+  EXPECT_NE(
+      error_of(path("short_obs.json")).find("episodes[0].steps[1].obs: 1 values, obs_dim is 3"),
+      std::string::npos)
+      << error_of(path("short_obs.json"));
+  EXPECT_NE(error_of(path("none.json")).find("none.json: cannot open"), std::string::npos);
+}
+
+TEST_F(Demos, IncompleteOrInvalidEpisodesAreNeverWritten) {
+  DemoSet d = tiny();
+  d.episodes[0].dones = {0, 0};
+  EXPECT_THROW(save_demos(d, path("incomplete.json")), InputError);
+  EXPECT_FALSE(fs::exists(path("incomplete.json")));
+  d = tiny();
+  d.episodes[1].actions[0] = 1.5f;
+  try {
+    save_demos(d, path("range.usvdemo"));
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("episodes[1].actions: value outside [-1, 1]"),
+              std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(path("range.usvdemo")));
+}
+
+TEST_F(Demos, ExpertStoresCompleteSuccessfulEpisodes) {
+  const ScenarioSpec s = load_scenario_file(resolve_scenario_path("phase1"));
+  const DemoSet d = generate_expert_demos(s, 12, 5);
+  ASSERT_EQ(d.episodes.size(), 12u);
+  EXPECT_EQ(d.obs_dim, 94);
+  for (const DemoEpisode& e : d.episodes) {
+    EXPECT_EQ(e.outcome, DemoOutcome::kSuccess);
+    EXPECT_EQ(e.dones.back(), 1);
+    EXPECT_LE(e.steps(), s.episode.max_steps);
+    EXPECT_GT(e.rewards.back(), 50.0f);  // the goal reward of the last step
+  }
+  save_demos(d, path("expert.usvdemo"));
+  EXPECT_EQ(load_demos(path("expert.usvdemo"), 94).transitions(), d.transitions());
+}
+
+}  // namespace
+}  // namespace usv::rl
