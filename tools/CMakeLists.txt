@@ -8,6 +8,7 @@ add_executable(usv
   usv/cmd_waves.cpp
   usv/cmd_scenario.cpp
   usv/cmd_train.cpp
+  usv/cmd_demos.cpp
 )
 target_link_libraries(usv PRIVATE usv::engine usv::rl usv_bench_support usv::build_flags CLI11::CLI11
                                   nlohmann_json::nlohmann_json)

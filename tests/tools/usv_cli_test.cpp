@@ -193,3 +193,24 @@ TEST(UsvCli, TrainWritesMetricsCsv) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(UsvCli, DemosGenerateAndCheck) {
+  const auto file = std::filesystem::temp_directory_path() / "usv_cli_demos.json";
+  CommandResult r = usv("demos generate --scenario phase1 --episodes 4 --out " + file.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = usv("demos check --demos " + file.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["episodes"].get<int>(), 4);
+  EXPECT_EQ(json["successes"].get<int>(), 4);
+  // a damaged file is refused
+  std::ofstream(file) << "{\"format\": \"usv-demos\"";
+  r = usv("demos check --demos " + file.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("malformed JSON"), std::string::npos) << r.output;
+  std::filesystem::remove(file);
+}
+
+}  // namespace

@@ -11,5 +11,6 @@ void add_bench_command(CLI::App& app);
 void add_waves_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_train_command(CLI::App& app);
+void add_demos_command(CLI::App& app);
 
 }  // namespace usv::cli

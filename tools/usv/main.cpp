@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   usv::cli::add_waves_command(app);
   usv::cli::add_scenario_command(app);
   usv::cli::add_train_command(app);
+  usv::cli::add_demos_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
