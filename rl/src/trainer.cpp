@@ -86,6 +86,57 @@ void Trainer::collect(UpdateMetrics& metrics) {
   }
 }
 
+void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages) {
+  const DemoSet& set = *spec_.demos;
+  const long long on_policy = static_cast<long long>(rollout_.steps) * rollout_.worlds;
+  const long long wanted =
+      std::llround(spec_.demo_fraction / (1.0 - spec_.demo_fraction) * on_policy);
+  // whole episodes, so that their Monte-Carlo returns end where the operator's episode ended
+  Rollout demo;
+  demo.worlds = 1;
+  demo.obs_dim = set.obs_dim;
+  std::vector<float> obs, act, rew;
+  std::vector<std::uint8_t> done;
+  while (static_cast<long long>(rew.size()) < wanted) {
+    const DemoEpisode& e = set.episodes[next_demo_++ % set.episodes.size()];
+    obs.insert(obs.end(), e.observations.begin(), e.observations.end());
+    act.insert(act.end(), e.actions.begin(), e.actions.end());
+    rew.insert(rew.end(), e.rewards.begin(), e.rewards.end());
+    for (int t = 0; t < e.steps(); ++t) done.push_back(t + 1 == e.steps());
+  }
+  const int n = static_cast<int>(rew.size());
+  demo.steps = n;
+  demo.observations = Eigen::Map<const Matrix>(obs.data(), set.obs_dim, n);
+  demo.actions = Eigen::Map<const Matrix>(act.data(), 2, n);
+  demo.rewards = Eigen::Map<const RowVector>(rew.data(), n);
+  demo.terminated = done;
+  demo.truncated.assign(n, 0);
+  demo.truncation_values = RowVector::Zero(n);
+  demo.last_values = RowVector::Zero(1);
+  demo.values = model_.critic.forward(demo.observations).row(0);
+  RowVector demo_returns, demo_advantages;
+  PpoSpec monte_carlo = spec_.ppo;
+  monte_carlo.bootstrap_cut = false;  // each demo episode is complete
+  compute_returns(monte_carlo, demo, demo_returns, demo_advantages);
+  // one batch: on-policy samples, then the demo samples
+  const auto join = [](auto& a, const auto& b) {
+    auto joined = a;
+    joined.resize(a.rows(), a.cols() + b.cols());
+    joined << a, b;
+    a = joined;
+  };
+  batch = rollout_;
+  join(batch.observations, demo.observations);
+  join(batch.actions, demo.actions);
+  join(batch.values, demo.values);
+  join(batch.rewards, demo.rewards);
+  join(returns, demo_returns);
+  join(advantages, demo_advantages);
+  batch.log_probs.resize(0);  // the update scores every sample under the old policy
+  batch.steps = static_cast<int>(batch.observations.cols());
+  batch.worlds = 1;
+}
+
 void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
   const auto start = std::chrono::steady_clock::now();
   RowVector returns, advantages;
@@ -94,8 +145,15 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
     collect(metrics);
     steps_ += static_cast<long long>(spec_.worlds) * spec_.rollout_steps;
     compute_returns(spec_.ppo, rollout_, returns, advantages);
-    metrics.ppo = ppo_update(spec_.ppo, model_, rollout_, returns, advantages,
-                             spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_));
+    const std::uint64_t update_seed =
+        spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_);
+    if (spec_.demos != nullptr && spec_.demo_fraction > 0) {
+      Rollout batch;
+      mix_demos(batch, returns, advantages);
+      metrics.ppo = ppo_update(spec_.ppo, model_, batch, returns, advantages, update_seed);
+    } else {
+      metrics.ppo = ppo_update(spec_.ppo, model_, rollout_, returns, advantages, update_seed);
+    }
     ++updates_;
     metrics.env_steps = steps_;
     metrics.wall_seconds =

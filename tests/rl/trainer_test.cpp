@@ -68,3 +68,56 @@ TEST(Trainer, MetricsRowsMatchTheHeader) {
 
 }  // namespace
 }  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+TEST(Trainer, ZeroDemoFractionIsBitwisePlainPpo) {
+  const ScenarioSpec s = phase1();
+  const DemoSet demos = generate_expert_demos(s, 8, 3);
+  const auto run = [&](const DemoSet* set, double rho) {
+    TrainSpec spec;
+    spec.ppo = modern_profile();
+    spec.worlds = 8;
+    spec.rollout_steps = 64;
+    spec.total_steps = 2 * 8 * 64;
+    spec.demos = set;
+    spec.demo_fraction = rho;
+    Trainer trainer(s, spec);
+    trainer.run([](const UpdateMetrics&) {});
+    return trainer.model().actor.parameters();
+  };
+  const Vector plain = run(nullptr, 0.0), zero = run(&demos, 0.0), mixed = run(&demos, 0.25);
+  EXPECT_EQ(std::memcmp(plain.data(), zero.data(), sizeof(float) * plain.size()), 0);
+  EXPECT_NE(std::memcmp(plain.data(), mixed.data(), sizeof(float) * plain.size()), 0);
+}
+
+// The paper's claim (Fig. 12): demonstrations speed learning up. Observed at 90,000 steps, last
+// eight updates: success 0.85 / 0.68 with 25 % demonstrations against 0.20 / 0.19 without (seeds
+// 1 / 2).
+TEST(Trainer, DemonstrationsBeatPlainPpoAtTheSameBudgetAndSeed) {
+  const ScenarioSpec s = phase1();
+  const DemoSet demos = generate_expert_demos(s, 50, 1);
+  const auto last_success = [&](double rho) {
+    TrainSpec spec;
+    spec.ppo = modern_profile();
+    spec.worlds = 30;
+    spec.rollout_steps = 100;
+    spec.total_steps = 90000;
+    spec.seed = 1;
+    spec.demos = &demos;
+    spec.demo_fraction = rho;
+    Trainer trainer(s, spec);
+    std::vector<UpdateMetrics> curve;
+    trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
+    double sum = 0;
+    for (std::size_t i = curve.size() - 8; i < curve.size(); ++i) sum += curve[i].success_rate;
+    return sum / 8;
+  };
+  const double plain = last_success(0.0), enhanced = last_success(0.25);
+  EXPECT_GT(enhanced, plain + 0.25) << "ppo " << plain << ", ppo-demo " << enhanced;
+  EXPECT_GT(enhanced, 0.5);
+}
+
+}  // namespace
+}  // namespace usv::rl

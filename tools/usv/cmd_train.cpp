@@ -1,8 +1,10 @@
 // usv train: on-policy training on a scenario (first version: PPO, metrics.csv).
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "usvrl/demos.hpp"
 #include "usvrl/trainer.hpp"
 
+#include "usv/env.hpp"
 #include "usv/error.hpp"
 
 #include <algorithm>
@@ -25,6 +27,8 @@ void add_train_command(CLI::App& app) {
     int worlds = 30;
     int threads = 2;
     std::string out;
+    std::string demos;
+    double demo_fraction = 0.25;
     bool quiet = false;
   };
   auto options = std::make_shared<Options>();
@@ -35,7 +39,7 @@ void add_train_command(CLI::App& app) {
   train->add_option("--scenario", options->scenario, "scenario name or file")
       ->capture_default_str();
   train->add_option("--algo", options->algo, "algorithm")
-      ->check(CLI::IsMember({"ppo"}))
+      ->check(CLI::IsMember({"ppo", "ppo-demo"}))
       ->capture_default_str();
   train->add_option("--profile", options->profile, "PPO profile: paper (Table 3) or modern")
       ->check(CLI::IsMember({"paper", "modern"}))
@@ -49,6 +53,12 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   train->add_option("--threads", options->threads, "threads")
       ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  train->add_option("--demos", options->demos, "demonstration file (ppo-demo; docs/demos.md)");
+  train
+      ->add_option("--demo-fraction", options->demo_fraction,
+                   "share of every batch taken from the demonstrations (ppo-demo)")
+      ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
   train->add_option("--out", options->out, "output folder")->required();
   train->add_flag("--quiet", options->quiet, "no progress line (also when CI is set)");
@@ -75,6 +85,14 @@ void add_train_command(CLI::App& app) {
     if (!csv) throw InputError(path + ": cannot open for writing");
     csv << rl::metrics_header() << "\n";
     const bool quiet = options->quiet || std::getenv("CI") != nullptr;
+    rl::DemoSet demos;
+    if (options->algo == "ppo-demo") {
+      if (options->demos.empty()) throw InputError("train: --algo ppo-demo needs --demos FILE");
+      const BatchEnv probe(scenario, EnvConfig{});
+      demos = rl::load_demos(options->demos, probe.obs_dim());
+      spec.demos = &demos;
+      spec.demo_fraction = options->demo_fraction;
+    }
     rl::Trainer trainer(scenario, spec);
     trainer.run([&](const rl::UpdateMetrics& m) {
       csv << rl::metrics_row(m) << "\n" << std::flush;

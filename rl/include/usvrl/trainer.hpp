@@ -2,6 +2,7 @@
 /// @file trainer.hpp
 /// On-policy training: batched rollouts from a BatchEnv, PPO updates, per-update metrics.
 
+#include "usvrl/demos.hpp"
 #include "usvrl/ppo.hpp"
 
 #include "usv/env.hpp"
@@ -22,6 +23,11 @@ struct TrainSpec {
   double initial_std = 0.5;  // of the Gaussian policy
   bool learn_std = true;     // the paper keeps it fixed (PPO-PyTorch action_std)
   int threads = 2;
+  /// Demonstrations mixed into every batch (the paper's mode, Sec. 3.2): a fraction rho of each
+  /// update's samples are demo transitions, entering the clipped surrogate as ordinary samples
+  /// scored under the old policy. rho = 0 is plain PPO, bitwise.
+  const DemoSet* demos = nullptr;
+  double demo_fraction = 0.0;
 };
 
 /// One row of metrics.csv.
@@ -53,6 +59,9 @@ class Trainer {
 
  private:
   void collect(UpdateMetrics& metrics);
+  /// Appends the next demo transitions (whole episodes, cycling through the set) to the batch.
+  void mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages);
+  std::size_t next_demo_ = 0;
   TrainSpec spec_;
   BatchEnv env_;
   ActorCritic model_;
