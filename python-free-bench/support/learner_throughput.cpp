@@ -71,8 +71,6 @@ rl::Rollout phase2_rollout(rl::ActorCritic& model, int samples) {
       r.truncated[t * r.worlds + w] = env.truncated()[w];
     }
   }
-  const rl::Matrix mean = model.actor.forward(r.observations);
-  r.log_probs = rl::gaussian_log_prob(r.actions, mean, model.log_std);
   r.values = model.critic.forward(r.observations).row(0);
   return r;
 }

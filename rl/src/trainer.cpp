@@ -74,8 +74,6 @@ void Trainer::collect(UpdateMetrics& metrics) {
   }
   obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
   rollout_.last_values = model_.critic.forward(obs).row(0);
-  const Matrix mean = model_.actor.forward(rollout_.observations);
-  rollout_.log_probs = gaussian_log_prob(rollout_.actions, mean, model_.log_std);
   rollout_.values = model_.critic.forward(rollout_.observations).row(0);
   if (metrics.episodes > 0) {
     metrics.mean_return /= metrics.episodes;
@@ -132,7 +130,9 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
   join(batch.rewards, demo.rewards);
   join(returns, demo_returns);
   join(advantages, demo_advantages);
-  batch.log_probs.resize(0);  // the update scores every sample under the old policy
+  batch.terminated.insert(batch.terminated.end(), demo.terminated.begin(), demo.terminated.end());
+  batch.truncated.insert(batch.truncated.end(), demo.truncated.begin(), demo.truncated.end());
+  join(batch.truncation_values, demo.truncation_values);
   batch.steps = static_cast<int>(batch.observations.cols());
   batch.worlds = 1;
 }

@@ -92,7 +92,8 @@ TEST(Returns, WorldsAreIndependentInTimeMajorLayout) {
 }
 
 // A rollout drawn from the policy itself, with advantages favouring turning left.
-Rollout synthetic(ActorCritic& m, int n, std::uint64_t seed, RowVector& returns, RowVector& adv) {
+Rollout synthetic(ActorCritic& m, int n, std::uint64_t seed, RowVector& returns, RowVector& adv,
+                  RowVector* behaviour_log_probs = nullptr) {
   Rollout r;
   r.steps = n, r.worlds = 1, r.obs_dim = 8;
   Rng rng(seed, 0, 0, 0, RngStream::kPolicy);
@@ -104,7 +105,9 @@ Rollout synthetic(ActorCritic& m, int n, std::uint64_t seed, RowVector& returns,
     r.actions.data()[i] =
         mean.data()[i] + std::exp(m.log_std[i % 2]) * static_cast<float>(rng.normal());
   }
-  r.log_probs = gaussian_log_prob(r.actions, mean, m.log_std);
+  if (behaviour_log_probs != nullptr) {
+    *behaviour_log_probs = gaussian_log_prob(r.actions, mean, m.log_std);
+  }
   r.values = m.critic.forward(r.observations).row(0);
   adv = r.actions.row(1) - mean.row(1);  // reward the second action above its mean
   returns = r.observations.row(0) + adv;
@@ -129,13 +132,13 @@ TEST(PpoUpdate, ImprovesTheSurrogateAndTheValueFit) {
   spec.epochs = 20;
   spec.normalize_returns = false;
   ActorCritic m(8, 2, spec, 0.5, 3);
-  RowVector returns, adv;
-  const Rollout r = synthetic(m, 512, 7, returns, adv);
+  RowVector returns, adv, old_log_probs;
+  const Rollout r = synthetic(m, 512, 7, returns, adv, &old_log_probs);
   const double value_before = (m.critic.forward(r.observations).row(0) - returns).squaredNorm();
   const PpoStats stats = ppo_update(spec, m, r, returns, adv, 1);
   const RowVector lp = gaussian_log_prob(r.actions, m.actor.forward(r.observations), m.log_std);
   // actions with positive advantage became more likely: sum A (log pi_new - log pi_old) > 0
-  EXPECT_GT((adv.array() * (lp - r.log_probs).array()).sum(), 0.0f);
+  EXPECT_GT((adv.array() * (lp - old_log_probs).array()).sum(), 0.0f);
   const double value_after = (m.critic.forward(r.observations).row(0) - returns).squaredNorm();
   EXPECT_LT(value_after, 0.8 * value_before);
   EXPECT_GT(stats.approx_kl, 0.0);

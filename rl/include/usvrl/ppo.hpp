@@ -46,12 +46,10 @@ PpoSpec modern_profile();
 /// One rollout segment of T steps x W worlds, time-major: index t * W + w.
 struct Rollout {
   int steps = 0, worlds = 0, obs_dim = 0, action_dim = 2;
-  Matrix observations;  // (obs_dim x T*W)
-  Matrix actions;       // (action_dim x T*W) raw Gaussian samples
-  RowVector log_probs;  // (T*W) recorded under the behaviour policy; the update
-                        // re-scores samples under its starting parameters
-  RowVector values;     // (T*W) critic at the observation
-  RowVector rewards;    // (T*W)
+  Matrix observations;                              // (obs_dim x T*W)
+  Matrix actions;                                   // (action_dim x T*W) raw Gaussian samples
+  RowVector values;                                 // (T*W) critic at the observation
+  RowVector rewards;                                // (T*W)
   std::vector<std::uint8_t> terminated, truncated;  // (T*W)
   RowVector truncation_values;                      // (T*W) V(final_obs) where truncated
   RowVector last_values;  // (W) V(obs) after the last step: bootstrap at the cut
