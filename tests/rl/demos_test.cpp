@@ -43,7 +43,10 @@ std::string error_of(const std::string& path, int expected_obs_dim = 0) {
 class Demos : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "usv_demos_test";
+    // one folder per test: CTest runs the tests of this suite in parallel processes
+    dir_ = fs::temp_directory_path() /
+           (std::string("usv_demos_test_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
