@@ -3,10 +3,14 @@ add_library(usv_rl
   src/returns.cpp
   src/ppo_update.cpp
   src/trainer.cpp
+  src/checkpoint.cpp
+  src/profile_file.cpp
   src/demos.cpp
   src/expert.cpp
+  src/expert_planner.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
-                                    nlohmann_json::nlohmann_json)
+                                    nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/evaluate.cpp)

@@ -57,4 +57,20 @@ usv_add_test(environment_test SOURCES
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
-  rl/demos_test.cpp LIBS usv::rl)
+  rl/demos_test.cpp rl/checkpoint_test.cpp
+  rl/profile_file_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus)
+
+# The deployable actor, its file and its evaluation (docs/policy-format.md).
+usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)
+target_sources(environment_test PRIVATE engine/env/first_world_test.cpp)
+if(USV_BUILD_TOOLS)
+  usv_add_test(eval_cli_test SOURCES tools/usv_eval_cli_test.cpp
+               LIBS usv::rl nlohmann_json::nlohmann_json)
+  add_dependencies(eval_cli_test usv)
+endif()
+
+if(USV_BUILD_TOOLS)
+  usv_add_test(plot_test SOURCES tools/plot/ticks_test.cpp tools/plot/chart_test.cpp
+    tools/plot/curves_test.cpp tools/plot/plot_cli_test.cpp LIBS usv::plot usv::rl)
+  add_dependencies(plot_test usv)
+endif()

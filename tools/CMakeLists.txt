@@ -1,4 +1,6 @@
 # The `usv` command-line program: one subcommand per file.
+add_subdirectory(plot)
+
 add_executable(usv
   usv/main.cpp
   usv/cli_support.cpp
@@ -8,8 +10,11 @@ add_executable(usv
   usv/cmd_waves.cpp
   usv/cmd_scenario.cpp
   usv/cmd_train.cpp
+  usv/train_run.cpp
   usv/cmd_demos.cpp
+  usv/cmd_plot.cpp
 )
-target_link_libraries(usv PRIVATE usv::engine usv::rl usv_bench_support usv::build_flags CLI11::CLI11
-                                  nlohmann_json::nlohmann_json)
+target_link_libraries(usv PRIVATE usv::engine usv::rl usv::plot usv_bench_support usv::build_flags
+                                  CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_sources(usv PRIVATE usv/cmd_eval.cpp usv/cmd_policy.cpp)

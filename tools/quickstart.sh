@@ -11,6 +11,7 @@ readonly packages=(
   cmake ninja-build g++ pkg-config clang-format
   libeigen3-dev libfcl-dev libccd-dev libbox2d-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
+  libcairo2-dev fonts-dejavu-core
 )
 
 install_missing() {

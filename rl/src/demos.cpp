@@ -1,6 +1,8 @@
 // Demonstration files (docs/demos.md): JSON and the binary "USVDEMO1" form.
 #include "usvrl/demos.hpp"
 
+#include "binary_io.hpp"
+
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 
@@ -23,61 +25,10 @@ std::string outcome_name(DemoOutcome o) {
                                         : "lost";
 }
 
-std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-
-template <class T>
-void put_array(std::string& out, const std::vector<T>& values) {
-  out.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-}
-
-// Sequential reader over a byte string that names the file and the field on any shortfall.
-class Reader {
- public:
-  Reader(const std::string& bytes, std::size_t end, const std::string& source)
-      : bytes_(bytes), end_(end), source_(source) {}
-  template <class T>
-  T get(const std::string& field) {
-    T value;
-    take(&value, sizeof(T), field);
-    return value;
-  }
-  template <class T>
-  void get_array(std::vector<T>& values, std::size_t count, const std::string& field) {
-    if (count > (end_ - at_) / sizeof(T)) {
-      throw InputError(source_ + ": " + field + ": file truncated (needs " +
-                       std::to_string(count * sizeof(T)) + " more bytes at offset " +
-                       std::to_string(at_) + ")");
-    }
-    values.resize(count);
-    take(values.data(), count * sizeof(T), field);
-  }
-  std::size_t offset() const { return at_; }
-
- private:
-  void take(void* data, std::size_t size, const std::string& field) {
-    if (size > end_ - at_) {
-      throw InputError(source_ + ": " + field + ": file truncated at offset " +
-                       std::to_string(at_));
-    }
-    std::memcpy(data, bytes_.data() + at_, size);
-    at_ += size;
-  }
-  const std::string& bytes_;
-  std::size_t end_, at_ = 0;
-  const std::string& source_;
-};
+using binary::fnv1a;
+using binary::put;
+using binary::put_array;
+using binary::Reader;
 
 std::string to_binary(const DemoSet& d) {
   std::string out(kMagic, sizeof kMagic);

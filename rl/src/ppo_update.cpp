@@ -27,6 +27,7 @@ PpoSpec modern_profile() {
   s.target_kl = 0.0;
   s.bootstrap_truncation = true;
   s.bootstrap_cut = true;
+  s.normalize_observations = true;
   s.entropy_coefficient = 0.0;
   return s;
 }
@@ -41,6 +42,7 @@ ActorCritic::ActorCritic(int obs_dim, int action_dim, const PpoSpec& spec, doubl
       critic_optimiser(critic.parameters().size(),
                        AdamSpec{spec.critic_learning_rate, 0.9, 0.999, 1e-8, spec.max_grad_norm}),
       log_std_optimiser(action_dim, AdamSpec{spec.actor_learning_rate, 0.9, 0.999, 1e-8, 0.0}) {
+  obs_norm.reset(obs_dim, spec.normalize_observations);
   Rng rng(seed, 0, 0, 0, RngStream::kPolicy);
   actor.initialise([&rng] { return rng.uniform(); }, 0.01f);
   critic.initialise([&rng] { return rng.uniform(); }, 1.0f);
@@ -61,8 +63,12 @@ void shuffle(std::vector<int>& order, std::uint64_t seed, int epoch) {
 }  // namespace
 
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
-                    const RowVector& returns_in, const RowVector& advantages_in,
-                    std::uint64_t seed) {
+                    const RowVector& returns_in, const RowVector& advantages_in, std::uint64_t seed,
+                    const DemoTerm* demo_term) {
+  const DemoTerm* demo = demo_term != nullptr && demo_term->weight > 0 &&
+                                 demo_term->per_minibatch > 0 && demo_term->observations->cols() > 0
+                             ? demo_term
+                             : nullptr;  // a zero-weight term is skipped: bitwise plain PPO
   const int n = rollout.steps * rollout.worlds;
   RowVector returns = returns_in, advantages = advantages_in;
   if (spec.normalize_returns) {
@@ -91,12 +97,17 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   Matrix obs_mb, act_mb, dmean, dvalue;
+  Matrix actor_obs, actor_act;  // the minibatch followed by its demo samples (bc mode)
+  const int demo_n = demo ? static_cast<int>(demo->observations->cols()) : 0;
+  std::vector<int> demo_order(demo_n);
+  const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
   RowVector old_lp_mb, adv_mb, ret_mb;
   PpoStats stats;
   const float clip = static_cast<float>(spec.clip);
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
     if (spec.minibatches > 1) shuffle(order, seed, epoch);
-    double kl_sum = 0, clip_sum = 0, policy_sum = 0, value_sum = 0;
+    if (demo) shuffle(demo_order, demo_seed, epoch);
+    double kl_sum = 0, clip_sum = 0, policy_sum = 0, value_sum = 0, demo_sum = 0;
     for (int b = 0; b < spec.minibatches; ++b) {
       const std::vector<int> index(order.begin() + b * batch, order.begin() + (b + 1) * batch);
       const bool full = spec.minibatches == 1;
@@ -118,13 +129,31 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
         adv = (adv.array() - mean) / (std + 1e-8f);
       }
 
-      double policy_loss = 0, kl = 0, clipped = 0, value_error = 0;
+      double policy_loss = 0, kl = 0, clipped = 0, value_error = 0, demo_nll = 0;
       const auto update_policy = [&] {
+        // bc mode: the demo samples ride along in the same forward and backward pass
+        const Matrix* actor_in = &obs;
+        const Matrix* actor_target = &act;
+        int nd = 0;
+        if (demo) {
+          nd = demo->per_minibatch;
+          actor_obs.resize(obs.rows(), batch + nd);
+          actor_act.resize(act.rows(), batch + nd);
+          actor_obs.leftCols(batch) = obs;
+          actor_act.leftCols(batch) = act;
+          for (int j = 0; j < nd; ++j) {
+            const int k = demo_order[(static_cast<long long>(b) * nd + j) % demo_n];
+            actor_obs.col(batch + j) = demo->observations->col(k);
+            actor_act.col(batch + j) = demo->actions->col(k);
+          }
+          actor_in = &actor_obs;
+          actor_target = &actor_act;
+        }
         // policy: d(-min(r A, clip(r) A))/d log_prob = -r A where the unclipped term is the min
-        const Matrix mean = m.actor.forward(obs);
-        const RowVector lp = gaussian_log_prob(act, mean, m.log_std);
-        const RowVector ratio = (lp - old_lp).array().exp();
-        RowVector dlp(batch);
+        const Matrix mean = m.actor.forward(*actor_in);
+        const RowVector lp = gaussian_log_prob(*actor_target, mean, m.log_std);
+        const RowVector ratio = (lp.leftCols(batch) - old_lp).array().exp();
+        RowVector dlp(batch + nd);
         for (int i = 0; i < batch; ++i) {
           const float r = ratio[i], a = adv[i];
           const float unclipped = r * a, limited = std::clamp(r, 1 - clip, 1 + clip) * a;
@@ -137,14 +166,26 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
                 std::max(stats.first_epoch_max_ratio_error, static_cast<double>(std::fabs(r - 1)));
           }
         }
-        dmean = gaussian_log_prob_grad_mean(act, mean, m.log_std).array().rowwise() * dlp.array();
+        if (demo) {
+          // -lambda_k * mean(max(log pi, -max_nlogp)): no gradient where the clamp holds
+          const float floor = static_cast<float>(-demo->max_nlogp);
+          const float w = static_cast<float>(demo->weight) / nd;
+          for (int j = 0; j < nd; ++j) {
+            const float l = lp[batch + j];
+            demo_nll -= std::max(l, floor);
+            dlp[batch + j] = l > floor ? -w : 0.0f;
+          }
+        }
+        dmean = gaussian_log_prob_grad_mean(*actor_target, mean, m.log_std).array().rowwise() *
+                dlp.array();
         m.actor.zero_gradients();
         m.actor.backward(dmean);
         m.actor_optimiser.step(m.actor.parameters(), m.actor.gradients());
         if (m.learn_log_std) {
           // entropy bonus: d(-c H)/d log_std = -c per dimension
           Vector grad =
-              (gaussian_log_prob_grad_log_std(act, mean, m.log_std).array().rowwise() * dlp.array())
+              (gaussian_log_prob_grad_log_std(*actor_target, mean, m.log_std).array().rowwise() *
+               dlp.array())
                   .rowwise()
                   .sum();
           grad.array() -= static_cast<float>(spec.entropy_coefficient);
@@ -176,11 +217,13 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
       value_sum += value_error / batch;
       kl_sum += kl / batch;
       clip_sum += clipped / batch;
+      if (demo) demo_sum += demo_nll / demo->per_minibatch;
     }
     stats.policy_loss = policy_sum / spec.minibatches;
     stats.value_loss = value_sum / spec.minibatches;
     stats.approx_kl = kl_sum / spec.minibatches;
     stats.clip_fraction = clip_sum / spec.minibatches;
+    stats.demo_loss = demo_sum / spec.minibatches;
     stats.epochs_run = epoch + 1;
     if (spec.target_kl > 0 && stats.approx_kl > spec.target_kl) break;
   }

@@ -3,6 +3,7 @@
 
 #include "usvrl/gaussian.hpp"
 
+#include "usv/error.hpp"
 #include "usv/rng.hpp"
 
 #include <chrono>
@@ -10,6 +11,18 @@
 #include <sstream>
 
 namespace usv::rl {
+
+namespace {
+
+// Worlds of phase p restarted at update k draw their episodes from seed + 2^40 p + 2^20 k, so a
+// fresh run's first phase keeps the plain seed, and a resumed or later phase gets episodes of its
+// own.
+std::uint64_t world_seed(std::uint64_t seed, int phase, int update) {
+  return seed + (static_cast<std::uint64_t>(phase) << 40) +
+         (static_cast<std::uint64_t>(update) << 20);
+}
+
+}  // namespace
 
 Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
     : spec_(spec),
@@ -28,6 +41,72 @@ Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
   rollout_.truncated.resize(n);
   rollout_.truncation_values = RowVector::Zero(n);
   rollout_.last_values.resize(spec.worlds);
+  attach_demos(spec.demos);
+}
+
+void Trainer::restart_worlds(const ScenarioSpec& scenario) {
+  BatchEnv env(scenario,
+               EnvConfig{spec_.worlds, spec_.threads, world_seed(spec_.seed, phase_, updates_),
+                         LidarBackend::kVectorized});
+  if (env.obs_dim() != rollout_.obs_dim) {
+    throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
+                     " differs from the policy's " + std::to_string(rollout_.obs_dim));
+  }
+  env_ = std::move(env);
+}
+
+void Trainer::begin_phase(int phase, const ScenarioSpec& scenario, const DemoSet* demos,
+                          long long total_steps) {
+  const bool continuing = resumed_ && phase == phase_;
+  const int kept_updates = phase_updates_;
+  const std::size_t kept_cursor = next_demo_;
+  phase_ = phase;
+  restart_worlds(scenario);
+  attach_demos(demos);
+  if (continuing) {
+    phase_updates_ = kept_updates;
+    next_demo_ = kept_cursor;
+  }
+  resumed_ = false;
+  spec_.total_steps = total_steps;
+}
+
+void Trainer::attach_demos(const DemoSet* demos) {
+  demos_ =
+      demos != nullptr && spec_.demo_fraction > 0 && !demos->episodes.empty() ? demos : nullptr;
+  phase_updates_ = 0;
+  next_demo_ = 0;
+  if (demos_ == nullptr) return;
+  if (demos_->obs_dim != rollout_.obs_dim) {
+    throw InputError("demonstrations of " + demos_->scenario + ": observation size " +
+                     std::to_string(demos_->obs_dim) + " differs from the policy's " +
+                     std::to_string(rollout_.obs_dim));
+  }
+  const auto n = static_cast<Eigen::Index>(demos_->transitions());
+  demo_observations_raw_.resize(rollout_.obs_dim, n);
+  demo_actions_.resize(2, n);
+  Eigen::Index at = 0;
+  for (const DemoEpisode& e : demos_->episodes) {
+    demo_observations_raw_.middleCols(at, e.steps()) =
+        Eigen::Map<const Matrix>(e.observations.data(), rollout_.obs_dim, e.steps());
+    demo_actions_.middleCols(at, e.steps()) =
+        Eigen::Map<const Matrix>(e.actions.data(), 2, e.steps());
+    at += e.steps();
+  }
+}
+
+DemoTerm Trainer::bc_term() {
+  demo_observations_ = demo_observations_raw_;
+  model_.obs_norm.apply(demo_observations_);
+  DemoTerm term;
+  term.observations = &demo_observations_;
+  term.actions = &demo_actions_;
+  term.weight = spec_.bc_weight * std::pow(spec_.bc_decay, phase_updates_);
+  const double on_policy =
+      static_cast<double>(rollout_.steps) * rollout_.worlds / spec_.ppo.minibatches;
+  term.per_minibatch =
+      static_cast<int>(std::llround(spec_.demo_fraction / (1.0 - spec_.demo_fraction) * on_policy));
+  return term;
 }
 
 void Trainer::collect(UpdateMetrics& metrics) {
@@ -36,6 +115,8 @@ void Trainer::collect(UpdateMetrics& metrics) {
   Matrix obs(D, W), final_obs(D, W);
   for (int t = 0; t < spec_.rollout_steps; ++t) {
     obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+    model_.obs_norm.update(obs);
+    model_.obs_norm.apply(obs);
     rollout_.observations.middleCols(t * W, W) = obs;
     const Matrix mean = model_.actor.forward(obs);
     for (int w = 0; w < W; ++w) {
@@ -68,11 +149,13 @@ void Trainer::collect(UpdateMetrics& metrics) {
     }
     if (any_truncated && spec_.ppo.bootstrap_truncation) {
       final_obs = Eigen::Map<const Matrix>(env_.final_observations(), D, W);
+      model_.obs_norm.apply(final_obs);
       const Matrix v = model_.critic.forward(final_obs);
       for (int w = 0; w < W; ++w) rollout_.truncation_values[t * W + w] = v(0, w);
     }
   }
   obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+  model_.obs_norm.apply(obs);
   rollout_.last_values = model_.critic.forward(obs).row(0);
   rollout_.values = model_.critic.forward(rollout_.observations).row(0);
   if (metrics.episodes > 0) {
@@ -85,7 +168,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
 }
 
 void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages) {
-  const DemoSet& set = *spec_.demos;
+  const DemoSet& set = *demos_;
   const long long on_policy = static_cast<long long>(rollout_.steps) * rollout_.worlds;
   const long long wanted =
       std::llround(spec_.demo_fraction / (1.0 - spec_.demo_fraction) * on_policy);
@@ -105,6 +188,7 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
   const int n = static_cast<int>(rew.size());
   demo.steps = n;
   demo.observations = Eigen::Map<const Matrix>(obs.data(), set.obs_dim, n);
+  model_.obs_norm.apply(demo.observations);
   demo.actions = Eigen::Map<const Matrix>(act.data(), 2, n);
   demo.rewards = Eigen::Map<const RowVector>(rew.data(), n);
   demo.terminated = done;
@@ -139,34 +223,47 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
 
 void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
   const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return wall_offset_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   RowVector returns, advantages;
   while (steps_ < spec_.total_steps) {
     UpdateMetrics metrics;
+    metrics.phase = phase_;
     collect(metrics);
     steps_ += static_cast<long long>(spec_.worlds) * spec_.rollout_steps;
     compute_returns(spec_.ppo, rollout_, returns, advantages);
     const std::uint64_t update_seed =
         spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_);
-    if (spec_.demos != nullptr && spec_.demo_fraction > 0) {
+    if (demos_ != nullptr && spec_.demo_mode == DemoMode::kPaper) {
       Rollout batch;
       mix_demos(batch, returns, advantages);
       metrics.ppo = ppo_update(spec_.ppo, model_, batch, returns, advantages, update_seed);
+    } else if (demos_ != nullptr) {
+      const DemoTerm term = bc_term();
+      metrics.demo_weight = term.weight;
+      metrics.ppo =
+          ppo_update(spec_.ppo, model_, rollout_, returns, advantages, update_seed, &term);
     } else {
       metrics.ppo = ppo_update(spec_.ppo, model_, rollout_, returns, advantages, update_seed);
     }
     ++updates_;
+    ++phase_updates_;
     metrics.env_steps = steps_;
-    metrics.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    metrics.wall_seconds = elapsed();
     metrics.steps_per_second = steps_ / metrics.wall_seconds;
     on_update(metrics);
   }
+  wall_offset_ = elapsed();
 }
 
 std::string metrics_header() {
   std::string h = "env_steps,wall_s,episodes,mean_return,success_rate,collision_rate,lost_rate";
   for (const char* name : kRewardTermNames) h += std::string(",term_") + name;
-  return h + ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s";
+  return h +
+         ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s,phase,demo_loss,"
+         "demo_weight";
 }
 
 std::string metrics_row(const UpdateMetrics& m) {
@@ -175,7 +272,8 @@ std::string metrics_row(const UpdateMetrics& m) {
       << m.success_rate << "," << m.collision_rate << "," << m.lost_rate;
   for (const double term : m.terms) out << "," << term;
   out << "," << m.ppo.policy_loss << "," << m.ppo.value_loss << "," << m.ppo.approx_kl << ","
-      << m.ppo.clip_fraction << "," << m.ppo.entropy << "," << m.steps_per_second;
+      << m.ppo.clip_fraction << "," << m.ppo.entropy << "," << m.steps_per_second << "," << m.phase
+      << "," << m.ppo.demo_loss << "," << m.demo_weight;
   return out.str();
 }
 

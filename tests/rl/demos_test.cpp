@@ -1,6 +1,6 @@
 // Tests rl/src/demos.cpp and rl/src/expert.cpp: both file forms round-trip, every kind of bad file
 // is refused with its file and field, writes are atomic, and the expert stores complete
-// successful episodes only.
+// successful episodes only and reaches the goal in nearly every episode.
 #include "usvrl/demos.hpp"
 
 #include "usv/error.hpp"
@@ -141,6 +141,22 @@ TEST_F(Demos, ExpertStoresCompleteSuccessfulEpisodes) {
   }
   save_demos(d, path("expert.usvdemo"));
   EXPECT_EQ(load_demos(path("expert.usvdemo"), 94).transitions(), d.transitions());
+}
+
+// The expert stands in for the human operator: its demonstrations are only as good as it is.
+// Measured at seed 7 over 100 episodes: 100 successes in phase 1 and in phase 2.
+TEST(Expert, ReachesTheGoalInNearlyEveryEpisode) {
+  for (const char* name : {"phase1", "phase2"}) {
+    const ScenarioSpec s = load_scenario_file(resolve_scenario_path(name));
+    ExpertStats stats;
+    const DemoSet d = generate_expert_demos(s, 100, 7, false, 16, &stats);
+    ASSERT_EQ(d.episodes.size(), 100u);
+    EXPECT_GE(stats.episodes, 100) << name;
+    EXPECT_EQ(stats.successes + stats.collisions + stats.lost, stats.episodes) << name;
+    EXPECT_GE(stats.success_rate(), 0.93)
+        << name << ": " << stats.successes << " of " << stats.episodes << ", " << stats.collisions
+        << " collisions, " << stats.lost << " lost";
+  }
 }
 
 }  // namespace

@@ -171,3 +171,59 @@ TEST(PpoUpdate, FlopCountOfThePaperUpdate) {
 
 }  // namespace
 }  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+// Demo samples far from the policy's mean: the bc term must pull the mean towards them.
+struct DemoBatch {
+  Matrix observations, actions;
+};
+
+DemoBatch demo_batch(int n, std::uint64_t seed) {
+  DemoBatch d{Matrix(8, n), Matrix(2, n)};
+  Rng rng(seed, 1, 0, 0, RngStream::kPolicy);
+  for (int i = 0; i < 8 * n; ++i) d.observations.data()[i] = static_cast<float>(rng.uniform(-1, 1));
+  d.actions.row(0).setConstant(0.8f);  // full push, straight: what the expert does
+  d.actions.row(1).setConstant(-0.3f);
+  return d;
+}
+
+TEST(PpoUpdate, BehaviourCloningTermPullsThePolicyTowardsTheDemonstrations) {
+  PpoSpec spec = modern_profile();
+  spec.epochs = 4;
+  spec.minibatches = 4;
+  ActorCritic m(8, 2, spec, 0.5, 3);
+  RowVector returns, adv;
+  const Rollout r = synthetic(m, 256, 9, returns, adv);
+  const DemoBatch d = demo_batch(128, 4);
+  const auto distance = [&] { return (m.actor.forward(d.observations) - d.actions).squaredNorm(); };
+  const double before = distance();
+  DemoTerm term{&d.observations, &d.actions, 1.0, 5.0, 16};
+  const PpoStats stats = ppo_update(spec, m, r, returns, adv, 1, &term);
+  EXPECT_LT(distance(), 0.5 * before);
+  EXPECT_GT(stats.demo_loss, 0.0);  // -log pi of actions away from the mean at std 0.5
+  EXPECT_EQ(stats.first_epoch_max_ratio_error, 0.0);  // the surrogate still sees only rollouts
+}
+
+TEST(PpoUpdate, ZeroWeightBehaviourCloningIsBitwisePlainPpo) {
+  const auto run = [](const DemoTerm* term) {
+    PpoSpec spec = modern_profile();
+    spec.epochs = 2;
+    spec.minibatches = 4;
+    ActorCritic m(8, 2, spec, 0.5, 3);
+    RowVector returns, adv;
+    const Rollout r = synthetic(m, 256, 9, returns, adv);
+    ppo_update(spec, m, r, returns, adv, 1, term);
+    return m.actor.parameters();
+  };
+  const DemoBatch d = demo_batch(64, 4);
+  const DemoTerm zero{&d.observations, &d.actions, 0.0, 5.0, 16};
+  const DemoTerm some{&d.observations, &d.actions, 0.1, 5.0, 16};
+  const Vector plain = run(nullptr), weightless = run(&zero), cloned = run(&some);
+  EXPECT_EQ(std::memcmp(plain.data(), weightless.data(), sizeof(float) * plain.size()), 0);
+  EXPECT_NE(std::memcmp(plain.data(), cloned.data(), sizeof(float) * plain.size()), 0);
+}
+
+}  // namespace
+}  // namespace usv::rl

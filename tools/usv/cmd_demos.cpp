@@ -37,9 +37,13 @@ void add_demos_command(CLI::App& app) {
   generate->add_option("--out", options->out, "file to write")->required();
   generate->callback([options] {
     const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    rl::ExpertStats stats;
     const rl::DemoSet set = rl::generate_expert_demos(scenario, options->episodes, options->seed,
-                                                      !options->all_outcomes);
+                                                      !options->all_outcomes, 16, &stats);
     rl::save_demos(set, options->out);
+    std::printf("expert: %d of %d episodes successful (%.1f %%), %d collisions, %d lost\n",
+                stats.successes, stats.episodes, 100 * stats.success_rate(), stats.collisions,
+                stats.lost);
     std::printf("wrote %s: %zu episodes, %lld transitions of %s (obs_dim %d)\n",
                 options->out.c_str(), set.episodes.size(), set.transitions(), set.scenario.c_str(),
                 set.obs_dim);

@@ -1,18 +1,14 @@
-// usv train: on-policy training on a scenario (first version: PPO, metrics.csv).
+// usv train: PPO or demonstration-enhanced PPO on a scenario or the paper's curriculum.
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "usvrl/demos.hpp"
-#include "usvrl/trainer.hpp"
+#include "train_run.hpp"
+#include "usvrl/profile_file.hpp"
 
-#include "usv/env.hpp"
 #include "usv/error.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <memory>
 #include <string>
 
 namespace usv::cli {
@@ -20,91 +16,117 @@ namespace usv::cli {
 void add_train_command(CLI::App& app) {
   struct Options {
     std::string scenario = "phase1";
-    std::string algo = "ppo";
+    std::string curriculum;
+    std::string algo;
     std::string profile = "modern";
+    std::string demo_mode = "bc";
     long long steps = 100000;
     std::uint64_t seed = 1;
     int worlds = 30;
     int threads = 2;
     std::string out;
-    std::string demos;
+    std::vector<std::string> demos;
     double demo_fraction = 0.25;
+    double bc_weight = 1.0;
+    double bc_decay = 0.95;
+    int demo_episodes = 50;
+    int checkpoint_every = 5;
+    bool resume = false;
     bool quiet = false;
   };
-  auto options = std::make_shared<Options>();
+  auto o = std::make_shared<Options>();
   CLI::App* train = app.add_subcommand(
       "train",
-      "train a policy on a scenario; writes DIR/metrics.csv, one row per update "
-      "(demonstrations, checkpoints and the curriculum are not in this version)");
-  train->add_option("--scenario", options->scenario, "scenario name or file")
+      "train a policy on a scenario or the paper's curriculum; writes DIR/metrics.csv (a row "
+      "per update) and DIR/checkpoint.usvckpt (resumable with --resume)");
+  train->add_option("--scenario", o->scenario, "scenario name or file (without --curriculum)")
       ->capture_default_str();
-  train->add_option("--algo", options->algo, "algorithm")
-      ->check(CLI::IsMember({"ppo", "ppo-demo"}))
+  train
+      ->add_option("--curriculum", o->curriculum,
+                   "paper: phase 1 for 100,000 steps, then phase 2 for 200,000 (Sec. 4.2); "
+                   "defaults to --algo ppo-demo")
+      ->check(CLI::IsMember({"paper"}));
+  train->add_option("--algo", o->algo, "ppo or ppo-demo (default ppo; ppo-demo with --curriculum)")
+      ->check(CLI::IsMember({"ppo", "ppo-demo"}));
+  train
+      ->add_option("--profile", o->profile,
+                   "PPO profile: paper (Table 3), modern, or a profile file (scenarios/ppo/)")
       ->capture_default_str();
-  train->add_option("--profile", options->profile, "PPO profile: paper (Table 3) or modern")
-      ->check(CLI::IsMember({"paper", "modern"}))
+  train
+      ->add_option("--demo-mode", o->demo_mode,
+                   "paper: demos are surrogate samples scored under the old policy (Sec. 3.2); "
+                   "bc: a separate behaviour-cloning term with a decaying weight (DAPG)")
+      ->check(CLI::IsMember({"paper", "bc"}))
       ->capture_default_str();
-  train->add_option("--steps", options->steps, "environment steps")
+  train->add_option("--steps", o->steps, "environment steps (without --curriculum)")
       ->check(CLI::Range(1LL, 1000000000LL))
       ->capture_default_str();
-  train->add_option("--seed", options->seed, "seed")->capture_default_str();
-  train->add_option("--worlds", options->worlds, "lockstep worlds (samples per update = 3000)")
+  train->add_option("--seed", o->seed, "seed")->capture_default_str();
+  train->add_option("--worlds", o->worlds, "lockstep worlds (samples per update = 3000)")
       ->check(CLI::Range(1, 3000))
       ->capture_default_str();
-  train->add_option("--threads", options->threads, "threads")
+  train->add_option("--threads", o->threads, "threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  train->add_option("--demos", options->demos, "demonstration file (ppo-demo; docs/demos.md)");
+  train->add_option("--demos", o->demos,
+                    "demonstration file, one per phase (ppo-demo; default: the scripted "
+                    "expert's episodes, generated into DIR)");
   train
-      ->add_option("--demo-fraction", options->demo_fraction,
-                   "share of every batch taken from the demonstrations (ppo-demo)")
+      ->add_option("--demo-fraction", o->demo_fraction,
+                   "share of every batch taken from the demonstrations (rho)")
       ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
-  train->add_option("--out", options->out, "output folder")->required();
-  train->add_flag("--quiet", options->quiet, "no progress line (also when CI is set)");
-  train->callback([options] {
-    const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
-    rl::TrainSpec spec;
-    spec.ppo = options->profile == "paper" ? rl::paper_profile() : rl::modern_profile();
-    if (options->profile == "paper") {
-      // PPO-PyTorch keeps the policy's standard deviation fixed; Table 3's expl_noise is its
-      // variance
-      spec.learn_std = false;
-      spec.initial_std = std::sqrt(0.1);
-    }
-    spec.worlds = options->worlds;
-    spec.rollout_steps = std::max(1, 3000 / options->worlds);
-    spec.total_steps = options->steps;
-    spec.seed = options->seed;
-    spec.threads = options->threads;
-    std::error_code error;
-    std::filesystem::create_directories(options->out, error);
-    if (error) throw InputError(options->out + ": cannot create the output folder");
-    const std::string path = (std::filesystem::path(options->out) / "metrics.csv").string();
-    std::ofstream csv(path);
-    if (!csv) throw InputError(path + ": cannot open for writing");
-    csv << rl::metrics_header() << "\n";
-    const bool quiet = options->quiet || std::getenv("CI") != nullptr;
-    rl::DemoSet demos;
-    if (options->algo == "ppo-demo") {
-      if (options->demos.empty()) throw InputError("train: --algo ppo-demo needs --demos FILE");
-      const BatchEnv probe(scenario, EnvConfig{});
-      demos = rl::load_demos(options->demos, probe.obs_dim());
-      spec.demos = &demos;
-      spec.demo_fraction = options->demo_fraction;
-    }
-    rl::Trainer trainer(scenario, spec);
-    trainer.run([&](const rl::UpdateMetrics& m) {
-      csv << rl::metrics_row(m) << "\n" << std::flush;
-      if (!quiet) {
-        const double eta = (options->steps - m.env_steps) / m.steps_per_second;
-        std::printf("\r%9lld steps  %7.0f steps/s  return %8.2f  success %4.0f %%  ETA %5.0f s",
-                    m.env_steps, m.steps_per_second, m.mean_return, 100 * m.success_rate, eta);
-        std::fflush(stdout);
+  train->add_option("--bc-weight", o->bc_weight, "bc mode: lambda_0")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  train->add_option("--bc-decay", o->bc_decay, "bc mode: lambda_1, per update")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  train->add_option("--demo-episodes", o->demo_episodes, "expert episodes generated per phase")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  train->add_option("--checkpoint-every", o->checkpoint_every, "updates between checkpoints")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  train->add_option("--out", o->out, "output folder")->required();
+  train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
+  train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
+  train->callback([o] {
+    TrainRunOptions run;
+    run.algo = !o->algo.empty() ? o->algo : o->curriculum.empty() ? "ppo" : "ppo-demo";
+    run.phases = o->curriculum == "paper"
+                     ? paper_curriculum()
+                     : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, ""}};
+    if (!o->demos.empty()) {
+      if (run.algo != "ppo-demo") throw InputError("train: --demos needs --algo ppo-demo");
+      if (o->demos.size() != run.phases.size()) {
+        throw InputError("train: --demos: " + std::to_string(o->demos.size()) + " files for " +
+                         std::to_string(run.phases.size()) + " phases");
       }
-    });
-    if (!quiet) std::printf("\n");
-    std::printf("wrote %s\n", path.c_str());
+      for (std::size_t i = 0; i < o->demos.size(); ++i) run.phases[i].demo_file = o->demos[i];
+    }
+    rl::TrainSpec& spec = run.spec;
+    const rl::LearnerProfile profile = rl::load_profile_file(rl::resolve_profile_path(o->profile));
+    spec.ppo = profile.ppo;
+    spec.initial_std = profile.initial_std;
+    spec.learn_std = profile.learn_std;
+    spec.worlds = o->worlds;
+    spec.rollout_steps = std::max(1, 3000 / o->worlds);
+    spec.seed = o->seed;
+    spec.threads = o->threads;
+    if (run.algo == "ppo-demo") {
+      spec.demo_fraction = o->demo_fraction;
+      spec.demo_mode = o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper;
+      spec.bc_weight = o->bc_weight;
+      spec.bc_decay = o->bc_decay;
+    }
+    run.profile = o->profile;
+    run.out = o->out;
+    run.demo_episodes = o->demo_episodes;
+    run.checkpoint_every = o->checkpoint_every;
+    run.resume = o->resume;
+    run.quiet = o->quiet;
+    run_training(run);
   });
 }
 

@@ -12,5 +12,8 @@ void add_waves_command(CLI::App& app);
 void add_scenario_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_demos_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
+void add_policy_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 }  // namespace usv::cli

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   usv::cli::add_scenario_command(app);
   usv::cli::add_train_command(app);
   usv::cli::add_demos_command(app);
+  usv::cli::add_eval_command(app);
+  usv::cli::add_policy_command(app);
+  usv::cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

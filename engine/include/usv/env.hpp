@@ -24,6 +24,9 @@ struct EnvConfig {
   int num_threads = 1;
   std::uint64_t seed = 0;
   LidarBackend lidar = LidarBackend::kVectorized;
+  /// Global index of world 0 in every RNG key, so a large batch split into chunks of worlds
+  /// draws the same episodes as one batch (world w of this env is world first_world + w).
+  std::uint32_t first_world = 0;
 };
 
 enum class Outcome : std::uint8_t { kNone = 0, kSuccess = 1, kCollision = 2, kLost = 3 };

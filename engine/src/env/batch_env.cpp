@@ -82,9 +82,9 @@ struct BatchEnv::Impl {
 void BatchEnv::Impl::begin_episode(int w) {
   const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
   const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
-  const detail::EpisodeStart e =
-      detail::sample_episode(reset_context(), config.seed, static_cast<std::uint32_t>(w), episode,
-                             obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
+  const detail::EpisodeStart e = detail::sample_episode(
+      reset_context(), config.seed, config.first_world + static_cast<std::uint32_t>(w), episode,
+      obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
   std::fill_n(obstacle_vx.data() + o, num_obstacles, 0.0f);
   std::fill_n(obstacle_vy.data() + o, num_obstacles, 0.0f);
   WorldStart start;
@@ -113,7 +113,7 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
   // Noise changes what the policy observes only: returns are perturbed before pooling, beams
   // without a return stay at max range (there is no point to perturb).
   if (lidar.noise_sigma > 0) {
-    Rng rng(config.seed, static_cast<std::uint32_t>(w), state.world_episode[w],
+    Rng rng(config.seed, config.first_world + static_cast<std::uint32_t>(w), state.world_episode[w],
             static_cast<std::uint32_t>(steps[w]), RngStream::kSensorNoise);
     detail::add_noise(lidar, s.scan, [&rng] { return rng.normal(); });
     detail::pool_sectors(lidar, s.scan, s.scan.noisy.data(), s.noisy_features.data());
@@ -232,6 +232,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   const auto n = static_cast<std::size_t>(config.num_worlds);
   const auto no = n * m.num_obstacles;
   m.state = make_state(config.num_worlds, config.seed);
+  m.state.first_world = config.first_world;
   m.obs.assign(n * m.obs_dim, 0.0f);
   m.final_obs.assign(n * m.obs_dim, 0.0f);
   m.reward.assign(n, 0.0f);

@@ -1,8 +1,7 @@
 // Vessel parameter files: docs/vessel-format.md. Keys carry their unit in the name.
-#include "util/toml_fields.hpp"
-
 #include "usv/error.hpp"
 #include "usv/real.hpp"
+#include "usv/toml_fields.hpp"
 #include "usv/vessel.hpp"
 
 #include <cmath>
@@ -15,7 +14,7 @@ namespace {
 constexpr double kDegree = kPi / 180.0;
 constexpr double kHuge = 1e9;
 
-void read_hull(detail::TomlFields t, HullSpec& h) {
+void read_hull(TomlFields t, HullSpec& h) {
   h.length = t.number("length_m", 0.05, 1000.0);
   h.beam = t.number("beam_m", 0.01, 1000.0);
   h.height = t.number("height_m", 0.01, 1000.0);
@@ -32,7 +31,7 @@ void read_hull(detail::TomlFields t, HullSpec& h) {
   t.finish();
 }
 
-void read_damping(detail::TomlFields t, DampingSpec& d) {
+void read_damping(TomlFields t, DampingSpec& d) {
   d.surge_linear = t.number("surge_linear_Ns_per_m", 0.0, kHuge);
   d.surge_quadratic = t.number("surge_quadratic_Ns2_per_m2", 0.0, kHuge);
   d.surge_tail_speed = t.number("surge_tail_speed_mps", 0.0, 10.0);
@@ -47,7 +46,7 @@ void read_damping(detail::TomlFields t, DampingSpec& d) {
   t.finish();
 }
 
-void read_jets(detail::TomlFields t, JetSpec& j) {
+void read_jets(TomlFields t, JetSpec& j) {
   j.x = t.number("x_m", -1000.0, 1000.0);
   j.y = t.number("y_m", 0.0, 1000.0);
   j.max_thrust = t.number("max_thrust_N", 1e-6, kHuge);
@@ -57,7 +56,7 @@ void read_jets(detail::TomlFields t, JetSpec& j) {
   t.finish();
 }
 
-void read_windage(detail::TomlFields t, WindageSpec& w) {
+void read_windage(TomlFields t, WindageSpec& w) {
   w.frontal_area = t.number("frontal_area_m2", 0.0, kHuge);
   w.lateral_area = t.number("lateral_area_m2", 0.0, kHuge);
   w.drag_coefficient = t.number("drag_coefficient", 0.0, 10.0);
@@ -67,11 +66,11 @@ void read_windage(detail::TomlFields t, WindageSpec& w) {
 }  // namespace
 
 VesselSpec parse_vessel(const std::string& text, const std::string& source_name) {
-  const toml::table root = detail::parse_toml(text, source_name);
-  detail::TomlFields top(root, source_name, "");
+  const toml::table root = parse_toml(text, source_name);
+  TomlFields top(root, source_name, "");
   VesselSpec spec;
   {
-    detail::TomlFields vessel = top.table("vessel");
+    TomlFields vessel = top.table("vessel");
     spec.name = vessel.string("name");
     spec.provenance = vessel.string_or("provenance", "");
     vessel.finish();
@@ -81,7 +80,7 @@ VesselSpec parse_vessel(const std::string& text, const std::string& source_name)
   read_jets(top.table("jets"), spec.jets);
   read_windage(top.table("windage"), spec.windage);
   if (top.has("trials")) {
-    detail::TomlFields trials = top.table("trials");
+    TomlFields trials = top.table("trials");
     spec.trial_approach_speeds = trials.number_list("turning_approach_speeds_mps", 0.01, 20.0);
     trials.finish();
   }
@@ -93,7 +92,7 @@ VesselSpec parse_vessel(const std::string& text, const std::string& source_name)
 }
 
 VesselSpec load_vessel_file(const std::string& path) {
-  return parse_vessel(detail::read_text_file(path), path);
+  return parse_vessel(read_text_file(path), path);
 }
 
 void validate_vessel(const VesselSpec& spec, const std::string& source_name) {
@@ -159,7 +158,7 @@ std::string format_vessel(const VesselSpec& spec) {
 
 void write_vessel_file(const VesselSpec& spec, const std::string& path) {
   validate_vessel(spec, path);
-  detail::write_text_file_atomic(path, format_vessel(spec));
+  write_text_file_atomic(path, format_vessel(spec));
 }
 
 }  // namespace usv

@@ -1,9 +1,8 @@
 // Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
 // are refused, and the combination is checked (start clear of obstacles, goal ranges).
-#include "util/toml_fields.hpp"
-
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
+#include "usv/toml_fields.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -14,7 +13,7 @@ namespace {
 constexpr double kDegree = kPi / 180.0;
 constexpr double kFar = 1e5;  // [m] coordinate bound
 
-void read_water(detail::TomlFields t, WaterSpec& water) {
+void read_water(TomlFields t, WaterSpec& water) {
   const std::string level = t.string_or("level", "calm");
   try {
     water.waves = wave_level(parse_wave_level(level));
@@ -39,7 +38,7 @@ void read_water(detail::TomlFields t, WaterSpec& water) {
   t.finish();
 }
 
-ObstacleSpec read_obstacle(detail::TomlFields t, ObstacleKind kind) {
+ObstacleSpec read_obstacle(TomlFields t, ObstacleKind kind) {
   ObstacleSpec o;
   o.kind = kind;
   o.x = t.number("x_m", -kFar, kFar);
@@ -57,7 +56,7 @@ ObstacleSpec read_obstacle(detail::TomlFields t, ObstacleKind kind) {
   return o;
 }
 
-void read_lidar(detail::TomlFields t, LidarSpec& l) {
+void read_lidar(TomlFields t, LidarSpec& l) {
   l.ring_elevations = t.number_list("rings_deg", -60.0, 60.0);
   for (double& e : l.ring_elevations) e *= kDegree;
   if (l.ring_elevations.size() > 16) t.fail("rings_deg", "at most 16 rings");
@@ -76,7 +75,7 @@ void read_lidar(detail::TomlFields t, LidarSpec& l) {
   t.finish();
 }
 
-void read_reward(detail::TomlFields t, RewardSpec& r) {
+void read_reward(TomlFields t, RewardSpec& r) {
   r.goal_radius = t.number_or("goal_radius_m", r.goal_radius, 0.05, 100.0);
   r.goal_reward = t.number_or("goal_reward", r.goal_reward, -1e6, 1e6);
   r.collision_range = t.number_or("collision_range_m", r.collision_range, 0.0, 100.0);
@@ -91,7 +90,7 @@ void read_reward(detail::TomlFields t, RewardSpec& r) {
   t.finish();
 }
 
-void read_episode(detail::TomlFields t, EpisodeSpec& e) {
+void read_episode(TomlFields t, EpisodeSpec& e) {
   e.max_steps = static_cast<int>(t.integer_or("max_steps", e.max_steps, 1, 1000000));
   const std::string collision = t.string_or("collision", "hull_or_lidar");
   if (collision == "hull") {
@@ -138,12 +137,12 @@ double footprint_distance(const ObstacleSpec& o, double x, double y) {
 
 ScenarioSpec parse_scenario(const std::string& text, const std::string& source_name,
                             const std::string& base_dir) {
-  const toml::table root = detail::parse_toml(text, source_name);
-  detail::TomlFields top(root, source_name, "");
+  const toml::table root = parse_toml(text, source_name);
+  TomlFields top(root, source_name, "");
   ScenarioSpec s;
   s.source = source_name;
   {
-    detail::TomlFields t = top.table("scenario");
+    TomlFields t = top.table("scenario");
     s.name = t.string("name");
     const std::string vessel = t.string("vessel");
     const std::string vessel_path = std::filesystem::path(vessel).is_absolute()
@@ -158,13 +157,13 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   }
   read_water(top.table("water"), s.water);
   if (top.has_table("step")) {
-    detail::TomlFields t = top.table("step");
+    TomlFields t = top.table("step");
     s.step.physics_dt = t.number_or("physics_dt_s", s.step.physics_dt, 1e-4, 0.1);
     s.step.substeps = static_cast<int>(t.integer_or("substeps", s.step.substeps, 1, 1000));
     t.finish();
   }
   {
-    detail::TomlFields t = top.table("arena");
+    TomlFields t = top.table("arena");
     s.arena_width = t.number("width_m", 1.0, kFar);
     s.arena_height = t.number("height_m", 1.0, kFar);
     t.finish();
@@ -180,13 +179,13 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   if (top.has_table("reward")) read_reward(top.table("reward"), s.reward);
   read_episode(top.table("episode"), s.episode);
   if (top.has_table("drums")) {
-    detail::TomlFields t = top.table("drums");
+    TomlFields t = top.table("drums");
     s.drums.windage = t.number_or("windage", s.drums.windage, 0.0, 1.0);
     s.drums.time_constant = t.number_or("time_constant_s", s.drums.time_constant, 0.01, 100.0);
     t.finish();
   }
   if (top.has_table("observation")) {
-    detail::TomlFields t = top.table("observation");
+    TomlFields t = top.table("observation");
     s.observation.normalize = t.boolean_or("normalize", true);
     t.finish();
   }
@@ -213,7 +212,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
 
 ScenarioSpec load_scenario_file(const std::string& path) {
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return parse_scenario(detail::read_text_file(path), path, base.empty() ? "." : base);
+  return parse_scenario(read_text_file(path), path, base.empty() ? "." : base);
 }
 
 std::string resolve_scenario_path(const std::string& name_or_path) {

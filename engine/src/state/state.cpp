@@ -38,7 +38,8 @@ double sample_spreading(Rng& rng, double s) {
 void sample_waves(const Model& model, State& state, int w) {
   const int base = w * kMaxWaveComponents;
   const WaveSpec& spec = model.water.waves;
-  Rng rng(state.seed, static_cast<std::uint32_t>(w), state.world_episode[w], 0, RngStream::kWaves);
+  Rng rng(state.seed, state.first_world + static_cast<std::uint32_t>(w), state.world_episode[w], 0,
+          RngStream::kWaves);
   const double draft = model.draft;
   double stokes_x = 0.0, stokes_y = 0.0;
   for (int i = 0; i < kMaxWaveComponents; ++i) {

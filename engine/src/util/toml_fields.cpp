@@ -1,4 +1,4 @@
-#include "util/toml_fields.hpp"
+#include "usv/toml_fields.hpp"
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <unistd.h>
 
-namespace usv::detail {
+namespace usv {
 
 TomlFields::TomlFields(const toml::table& table, std::string source, std::string path)
     : table_(table), source_(std::move(source)), path_(std::move(path)) {}
@@ -157,7 +157,7 @@ void write_text_file_atomic(const std::string& path, const std::string& text) {
   write_file_atomic(path, text);
 }
 
-}  // namespace usv::detail
+}  // namespace usv
 
 namespace usv {
 
@@ -182,7 +182,7 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 
 }  // namespace usv
 
-namespace usv::detail {
+namespace usv {
 
 std::vector<double> TomlFields::number_list(std::string_view key, double min, double max) {
   const toml::node* node = get(key);
@@ -208,9 +208,9 @@ std::vector<double> TomlFields::number_list(std::string_view key, double min, do
   return values;
 }
 
-}  // namespace usv::detail
+}  // namespace usv
 
-namespace usv::detail {
+namespace usv {
 
 std::vector<TomlFields> TomlFields::table_array(std::string_view key) {
   std::vector<TomlFields> tables;
@@ -231,4 +231,4 @@ bool TomlFields::has_table(std::string_view key) const {
   return node != nullptr && node->is_table();
 }
 
-}  // namespace usv::detail
+}  // namespace usv

@@ -47,10 +47,21 @@ void save_demos(const DemoSet& demos, const std::string& path);
 /// refuses a set of another observation size.
 DemoSet load_demos(const std::string& path, int expected_obs_dim = 0);
 
+/// How the expert's episodes ended: every episode that finished while generating, kept or not.
+struct ExpertStats {
+  int episodes = 0, successes = 0, collisions = 0, lost = 0;
+  double success_rate() const {
+    return episodes > 0 ? static_cast<double>(successes) / episodes : 0;
+  }
+};
+
 /// Runs a scripted expert with full knowledge of the map (goal and obstacle positions) through
 /// the scenario, driving the same actuators with the same 0.1 s action period, and keeps
-/// `episodes` complete episodes (successful ones only when `successes_only`).
+/// `episodes` complete episodes (successful ones only when `successes_only`). It plans on a
+/// grid of the map and picks each turn by short rollouts of a model of the boat
+/// (docs/demos.md). `stats`, when given, receives the outcome counts.
 DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::uint64_t seed,
-                              bool successes_only = true, int worlds = 16);
+                              bool successes_only = true, int worlds = 16,
+                              ExpertStats* stats = nullptr);
 
 }  // namespace usv::rl

@@ -5,6 +5,7 @@
 
 #include "usvrl/adam.hpp"
 #include "usvrl/mlp.hpp"
+#include "usvrl/obs_norm.hpp"
 
 #include <Eigen/Dense>
 
@@ -31,12 +32,13 @@ struct PpoSpec {
   double critic_learning_rate = 1e-3;
   double value_coefficient = 0.5;
   double entropy_coefficient = 0.01;
-  bool normalize_returns = true;      // PPO-PyTorch normalises the Monte-Carlo returns
-  bool normalize_advantages = false;  // per minibatch, the modern profile
-  double max_grad_norm = 0.0;         // 0: none
-  double target_kl = 0.0;             // 0: no early stop
-  bool bootstrap_truncation = false;  // paper-faithful default: a timeout ends the return
-  bool bootstrap_cut = false;         // paper-faithful default: no bootstrap at the buffer end
+  bool normalize_returns = true;        // PPO-PyTorch normalises the Monte-Carlo returns
+  bool normalize_advantages = false;    // per minibatch, the modern profile
+  double max_grad_norm = 0.0;           // 0: none
+  double target_kl = 0.0;               // 0: no early stop
+  bool bootstrap_truncation = false;    // paper-faithful default: a timeout ends the return
+  bool bootstrap_cut = false;           // paper-faithful default: no bootstrap at the buffer end
+  bool normalize_observations = false;  // running mean/variance (obs_norm.hpp), the modern profile
 };
 
 /// The paper profile (Table 3) and the modern profile.
@@ -66,6 +68,7 @@ void compute_returns(const PpoSpec& spec, const Rollout& rollout, RowVector& ret
 /// What one update did.
 struct PpoStats {
   double policy_loss = 0, value_loss = 0, entropy = 0;
+  double demo_loss = 0;  // the behaviour-cloning term before its weight (bc mode)
   double approx_kl = 0, clip_fraction = 0;
   double first_epoch_max_ratio_error = 0;  // |ratio - 1| on the first minibatch: must be 0
   int epochs_run = 0;
@@ -75,7 +78,8 @@ struct PpoStats {
 struct ActorCritic {
   Mlp<float> actor;
   Mlp<float> critic;
-  Vector log_std;  // state-independent, learned unless fixed
+  Vector log_std;                  // state-independent, learned unless fixed
+  ObservationNormalizer obs_norm;  // applied to every observation before either network
   Adam<float> actor_optimiser, critic_optimiser, log_std_optimiser;
   bool learn_log_std = true;
 
@@ -83,10 +87,25 @@ struct ActorCritic {
               std::uint64_t seed);
 };
 
-/// The clipped-surrogate update (Eqs. 10-11) over `rollout` with its returns and advantages.
-/// Minibatches are drawn by a permutation keyed by `seed`.
+/// Demonstrations as a separate behaviour-cloning term (learner.md 2.8, DAPG; Rajeswaran et al.
+/// 2018): every minibatch adds `per_minibatch` demo samples, drawn without replacement within an
+/// epoch, whose loss is -weight * mean(max(log pi(a | s), -max_nlogp)) (the clamp is SIL's
+/// max_nlogp). The surrogate, advantage normalisation, KL and the critic see on-policy samples
+/// only.
+struct DemoTerm {
+  const Matrix* observations = nullptr;  // (obs_dim x N) normalised like the rollout
+  const Matrix* actions = nullptr;       // (action_dim x N) policy space
+  double weight = 0;                     // lambda_k = lambda_0 * lambda_1^k
+  double max_nlogp = 5;
+  int per_minibatch = 0;
+};
+
+/// The clipped-surrogate update (Eqs. 10-11) over `rollout` with its returns and advantages,
+/// plus the demo term when `demo` is given with a positive weight. Minibatches are drawn by a
+/// permutation keyed by `seed`.
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const Rollout& rollout,
-                    const RowVector& returns, const RowVector& advantages, std::uint64_t seed);
+                    const RowVector& returns, const RowVector& advantages, std::uint64_t seed,
+                    const DemoTerm* demo = nullptr);
 
 /// Multiply-adds of one update of `epochs` over `samples`, for GFLOP/s reporting: forward and
 /// backward of actor and critic (2 flops per multiply-add, backward twice the forward).

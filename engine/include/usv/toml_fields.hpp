@@ -1,7 +1,8 @@
 #pragma once
-// Strict reading of TOML tables: every key must be known, present (unless optional), of the
-// right type and in range. Errors name "<source>:<line>: <path>.<key>: <rule>" so a user can go
-// straight to the line.
+/// @file toml_fields.hpp
+/// Strict reading of TOML tables: every key must be known, present (unless optional), of the
+/// right type and in range. Errors name "<source>:<line>: <path>.<key>: <rule>" so a user can go
+/// straight to the line.
 
 #include <toml++/toml.h>
 
@@ -10,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace usv::detail {
+namespace usv {
 
 class TomlFields {
  public:
@@ -64,4 +65,4 @@ std::string read_text_file(const std::string& path);
 /// Writes `text` to `path` atomically: a temporary file in the same folder, flushed, renamed.
 void write_text_file_atomic(const std::string& path, const std::string& text);
 
-}  // namespace usv::detail
+}  // namespace usv

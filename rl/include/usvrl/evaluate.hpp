@@ -1,0 +1,33 @@
+#pragma once
+/// @file evaluate.hpp
+/// Deterministic evaluation of a policy file: one episode per world, all worlds in lockstep,
+/// counted by outcome. A world's episode is a pure function of (scenario, policy, seed, world),
+/// so the result does not depend on the thread count or on how the worlds are chunked.
+
+#include "usvrl/policy_file.hpp"
+
+#include "usv/scenario.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace usv::rl {
+
+struct EvalResult {
+  std::string scenario;  // the evaluated scenario's name
+  int episodes = 0;
+  int success = 0, collision = 0, lost = 0;  // success + collision + lost == episodes
+  double mean_return = 0;                    // over the episodes
+  double mean_steps = 0;
+  std::int64_t policy_parameters = 0;
+};
+
+/// Runs `episodes` worlds (global indices 0..episodes-1 of EnvConfig seed `seed`) of `scenario`
+/// with the policy's deterministic action until each has finished its first episode; counts
+/// that episode's outcome (lost: the step limit). At most `chunk_worlds` worlds share one
+/// BatchEnv. Throws InputError if the policy's obs_dim is not the scenario's, naming `source`.
+EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, int episodes,
+                           std::uint64_t seed, int threads, int chunk_worlds = 4096,
+                           const std::string& source = "policy");
+
+}  // namespace usv::rl

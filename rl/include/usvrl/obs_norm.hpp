@@ -1,0 +1,58 @@
+#pragma once
+/// @file obs_norm.hpp
+/// Running observation normalisation (the modern profile; learner.md 1.4, CleanRL's
+/// NormalizeObservation): o' = clip((o - mean) / sqrt(var + eps), -clip, clip), with mean and
+/// variance over every observation collected so far (Chan et al.'s parallel merge of batches).
+/// Disabled, it is the identity and touches nothing, so the paper profile stays bitwise as is.
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace usv::rl {
+
+struct ObservationNormalizer {
+  bool enabled = false;
+  Eigen::VectorXd mean;      // (obs_dim)
+  Eigen::VectorXd variance;  // (obs_dim) population variance
+  double count = 0;          // observations merged so far
+  float epsilon = 1e-8f;
+  float clip = 10.0f;
+
+  void reset(int obs_dim, bool on) {
+    enabled = on;
+    mean = Eigen::VectorXd::Zero(obs_dim);
+    variance = Eigen::VectorXd::Ones(obs_dim);
+    count = 0;
+  }
+
+  /// Merges a batch [obs_dim x n] of raw observations into the statistics.
+  void update(const Eigen::MatrixXf& raw) {
+    if (!enabled || raw.cols() == 0) return;
+    const double n = static_cast<double>(raw.cols());
+    const Eigen::MatrixXd batch = raw.cast<double>();
+    const Eigen::VectorXd batch_mean = batch.rowwise().mean();
+    const Eigen::VectorXd batch_var =
+        (batch.colwise() - batch_mean).array().square().rowwise().sum() / n;
+    const double total = count + n;
+    const Eigen::VectorXd delta = batch_mean - mean;
+    const Eigen::VectorXd m2 =
+        variance * count + batch_var * n + delta.array().square().matrix() * (count * n / total);
+    mean += delta * (n / total);
+    variance = m2 / total;
+    count = total;
+  }
+
+  /// Normalises `obs` [obs_dim x n] in place with the current statistics.
+  void apply(Eigen::MatrixXf& obs) const {
+    if (!enabled) return;
+    const Eigen::VectorXf m = mean.cast<float>();
+    const Eigen::VectorXf inv = (variance.cast<float>().array() + epsilon).rsqrt().matrix();
+    for (Eigen::Index j = 0; j < obs.cols(); ++j) {
+      obs.col(j) = ((obs.col(j) - m).cwiseProduct(inv)).cwiseMax(-clip).cwiseMin(clip);
+    }
+  }
+};
+
+}  // namespace usv::rl

@@ -1,0 +1,349 @@
+// Tests rl/src/policy_file.cpp and policy_act.cpp: the deployable actor, its file, its errors.
+#include "usvrl/policy_file.hpp"
+
+#include "usvrl/trainer.hpp"
+
+#include "usv/error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace usv::rl {
+namespace {
+
+namespace fs = std::filesystem;
+
+// One folder per test, so parallel CTest processes never share a file.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("usv_policy_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < length; ++i) {
+    h ^= static_cast<unsigned char>(bytes[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// A model whose actor gives actions spread over [-1, 1] (the initialiser's small output scale
+// would keep them near 0) and, when `normalise`, non-trivial observation statistics.
+ActorCritic trained_like_model(int obs_dim, bool normalise, std::uint64_t seed) {
+  PpoSpec spec = modern_profile();
+  spec.normalize_observations = normalise;
+  ActorCritic model(obs_dim, 2, spec, 0.4, seed);
+  std::mt19937 rng(static_cast<unsigned>(seed));
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (Eigen::Index i = 0; i < model.actor.parameters().size(); ++i) {
+    model.actor.parameters()[i] = 0.15f * normal(rng);
+  }
+  model.log_std << -0.7f, -1.2f;
+  if (normalise) {
+    Eigen::MatrixXf batch(obs_dim, 64);
+    for (Eigen::Index i = 0; i < batch.size(); ++i) batch.data()[i] = 2.0f + 3.0f * normal(rng);
+    model.obs_norm.update(batch);
+  }
+  return model;
+}
+
+std::vector<float> random_observations(int n, int obs_dim, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.5f, 8.0f);
+  std::vector<float> obs(static_cast<std::size_t>(n) * obs_dim);
+  for (float& v : obs) v = u(rng);
+  return obs;
+}
+
+std::vector<float> act(const Policy& p, const std::vector<float>& obs, int threads = 1) {
+  const int n = static_cast<int>(obs.size()) / p.obs_dim();
+  std::vector<float> actions(static_cast<std::size_t>(n) * 2);
+  p.act(obs.data(), n, actions.data(), threads);
+  return actions;
+}
+
+bool bitwise_equal(const float* a, const float* b, std::size_t n) {
+  return std::memcmp(a, b, n * sizeof(float)) == 0;
+}
+
+// What `load_policy` must throw for `bytes`: an InputError naming the file and `field`.
+void expect_refused(const fs::path& path, const std::string& bytes, const std::string& field,
+                    int expected_obs_dim = 0) {
+  write_bytes(path, bytes);
+  try {
+    load_policy(path.string(), expected_obs_dim);
+    ADD_FAILURE() << "accepted a file that should fail on " << field;
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(field), std::string::npos) << message;
+  }
+}
+
+TEST(PolicyFile, PaperActorHas180482Parameters) {
+  const ActorCritic model(94, 2, paper_profile(), 0.3, 1);
+  const Policy p = policy_from_model(model, "phase1");
+  EXPECT_EQ(p.parameter_count(), 180482);
+  EXPECT_EQ(p.obs_dim(), 94);
+  EXPECT_EQ(p.action_dim(), 2);
+  EXPECT_EQ(p.spec.sizes, (std::vector<int>{94, 512, 256, 2}));
+  const fs::path dir = scratch("count");
+  save_policy(p, (dir / "a.usvpol").string());
+  EXPECT_EQ(load_policy((dir / "a.usvpol").string(), 94).parameter_count(), 180482);
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFile, BinaryRoundTripIsBitwise) {
+  const ActorCritic model = trained_like_model(94, true, 3);
+  const Policy p = policy_from_model(model, "phase1", "the layout");
+  const fs::path dir = scratch("roundtrip");
+  const std::string path = (dir / "policy.usvpol").string();
+  save_policy(p, path);
+  const Policy q = load_policy(path, 94);
+  const Vector params = q.mlp_parameters();
+  ASSERT_EQ(params.size(), model.actor.parameters().size());
+  EXPECT_TRUE(bitwise_equal(params.data(), model.actor.parameters().data(), params.size()));
+  EXPECT_EQ(q.spec.output, OutputActivation::kTanh);
+  EXPECT_TRUE(q.normalizer.enabled);
+  EXPECT_EQ(q.normalizer.clip, p.normalizer.clip);
+  EXPECT_TRUE(bitwise_equal(q.normalizer.mean.data(), p.normalizer.mean.data(), 94));
+  EXPECT_TRUE(bitwise_equal(q.normalizer.inv_std.data(), p.normalizer.inv_std.data(), 94));
+  EXPECT_TRUE(bitwise_equal(q.log_std.data(), model.log_std.data(), 2));
+  EXPECT_EQ(q.scenario, "phase1");
+  EXPECT_EQ(q.observation_layout, "the layout");
+  const std::vector<float> obs = random_observations(37, 94, 5);
+  const std::vector<float> a = act(p, obs), b = act(q, obs);
+  EXPECT_TRUE(bitwise_equal(a.data(), b.data(), a.size()));
+  // saving the loaded policy reproduces the file byte for byte
+  save_policy(q, (dir / "again.usvpol").string());
+  EXPECT_EQ(read_bytes(dir / "again.usvpol"), read_bytes(path));
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFile, JsonRoundTripIsBitwise) {
+  const ActorCritic model = trained_like_model(20, true, 4);
+  const Policy p = policy_from_model(model, "phase2");
+  const fs::path dir = scratch("json");
+  const std::string path = (dir / "policy.json").string();
+  save_policy(p, path);
+  EXPECT_EQ(read_bytes(path).front(), '{');
+  const Policy q = load_policy(path, 20);
+  EXPECT_EQ(q.scenario, "phase2");
+  EXPECT_TRUE(bitwise_equal(q.mlp_parameters().data(), model.actor.parameters().data(),
+                            model.actor.parameters().size()));
+  const std::vector<float> obs = random_observations(19, 20, 6);
+  const std::vector<float> a = act(p, obs), b = act(q, obs);
+  EXPECT_TRUE(bitwise_equal(a.data(), b.data(), a.size()));
+  fs::remove_all(dir);
+}
+
+// act() is the training-time actor: normaliser, Mlp forward (Eigen, tanh), to_env_action. The
+// summation order differs from Eigen's product, so agreement is to float rounding.
+void expect_act_matches_the_model(bool normalise) {
+  const int d = 94, n = 45;
+  const ActorCritic model = trained_like_model(d, normalise, normalise ? 7 : 8);
+  ActorCritic reference = model;  // forward() keeps activations; use a copy
+  const Policy p = policy_from_model(model, "phase1");
+  const std::vector<float> obs = random_observations(n, d, 9);
+  Matrix x = Eigen::Map<const Matrix>(obs.data(), d, n);
+  const Matrix raw_input = x;
+  reference.obs_norm.apply(x);
+  if (normalise) {
+    EXPECT_GT((x - raw_input).cwiseAbs().maxCoeff(), 0.5f);
+  }
+  const Matrix mean = reference.actor.forward(x);
+  const std::vector<float> actions = act(p, obs);
+  float spread = 0;
+  for (int w = 0; w < n; ++w) {
+    float expected[2];
+    to_env_action(&mean(0, w), expected);
+    EXPECT_NEAR(actions[2 * w], expected[0], 1e-5f) << "world " << w;
+    EXPECT_NEAR(actions[2 * w + 1], expected[1], 1e-5f) << "world " << w;
+    spread = std::max(spread, std::abs(mean(1, w)));
+  }
+  EXPECT_GT(spread, 0.3f);  // the check is not vacuous: actions are far from 0
+}
+
+TEST(PolicyAct, MatchesTheModelWithTheNormaliser) { expect_act_matches_the_model(true); }
+TEST(PolicyAct, MatchesTheModelWithoutTheNormaliser) { expect_act_matches_the_model(false); }
+
+TEST(PolicyAct, EachActionDependsOnlyOnItsObservation) {
+  const ActorCritic model = trained_like_model(94, true, 10);
+  const Policy p = policy_from_model(model, "phase1");
+  const std::vector<float> obs = random_observations(53, 94, 11);
+  const std::vector<float> batch = act(p, obs, 1), threaded = act(p, obs, 2);
+  EXPECT_TRUE(bitwise_equal(batch.data(), threaded.data(), batch.size()));
+  for (int w : {0, 15, 16, 17, 52}) {
+    const std::vector<float> one(obs.begin() + w * 94, obs.begin() + (w + 1) * 94);
+    const std::vector<float> single = act(p, one);
+    EXPECT_TRUE(bitwise_equal(single.data(), &batch[2 * w], 2)) << "world " << w;
+  }
+}
+
+// The loader of docs/policy-format.md, written as a C programmer would from the document alone:
+// it must reproduce the actions bitwise.
+std::vector<float> reference_c_act(const std::string& file, const float* obs) {
+  const unsigned char* b = reinterpret_cast<const unsigned char*>(file.data());
+  std::size_t at = 8;
+  const auto u32 = [&] {
+    std::uint32_t v;
+    std::memcpy(&v, b + at, 4);
+    at += 4;
+    return v;
+  };
+  const auto f32s = [&](std::size_t n) {
+    std::vector<float> v(n);
+    std::memcpy(v.data(), b + at, 4 * n);
+    at += 4 * n;
+    return v;
+  };
+  u32();  // version
+  const std::uint32_t obs_dim = u32(), action_dim = u32(), layers = u32();
+  std::vector<std::uint32_t> sizes(layers + 1), activation(layers);
+  for (auto& s : sizes) s = u32();
+  for (auto& a : activation) a = u32();
+  const std::uint32_t enabled = u32();
+  const float clip = f32s(1)[0];
+  const std::vector<float> mean = f32s(obs_dim), inv_std = f32s(obs_dim);
+  f32s(action_dim);  // log_std
+  const std::vector<float> scale = f32s(action_dim), offset = f32s(action_dim);
+  for (int text = 0; text < 2; ++text) at += (u32() + 3) / 4 * 4;
+  std::vector<float> x(obs, obs + obs_dim);
+  for (std::uint32_t i = 0; enabled && i < obs_dim; ++i) {
+    x[i] = (x[i] - mean[i]) * inv_std[i];
+    if (x[i] < -clip) x[i] = -clip;
+    if (x[i] > clip) x[i] = clip;
+  }
+  for (std::uint32_t l = 0; l < layers; ++l) {
+    const std::uint32_t in = sizes[l], out = sizes[l + 1];
+    const std::vector<float> w = f32s(static_cast<std::size_t>(out) * in), bias = f32s(out);
+    std::vector<float> y(out);
+    for (std::uint32_t o = 0; o < out; ++o) {
+      float s = bias[o];
+      for (std::uint32_t i = 0; i < in; ++i) s += w[o * in + i] * x[i];
+      y[o] = activation[l] == 1 ? (s > 0 ? s : 0) : activation[l] == 2 ? std::tanh(s) : s;
+    }
+    x = y;
+  }
+  for (std::uint32_t k = 0; k < action_dim; ++k) x[k] = scale[k] * x[k] + offset[k];
+  return x;
+}
+
+TEST(PolicyFile, DocumentedLayoutReproducesActionsBitwise) {
+  const ActorCritic model = trained_like_model(94, true, 12);
+  const fs::path dir = scratch("layout");
+  const std::string path = (dir / "p.usvpol").string();
+  save_policy(policy_from_model(model, "phase1", "odd-length layout"), path);
+  const std::string bytes = read_bytes(path);
+  const Policy p = load_policy(path);
+  const std::vector<float> obs = random_observations(9, 94, 13);
+  const std::vector<float> actions = act(p, obs);
+  for (int w = 0; w < 9; ++w) {
+    const std::vector<float> c = reference_c_act(bytes, &obs[w * 94]);
+    EXPECT_TRUE(bitwise_equal(c.data(), &actions[2 * w], 2)) << "world " << w;
+  }
+  // the sizes the document gives: header, normaliser, texts, weights, checksum
+  const std::size_t expected =
+      8 + 4 * 4 + 4 * 4 + 4 * 3 + 4 + 4 + 94 * 8 + 2 * 12 + (4 + 8) + (4 + 20) + 180482 * 4 + 8;
+  EXPECT_EQ(bytes.size(), expected);
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFile, CorruptionsAreRefusedNamingTheFileAndField) {
+  const ActorCritic model = trained_like_model(94, true, 14);
+  const fs::path dir = scratch("corrupt");
+  const fs::path good = dir / "good.usvpol", bad = dir / "bad.usvpol";
+  save_policy(policy_from_model(model, "phase1"), good.string());
+  const std::string bytes = read_bytes(good);
+
+  expect_refused(bad, bytes.substr(0, bytes.size() - 1), "truncated");
+  expect_refused(bad, bytes.substr(0, bytes.size() / 2), "truncated");
+  expect_refused(bad, bytes.substr(0, 5), "magic");
+  expect_refused(bad, "", "magic");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;  // inside the first layer's weights
+  expect_refused(bad, flipped, "checksum");
+  std::string magic = bytes;
+  magic[3] = 'X';
+  expect_refused(bad, magic, "magic");
+  std::string version = bytes;
+  version[8] = 2;
+  expect_refused(bad, version, "version");
+  expect_refused(bad, bytes + '\0', "trailing");
+  expect_refused(bad, bytes, "obs_dim", 90);
+
+  // a NaN weight under a valid checksum: the checksum cannot vouch for finiteness
+  std::string nan = bytes.substr(0, bytes.size() - 8);
+  const float quiet_nan = std::nanf("");
+  std::memcpy(&nan[bytes.size() - 8 - 4 * 5], &quiet_nan, 4);  // a weight of the last layer
+  const std::uint64_t sum = fnv1a(nan, nan.size());
+  nan.append(reinterpret_cast<const char*>(&sum), 8);
+  expect_refused(bad, nan, "layers[2].weight: non-finite");
+
+  EXPECT_THROW(load_policy((dir / "missing.usvpol").string()), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFile, EverySingleByteFlipIsRefused) {
+  PpoSpec spec = modern_profile();
+  spec.normalize_observations = true;
+  ActorCritic model(6, 2, spec, 0.5, 15);
+  model.actor = Mlp<float>(MlpSpec{{6, 5, 2}, OutputActivation::kTanh});
+  model.actor.parameters().setConstant(0.25f);
+  const fs::path dir = scratch("flips");
+  const fs::path good = dir / "good.usvpol", bad = dir / "bad.usvpol";
+  save_policy(policy_from_model(model, "tiny"), good.string());
+  const std::string bytes = read_bytes(good);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string b = bytes;
+    b[i] ^= 0x01;
+    write_bytes(bad, b);
+    EXPECT_THROW(load_policy(bad.string()), InputError) << "byte " << i;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(PolicyFile, InvalidPoliciesAreNotWritten) {
+  ActorCritic model = trained_like_model(10, false, 16);
+  model.actor.parameters()[3] = std::numeric_limits<float>::infinity();
+  const fs::path dir = scratch("invalid");
+  const std::string path = (dir / "p.usvpol").string();
+  try {
+    save_policy(policy_from_model(model, "phase1"), path);
+    ADD_FAILURE() << "saved a non-finite weight";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("layers[0].weight: non-finite"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_THROW(save_policy(policy_from_model(trained_like_model(10, false, 17), "x"),
+                           (dir / "no" / "such" / "folder.usvpol").string()),
+               InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace usv::rl

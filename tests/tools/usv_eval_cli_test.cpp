@@ -1,0 +1,116 @@
+// Tests `usv eval` and `usv policy info`: JSON that parses and adds up, and bad files refused
+// with a non-zero exit naming the file.
+#include "usvrl/policy_file.hpp"
+#include "usvrl/ppo.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CommandResult usv(const std::string& arguments, bool with_stderr = true) {
+  const std::string command = std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments +
+                              (with_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = pclose(pipe);
+  return CommandResult{WEXITSTATUS(status), output};
+}
+
+fs::path write_policy(const fs::path& dir, int obs_dim) {
+  usv::rl::ActorCritic model(obs_dim, 2, usv::rl::modern_profile(), 0.3, 4);
+  const fs::path path = dir / "policy.usvpol";
+  usv::rl::save_policy(usv::rl::policy_from_model(model, "phase1"), path.string());
+  return path;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("usv_eval_cli_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
+  const fs::path dir = scratch("json");
+  const fs::path policy = write_policy(dir, 94);
+  const CommandResult r = usv("eval --scenario phase1 --policy " + policy.string() +
+                                  " --episodes 24 --seed 3 --threads 2 --json",
+                              false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["episodes"].get<int>(), 24);
+  EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(),
+            24);
+  EXPECT_TRUE(json["success"].is_number_integer());
+  EXPECT_EQ(json["policy_parameters"].get<int>(), 180482);
+  EXPECT_EQ(json["scenario"].get<std::string>(), "phase1");
+  EXPECT_GT(json["mean_steps"].get<double>(), 0.0);
+  EXPECT_TRUE(json["mean_return"].is_number());
+  EXPECT_EQ(json.size(), 8u);
+  // the table names the outcomes
+  const CommandResult table = usv("eval --policy " + policy.string() + " --episodes 8 --threads 1");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  for (const char* word : {"success", "collision", "lost", "180482"}) {
+    EXPECT_NE(table.output.find(word), std::string::npos) << table.output;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(UsvEvalCli, PolicyInfoPrintsDimensions) {
+  const fs::path dir = scratch("info");
+  const fs::path policy = write_policy(dir, 94);
+  CommandResult r = usv("policy info --policy " + policy.string() + " --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["obs_dim"].get<int>(), 94);
+  EXPECT_EQ(json["action_dim"].get<int>(), 2);
+  EXPECT_EQ(json["parameters"].get<int>(), 180482);
+  EXPECT_EQ(json["scenario"].get<std::string>(), "phase1");
+  r = usv("policy info --policy " + policy.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("94 -> 512 -> 256 -> 2"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+TEST(UsvEvalCli, BadPolicyFilesFailNamingTheFile) {
+  const fs::path dir = scratch("bad");
+  CommandResult r = usv("eval --policy " + (dir / "missing.usvpol").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find((dir / "missing.usvpol").string() + ": cannot open"), std::string::npos)
+      << r.output;
+
+  const fs::path small = write_policy(dir, 10);  // not the scenario's 94 observations
+  r = usv("eval --scenario phase1 --episodes 2 --policy " + small.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(small.string() + ": obs_dim: 10"), std::string::npos) << r.output;
+
+  std::ofstream(dir / "junk.usvpol") << "not a policy";
+  r = usv("policy info --policy " + (dir / "junk.usvpol").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("junk.usvpol: magic"), std::string::npos) << r.output;
+
+  r = usv("eval --episodes 0 --policy " + small.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--episodes"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,72 @@
+// usv eval: a policy file's deterministic success, collision and lost counts on a scenario.
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "usvrl/evaluate.hpp"
+#include "usvrl/policy_file.hpp"
+
+#include "usv/scenario.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <string>
+
+namespace usv::cli {
+
+void add_eval_command(CLI::App& app) {
+  struct Options {
+    std::string scenario = "phase1";
+    std::string policy;
+    int episodes = 100;
+    std::uint64_t seed = 1;
+    int threads = 2;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* eval = app.add_subcommand(
+      "eval",
+      "evaluate a policy file (docs/policy-format.md): one episode in each of N worlds, the "
+      "deterministic action (the Gaussian's mean), counted by outcome");
+  eval->add_option("--scenario", options->scenario, "scenario name or file")->capture_default_str();
+  eval->add_option("--policy", options->policy, "policy file (.usvpol or .json)")->required();
+  eval->add_option("--episodes", options->episodes, "episodes (one per world)")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  eval->add_option("--seed", options->seed, "environment seed")->capture_default_str();
+  eval->add_option("--threads", options->threads, "threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  eval->add_flag("--json", options->json, "print one JSON object");
+  eval->callback([options] {
+    const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    const rl::Policy policy = rl::load_policy(options->policy);
+    const rl::EvalResult r = rl::evaluate_policy(scenario, policy, options->episodes, options->seed,
+                                                 options->threads, 4096, options->policy);
+    if (options->json) {
+      // ordered: the documented key order (docs/cli.md)
+      const nlohmann::ordered_json out = {{"episodes", r.episodes},
+                                          {"success", r.success},
+                                          {"collision", r.collision},
+                                          {"lost", r.lost},
+                                          {"mean_return", r.mean_return},
+                                          {"mean_steps", r.mean_steps},
+                                          {"policy_parameters", r.policy_parameters},
+                                          {"scenario", r.scenario}};
+      std::printf("%s\n", out.dump().c_str());
+      return;
+    }
+    const double n = r.episodes;
+    std::printf("policy %s (%lld parameters, trained on %s) on %s, seed %llu\n",
+                options->policy.c_str(), static_cast<long long>(r.policy_parameters),
+                policy.scenario.c_str(), r.scenario.c_str(),
+                static_cast<unsigned long long>(options->seed));
+    std::printf("%-10s %9s %8s\n", "outcome", "episodes", "share");
+    std::printf("%-10s %9d %7.1f %%\n", "success", r.success, 100 * r.success / n);
+    std::printf("%-10s %9d %7.1f %%\n", "collision", r.collision, 100 * r.collision / n);
+    std::printf("%-10s %9d %7.1f %%\n", "lost", r.lost, 100 * r.lost / n);
+    std::printf("%-10s %9d\n", "total", r.episodes);
+    std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
+  });
+}
+
+}  // namespace usv::cli

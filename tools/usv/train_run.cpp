@@ -1,0 +1,160 @@
+// usv train's run: phases, demonstrations, metrics.csv, checkpoints, resume.
+#include "train_run.hpp"
+
+#include "usvplot/curves.hpp"
+#include "usvrl/policy_file.hpp"
+
+#include "usv/env.hpp"
+#include "usv/error.hpp"
+#include "usv/files.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace usv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<ScenarioSpec> load_phases(const std::vector<TrainPhase>& phases) {
+  std::vector<ScenarioSpec> scenarios;
+  for (const TrainPhase& p : phases) {
+    scenarios.push_back(load_scenario_file(resolve_scenario_path(p.scenario)));
+  }
+  return scenarios;
+}
+
+// Every setting that shapes the learning, so a resume under other settings is refused; the step
+// budget is left out, so a finished run can be extended.
+std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>& scenarios) {
+  std::ostringstream c;
+  c << "algo=" << o.algo << ";profile=" << o.profile << ";seed=" << o.spec.seed
+    << ";worlds=" << o.spec.worlds << ";rollout=" << o.spec.rollout_steps;
+  if (o.algo == "ppo-demo") {
+    c << ";demo_mode=" << (o.spec.demo_mode == rl::DemoMode::kBc ? "bc" : "paper")
+      << ";rho=" << o.spec.demo_fraction << ";bc_weight=" << o.spec.bc_weight
+      << ";bc_decay=" << o.spec.bc_decay;
+  }
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    c << ";phase" << i << "=" << scenarios[i].name;
+    if (i + 1 < scenarios.size()) c << ":" << o.phases[i].steps;
+  }
+  return c.str();
+}
+
+// The demonstrations of each phase: the given file, or the scripted expert's episodes, generated
+// once and kept in the output folder so a resume uses the same set.
+std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
+                                                      const std::vector<ScenarioSpec>& scenarios) {
+  std::vector<std::unique_ptr<rl::DemoSet>> sets(scenarios.size());
+  if (o.algo != "ppo-demo") return sets;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const BatchEnv probe(scenarios[i], EnvConfig{});
+    std::string file = o.phases[i].demo_file;
+    if (file.empty()) {
+      file = (fs::path(o.out) / ("demos_" + scenarios[i].name + ".usvdemo")).string();
+      if (!fs::exists(file)) {
+        rl::save_demos(
+            rl::generate_expert_demos(scenarios[i], o.demo_episodes, o.spec.seed + 7919 * i), file);
+      }
+    }
+    sets[i] = std::make_unique<rl::DemoSet>(rl::load_demos(file, probe.obs_dim()));
+  }
+  return sets;
+}
+
+// Keeps the rows of metrics.csv up to the checkpoint's step count (later rows belong to updates
+// the checkpoint does not hold), rewritten atomically.
+void truncate_metrics(const std::string& path, long long steps) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the metrics of the run to resume");
+  std::string line, kept;
+  std::getline(in, line);
+  if (line != rl::metrics_header()) {
+    throw InputError(path + ":1: header differs from this version's metrics columns");
+  }
+  kept = line + "\n";
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    long long row_steps = 0;
+    try {
+      row_steps = std::stoll(line.substr(0, line.find(',')));
+    } catch (const std::exception&) {
+      throw InputError(path + ":" + std::to_string(number) + ": env_steps: not a number");
+    }
+    if (row_steps <= steps) kept += line + "\n";
+  }
+  write_file_atomic(path, kept);
+}
+
+}  // namespace
+
+std::vector<TrainPhase> paper_curriculum() {
+  return {TrainPhase{"phase1", 100000, ""}, TrainPhase{"phase2", 200000, ""}};
+}
+
+void run_training(const TrainRunOptions& o) {
+  const std::vector<ScenarioSpec> scenarios = load_phases(o.phases);
+  std::error_code error;
+  fs::create_directories(o.out, error);
+  if (error) throw InputError(o.out + ": cannot create the output folder");
+  const std::string metrics_path = (fs::path(o.out) / "metrics.csv").string();
+  const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.usvckpt").string();
+  const std::string config = run_config(o, scenarios);
+  const auto demos = phase_demos(o, scenarios);
+
+  rl::TrainSpec spec = o.spec;
+  spec.demos = demos[0].get();
+  rl::Trainer trainer(scenarios[0], spec);
+  if (o.resume) {
+    trainer.load_checkpoint(checkpoint_path, config);
+    truncate_metrics(metrics_path, trainer.steps());
+  } else {
+    write_file_atomic(metrics_path, rl::metrics_header() + "\n");
+  }
+  std::ofstream csv(metrics_path, std::ios::app);
+  if (!csv) throw InputError(metrics_path + ": cannot open for writing");
+
+  long long total = 0;
+  std::vector<long long> phase_end;
+  for (const TrainPhase& p : o.phases) phase_end.push_back(total += p.steps);
+  const bool quiet = o.quiet || std::getenv("CI") != nullptr;
+  for (int p = trainer.phase(); p < static_cast<int>(scenarios.size()); ++p) {
+    trainer.begin_phase(p, scenarios[p], demos[p].get(), phase_end[p]);
+    trainer.run([&](const rl::UpdateMetrics& m) {
+      // metrics.csv is appended row by row (a kill loses at most the row being written; a
+      // resume cuts it back to the checkpoint); the checkpoint itself is atomic
+      csv << rl::metrics_row(m) << "\n" << std::flush;
+      if (trainer.updates() % o.checkpoint_every == 0) {
+        trainer.save_checkpoint(checkpoint_path, config);
+      }
+      if (!quiet) {
+        const double eta = (total - m.env_steps) / m.steps_per_second;
+        std::printf(
+            "\rphase %d %9lld steps  %7.0f steps/s  return %8.2f  success %4.0f %%  ETA %5.0f s",
+            p + 1, m.env_steps, m.steps_per_second, m.mean_return, 100 * m.success_rate, eta);
+        std::fflush(stdout);
+      }
+    });
+  }
+  if (!quiet) std::printf("\n");
+  csv.close();
+  trainer.save_checkpoint(checkpoint_path, config);
+  const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
+  const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
+  rl::save_policy(rl::policy_from_model(trainer.model(), scenarios.back().name,
+                                        rl::observation_layout(scenarios.back())),
+                  policy_path);
+  plot::save_reward_curve(metrics_path, curve_path);
+  std::printf("wrote %s, %s, %s and %s (%lld steps, %d updates)\n", metrics_path.c_str(),
+              checkpoint_path.c_str(), policy_path.c_str(), curve_path.c_str(), trainer.steps(),
+              trainer.updates());
+}
+
+}  // namespace usv::cli

@@ -1,0 +1,41 @@
+#pragma once
+// A training run of `usv train`: its phases (one scenario, or the paper's curriculum), the demo
+// sets they use, metrics.csv, checkpoints and resume, and the final artefacts in the output
+// folder (docs/cli.md).
+
+#include "usvrl/demos.hpp"
+#include "usvrl/trainer.hpp"
+
+#include "usv/scenario.hpp"
+
+#include <string>
+#include <vector>
+
+namespace usv::cli {
+
+struct TrainPhase {
+  std::string scenario;   // name or file
+  long long steps = 0;    // environment steps of this phase
+  std::string demo_file;  // demonstrations; empty: the scripted expert's, generated
+};
+
+struct TrainRunOptions {
+  std::vector<TrainPhase> phases;
+  rl::TrainSpec spec;  // spec.demos is set per phase
+  std::string algo;    // ppo | ppo-demo
+  std::string profile;
+  std::string out;
+  int demo_episodes = 50;  // expert episodes generated per phase when no file is given
+  int checkpoint_every = 5;
+  bool resume = false;
+  bool quiet = false;
+};
+
+/// The paper's curriculum (Sec. 4.2, Table 3): phase 1 for 100,000 steps, then phase 2 for
+/// 200,000.
+std::vector<TrainPhase> paper_curriculum();
+
+/// Runs (or resumes) the whole run; throws InputError on bad input.
+void run_training(const TrainRunOptions& options);
+
+}  // namespace usv::cli
