@@ -1,6 +1,6 @@
 # python-free-bench: throughput benchmarks (never timed tests). docs/benchmarks.md records them.
 add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env_throughput.cpp
-            support/learner_throughput.cpp)
+            support/learner_throughput.cpp support/training_throughput.cpp)
 target_include_directories(usv_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(usv_bench_support PUBLIC usv::engine usv::rl PRIVATE usv::build_flags)
 
@@ -14,4 +14,10 @@ if(USV_BUILD_BENCH)
   add_executable(bench_env bench_env.cpp)
   target_link_libraries(bench_env PRIVATE usv_bench_support usv::build_flags CLI11::CLI11)
   set_target_properties(bench_env PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
+
+if(USV_BUILD_BENCH)
+  add_executable(bench_learner bench_learner.cpp)
+  target_link_libraries(bench_learner PRIVATE usv_bench_support usv::build_flags CLI11::CLI11)
+  set_target_properties(bench_learner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()

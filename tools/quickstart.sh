@@ -38,10 +38,10 @@ case "${1:-}" in
   run)
     install_missing
     build
-    # The main job on its default scenario: the paper's validation trials (Sec. 2.3).
-    build/usv maneuver braking
-    echo
-    build/usv maneuver turning
+    # The main job: the paper's curriculum (Sec. 4.2) with demonstrations, then the 100-episode
+    # test of its policy on phase 2 (docs/learner.md)
+    build/usv train --curriculum paper --out runs/curriculum
+    build/usv eval --scenario phase2 --policy runs/curriculum/policy.usvpol --episodes 100 --seed 1
     ;;
   test)
     install_missing

@@ -16,11 +16,11 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // Grid. The env's collision rule (Eq. 14) fires when any forward lidar range, measured from the
 // hull centre, drops below 0.5 m, and hull contact (1 m x 0.45 m box, half-diagonal 0.55 m)
 // fires before that only for low reefs the lidar cannot see up close. So the field keeps the
-// hull centre 0.85 m off every footprint and charges extra up to 1.8 m.
+// hull centre 1.0 m off every footprint and charges extra up to 1.8 m.
 constexpr double kCell = 0.25;      // [m]
 constexpr double kBorder = 2.0;     // [m] around the arena: there are no walls, only goals inside
 constexpr double kWindow = 6.0;     // [m] margin of the grid around the boat and the goal
-constexpr double kInflate = 0.85;   // [m] footprint gap below which a cell is blocked
+constexpr double kInflate = 1.0;    // [m] footprint gap below which a cell is blocked
 constexpr double kComfort = 1.8;    // [m] footprint gap below which a step costs more
 constexpr double kSurcharge = 1.5;  // [-] extra step cost at kInflate
 
@@ -37,13 +37,16 @@ constexpr double kSlip = 0.073;     // [m]
 // Rollouts: each candidate holds a turn for a while, then the helm is centred, kHorizon steps.
 constexpr double kTurns[] = {-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0};
 constexpr int kHolds[] = {kHorizon, 20, 10, 5};
-constexpr double kHardGap = 0.62;      // [m] predicted gap that counts as a collision
-constexpr double kHardGapReef = 0.68;  // [m] reefs: the hull's half-diagonal and a margin
-constexpr double kSoftGap = 1.3;       // [m] gaps below this are penalised
-constexpr double kSoftWeight = 0.5;    // [m of path per m^2 and step]
-constexpr double kLookAhead = 1.0;     // [m] heading term: the field is read this far ahead
-constexpr double kChatter = 0.05;      // [m per unit of command change]
-constexpr double kGoalMargin = 0.25;   // [m] inside the success radius, for the model's error
+// The rollouts keep wider gaps than the 0.5 m lidar rule needs: a policy cloned from these
+// demonstrations copies them imperfectly, and the slack is what keeps its copies off the
+// obstacles (0.62 m gave the expert 99 % but its cloned policies 2-4 points less success).
+constexpr double kHardGap = 0.85;     // [m] predicted gap that counts as a collision
+constexpr double kHardGapReef = 0.9;  // [m] reefs: the hull's half-diagonal and a margin
+constexpr double kSoftGap = 1.6;      // [m] gaps below this are penalised
+constexpr double kSoftWeight = 0.5;   // [m of path per m^2 and step]
+constexpr double kLookAhead = 1.0;    // [m] heading term: the field is read this far ahead
+constexpr double kChatter = 0.05;     // [m per unit of command change]
+constexpr double kGoalMargin = 0.25;  // [m] inside the success radius, for the model's error
 
 }  // namespace
 

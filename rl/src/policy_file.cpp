@@ -2,6 +2,8 @@
 // validation, atomic saving and whole-or-nothing loading.
 #include "usvrl/policy_file.hpp"
 
+#include "binary_io.hpp"
+
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 
@@ -25,14 +27,8 @@ constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
 // Bounds that keep a corrupted header from asking for absurd allocations.
 constexpr std::uint32_t kMaxSize = 100000, kMaxLayers = 64, kMaxText = 65536;
 
-std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64 offset basis
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;  // FNV 64 prime
-  }
-  return h;
-}
+using binary::fnv1a;
+using binary::put;
 
 std::string activation_name(std::uint32_t code) {
   return code == kRelu ? "relu" : code == kTanh ? "tanh" : code == kLinear ? "linear" : "unknown";
@@ -41,11 +37,6 @@ std::string activation_name(std::uint32_t code) {
 std::uint32_t activation_of(const Policy& p, std::size_t layer) {
   if (layer + 1 < p.layers.size()) return kRelu;
   return p.spec.output == OutputActivation::kTanh ? kTanh : kLinear;
-}
-
-template <class T>
-void put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
 }
 
 void put_floats(std::string& out, const float* values, Eigen::Index count) {

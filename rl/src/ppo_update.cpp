@@ -182,10 +182,13 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
         m.actor.backward(dmean);
         m.actor_optimiser.step(m.actor.parameters(), m.actor.gradients());
         if (m.learn_log_std) {
-          // entropy bonus: d(-c H)/d log_std = -c per dimension
+          // entropy bonus: d(-c H)/d log_std = -c per dimension. The bc term trains the mean
+          // only: the spread stays PPO's, so cloning does not collapse exploration.
           Vector grad =
-              (gaussian_log_prob_grad_log_std(*actor_target, mean, m.log_std).array().rowwise() *
-               dlp.array())
+              (gaussian_log_prob_grad_log_std(act, Matrix(mean.leftCols(batch)), m.log_std)
+                   .array()
+                   .rowwise() *
+               dlp.leftCols(batch).array())
                   .rowwise()
                   .sum();
           grad.array() -= static_cast<float>(spec.entropy_coefficient);

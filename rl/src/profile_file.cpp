@@ -32,6 +32,7 @@ LearnerProfile load_profile_file(const std::string& path) {
     s.normalize_returns = flag("normalize_returns");
     s.normalize_advantages = flag("normalize_advantages");
     s.normalize_observations = flag("normalize_observations");
+    s.anneal_learning_rate = flag("anneal_learning_rate");
     s.max_grad_norm = t.number("max_grad_norm", 0.0, 1e6);
     s.target_kl = t.number("target_kl", 0.0, 100.0);
     s.bootstrap_truncation = flag("bootstrap_truncation");

@@ -6,6 +6,7 @@
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -221,6 +222,18 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
   batch.worlds = 1;
 }
 
+void Trainer::anneal_learning_rates() {
+  // CleanRL: the first update runs at the full rate, the one after the budget would reach 0
+  const double horizon =
+      static_cast<double>(spec_.schedule_steps > 0 ? spec_.schedule_steps : spec_.total_steps);
+  const double done = static_cast<double>(steps_) -
+                      static_cast<double>(spec_.worlds) * spec_.rollout_steps;
+  const double fraction = std::clamp(1.0 - done / horizon, 0.0, 1.0);
+  model_.actor_optimiser.spec().learning_rate = fraction * spec_.ppo.actor_learning_rate;
+  model_.log_std_optimiser.spec().learning_rate = fraction * spec_.ppo.actor_learning_rate;
+  model_.critic_optimiser.spec().learning_rate = fraction * spec_.ppo.critic_learning_rate;
+}
+
 void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
@@ -236,6 +249,7 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
     compute_returns(spec_.ppo, rollout_, returns, advantages);
     const std::uint64_t update_seed =
         spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_);
+    if (spec_.ppo.anneal_learning_rate) anneal_learning_rates();
     if (demos_ != nullptr && spec_.demo_mode == DemoMode::kPaper) {
       Rollout batch;
       mix_demos(batch, returns, advantages);

@@ -27,6 +27,7 @@ void expect_same(const PpoSpec& a, const PpoSpec& b) {
   EXPECT_EQ(a.normalize_returns, b.normalize_returns);
   EXPECT_EQ(a.normalize_advantages, b.normalize_advantages);
   EXPECT_EQ(a.normalize_observations, b.normalize_observations);
+  EXPECT_EQ(a.anneal_learning_rate, b.anneal_learning_rate);
   EXPECT_EQ(a.max_grad_norm, b.max_grad_norm);
   EXPECT_EQ(a.target_kl, b.target_kl);
   EXPECT_EQ(a.bootstrap_truncation, b.bootstrap_truncation);

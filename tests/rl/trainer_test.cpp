@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -117,6 +118,40 @@ TEST(Trainer, DemonstrationsBeatPlainPpoAtTheSameBudgetAndSeed) {
   const double plain = last_success(0.0), enhanced = last_success(0.25);
   EXPECT_GT(enhanced, plain + 0.25) << "ppo " << plain << ", ppo-demo " << enhanced;
   EXPECT_GT(enhanced, 0.5);
+}
+
+}  // namespace
+}  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+// The bc mode (DAPG) clones the expert within a few updates: measured at 30,000 steps, last four
+// updates, seed 1: success 0.8-0.9 with demonstrations against about 0.2 without.
+TEST(Trainer, BehaviourCloningModeBeatsPlainPpoEarly) {
+  const ScenarioSpec s = phase1();
+  const DemoSet demos = generate_expert_demos(s, 50, 1);
+  const auto last_success = [&](double rho) {
+    TrainSpec spec;
+    spec.ppo = modern_profile();
+    spec.worlds = 30;
+    spec.rollout_steps = 100;
+    spec.total_steps = 30000;
+    spec.seed = 1;
+    spec.demos = &demos;
+    spec.demo_fraction = rho;
+    spec.demo_mode = DemoMode::kBc;
+    Trainer trainer(s, spec);
+    std::vector<UpdateMetrics> curve;
+    trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
+    EXPECT_EQ(curve.back().demo_weight, rho > 0 ? spec.bc_weight * std::pow(spec.bc_decay, 9) : 0.0);
+    double sum = 0;
+    for (std::size_t i = curve.size() - 4; i < curve.size(); ++i) sum += curve[i].success_rate;
+    return sum / 4;
+  };
+  const double plain = last_success(0.0), cloned = last_success(0.25);
+  EXPECT_GT(cloned, plain + 0.3) << "ppo " << plain << ", ppo-demo bc " << cloned;
+  EXPECT_GT(cloned, 0.6);
 }
 
 }  // namespace

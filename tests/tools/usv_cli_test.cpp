@@ -214,3 +214,65 @@ TEST(UsvCli, DemosGenerateAndCheck) {
 }
 
 }  // namespace
+
+namespace {
+
+int csv_rows(const std::filesystem::path& file) {
+  std::ifstream csv(file);
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(csv, line)) ++rows;
+  return rows;
+}
+
+// A run writes its artefacts, a resume goes on from the checkpoint without repeating rows, and
+// the final policy evaluates.
+TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
+  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train_resume";
+  std::filesystem::remove_all(dir);
+  const std::string base = "train --scenario phase1 --algo ppo-demo --demo-mode bc --worlds 30 "
+                           "--demo-episodes 4 --checkpoint-every 1 --quiet --out " +
+                           dir.string();
+  CommandResult r = usv(base + " --steps 6000");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"metrics.csv", "checkpoint.usvckpt", "policy.usvpol",
+                           "reward_curve.svg", "demos_phase1.usvdemo"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  }
+  EXPECT_EQ(csv_rows(dir / "metrics.csv"), 2);
+  r = usv(base + " --steps 9000 --resume");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(csv_rows(dir / "metrics.csv"), 3);
+  // other settings than the checkpoint's are refused, naming the file
+  r = usv(base + " --steps 12000 --resume --seed 9");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("checkpoint.usvckpt: config"), std::string::npos) << r.output;
+  EXPECT_EQ(csv_rows(dir / "metrics.csv"), 3);
+  r = usv("eval --scenario phase1 --episodes 10 --json --policy " +
+          (dir / "policy.usvpol").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["policy_parameters"].get<int>(), 180482);
+  EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(),
+            10);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(UsvCli, TrainRefusesBadInput) {
+  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train_bad";
+  std::filesystem::remove_all(dir);
+  const std::string out = " --quiet --out " + dir.string();
+  CommandResult r = usv("train --steps 3000 --resume" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("checkpoint.usvckpt: cannot open"), std::string::npos) << r.output;
+  r = usv("train --steps 3000 --profile /nonexistent/profile.toml" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/profile.toml"), std::string::npos) << r.output;
+  r = usv("train --curriculum paper --demos a.usvdemo" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("2 phases"), std::string::npos) << r.output;
+  EXPECT_NE(usv("train --demo-mode dagger" + out).exit_code, 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

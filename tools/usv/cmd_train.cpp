@@ -27,9 +27,9 @@ void add_train_command(CLI::App& app) {
     std::string out;
     std::vector<std::string> demos;
     double demo_fraction = 0.25;
-    double bc_weight = 1.0;
-    double bc_decay = 0.95;
-    int demo_episodes = 50;
+    double bc_weight = 3.0;
+    double bc_decay = 0.97;
+    int demo_episodes = 200;
     int checkpoint_every = 5;
     bool resume = false;
     bool quiet = false;

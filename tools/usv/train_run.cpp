@@ -110,6 +110,8 @@ void run_training(const TrainRunOptions& o) {
   const auto demos = phase_demos(o, scenarios);
 
   rl::TrainSpec spec = o.spec;
+  spec.schedule_steps = 0;
+  for (const TrainPhase& p : o.phases) spec.schedule_steps += p.steps;
   spec.demos = demos[0].get();
   rl::Trainer trainer(scenarios[0], spec);
   if (o.resume) {

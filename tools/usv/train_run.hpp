@@ -25,7 +25,7 @@ struct TrainRunOptions {
   std::string algo;    // ppo | ppo-demo
   std::string profile;
   std::string out;
-  int demo_episodes = 50;  // expert episodes generated per phase when no file is given
+  int demo_episodes = 200;  // expert episodes generated per phase when no file is given
   int checkpoint_every = 5;
   bool resume = false;
   bool quiet = false;

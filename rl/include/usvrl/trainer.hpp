@@ -37,8 +37,11 @@ struct TrainSpec {
   const DemoSet* demos = nullptr;
   double demo_fraction = 0.0;
   DemoMode demo_mode = DemoMode::kPaper;
-  double bc_weight = 1.0;  // lambda_0 (bc mode)
-  double bc_decay = 0.95;  // lambda_1, per update since the demonstrations were attached
+  double bc_weight = 3.0;  // lambda_0 (bc mode)
+  double bc_decay = 0.97;  // lambda_1, per update since the demonstrations were attached
+  /// Steps of the whole run, over which the learning rate anneals (0: total_steps); a
+  /// curriculum sets it to the sum of its phases.
+  long long schedule_steps = 0;
 };
 
 /// One row of metrics.csv.
@@ -96,6 +99,8 @@ class Trainer {
   void mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages);
   /// The bc term of this update: the demo set normalised with the current statistics.
   DemoTerm bc_term();
+  /// Sets the optimisers' rates for the coming update (anneal_learning_rate).
+  void anneal_learning_rates();
   TrainSpec spec_;
   BatchEnv env_;
   ActorCritic model_;
