@@ -50,12 +50,13 @@ int main(int argc, char** argv) {
     for (const char* algo : {"ppo", "ppo-demo"}) {
       for (const int threads : {1, 2}) {
         const auto r = usv::bench::measure_training("phase2", algo, threads, train_steps);
-        std::printf("training %-8s phase2, %d thread(s), %d worlds: %lld steps in %.1f s, %.0f "
-                    "steps/s\n",
-                    algo, threads, r.worlds, r.steps, r.seconds, r.steps_per_s);
+        std::printf(
+            "training %-8s phase2, %d thread(s), %d worlds: %lld steps in %.1f s, %.0f "
+            "steps/s\n",
+            algo, threads, r.worlds, r.steps, r.seconds, r.steps_per_s);
         std::fflush(stdout);
-        csv << "training," << algo << "," << threads << "," << r.steps << "," << r.seconds
-            << ",,,," << r.steps_per_s << "\n";
+        csv << "training," << algo << "," << threads << "," << r.steps << "," << r.seconds << ",,,,"
+            << r.steps_per_s << "\n";
       }
     }
     if (!csv) throw usv::InputError(csv_path + ": write failed");

@@ -226,8 +226,8 @@ void Trainer::anneal_learning_rates() {
   // CleanRL: the first update runs at the full rate, the one after the budget would reach 0
   const double horizon =
       static_cast<double>(spec_.schedule_steps > 0 ? spec_.schedule_steps : spec_.total_steps);
-  const double done = static_cast<double>(steps_) -
-                      static_cast<double>(spec_.worlds) * spec_.rollout_steps;
+  const double done =
+      static_cast<double>(steps_) - static_cast<double>(spec_.worlds) * spec_.rollout_steps;
   const double fraction = std::clamp(1.0 - done / horizon, 0.0, 1.0);
   model_.actor_optimiser.spec().learning_rate = fraction * spec_.ppo.actor_learning_rate;
   model_.log_std_optimiser.spec().learning_rate = fraction * spec_.ppo.actor_learning_rate;

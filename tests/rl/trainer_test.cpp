@@ -144,7 +144,8 @@ TEST(Trainer, BehaviourCloningModeBeatsPlainPpoEarly) {
     Trainer trainer(s, spec);
     std::vector<UpdateMetrics> curve;
     trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
-    EXPECT_EQ(curve.back().demo_weight, rho > 0 ? spec.bc_weight * std::pow(spec.bc_decay, 9) : 0.0);
+    EXPECT_EQ(curve.back().demo_weight,
+              rho > 0 ? spec.bc_weight * std::pow(spec.bc_decay, 9) : 0.0);
     double sum = 0;
     for (std::size_t i = curve.size() - 4; i < curve.size(); ++i) sum += curve[i].success_rate;
     return sum / 4;

@@ -230,13 +230,14 @@ int csv_rows(const std::filesystem::path& file) {
 TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
   const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train_resume";
   std::filesystem::remove_all(dir);
-  const std::string base = "train --scenario phase1 --algo ppo-demo --demo-mode bc --worlds 30 "
-                           "--demo-episodes 4 --checkpoint-every 1 --quiet --out " +
-                           dir.string();
+  const std::string base =
+      "train --scenario phase1 --algo ppo-demo --demo-mode bc --worlds 30 "
+      "--demo-episodes 4 --checkpoint-every 1 --quiet --out " +
+      dir.string();
   CommandResult r = usv(base + " --steps 6000");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"metrics.csv", "checkpoint.usvckpt", "policy.usvpol",
-                           "reward_curve.svg", "demos_phase1.usvdemo"}) {
+  for (const char* name : {"metrics.csv", "checkpoint.usvckpt", "policy.usvpol", "reward_curve.svg",
+                           "demos_phase1.usvdemo"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
   }
   EXPECT_EQ(csv_rows(dir / "metrics.csv"), 2);

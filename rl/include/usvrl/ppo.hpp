@@ -39,7 +39,7 @@ struct PpoSpec {
   bool bootstrap_truncation = false;    // paper-faithful default: a timeout ends the return
   bool bootstrap_cut = false;           // paper-faithful default: no bootstrap at the buffer end
   bool normalize_observations = false;  // running mean/variance (obs_norm.hpp), the modern profile
-  bool anneal_learning_rate = false;   // linearly to 0 over the run (the 37 details, no. 4)
+  bool anneal_learning_rate = false;    // linearly to 0 over the run (the 37 details, no. 4)
 };
 
 /// The paper profile (Table 3) and the modern profile.
