@@ -47,7 +47,7 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
 }
 
 // The demonstrations of each phase: the given file, or the scripted expert's episodes, generated
-// once and kept in the output folder so a resume uses the same set.
+// by a fresh run into the output folder, where a resume finds the same set.
 std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
                                                       const std::vector<ScenarioSpec>& scenarios) {
   std::vector<std::unique_ptr<rl::DemoSet>> sets(scenarios.size());
@@ -57,7 +57,7 @@ std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
     std::string file = o.phases[i].demo_file;
     if (file.empty()) {
       file = (fs::path(o.out) / ("demos_" + scenarios[i].name + ".usvdemo")).string();
-      if (!fs::exists(file)) {
+      if (!o.resume || !fs::exists(file)) {
         rl::save_demos(
             rl::generate_expert_demos(scenarios[i], o.demo_episodes, o.spec.seed + 7919 * i), file);
       }
