@@ -7,10 +7,21 @@
 
 #include <cstdint>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace usv::rl::binary {
+
+/// The whole file; InputError "<path>: cannot open file for reading" if it cannot be opened.
+inline std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file for reading");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
 
 inline std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
   std::uint64_t h = 1469598103934665603ull;

@@ -60,14 +60,6 @@ void restore(Adam<float>& a, AdamState& s) {
   a.second_moment() = std::move(s.v);
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the checkpoint");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 }  // namespace
 
 void Trainer::save_checkpoint(const std::string& path, const std::string& config) const {
@@ -96,7 +88,7 @@ void Trainer::save_checkpoint(const std::string& path, const std::string& config
 }
 
 void Trainer::load_checkpoint(const std::string& path, const std::string& config) {
-  const std::string bytes = read_file(path);
+  const std::string bytes = binary::read_file_bytes(path);
   const std::size_t body = binary::unseal(bytes, sizeof kMagic + 4, path);
   if (bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
     throw InputError(path + ": magic: not a usv checkpoint (expected USVCKPT1)");

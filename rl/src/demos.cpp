@@ -234,11 +234,7 @@ void save_demos(const DemoSet& demos, const std::string& path) {
 }
 
 DemoSet load_demos(const std::string& path, int expected_obs_dim) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string bytes = buffer.str();
+  const std::string bytes = binary::read_file_bytes(path);
   const bool binary =
       bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0;
   DemoSet d = binary ? from_binary(bytes, path) : from_json(bytes, path);

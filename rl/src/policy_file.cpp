@@ -421,11 +421,7 @@ void save_policy(const Policy& policy, const std::string& path) {
 }
 
 Policy load_policy(const std::string& path, int expected_obs_dim) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string bytes = buffer.str();
+  const std::string bytes = binary::read_file_bytes(path);
   const std::size_t start = bytes.find_first_not_of(" \t\r\n");
   Policy p;
   if (bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0) {

@@ -1,34 +1,21 @@
 // Tests tools/usv: JSON output of the subcommands, --help, and errors with non-zero exits.
+#include "support/usv_cli.hpp"
+
 #include "usv/vessel.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult usv(const std::string& arguments) {
-  const std::string command =
-      std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return CommandResult{WEXITSTATUS(status), output};
-}
+using usv::test::CommandResult;
+using usv::test::usv;
 
 TEST(UsvCli, ManeuverBrakingJson) {
   const CommandResult r = usv("maneuver braking --json");

@@ -1,38 +1,24 @@
 // Tests `usv eval` and `usv policy info`: JSON that parses and adds up, and bad files refused
 // with a non-zero exit naming the file.
+#include "support/usv_cli.hpp"
 #include "usvrl/policy_file.hpp"
 #include "usvrl/ppo.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult usv(const std::string& arguments, bool with_stderr = true) {
-  const std::string command = std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments +
-                              (with_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return CommandResult{WEXITSTATUS(status), output};
-}
+using usv::test::CommandResult;
+using usv::test::usv;
 
 fs::path write_policy(const fs::path& dir, int obs_dim) {
   usv::rl::ActorCritic model(obs_dim, 2, usv::rl::modern_profile(), 0.3, 4);

@@ -1,13 +1,12 @@
 // Tests `usv plot curves`: series from run folders, and refusals with a non-zero exit.
 #include "plot_test_support.hpp"
+#include "support/usv_cli.hpp"
 #include "usvplot/color.hpp"
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <sys/wait.h>
 
 namespace usv::plot {
 namespace {
@@ -16,21 +15,8 @@ using testing::read_file;
 using testing::ScratchDir;
 using testing::write_file;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult usv(const std::string& arguments) {
-  const std::string command =
-      std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return CommandResult{WEXITSTATUS(status), output};
-}
+using usv::test::CommandResult;
+using usv::test::usv;
 
 // A run folder as `usv train --out` leaves it, with a header cut down to what the plot reads.
 void write_run(const ScratchDir& dir, const std::string& name, double slope) {
