@@ -5,6 +5,7 @@ add_library(usv_rl
   src/trainer.cpp
   src/checkpoint.cpp
   src/profile_file.cpp
+  src/statistics.cpp
   src/demos.cpp
   src/expert.cpp
   src/expert_planner.cpp

@@ -58,7 +58,7 @@ target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   rl/demos_test.cpp rl/checkpoint_test.cpp
-  rl/profile_file_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus)
+  rl/profile_file_test.cpp rl/statistics_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus)
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
 usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)

@@ -20,6 +20,7 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
   result.policy_parameters = policy.parameter_count();
   // per global world, summed in world order at the end so the means do not depend on chunking
   std::vector<double> returns(episodes), steps(episodes);
+  std::vector<std::uint8_t> succeeded(episodes, 0);
   for (int first = 0; first < episodes; first += chunk_worlds) {
     const int n = std::min(chunk_worlds, episodes - first);
     EnvConfig config;
@@ -69,6 +70,7 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
         result.lost += e.outcome != Outcome::kSuccess && e.outcome != Outcome::kCollision;
         returns[first + w] = e.episode_return;
         steps[first + w] = e.length;
+        succeeded[first + w] = e.outcome == Outcome::kSuccess;
       }
     }
   }
@@ -79,6 +81,15 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
   }
   result.mean_return = return_sum / episodes;
   result.mean_steps = step_sum / episodes;
+  result.success_ci = wilson_interval(result.success, episodes);
+  result.collision_ci = wilson_interval(result.collision, episodes);
+  result.lost_ci = wilson_interval(result.lost, episodes);
+  const double action_period = scenario.step.physics_dt * scenario.step.substeps;
+  std::vector<double> times;
+  for (int w = 0; w < episodes; ++w) {
+    if (succeeded[w]) times.push_back(steps[w] * action_period);
+  }
+  result.time_to_goal_s = mean_interval(times);
   return result;
 }
 

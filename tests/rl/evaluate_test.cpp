@@ -66,6 +66,10 @@ TEST(EvaluatePolicy, AStoppedBoatIsAlwaysLost) {
   EXPECT_EQ(r.collision, 0);
   EXPECT_EQ(r.lost, 30);
   EXPECT_EQ(r.mean_steps, s.episode.max_steps);  // every episode runs to the step limit
+  EXPECT_DOUBLE_EQ(r.lost_ci.high, 1.0);
+  EXPECT_NEAR(r.lost_ci.low, 0.8865, 1e-4);  // Wilson, 30 of 30
+  EXPECT_DOUBLE_EQ(r.success_ci.low, 0.0);
+  EXPECT_EQ(r.time_to_goal_s.n, 0);  // no successful episode: no time to the goal
 }
 
 TEST(EvaluatePolicy, ObsDimMismatchNamesThePolicy) {

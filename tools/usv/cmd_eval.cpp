@@ -8,10 +8,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 namespace usv::cli {
+namespace {
+
+// NaN (no successful episode, or one) is not JSON: null
+nlohmann::ordered_json number_json(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json interval_json(const rl::Interval& i) {
+  return nlohmann::ordered_json::array({number_json(i.low), number_json(i.high)});
+}
+
+}  // namespace
 
 void add_eval_command(CLI::App& app) {
   struct Options {
@@ -50,6 +63,11 @@ void add_eval_command(CLI::App& app) {
                                           {"lost", r.lost},
                                           {"mean_return", r.mean_return},
                                           {"mean_steps", r.mean_steps},
+                                          {"success_ci", interval_json(r.success_ci)},
+                                          {"collision_ci", interval_json(r.collision_ci)},
+                                          {"lost_ci", interval_json(r.lost_ci)},
+                                          {"mean_time_s", number_json(r.time_to_goal_s.mean)},
+                                          {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
                                           {"policy_parameters", r.policy_parameters},
                                           {"scenario", r.scenario}};
       std::printf("%s\n", out.dump().c_str());
@@ -60,12 +78,19 @@ void add_eval_command(CLI::App& app) {
                 options->policy.c_str(), static_cast<long long>(r.policy_parameters),
                 policy.scenario.c_str(), r.scenario.c_str(),
                 static_cast<unsigned long long>(options->seed));
-    std::printf("%-10s %9s %8s\n", "outcome", "episodes", "share");
-    std::printf("%-10s %9d %7.1f %%\n", "success", r.success, 100 * r.success / n);
-    std::printf("%-10s %9d %7.1f %%\n", "collision", r.collision, 100 * r.collision / n);
-    std::printf("%-10s %9d %7.1f %%\n", "lost", r.lost, 100 * r.lost / n);
+    std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
+    const auto row = [n](const char* name, int count, const rl::Interval& ci) {
+      std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
+                  100 * ci.low, 100 * ci.high);
+    };
+    row("success", r.success, r.success_ci);
+    row("collision", r.collision, r.collision_ci);
+    row("lost", r.lost, r.lost_ci);
     std::printf("%-10s %9d\n", "total", r.episodes);
     std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
+    std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
+                r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
+                r.time_to_goal_s.n);
   });
 }
 

@@ -5,6 +5,7 @@
 /// so the result does not depend on the thread count or on how the worlds are chunked.
 
 #include "usvrl/policy_file.hpp"
+#include "usvrl/statistics.hpp"
 
 #include "usv/scenario.hpp"
 
@@ -19,6 +20,8 @@ struct EvalResult {
   int success = 0, collision = 0, lost = 0;  // success + collision + lost == episodes
   double mean_return = 0;                    // over the episodes
   double mean_steps = 0;
+  Interval success_ci, collision_ci, lost_ci;  // 95 % Wilson intervals of the three rates
+  MeanInterval time_to_goal_s;  // [s] over the successful episodes, with its 95 % t interval
   std::int64_t policy_parameters = 0;
 };
 
