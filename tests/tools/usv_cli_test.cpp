@@ -243,6 +243,12 @@ TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
   EXPECT_EQ(json["policy_parameters"].get<int>(), 180482);
   EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(),
             10);
+  // the lidar-noise override of the sweeps: accepted in range, refused outside it
+  r = usv("eval --scenario phase1 --episodes 4 --json --noise 0.5 --policy " +
+          (dir / "policy.usvpol").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["episodes"].get<int>(), 4);
+  EXPECT_NE(usv("eval --noise -0.1 --policy " + (dir / "policy.usvpol").string()).exit_code, 0);
   std::filesystem::remove_all(dir);
 }
 

@@ -33,6 +33,7 @@ void add_eval_command(CLI::App& app) {
     int episodes = 100;
     std::uint64_t seed = 1;
     int threads = 2;
+    double noise = -1;  // < 0: the scenario's own
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -49,9 +50,13 @@ void add_eval_command(CLI::App& app) {
   eval->add_option("--threads", options->threads, "threads")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  eval->add_option("--noise", options->noise,
+                   "lidar noise variance [m^2] per beam, replacing the scenario's (Fig. 17, 18)")
+      ->check(CLI::Range(0.0, 100.0));
   eval->add_flag("--json", options->json, "print one JSON object");
   eval->callback([options] {
-    const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
     const rl::Policy policy = rl::load_policy(options->policy);
     const rl::EvalResult r = rl::evaluate_policy(scenario, policy, options->episodes, options->seed,
                                                  options->threads, 4096, options->policy);
