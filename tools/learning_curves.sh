@@ -46,6 +46,9 @@ for method in "${methods[@]}"; do
   for seed in "${seeds[@]}"; do list+="${list:+,}$runs/$method-$seed"; done
   series+=(--runs "$list" --label "$method")
 done
+# Fig. 16: the first four test episodes of the bc policy of seed 1
+"$usv" eval --scenario phase2 --policy "$runs/ppo-demo-bc-1/policy.usvpol" --episodes 100 \
+  --seed 1000 --picture "$out/trajectories_phase2.svg" --picture-episodes 4 > /dev/null
 for column in mean_return success_rate collision_rate; do
   "$usv" plot curves "${series[@]}" --column "$column" \
     --title "Curriculum: phase 1 (0-100k steps), phase 2 (100k-300k); 3 seeds" \

@@ -11,9 +11,12 @@ namespace usv::rl {
 
 EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, int episodes,
                            std::uint64_t seed, int threads, int chunk_worlds,
-                           const std::string& source) {
+                           const std::string& source, int traced_episodes,
+                           std::vector<EpisodeTrace>* traces) {
   if (episodes < 1) throw InputError("evaluate: episodes: must be at least 1");
   if (chunk_worlds < 1) throw InputError("evaluate: chunk_worlds: must be at least 1");
+  const int traced = traces != nullptr ? std::clamp(traced_episodes, 0, episodes) : 0;
+  if (traces != nullptr) traces->assign(traced, EpisodeTrace{});
   EvalResult result;
   result.scenario = scenario.name;
   result.episodes = episodes;
@@ -36,6 +39,16 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
     }
     env.reset();
     const int d = env.obs_dim();
+    const int m = env.num_obstacles();
+    for (int w = 0; w < n && first + w < traced; ++w) {
+      EpisodeTrace& t = (*traces)[first + w];
+      t.world = first + w;
+      t.goal_x = env.goal_x()[w];
+      t.goal_y = env.goal_y()[w];
+      t.obstacle_x.assign(env.obstacle_x() + w * m, env.obstacle_x() + (w + 1) * m);
+      t.obstacle_y.assign(env.obstacle_y() + w * m, env.obstacle_y() + (w + 1) * m);
+      t.obstacle_yaw.assign(env.obstacle_yaw() + w * m, env.obstacle_yaw() + (w + 1) * m);
+    }
     std::vector<float> actions(static_cast<std::size_t>(n) * 2, 0.0f);
     std::vector<float> active_obs(static_cast<std::size_t>(n) * d), active_actions(2 * n);
     std::vector<int> active(n);
@@ -57,6 +70,11 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
         actions[2 * active[i]] = active_actions[2 * i];
         actions[2 * active[i] + 1] = active_actions[2 * i + 1];
       }
+      for (int w = 0; w < n && first + w < traced; ++w) {
+        if (done[w]) continue;
+        (*traces)[first + w].x.push_back(static_cast<float>(env.state().hull_x[w]));
+        (*traces)[first + w].y.push_back(static_cast<float>(env.state().hull_y[w]));
+      }
       env.step(actions.data());
       for (int w = 0; w < n; ++w) {
         if (done[w] || !(env.terminated()[w] || env.truncated()[w])) continue;
@@ -71,6 +89,7 @@ EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, i
         returns[first + w] = e.episode_return;
         steps[first + w] = e.length;
         succeeded[first + w] = e.outcome == Outcome::kSuccess;
+        if (first + w < traced) (*traces)[first + w].outcome = e.outcome;
       }
     }
   }

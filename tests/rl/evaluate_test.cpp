@@ -61,7 +61,15 @@ TEST(EvaluatePolicy, AStoppedBoatIsAlwaysLost) {
   }
   p.layers.back().bias[0] = -20.0f;
   const ScenarioSpec s = phase1();
-  const EvalResult r = evaluate_policy(s, p, 30, 1, 2);
+  std::vector<EpisodeTrace> traces;
+  const EvalResult r = evaluate_policy(s, p, 30, 1, 2, 4096, "policy", 3, &traces);
+  ASSERT_EQ(traces.size(), 3u);
+  for (int w = 0; w < 3; ++w) {
+    EXPECT_EQ(traces[w].world, w);
+    EXPECT_EQ(traces[w].outcome, Outcome::kLost);
+    EXPECT_EQ(traces[w].x.size(), static_cast<std::size_t>(s.episode.max_steps));  // one per action
+    EXPECT_EQ(traces[w].obstacle_x.size(), s.obstacles.size());
+  }
   EXPECT_EQ(r.success, 0);
   EXPECT_EQ(r.collision, 0);
   EXPECT_EQ(r.lost, 30);

@@ -249,6 +249,15 @@ TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(nlohmann::json::parse(r.output)["episodes"].get<int>(), 4);
   EXPECT_NE(usv("eval --noise -0.1 --policy " + (dir / "policy.usvpol").string()).exit_code, 0);
+  // the trajectory picture (Fig. 16)
+  r = usv("eval --scenario phase1 --episodes 4 --picture-episodes 2 --picture " +
+          (dir / "paths.svg").string() + " --policy " + (dir / "policy.usvpol").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(std::filesystem::file_size(dir / "paths.svg"), 1000u);
+  r = usv("eval --scenario phase1 --episodes 2 --picture " + (dir / "paths.gif").string() +
+          " --policy " + (dir / "policy.usvpol").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "paths.gif"));
   std::filesystem::remove_all(dir);
 }
 

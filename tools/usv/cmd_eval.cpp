@@ -1,6 +1,7 @@
 // usv eval: a policy file's deterministic success, collision and lost counts on a scenario.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "eval_picture.hpp"
 #include "usvrl/evaluate.hpp"
 #include "usvrl/policy_file.hpp"
 
@@ -34,6 +35,8 @@ void add_eval_command(CLI::App& app) {
     std::uint64_t seed = 1;
     int threads = 2;
     double noise = -1;  // < 0: the scenario's own
+    std::string picture;
+    int picture_episodes = 4;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -53,13 +56,21 @@ void add_eval_command(CLI::App& app) {
   eval->add_option("--noise", options->noise,
                    "lidar noise variance [m^2] per beam, replacing the scenario's (Fig. 17, 18)")
       ->check(CLI::Range(0.0, 100.0));
+  eval->add_option("--picture", options->picture,
+                   "trajectory picture of the first episodes (.svg or .png), like Fig. 16");
+  eval->add_option("--picture-episodes", options->picture_episodes, "episodes in the picture")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   eval->add_flag("--json", options->json, "print one JSON object");
   eval->callback([options] {
     ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
     if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
     const rl::Policy policy = rl::load_policy(options->policy);
-    const rl::EvalResult r = rl::evaluate_policy(scenario, policy, options->episodes, options->seed,
-                                                 options->threads, 4096, options->policy);
+    std::vector<rl::EpisodeTrace> traces;
+    const rl::EvalResult r = rl::evaluate_policy(
+        scenario, policy, options->episodes, options->seed, options->threads, 4096, options->policy,
+        options->picture.empty() ? 0 : options->picture_episodes, &traces);
+    if (!options->picture.empty()) save_trajectory_picture(scenario, traces, options->picture);
     if (options->json) {
       // ordered: the documented key order (docs/cli.md)
       const nlohmann::ordered_json out = {{"episodes", r.episodes},

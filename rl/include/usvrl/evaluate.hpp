@@ -7,10 +7,12 @@
 #include "usvrl/policy_file.hpp"
 #include "usvrl/statistics.hpp"
 
+#include "usv/env.hpp"
 #include "usv/scenario.hpp"
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace usv::rl {
 
@@ -29,8 +31,19 @@ struct EvalResult {
 /// with the policy's deterministic action until each has finished its first episode; counts
 /// that episode's outcome (lost: the step limit). At most `chunk_worlds` worlds share one
 /// BatchEnv. Throws InputError if the policy's obs_dim is not the scenario's, naming `source`.
+/// What one evaluated episode did, for trajectory pictures (Fig. 16).
+struct EpisodeTrace {
+  int world = 0;
+  Outcome outcome = Outcome::kNone;
+  std::vector<float> x, y;  // [m] the hull before every action, the start first
+  float goal_x = 0, goal_y = 0;
+  std::vector<float> obstacle_x, obstacle_y, obstacle_yaw;  // [m], [rad] at the episode's start
+};
+
+/// With `traces`, the first `traced_episodes` worlds are also recorded there, in world order.
 EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, int episodes,
                            std::uint64_t seed, int threads, int chunk_worlds = 4096,
-                           const std::string& source = "policy");
+                           const std::string& source = "policy", int traced_episodes = 0,
+                           std::vector<EpisodeTrace>* traces = nullptr);
 
 }  // namespace usv::rl

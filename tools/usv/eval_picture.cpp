@@ -1,0 +1,60 @@
+// usv eval --picture: trajectories of evaluated episodes (Fig. 16).
+#include "eval_picture.hpp"
+
+#include "usvplot/chart.hpp"
+
+namespace usv::cli {
+namespace {
+
+const char* outcome_name(Outcome o) {
+  return o == Outcome::kSuccess     ? "success"
+         : o == Outcome::kCollision ? "collision"
+         : o == Outcome::kLost      ? "lost"
+                                    : "running";
+}
+
+plot::Scene episode_scene(const ScenarioSpec& scenario, const rl::EpisodeTrace& t) {
+  plot::Scene scene;
+  scene.title = "world " + std::to_string(t.world) + ": " + outcome_name(t.outcome);
+  scene.x_limits = {0.0, scenario.arena_width};
+  scene.y_limits = {0.0, scenario.arena_height};
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const ObstacleSpec& o = scenario.obstacles[i];
+    const double x = t.obstacle_x[i], y = t.obstacle_y[i];
+    if (o.kind == ObstacleKind::kReef) {
+      scene.rects.push_back(plot::RotatedRect{x, y, o.length, o.width, t.obstacle_yaw[i], "reef",
+                                              plot::Color{0.55, 0.35, 0.2}});
+    } else if (o.kind == ObstacleKind::kDrum) {
+      scene.circles.push_back(
+          plot::Circle{x, y, o.radius, "oil drum (start)", plot::Color{0.85, 0.45, 0.1}});
+    } else {
+      scene.circles.push_back(plot::Circle{x, y, o.radius, "buoy", plot::Color{0.5, 0.5, 0.5}});
+    }
+  }
+  plot::Polyline path;
+  path.label = "path";
+  path.x.assign(t.x.begin(), t.x.end());
+  path.y.assign(t.y.begin(), t.y.end());
+  scene.paths.push_back(path);
+  if (!t.x.empty()) {
+    scene.markers.push_back(plot::Marker{"start", t.x.front(), t.y.front(),
+                                         plot::MarkerShape::kCircle, std::nullopt, 9});
+  }
+  scene.markers.push_back(
+      plot::Marker{"goal", t.goal_x, t.goal_y, plot::MarkerShape::kStar, std::nullopt, 12});
+  return scene;
+}
+
+}  // namespace
+
+void save_trajectory_picture(const ScenarioSpec& scenario,
+                             const std::vector<rl::EpisodeTrace>& traces, const std::string& path) {
+  plot::Figure figure;
+  figure.title = "usv eval on " + scenario.name;
+  figure.columns = traces.size() > 2 ? 2 : 0;
+  figure.panel_width = figure.panel_height = 380;
+  for (const rl::EpisodeTrace& t : traces) figure.panels.push_back(episode_scene(scenario, t));
+  plot::save_figure(figure, path);
+}
+
+}  // namespace usv::cli
