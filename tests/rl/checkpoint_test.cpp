@@ -1,6 +1,7 @@
 // Tests rl/src/checkpoint.cpp and the trainer's phases: a checkpoint holds the whole learner
 // state bitwise, a resumed run is reproducible from it, bad checkpoints change nothing, and the
 // curriculum carries the networks from phase to phase.
+#include "support/scratch_dir.hpp"
 #include "usvrl/trainer.hpp"
 
 #include "usv/error.hpp"
@@ -35,16 +36,9 @@ bool same(const Vector& a, const Vector& b) {
 
 class Checkpoint : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("usv_checkpoint_test_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
+  test::ScratchDir scratch_;  // one folder per test and process
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(Checkpoint, HoldsTheLearnerStateBitwise) {

@@ -3,6 +3,8 @@
 // successful episodes only and reaches the goal in nearly every episode.
 #include "usvrl/demos.hpp"
 
+#include "support/scratch_dir.hpp"
+
 #include "usv/error.hpp"
 
 #include <gtest/gtest.h>
@@ -42,17 +44,9 @@ std::string error_of(const std::string& path, int expected_obs_dim = 0) {
 
 class Demos : public ::testing::Test {
  protected:
-  void SetUp() override {
-    // one folder per test: CTest runs the tests of this suite in parallel processes
-    dir_ = fs::temp_directory_path() /
-           (std::string("usv_demos_test_") +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
+  test::ScratchDir scratch_;  // one folder per test and process
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(Demos, JsonAndBinaryRoundTripExactly) {

@@ -2,6 +2,7 @@
 // Helpers of the plot tests: scratch folders, reading files back, and counting what cairo wrote
 // into an SVG (one <path> per stroke or fill, one <g style="fill:..."> group per text string).
 
+#include "support/scratch_dir.hpp"
 #include "usvplot/color.hpp"
 
 #include <gtest/gtest.h>
@@ -15,35 +16,7 @@
 
 namespace usv::plot::testing {
 
-/// A fresh folder under the system temporary folder, removed with the object.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("usv_plot_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-  /// Names of the entries in the folder, sorted.
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) {
-      names.push_back(e.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using usv::test::ScratchDir;
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
