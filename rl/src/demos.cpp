@@ -2,6 +2,7 @@
 #include "usvrl/demos.hpp"
 
 #include "binary_io.hpp"
+#include "json_io.hpp"
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"
@@ -121,13 +122,7 @@ std::string to_json(const DemoSet& d) {
 }
 
 DemoSet from_json(const std::string& text, const std::string& source) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(source + ": malformed JSON at byte " + std::to_string(error.byte) + ": " +
-                     error.what());
-  }
+  const nlohmann::json root = parse_json_file_text(text, source);
   const auto field = [&](const nlohmann::json& object, const std::string& key,
                          const std::string& path) -> const nlohmann::json& {
     if (!object.is_object() || !object.contains(key)) {

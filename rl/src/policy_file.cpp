@@ -3,6 +3,7 @@
 #include "usvrl/policy_file.hpp"
 
 #include "binary_io.hpp"
+#include "json_io.hpp"
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"
@@ -249,13 +250,7 @@ std::string to_json(const Policy& p) {
 }
 
 Policy from_json(const std::string& text, const std::string& source) {
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(source + ": malformed JSON at byte " + std::to_string(error.byte) + ": " +
-                     error.what());
-  }
+  const nlohmann::json root = parse_json_file_text(text, source);
   std::string path;  // the field being read, for messages
   const auto field = [&](const nlohmann::json& object, const std::string& key,
                          const std::string& prefix) -> const nlohmann::json& {

@@ -93,66 +93,50 @@ TEST(Trainer, ZeroDemoFractionIsBitwisePlainPpo) {
   EXPECT_NE(std::memcmp(plain.data(), mixed.data(), sizeof(float) * plain.size()), 0);
 }
 
+// Mean success rate over the last `last` updates of a phase-1 run of the modern profile, 30
+// worlds x 100 steps per update, seed 1, with a share `rho` of `demos` mixed in by `mode`.
+double final_success(const DemoSet& demos, double rho, DemoMode mode, long long steps, int last,
+                     std::vector<UpdateMetrics>* curve_out = nullptr) {
+  TrainSpec spec;
+  spec.ppo = modern_profile();
+  spec.worlds = 30;
+  spec.rollout_steps = 100;
+  spec.total_steps = steps;
+  spec.seed = 1;
+  spec.demos = &demos;
+  spec.demo_fraction = rho;
+  spec.demo_mode = mode;
+  Trainer trainer(phase1(), spec);
+  std::vector<UpdateMetrics> curve;
+  trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
+  double sum = 0;
+  for (std::size_t i = curve.size() - last; i < curve.size(); ++i) sum += curve[i].success_rate;
+  if (curve_out != nullptr) *curve_out = curve;
+  return sum / last;
+}
+
 // The paper's claim (Fig. 12), in the paper's mode: demonstrations speed learning up. Observed at
 // 90,000 steps, last eight updates, seed 1: success 0.50 with 25 % demonstrations (200 expert
 // episodes) against 0.27 without; over seeds 1-3 of the curriculum runs (docs/results.md) the
 // demo runs lay between 0.45 and 0.55 and the plain ones between 0.10 and 0.27 there.
 TEST(Trainer, DemonstrationsBeatPlainPpoAtTheSameBudgetAndSeed) {
-  const ScenarioSpec s = phase1();
-  const DemoSet demos = generate_expert_demos(s, 200, 1);
-  const auto last_success = [&](double rho) {
-    TrainSpec spec;
-    spec.ppo = modern_profile();
-    spec.worlds = 30;
-    spec.rollout_steps = 100;
-    spec.total_steps = 90000;
-    spec.seed = 1;
-    spec.demos = &demos;
-    spec.demo_fraction = rho;
-    Trainer trainer(s, spec);
-    std::vector<UpdateMetrics> curve;
-    trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
-    double sum = 0;
-    for (std::size_t i = curve.size() - 8; i < curve.size(); ++i) sum += curve[i].success_rate;
-    return sum / 8;
-  };
-  const double plain = last_success(0.0), enhanced = last_success(0.25);
+  const DemoSet demos = generate_expert_demos(phase1(), 200, 1);
+  const double plain = final_success(demos, 0.0, DemoMode::kPaper, 90000, 8);
+  const double enhanced = final_success(demos, 0.25, DemoMode::kPaper, 90000, 8);
   EXPECT_GT(enhanced, plain + 0.12) << "ppo " << plain << ", ppo-demo " << enhanced;
   EXPECT_GT(enhanced, 0.35);
 }
-
-}  // namespace
-}  // namespace usv::rl
-
-namespace usv::rl {
-namespace {
 
 // The bc mode (DAPG) clones the expert within a few updates: measured at 30,000 steps, last four
 // updates, seed 1: success 0.91 with 50 expert episodes (lambda_0 = 3, lambda_1 = 0.97) against
 // 0.16 without.
 TEST(Trainer, BehaviourCloningModeBeatsPlainPpoEarly) {
-  const ScenarioSpec s = phase1();
-  const DemoSet demos = generate_expert_demos(s, 50, 1);
-  const auto last_success = [&](double rho) {
-    TrainSpec spec;
-    spec.ppo = modern_profile();
-    spec.worlds = 30;
-    spec.rollout_steps = 100;
-    spec.total_steps = 30000;
-    spec.seed = 1;
-    spec.demos = &demos;
-    spec.demo_fraction = rho;
-    spec.demo_mode = DemoMode::kBc;
-    Trainer trainer(s, spec);
-    std::vector<UpdateMetrics> curve;
-    trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
-    EXPECT_EQ(curve.back().demo_weight,
-              rho > 0 ? spec.bc_weight * std::pow(spec.bc_decay, 9) : 0.0);
-    double sum = 0;
-    for (std::size_t i = curve.size() - 4; i < curve.size(); ++i) sum += curve[i].success_rate;
-    return sum / 4;
-  };
-  const double plain = last_success(0.0), cloned = last_success(0.25);
+  const DemoSet demos = generate_expert_demos(phase1(), 50, 1);
+  std::vector<UpdateMetrics> curve;
+  const double plain = final_success(demos, 0.0, DemoMode::kBc, 30000, 4);
+  const double cloned = final_success(demos, 0.25, DemoMode::kBc, 30000, 4, &curve);
+  const TrainSpec defaults;
+  EXPECT_EQ(curve.back().demo_weight, defaults.bc_weight * std::pow(defaults.bc_decay, 9));
   EXPECT_GT(cloned, plain + 0.3) << "ppo " << plain << ", ppo-demo bc " << cloned;
   EXPECT_GT(cloned, 0.6);
 }
