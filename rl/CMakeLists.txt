@@ -14,4 +14,5 @@ add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
                                     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
-target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/evaluate.cpp)
+target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/policy_controller.cpp
+                              src/evaluate.cpp)

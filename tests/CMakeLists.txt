@@ -62,7 +62,8 @@ usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
 usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)
-target_sources(environment_test PRIVATE engine/env/first_world_test.cpp)
+target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
+                                        engine/env/world_variants_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(eval_cli_test SOURCES tools/usv_eval_cli_test.cpp
                LIBS usv::rl nlohmann_json::nlohmann_json)

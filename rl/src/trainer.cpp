@@ -23,11 +23,19 @@ std::uint64_t world_seed(std::uint64_t seed, int phase, int update) {
          (static_cast<std::uint64_t>(update) << 20);
 }
 
+EnvConfig env_config(int worlds, int threads, std::uint64_t seed) {
+  EnvConfig config;
+  config.num_worlds = worlds;
+  config.num_threads = threads;
+  config.seed = seed;
+  return config;
+}
+
 }  // namespace
 
 Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
     : spec_(spec),
-      env_(scenario, EnvConfig{spec.worlds, spec.threads, spec.seed, LidarBackend::kVectorized}),
+      env_(scenario, env_config(spec.worlds, spec.threads, spec.seed)),
       model_(env_.obs_dim(), 2, spec.ppo, spec.initial_std, spec.seed) {
   model_.learn_log_std = spec.learn_std;
   Eigen::setNbThreads(spec.threads);
@@ -47,8 +55,7 @@ Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
 
 void Trainer::restart_worlds(const ScenarioSpec& scenario) {
   BatchEnv env(scenario,
-               EnvConfig{spec_.worlds, spec_.threads, world_seed(spec_.seed, phase_, updates_),
-                         LidarBackend::kVectorized});
+               env_config(spec_.worlds, spec_.threads, world_seed(spec_.seed, phase_, updates_)));
   if (env.obs_dim() != rollout_.obs_dim) {
     throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
                      " differs from the policy's " + std::to_string(rollout_.obs_dim));

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -27,6 +29,16 @@ Policy random_policy(int obs_dim, std::uint64_t seed) {
   return policy_from_model(model, "phase1");
 }
 
+EvalSpec spec(int episodes, std::uint64_t seed, int threads, int chunk = 4096, int traced = 0) {
+  EvalSpec s;
+  s.episodes = episodes;
+  s.seed = seed;
+  s.threads = threads;
+  s.chunk_worlds = chunk;
+  s.traced_episodes = traced;
+  return s;
+}
+
 void expect_same(const EvalResult& a, const EvalResult& b) {
   EXPECT_EQ(a.success, b.success);
   EXPECT_EQ(a.collision, b.collision);
@@ -38,17 +50,17 @@ void expect_same(const EvalResult& a, const EvalResult& b) {
 TEST(EvaluatePolicy, CountsAddUpAndDoNotDependOnThreadsOrChunking) {
   const ScenarioSpec s = phase1();
   const Policy p = random_policy(94, 21);
-  const EvalResult one = evaluate_policy(s, p, 32, 3, 1);
+  const EvalResult one = evaluate_policy(s, p, spec(32, 3, 1));
   EXPECT_EQ(one.episodes, 32);
   EXPECT_EQ(one.success + one.collision + one.lost, 32);
   EXPECT_EQ(one.policy_parameters, 180482);
   EXPECT_EQ(one.scenario, s.name);
   EXPECT_GT(one.mean_steps, 0);
-  expect_same(one, evaluate_policy(s, p, 32, 3, 2));
-  expect_same(one, evaluate_policy(s, p, 32, 3, 2, 7));   // chunks of 7 worlds
-  expect_same(one, evaluate_policy(s, p, 32, 3, 1, 16));  // and of 16
+  expect_same(one, evaluate_policy(s, p, spec(32, 3, 2)));
+  expect_same(one, evaluate_policy(s, p, spec(32, 3, 2, 7)));   // chunks of 7 worlds
+  expect_same(one, evaluate_policy(s, p, spec(32, 3, 1, 16)));  // and of 16
   // another seed is another sample of episodes
-  const EvalResult other = evaluate_policy(s, p, 32, 4, 2);
+  const EvalResult other = evaluate_policy(s, p, spec(32, 4, 2));
   EXPECT_NE(one.mean_return, other.mean_return);
 }
 
@@ -62,7 +74,7 @@ TEST(EvaluatePolicy, AStoppedBoatIsAlwaysLost) {
   p.layers.back().bias[0] = -20.0f;
   const ScenarioSpec s = phase1();
   std::vector<EpisodeTrace> traces;
-  const EvalResult r = evaluate_policy(s, p, 30, 1, 2, 4096, "policy", 3, &traces);
+  const EvalResult r = evaluate_policy(s, p, spec(30, 1, 2, 4096, 3), "policy", &traces);
   ASSERT_EQ(traces.size(), 3u);
   for (int w = 0; w < 3; ++w) {
     EXPECT_EQ(traces[w].world, w);
@@ -82,13 +94,96 @@ TEST(EvaluatePolicy, AStoppedBoatIsAlwaysLost) {
 
 TEST(EvaluatePolicy, ObsDimMismatchNamesThePolicy) {
   try {
-    evaluate_policy(phase1(), random_policy(10, 23), 4, 1, 1, 4096, "p.usvpol");
+    evaluate_policy(phase1(), random_policy(10, 23), spec(4, 1, 1), "p.usvpol");
     ADD_FAILURE() << "evaluated a policy of the wrong observation size";
   } catch (const InputError& error) {
     const std::string message = error.what();
     EXPECT_NE(message.find("p.usvpol: obs_dim: 10"), std::string::npos) << message;
     EXPECT_NE(message.find("94"), std::string::npos) << message;
   }
+}
+
+}  // namespace
+}  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+// Full push, turning toward the goal: no lidar, so it reaches the goal unless something is in
+// the way. A controller that is not a policy, through the same interface.
+class HomingController final : public Controller {
+ public:
+  void act(const BatchEnv& env, const int* worlds, int count, float* actions) override {
+    for (int i = 0; i < count; ++i) {
+      const float bearing = env.observations()[worlds[i] * env.obs_dim() + 1];  // theta / pi
+      actions[2 * i] = 1.0f;
+      actions[2 * i + 1] = std::clamp(6.0f * bearing, -1.0f, 1.0f);
+    }
+  }
+};
+
+TEST(Evaluate, PathLengthFollowsTheTracedHull) {
+  const ScenarioSpec s = phase1();
+  HomingController homing;
+  std::vector<EpisodeTrace> traces;
+  const EvalResult r = evaluate(s, homing, spec(24, 5, 2, 4096, 24), &traces);
+  EXPECT_EQ(r.policy_parameters, 0);
+  // the trace holds the hull before every action; the path adds the last action's leg, which is
+  // shorter than the top speed times one action period (0.1 s)
+  std::vector<double> paths;
+  for (const EpisodeTrace& t : traces) {
+    if (t.outcome != Outcome::kSuccess) continue;
+    double traced = 0;
+    for (std::size_t i = 1; i < t.x.size(); ++i) {
+      traced += std::hypot(t.x[i] - t.x[i - 1], t.y[i] - t.y[i - 1]);
+    }
+    paths.push_back(traced);
+  }
+  ASSERT_EQ(static_cast<int>(paths.size()), r.success);
+  ASSERT_EQ(r.path_length_m.n, r.success);
+  ASSERT_GE(r.success, 6) << "the homing controller should reach most goals";
+  double traced_mean = 0;
+  for (const double x : paths) traced_mean += x / paths.size();
+  EXPECT_GE(r.path_length_m.mean, traced_mean);
+  EXPECT_LE(r.path_length_m.mean, traced_mean + 0.25);
+}
+
+TEST(EvaluateCells, EachCellIsTheScenarioWrittenWithItsSettings) {
+  ScenarioSpec s = phase1();
+  const Policy p = random_policy(94, 25);
+  PolicyController controller(p, 2);
+  const std::vector<EvalCell> cells = {{-1, -1}, {3, 0.0}, {-1, 0.5}, {1, 1.0}};
+  const std::vector<EvalResult> grid = evaluate_cells(s, controller, cells, spec(20, 9, 2, 13));
+  ASSERT_EQ(grid.size(), cells.size());
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    ScenarioSpec written = s;
+    if (cells[c].wave_level >= 0) {
+      written.water.waves = wave_level(cells[c].wave_level);
+      written.water.waves.direction = s.water.waves.direction;
+    }
+    if (cells[c].noise_variance >= 0) written.lidar.noise_variance = cells[c].noise_variance;
+    SCOPED_TRACE("cell " + std::to_string(c));
+    expect_same(grid[c], evaluate_policy(written, p, spec(20, 9, 1)));
+    EXPECT_EQ(grid[c].episodes, 20);
+    EXPECT_EQ(grid[c].cell.wave_level, cells[c].wave_level);
+  }
+  // resolved settings: the scenario's noise where the cell kept it
+  EXPECT_EQ(grid[0].cell.noise_variance, s.lidar.noise_variance);
+  EXPECT_EQ(grid[2].cell.noise_variance, 0.5);
+  // the settings matter for this policy: not every cell is the same
+  bool differ = false;
+  for (const EvalResult& r : grid) differ |= r.mean_return != grid[0].mean_return;
+  EXPECT_TRUE(differ);
+}
+
+TEST(EvaluateCells, BadCellsAndSpecsAreRefused) {
+  const ScenarioSpec s = phase1();
+  const Policy p = random_policy(94, 26);
+  PolicyController controller(p, 1);
+  EXPECT_THROW(evaluate_cells(s, controller, {}, spec(4, 1, 1)), InputError);
+  EXPECT_THROW(evaluate_cells(s, controller, {{5, 0.0}}, spec(4, 1, 1)), InputError);
+  EXPECT_THROW(evaluate_cells(s, controller, {{1, std::nan("")}}, spec(4, 1, 1)), InputError);
+  EXPECT_THROW(evaluate_cells(s, controller, {{1, 0.0}}, spec(0, 1, 1)), InputError);
 }
 
 }  // namespace

@@ -66,10 +66,13 @@ void add_eval_command(CLI::App& app) {
     ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
     if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
     const rl::Policy policy = rl::load_policy(options->policy);
+    rl::EvalSpec spec;
+    spec.episodes = options->episodes;
+    spec.seed = options->seed;
+    spec.threads = options->threads;
+    spec.traced_episodes = options->picture.empty() ? 0 : options->picture_episodes;
     std::vector<rl::EpisodeTrace> traces;
-    const rl::EvalResult r = rl::evaluate_policy(
-        scenario, policy, options->episodes, options->seed, options->threads, 4096, options->policy,
-        options->picture.empty() ? 0 : options->picture_episodes, &traces);
+    const rl::EvalResult r = rl::evaluate_policy(scenario, policy, spec, options->policy, &traces);
     if (!options->picture.empty()) save_trajectory_picture(scenario, traces, options->picture);
     if (options->json) {
       // ordered: the documented key order (docs/cli.md)
@@ -84,6 +87,8 @@ void add_eval_command(CLI::App& app) {
                                           {"lost_ci", interval_json(r.lost_ci)},
                                           {"mean_time_s", number_json(r.time_to_goal_s.mean)},
                                           {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
+                                          {"mean_path_m", number_json(r.path_length_m.mean)},
+                                          {"mean_path_m_ci", interval_json(r.path_length_m.ci)},
                                           {"policy_parameters", r.policy_parameters},
                                           {"scenario", r.scenario}};
       std::printf("%s\n", out.dump().c_str());
@@ -107,6 +112,8 @@ void add_eval_command(CLI::App& app) {
     std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
                 r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
                 r.time_to_goal_s.n);
+    std::printf("mean path to the goal %.2f m, 95 %% CI [%.2f, %.2f] m\n", r.path_length_m.mean,
+                r.path_length_m.ci.low, r.path_length_m.ci.high);
   });
 }
 

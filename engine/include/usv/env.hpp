@@ -27,6 +27,18 @@ struct EnvConfig {
   /// Global index of world 0 in every RNG key, so a large batch split into chunks of worlds
   /// draws the same episodes as one batch (world w of this env is world first_world + w).
   std::uint32_t first_world = 0;
+
+  // Per-world overrides, for studies whose cells are the worlds of one batch (usv sweep). Each is
+  // empty (every world as the scenario says) or holds one entry per world.
+  /// RNG key of each world in place of first_world + w. Worlds sharing a key draw the same
+  /// episodes (starts, goals, obstacles, wave phases, noise samples): common random numbers, so
+  /// two cells differ only by their settings.
+  std::vector<std::uint32_t> world_key;
+  /// Wave level 0..3 (wave_level()) of each world in place of the scenario's sea state, or -1 for
+  /// the scenario's own; the scenario's wave direction is kept, as a file saying `level = L` would.
+  std::vector<int> world_wave_level;
+  /// Lidar noise variance [m^2] of each world in place of the scenario's.
+  std::vector<double> world_noise_variance;
 };
 
 enum class Outcome : std::uint8_t { kNone = 0, kSuccess = 1, kCollision = 2, kLost = 3 };
@@ -50,6 +62,7 @@ struct EpisodeRecord {
   std::int32_t length = 0;   // steps
   Outcome outcome = Outcome::kNone;
   float terms[kNumRewardTerms] = {};  // each term summed over the episode
+  float path_length = 0;              // [m] the hull's path, summed per action period
 };
 
 class BatchEnv {

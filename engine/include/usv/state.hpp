@@ -63,7 +63,8 @@ using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 struct State {
   int num_worlds = 0;
   std::uint64_t seed = 0;
-  std::uint32_t first_world = 0;  // global index of world 0 in the RNG keys (EnvConfig)
+  std::vector<std::uint32_t>
+      world_key;  // [num_worlds] RNG key of each world (EnvConfig), w by default
 #define USV_DECLARE_FIELD(name, type, width) AlignedVector<type> name;
   USV_DYNAMICS_FIELDS(USV_DECLARE_FIELD)
 #undef USV_DECLARE_FIELD

@@ -27,7 +27,8 @@ struct BatchEnv::Impl {
   // compiled scenario (immutable after construction)
   ScenarioSpec spec;
   EnvConfig config;
-  Model model;
+  Model model;  // steps every world; its wave lanes cover the largest sea in sea_models
+  std::vector<Model> sea_models;  // [0] the scenario's sea, then one per overriding wave level
   detail::LidarModel lidar;
   detail::CollisionShapes collision;
   std::vector<detail::ObstacleShape> shapes;
@@ -40,17 +41,20 @@ struct BatchEnv::Impl {
 
   // batch state, world-major
   State state;
-  AlignedVector<float> obs;                                   // (nworld x obs_dim)
-  AlignedVector<float> final_obs;                             // (nworld x obs_dim)
-  AlignedVector<float> reward;                                // (nworld)
-  AlignedVector<float> true_features;                         // (nworld x rings x sectors) [m]
-  AlignedVector<float> goal_x, goal_y;                        // (nworld) [m]
-  AlignedVector<float> goal_distance;                         // (nworld) [m] at the previous step
+  AlignedVector<float> obs;             // (nworld x obs_dim)
+  AlignedVector<float> final_obs;       // (nworld x obs_dim)
+  AlignedVector<float> reward;          // (nworld)
+  AlignedVector<float> true_features;   // (nworld x rings x sectors) [m]
+  AlignedVector<float> goal_x, goal_y;  // (nworld) [m]
+  AlignedVector<float> goal_distance;   // (nworld) [m] at the previous step
+  AlignedVector<float> last_x, last_y;  // (nworld) [m] hull at the last action
   AlignedVector<float> obstacle_x, obstacle_y, obstacle_yaw;  // (nworld x nobstacle)
   AlignedVector<float> obstacle_vx, obstacle_vy;              // (nworld x nobstacle) [m/s]
   std::vector<std::uint8_t> terminated, truncated;            // (nworld)
   std::vector<std::int32_t> steps;                            // (nworld) in this episode
   std::vector<EpisodeRecord> records, running;                // (nworld) finished, current
+  std::vector<std::uint8_t> world_sea;                        // (nworld) index into sea_models
+  std::vector<Real> world_noise_sigma;                        // (nworld) [m] lidar noise
 
   // per-thread scratch
   struct Scratch {
@@ -77,24 +81,27 @@ struct BatchEnv::Impl {
   bool hull_in_contact(int w, Scratch& scratch);
   void step_world(int w, Scratch& scratch);
   void drift_block(const detail::LaneBlock& block);
+  void compile_world_variants();
 };
 
 void BatchEnv::Impl::begin_episode(int w) {
   const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
   const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
-  const detail::EpisodeStart e = detail::sample_episode(
-      reset_context(), config.seed, config.first_world + static_cast<std::uint32_t>(w), episode,
-      obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
+  const detail::EpisodeStart e =
+      detail::sample_episode(reset_context(), config.seed, state.world_key[w], episode,
+                             obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
   std::fill_n(obstacle_vx.data() + o, num_obstacles, 0.0f);
   std::fill_n(obstacle_vy.data() + o, num_obstacles, 0.0f);
   WorldStart start;
   start.x = e.start_x;
   start.y = e.start_y;
   start.psi = e.start_heading;
-  reset_world(model, state, w, start);
+  reset_world(sea_models[world_sea[w]], state, w, start);
   goal_x[w] = e.goal_x;
   goal_y[w] = e.goal_y;
   goal_distance[w] = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
+  last_x[w] = e.start_x;
+  last_y[w] = e.start_y;
   steps[w] = 0;
   running[w] = EpisodeRecord{};
 }
@@ -112,10 +119,10 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
   const float* seen = truth;
   // Noise changes what the policy observes only: returns are perturbed before pooling, beams
   // without a return stay at max range (there is no point to perturb).
-  if (lidar.noise_sigma > 0) {
-    Rng rng(config.seed, config.first_world + static_cast<std::uint32_t>(w), state.world_episode[w],
+  if (world_noise_sigma[w] > 0) {
+    Rng rng(config.seed, state.world_key[w], state.world_episode[w],
             static_cast<std::uint32_t>(steps[w]), RngStream::kSensorNoise);
-    detail::add_noise(lidar, s.scan, [&rng] { return rng.normal(); });
+    detail::add_noise(lidar, world_noise_sigma[w], s.scan, [&rng] { return rng.normal(); });
     detail::pool_sectors(lidar, s.scan, s.scan.noisy.data(), s.noisy_features.data());
     seen = s.noisy_features.data();
   }
@@ -177,6 +184,10 @@ void BatchEnv::Impl::step_world(int w, Scratch& s) {
   episode.episode_return += r.total;
   episode.length = steps[w];
   for (int t = 0; t < kNumRewardTerms; ++t) episode.terms[t] += r.terms[t];
+  const float x = state.hull_x[w], y = state.hull_y[w];
+  episode.path_length += std::hypot(x - last_x[w], y - last_y[w]);
+  last_x[w] = x;
+  last_y[w] = y;
 
   const bool ended_by_limit = steps[w] >= spec.episode.max_steps;
   terminated[w] = r.success || r.collision;
@@ -190,6 +201,63 @@ void BatchEnv::Impl::step_world(int w, Scratch& s) {
                 obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
     begin_episode(w);
     observe(w, s);
+  }
+}
+
+namespace {
+
+template <class T>
+void check_per_world(const std::vector<T>& values, int worlds, const char* field) {
+  if (!values.empty() && static_cast<int>(values.size()) != worlds) {
+    throw InputError(std::string("env: ") + field + ": has " + std::to_string(values.size()) +
+                     " entries for " + std::to_string(worlds) + " worlds");
+  }
+}
+
+}  // namespace
+
+// The per-world overrides of EnvConfig: RNG keys, sea states (one compiled Model per distinct
+// wave level) and lidar noise. The stepping model keeps the scenario's constants and iterates
+// the wave lanes of the largest sea; a smaller sea's unused lanes hold zero amplitude.
+void BatchEnv::Impl::compile_world_variants() {
+  const int n = config.num_worlds;
+  check_per_world(config.world_key, n, "world_key");
+  check_per_world(config.world_wave_level, n, "world_wave_level");
+  check_per_world(config.world_noise_variance, n, "world_noise_variance");
+  for (int w = 0; w < n; ++w) {
+    state.world_key[w] = config.world_key.empty()
+                             ? config.first_world + static_cast<std::uint32_t>(w)
+                             : config.world_key[w];
+  }
+  sea_models.assign(1, model);
+  world_sea.assign(n, 0);
+  int sea_of_level[4] = {-1, -1, -1, -1};
+  for (std::size_t w = 0; w < config.world_wave_level.size(); ++w) {
+    const int level = config.world_wave_level[w];
+    if (level == -1) continue;
+    if (level < 0 || level > 3) {
+      throw InputError("env: world_wave_level: " + std::to_string(level) + " of world " +
+                       std::to_string(w) + " is not a wave level 0..3 (or -1)");
+    }
+    if (sea_of_level[level] < 0) {
+      WaterSpec water = spec.water;
+      water.waves = wave_level(level);
+      water.waves.direction = spec.water.waves.direction;
+      sea_of_level[level] = static_cast<int>(sea_models.size());
+      sea_models.push_back(compile_model(spec.vessel, water, spec.step));
+      model.num_wave_components =
+          std::max(model.num_wave_components, sea_models.back().num_wave_components);
+    }
+    world_sea[w] = static_cast<std::uint8_t>(sea_of_level[level]);
+  }
+  world_noise_sigma.assign(n, lidar.noise_sigma);
+  for (std::size_t w = 0; w < config.world_noise_variance.size(); ++w) {
+    const double variance = config.world_noise_variance[w];
+    if (!std::isfinite(variance) || variance < 0 || variance > 100.0) {
+      throw InputError("env: world_noise_variance: " + std::to_string(variance) + " of world " +
+                       std::to_string(w) + " is not a variance in [0, 100] m^2");
+    }
+    world_noise_sigma[w] = static_cast<Real>(std::sqrt(variance));
   }
 }
 
@@ -232,7 +300,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   const auto n = static_cast<std::size_t>(config.num_worlds);
   const auto no = n * m.num_obstacles;
   m.state = make_state(config.num_worlds, config.seed);
-  m.state.first_world = config.first_world;
+  m.compile_world_variants();
   m.obs.assign(n * m.obs_dim, 0.0f);
   m.final_obs.assign(n * m.obs_dim, 0.0f);
   m.reward.assign(n, 0.0f);
@@ -240,6 +308,8 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.goal_x.assign(n, 0.0f);
   m.goal_y.assign(n, 0.0f);
   m.goal_distance.assign(n, 0.0f);
+  m.last_x.assign(n, 0.0f);
+  m.last_y.assign(n, 0.0f);
   m.obstacle_x.assign(no, 0.0f);
   m.obstacle_y.assign(no, 0.0f);
   m.obstacle_yaw.assign(no, 0.0f);

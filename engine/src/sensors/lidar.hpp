@@ -71,10 +71,10 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
 void pool_sectors(const LidarModel& lidar, const LidarScan& scan, const Real* ranges,
                   Real* features);
 
-/// Perturbs every return inside the windows by N(0, sigma^2), clipped to [0, max_range], into
+/// Perturbs every return inside the windows by N(0, sigma^2) [m], clipped to [0, max_range], into
 /// scan.noisy; `normal` draws standard normals.
 template <class Normal>
-void add_noise(const LidarModel& lidar, LidarScan& scan, Normal&& normal) {
+void add_noise(const LidarModel& lidar, Real sigma, LidarScan& scan, Normal&& normal) {
   for (std::size_t w = 0; w < scan.window_first.size(); ++w) {
     for (int k = 0; k < lidar.num_rings; ++k) {
       for (int b = scan.window_first[w]; b <= scan.window_last[w]; ++b) {
@@ -82,7 +82,7 @@ void add_noise(const LidarModel& lidar, LidarScan& scan, Normal&& normal) {
         const Real r = scan.ranges[i];
         Real noisy = r;
         if (r < lidar.max_range) {
-          noisy = r + lidar.noise_sigma * static_cast<Real>(normal());
+          noisy = r + sigma * static_cast<Real>(normal());
           noisy = noisy < 0 ? Real(0) : (noisy > lidar.max_range ? lidar.max_range : noisy);
         }
         scan.noisy[i] = noisy;

@@ -18,6 +18,8 @@ State make_state(int num_worlds, std::uint64_t seed) {
 #define USV_ALLOCATE_FIELD(name, type, width) s.name.assign(n*(width), type{});
   USV_DYNAMICS_FIELDS(USV_ALLOCATE_FIELD)
 #undef USV_ALLOCATE_FIELD
+  s.world_key.resize(n);
+  for (std::size_t w = 0; w < n; ++w) s.world_key[w] = static_cast<std::uint32_t>(w);
   return s;
 }
 
@@ -38,8 +40,7 @@ double sample_spreading(Rng& rng, double s) {
 void sample_waves(const Model& model, State& state, int w) {
   const int base = w * kMaxWaveComponents;
   const WaveSpec& spec = model.water.waves;
-  Rng rng(state.seed, state.first_world + static_cast<std::uint32_t>(w), state.world_episode[w], 0,
-          RngStream::kWaves);
+  Rng rng(state.seed, state.world_key[w], state.world_episode[w], 0, RngStream::kWaves);
   const double draft = model.draft;
   double stokes_x = 0.0, stokes_y = 0.0;
   for (int i = 0; i < kMaxWaveComponents; ++i) {

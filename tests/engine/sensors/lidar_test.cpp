@@ -233,7 +233,7 @@ TEST(Lidar, NoiseHasMeanZeroAndTheConfiguredVariance) {
     int n = 0;
     for (int repeat = 0; repeat < 200; ++repeat) {
       cast_lidar(scene.lidar, scene.view(), 0.0, 5.0, 0.0, scan);
-      add_noise(scene.lidar, scan, [&] { return normal(random); });
+      add_noise(scene.lidar, scene.lidar.noise_sigma, scan, [&] { return normal(random); });
       for (int b = 0; b < scene.lidar.beams; ++b) {
         if (scan.ranges[b] >= scene.lidar.max_range) continue;
         const double e = scan.noisy[b] - scan.ranges[b];
