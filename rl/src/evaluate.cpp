@@ -17,6 +17,7 @@ namespace {
 struct WorldOutcome {
   Outcome outcome = Outcome::kNone;
   double episode_return = 0, steps = 0, path_length = 0;
+  int collision_kind = -1;  // ObstacleKind of the obstacle hit
 };
 
 EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
@@ -99,8 +100,12 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
       done[w] = 1;
       actions[2 * w] = actions[2 * w + 1] = 0.0f;
       --remaining;
-      outcomes[w] =
-          WorldOutcome{e.outcome, e.episode_return, static_cast<double>(e.length), e.path_length};
+      outcomes[w] = WorldOutcome{e.outcome, e.episode_return, static_cast<double>(e.length),
+                                 e.path_length, -1};
+      if (e.collision_obstacle >= 0) {
+        const ObstacleSpec& hit = env.scenario().obstacles[e.collision_obstacle];
+        outcomes[w].collision_kind = static_cast<int>(hit.kind);
+      }
       if (w < traced) traces[w].outcome = e.outcome;
     }
   }
@@ -118,6 +123,9 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
   for (int e = 0; e < episodes; ++e) {
     r.success += w[e].outcome == Outcome::kSuccess;
     r.collision += w[e].outcome == Outcome::kCollision;
+    if (w[e].outcome == Outcome::kCollision && w[e].collision_kind >= 0) {
+      r.collisions_by_kind[w[e].collision_kind] += 1;
+    }
     // the step limit, and anything the env did not classify, is lost
     r.lost += w[e].outcome != Outcome::kSuccess && w[e].outcome != Outcome::kCollision;
     return_sum += w[e].episode_return;

@@ -50,8 +50,12 @@ TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   EXPECT_EQ(json["scenario"].get<std::string>(), "phase1");
   EXPECT_GT(json["mean_steps"].get<double>(), 0.0);
   EXPECT_TRUE(json["mean_return"].is_number());
-  EXPECT_EQ(json.size(), 15u);
-  for (const char* key : {"success_ci", "collision_ci", "lost_ci", "mean_time_s_ci", "mean_path_m_ci"}) {
+  EXPECT_EQ(json.size(), 16u);
+  const auto& kinds = json["collision_by_kind"];
+  EXPECT_EQ(kinds["buoy"].get<int>() + kinds["drum"].get<int>() + kinds["reef"].get<int>(),
+            json["collision"].get<int>());
+  for (const char* key :
+       {"success_ci", "collision_ci", "lost_ci", "mean_time_s_ci", "mean_path_m_ci"}) {
     EXPECT_EQ(json[key].size(), 2u) << key;
   }
   // the table names the outcomes

@@ -80,6 +80,10 @@ void add_eval_command(CLI::App& app) {
                                           {"success", r.success},
                                           {"collision", r.collision},
                                           {"lost", r.lost},
+                                          {"collision_by_kind",
+                                           {{"buoy", r.collisions_by_kind[0]},
+                                            {"drum", r.collisions_by_kind[1]},
+                                            {"reef", r.collisions_by_kind[2]}}},
                                           {"mean_return", r.mean_return},
                                           {"mean_steps", r.mean_steps},
                                           {"success_ci", interval_json(r.success_ci)},
@@ -107,6 +111,8 @@ void add_eval_command(CLI::App& app) {
     row("success", r.success, r.success_ci);
     row("collision", r.collision, r.collision_ci);
     row("lost", r.lost, r.lost_ci);
+    std::printf("collisions by obstacle: %d buoy, %d drum, %d reef\n", r.collisions_by_kind[0],
+                r.collisions_by_kind[1], r.collisions_by_kind[2]);
     std::printf("%-10s %9d\n", "total", r.episodes);
     std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
     std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",

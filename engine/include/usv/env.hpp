@@ -63,6 +63,9 @@ struct EpisodeRecord {
   Outcome outcome = Outcome::kNone;
   float terms[kNumRewardTerms] = {};  // each term summed over the episode
   float path_length = 0;              // [m] the hull's path, summed per action period
+  /// Collisions: the obstacle hit (index into the scenario's obstacles), the hull's FCL contact or,
+  /// by the lidar rule, the obstacle nearest the hull; -1 otherwise.
+  std::int32_t collision_obstacle = -1;
 };
 
 class BatchEnv {

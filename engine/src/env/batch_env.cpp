@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace usv {
 
@@ -78,7 +79,8 @@ struct BatchEnv::Impl {
 
   void begin_episode(int w);
   void observe(int w, Scratch& scratch);
-  bool hull_in_contact(int w, Scratch& scratch);
+  int obstacle_in_contact(int w, Scratch& scratch);  // its index, or -1
+  int nearest_obstacle(int w) const;
   void step_world(int w, Scratch& scratch);
   void drift_block(const detail::LaneBlock& block);
   void compile_world_variants();
@@ -136,16 +138,38 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
   for (int f = 0; f < num_features; ++f) out[4 + f] = seen[f] * scale_range;
 }
 
-bool BatchEnv::Impl::hull_in_contact(int w, Scratch& s) {
+int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
   const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
   for (int i = 0; i < num_obstacles; ++i) {
     if (detail::hull_contact(collision, shapes[i], i, state.hull_x[w], state.hull_y[w],
                              state.hull_psi[w], obstacle_x[o + i], obstacle_y[o + i],
                              obstacle_yaw[o + i], s.contact)) {
-      return true;
+      return i;
     }
   }
-  return false;
+  return -1;
+}
+
+// A collision by the lidar rule (Eq. 14) has no contact to name: it is the obstacle whose
+// footprint is nearest the lidar, at the hull centre.
+int BatchEnv::Impl::nearest_obstacle(int w) const {
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  int nearest = -1;
+  Real best = std::numeric_limits<Real>::max();
+  for (int i = 0; i < num_obstacles; ++i) {
+    const Real dx = state.hull_x[w] - obstacle_x[o + i], dy = state.hull_y[w] - obstacle_y[o + i];
+    Real gap;
+    if (shapes[i].kind == ObstacleKind::kReef) {
+      const Real c = std::cos(obstacle_yaw[o + i]), s = std::sin(obstacle_yaw[o + i]);
+      const Real along = std::abs(c * dx + s * dy) - shapes[i].half_length;
+      const Real across = std::abs(-s * dx + c * dy) - shapes[i].half_width;
+      gap = std::hypot(std::max(along, Real(0)), std::max(across, Real(0)));
+    } else {
+      gap = std::hypot(dx, dy) - shapes[i].radius;
+    }
+    if (gap < best) best = gap, nearest = i;
+  }
+  return nearest;
 }
 
 void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
@@ -176,7 +200,8 @@ void BatchEnv::Impl::step_world(int w, Scratch& s) {
   facts.previous_distance = goal_distance[w];
   facts.goal_bearing = math::wrap_angle<Real>(math::atan2(dy, dx) - state.hull_psi[w]);
   facts.min_range = *std::min_element(truth, truth + num_features);
-  facts.hull_contact = hull_in_contact(w, s);
+  const int contact = obstacle_in_contact(w, s);
+  facts.hull_contact = contact >= 0;
   const detail::StepReward r = detail::compute_reward(spec.reward, spec.episode.collision, facts);
   goal_distance[w] = static_cast<float>(facts.goal_distance);
   reward[w] = r.total;
@@ -196,6 +221,7 @@ void BatchEnv::Impl::step_world(int w, Scratch& s) {
     episode.outcome = r.success     ? Outcome::kSuccess
                       : r.collision ? Outcome::kCollision
                                     : Outcome::kLost;
+    if (r.collision) episode.collision_obstacle = contact >= 0 ? contact : nearest_obstacle(w);
     records[w] = episode;
     std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
                 obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);

@@ -106,6 +106,10 @@ TEST(BatchEnv, ReachingTheGoalTerminatesWithSuccess) {
       EXPECT_EQ(r.outcome, Outcome::kSuccess);
       EXPECT_FLOAT_EQ(r.terms[kGoalTerm], 100.0f);
       EXPECT_FLOAT_EQ(r.terms[kCollisionTerm], 0.0f);
+      EXPECT_EQ(r.collision_obstacle, -1);
+      // the path runs from the start to the goal circle (radius 1 m), nearly straight
+      EXPECT_GT(r.path_length, previous - 1.0);
+      EXPECT_LT(r.path_length, previous + 0.5);
       // the distance term sums to Cr times the total change of distance
       EXPECT_NEAR(r.terms[kDistanceTerm],
                   -0.5 * (env.final_observations()[0] * std::hypot(15.0, 15.0) - previous), 0.02);
@@ -121,8 +125,9 @@ TEST(BatchEnv, DrivingIntoABuoyIsACollision) {
     ScenarioSpec s = test::open_water();
     s.episode.collision = rule;
     s.episode.start_heading = 0;
-    s.episode.min_goal_distance = 10.0;              // the goal is off the path or behind the buoy
-    s.obstacles = {test::buoy(5.0, 1.5, 0.3, 0.6)};  // dead ahead of the fixed start
+    s.episode.min_goal_distance = 10.0;  // the goal is off the path or behind the buoy
+    // dead ahead of the fixed start, and a reef out of the way
+    s.obstacles = {test::reef(12.0, 12.0, 1.0, 0.5, 0.0), test::buoy(5.0, 1.5, 0.3, 0.6)};
     BatchEnv env(s, config(1));
     const auto ahead = actions(1, 0.8f, 0.0f);
     int step = 0;
@@ -130,6 +135,7 @@ TEST(BatchEnv, DrivingIntoABuoyIsACollision) {
     ASSERT_TRUE(env.terminated()[0]);
     EXPECT_EQ(env.episode_records()[0].outcome, Outcome::kCollision);
     EXPECT_FLOAT_EQ(env.episode_records()[0].terms[kCollisionTerm], -100.0f);
+    EXPECT_EQ(env.episode_records()[0].collision_obstacle, 1);  // the buoy
     // the lidar rule fires at 0.5 m from the lidar, the hull before its bow touches (0.5 m)
     const float final_min = env.final_observations()[4 + 15] * 10.0f;
     EXPECT_LT(final_min, rule == CollisionRule::kHullOrLidar ? 0.65f : 0.55f);
@@ -269,6 +275,12 @@ TEST(BatchEnv, SingleLineLidarReproducesThePapersOneRingConfiguration) {
   reef_only.episode.clearance = 0.1;
   BatchEnv blind(reef_only, config(1));
   for (int f = 0; f < 30; ++f) EXPECT_EQ(blind.true_features()[f], 10.0f);
+  // so a boat driving at it hits it: a hull contact, attributed to the reef
+  const auto ahead = actions(1, 0.8f, 0.0f);
+  for (int step = 0; step < 60 && !blind.terminated()[0]; ++step) blind.step(ahead.data());
+  ASSERT_TRUE(blind.terminated()[0]);
+  EXPECT_EQ(blind.episode_records()[0].outcome, Outcome::kCollision);
+  EXPECT_EQ(blind.episode_records()[0].collision_obstacle, 0);
 }
 
 }  // namespace
