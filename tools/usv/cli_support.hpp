@@ -5,6 +5,7 @@
 #include "usv/trials.hpp"
 #include "usv/vessel.hpp"
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -41,5 +42,17 @@ nlohmann::json turning_report(const Model& model, const TrialData& data,
 /// Prints a report of braking_report or turning_report as a table.
 void print_braking_table(const nlohmann::json& report);
 void print_turning_table(const nlohmann::json& report);
+
+}  // namespace usv::cli
+
+namespace usv::cli {
+
+/// `--set 'TABLE.KEY = VALUE'` (repeatable): TOML merged over the scenario file(s) before they are
+/// validated (load_scenario_file), e.g. `--set 'lidar.rings_deg = [1]'` for a single-line lidar.
+inline void add_scenario_overrides(CLI::App* command, std::vector<std::string>& overrides) {
+  command->add_option("--set", overrides,
+                      "scenario override, one TOML line such as 'lidar.rings_deg = [1]' "
+                      "(repeatable; docs/scenario-format.md)");
+}
 
 }  // namespace usv::cli

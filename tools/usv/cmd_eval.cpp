@@ -37,6 +37,7 @@ void add_eval_command(CLI::App& app) {
     double noise = -1;  // < 0: the scenario's own
     std::string picture;
     int picture_episodes = 4;
+    std::vector<std::string> overrides;
     bool json = false;
   };
   auto options = std::make_shared<Options>();
@@ -62,8 +63,10 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
   eval->add_flag("--json", options->json, "print one JSON object");
+  add_scenario_overrides(eval, options->overrides);
   eval->callback([options] {
-    ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    ScenarioSpec scenario =
+        load_scenario_file(resolve_scenario_path(options->scenario), options->overrides);
     if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
     const rl::Policy policy = rl::load_policy(options->policy);
     rl::EvalSpec spec;

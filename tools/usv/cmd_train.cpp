@@ -17,6 +17,7 @@ void add_train_command(CLI::App& app) {
   struct Options {
     std::string scenario = "phase1";
     std::string curriculum;
+    std::vector<std::string> overrides;
     std::string algo;
     std::string profile = "modern";
     std::string demo_mode = "bc";
@@ -91,9 +92,11 @@ void add_train_command(CLI::App& app) {
   train->add_option("--out", o->out, "output folder")->required();
   train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
   train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
+  add_scenario_overrides(train, o->overrides);
   train->callback([o] {
     TrainRunOptions run;
     run.algo = !o->algo.empty() ? o->algo : o->curriculum.empty() ? "ppo" : "ppo-demo";
+    run.scenario_overrides = o->overrides;
     run.phases = o->curriculum == "paper"
                      ? paper_curriculum()
                      : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, ""}};

@@ -20,10 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<ScenarioSpec> load_phases(const std::vector<TrainPhase>& phases) {
+std::vector<ScenarioSpec> load_phases(const TrainRunOptions& o) {
   std::vector<ScenarioSpec> scenarios;
-  for (const TrainPhase& p : phases) {
-    scenarios.push_back(load_scenario_file(resolve_scenario_path(p.scenario)));
+  for (const TrainPhase& p : o.phases) {
+    scenarios.push_back(
+        load_scenario_file(resolve_scenario_path(p.scenario), o.scenario_overrides));
   }
   return scenarios;
 }
@@ -43,6 +44,7 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
     c << ";phase" << i << "=" << scenarios[i].name;
     if (i + 1 < scenarios.size()) c << ":" << o.phases[i].steps;
   }
+  for (const std::string& line : o.scenario_overrides) c << ";set=" << line;
   return c.str();
 }
 
@@ -100,7 +102,7 @@ std::vector<TrainPhase> paper_curriculum() {
 }
 
 void run_training(const TrainRunOptions& o) {
-  const std::vector<ScenarioSpec> scenarios = load_phases(o.phases);
+  const std::vector<ScenarioSpec> scenarios = load_phases(o);
   std::error_code error;
   fs::create_directories(o.out, error);
   if (error) throw InputError(o.out + ": cannot create the output folder");

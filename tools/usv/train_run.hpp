@@ -21,8 +21,9 @@ struct TrainPhase {
 
 struct TrainRunOptions {
   std::vector<TrainPhase> phases;
-  rl::TrainSpec spec;  // spec.demos is set per phase
-  std::string algo;    // ppo | ppo-demo
+  std::vector<std::string> scenario_overrides;  // --set: TOML lines merged over every phase's file
+  rl::TrainSpec spec;                           // spec.demos is set per phase
+  std::string algo;                             // ppo | ppo-demo
   std::string profile;
   std::string out;
   int demo_episodes = 200;  // expert episodes generated per phase when no file is given

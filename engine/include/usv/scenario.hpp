@@ -102,12 +102,16 @@ struct ScenarioSpec {
 
 /// Loads and validates a scenario file; the vessel file it names is resolved relative to it.
 /// Any bad key, type, range, or an obstacle overlapping the fixed start, throws InputError
-/// naming file, line and key; nothing is returned half-loaded.
-ScenarioSpec load_scenario_file(const std::string& path);
+/// naming file, line and key; nothing is returned half-loaded. Each override is one line of TOML
+/// merged over the file before validation, e.g. `lidar.rings_deg = [1]` (a single-line lidar);
+/// an error in an overridden value names the override instead of a line of the file.
+ScenarioSpec load_scenario_file(const std::string& path,
+                                const std::vector<std::string>& overrides = {});
 
 /// Parses scenario TOML text (`source_name` for messages, `base_dir` for the vessel path).
 ScenarioSpec parse_scenario(const std::string& text, const std::string& source_name,
-                            const std::string& base_dir);
+                            const std::string& base_dir,
+                            const std::vector<std::string>& overrides = {});
 
 /// Scenario name for a short form: "phase1" -> <scenarios>/phase1.toml; paths pass through.
 std::string resolve_scenario_path(const std::string& name_or_path);

@@ -135,9 +135,30 @@ double footprint_distance(const ObstacleSpec& o, double x, double y) {
 
 }  // namespace
 
+namespace {
+
+// Merges `over` into `base`: tables key by key, anything else replaced whole. Nodes are moved,
+// since a copied toml++ node forgets its source region, which errors name.
+void merge_table(toml::table& base, toml::table&& over) {
+  for (auto&& [key, node] : over) {
+    toml::table* into = base[key].as_table();
+    if (into != nullptr && node.is_table()) {
+      merge_table(*into, std::move(*node.as_table()));
+    } else {
+      base.insert_or_assign(key, std::move(node));
+    }
+  }
+}
+
+}  // namespace
+
 ScenarioSpec parse_scenario(const std::string& text, const std::string& source_name,
-                            const std::string& base_dir) {
-  const toml::table root = parse_toml(text, source_name);
+                            const std::string& base_dir,
+                            const std::vector<std::string>& overrides) {
+  toml::table root = parse_toml(text, source_name);
+  for (const std::string& line : overrides) {
+    merge_table(root, parse_toml(line, "--set '" + line + "'"));
+  }
   TomlFields top(root, source_name, "");
   ScenarioSpec s;
   s.source = source_name;
@@ -210,9 +231,10 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   return s;
 }
 
-ScenarioSpec load_scenario_file(const std::string& path) {
+ScenarioSpec load_scenario_file(const std::string& path,
+                                const std::vector<std::string>& overrides) {
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return parse_scenario(read_text_file(path), path, base.empty() ? "." : base);
+  return parse_scenario(read_text_file(path), path, base.empty() ? "." : base, overrides);
 }
 
 std::string resolve_scenario_path(const std::string& name_or_path) {

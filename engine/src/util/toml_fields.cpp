@@ -16,9 +16,11 @@ TomlFields::TomlFields(const toml::table& table, std::string source, std::string
 
 std::string TomlFields::where(const toml::node* node) const {
   const toml::node* located = node != nullptr ? node : &table_;
-  const auto line = located->source().begin.line;
-  if (line == 0) return source_ + ": ";
-  return source_ + ":" + std::to_string(line) + ": ";
+  const toml::source_region& region = located->source();
+  // a node merged in from elsewhere (a --set override) names where it came from
+  const std::string& file = region.path && !region.path->empty() ? *region.path : source_;
+  if (region.begin.line == 0) return file + ": ";
+  return file + ":" + std::to_string(region.begin.line) + ": ";
 }
 
 std::string TomlFields::key_path(std::string_view key) const {

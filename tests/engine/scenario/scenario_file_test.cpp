@@ -138,3 +138,43 @@ TEST(ScenarioFile, ImpossibleResetRulesAreRefusedWhenTheEnvIsBuilt) {
 
 }  // namespace
 }  // namespace usv
+
+namespace usv {
+namespace {
+
+TEST(ScenarioOverrides, ALineOfTomlIsMergedOverTheFile) {
+  const std::string path = resolve_scenario_path("phase2");
+  const ScenarioSpec plain = load_scenario_file(path);
+  const ScenarioSpec single =
+      load_scenario_file(path, {"lidar.rings_deg = [1]", "water.level = \"I\""});
+  ASSERT_EQ(single.lidar.ring_elevations.size(), 1u);
+  EXPECT_NEAR(single.lidar.ring_elevations[0], kPi / 180, 1e-12);
+  EXPECT_EQ(single.water.waves.significant_height, wave_level(1).significant_height);
+  // the rest of the file stands: other keys of the same tables and other tables
+  EXPECT_EQ(single.lidar.sectors, plain.lidar.sectors);
+  EXPECT_EQ(single.water.current_speed, plain.water.current_speed);
+  EXPECT_EQ(single.obstacles.size(), plain.obstacles.size());
+}
+
+TEST(ScenarioOverrides, ABadOverrideIsNamedInTheError) {
+  const std::string path = resolve_scenario_path("phase1");
+  const auto message = [&](const std::string& line) {
+    try {
+      load_scenario_file(path, {line});
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("lidar.sectors = -3"),
+            "--set 'lidar.sectors = -3':1: lidar.sectors: value -3 out of range [1, 360]");
+  EXPECT_NE(message("lidar.bogus = 1").find("--set 'lidar.bogus = 1':1: lidar.bogus: unknown key"),
+            std::string::npos);
+  EXPECT_NE(message("lidar.sectors =").find("--set 'lidar.sectors ='"), std::string::npos);
+  // a check across fields still names the file
+  EXPECT_EQ(message("arena.width_m = 1.5").rfind(path + ": episode.margin_m", 0), 0u)
+      << message("arena.width_m = 1.5");
+}
+
+}  // namespace
+}  // namespace usv
