@@ -15,5 +15,6 @@ void add_demos_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_policy_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace usv::cli

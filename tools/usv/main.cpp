@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   usv::cli::add_eval_command(app);
   usv::cli::add_policy_command(app);
   usv::cli::add_plot_command(app);
+  usv::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

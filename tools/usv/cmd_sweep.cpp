@@ -1,0 +1,77 @@
+// usv sweep: a policy over a grid of wave levels and lidar noise variances, as one batch.
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "sweep.hpp"
+#include "usvrl/controller.hpp"
+#include "usvrl/policy_file.hpp"
+
+#include "usv/scenario.hpp"
+#include "usv/water.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace usv::cli {
+
+void add_sweep_command(CLI::App& app) {
+  struct Options {
+    std::string scenario = "test";
+    std::string policy;
+    std::string levels = "I,II,III";
+    std::string noise = "0,0.05,0.5,1.0";
+    int episodes = 100;
+    std::uint64_t seed = 1;
+    int threads = 2;
+    std::string out;
+    std::vector<std::string> overrides;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "evaluate a policy on every (wave level, lidar noise) cell of a grid, all cells as worlds "
+      "of one batch; writes DIR/sweep.csv, DIR/outcomes_by_noise.svg, DIR/success_heatmap.svg");
+  sweep->add_option("--scenario", o->scenario, "scenario name or file")->capture_default_str();
+  sweep->add_option("--policy", o->policy, "policy file (.usvpol or .json)")->required();
+  sweep->add_option("--levels", o->levels, "wave levels, comma-separated (calm, I, II, III)")
+      ->capture_default_str();
+  sweep->add_option("--noise", o->noise, "lidar noise variances [m^2], comma-separated")
+      ->capture_default_str();
+  sweep->add_option("--episodes", o->episodes, "episodes per cell")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sweep->add_option("--seed", o->seed, "environment seed")->capture_default_str();
+  sweep->add_option("--threads", o->threads, "threads")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  sweep->add_option("--out", o->out, "output folder")->required();
+  add_scenario_overrides(sweep, o->overrides);
+  sweep->callback([o] {
+    SweepGrid grid;
+    grid.levels = parse_level_list(o->levels, "--levels");
+    grid.noise = parse_noise_list(o->noise, "--noise");
+    const ScenarioSpec scenario =
+        load_scenario_file(resolve_scenario_path(o->scenario), o->overrides);
+    const rl::Policy policy = rl::load_policy(o->policy);
+    rl::PolicyController controller(policy, o->threads, o->policy);
+    rl::EvalSpec spec;
+    spec.episodes = o->episodes;
+    spec.seed = o->seed;
+    spec.threads = o->threads;
+    const std::vector<rl::EvalResult> results = run_sweep(scenario, controller, grid, spec);
+    write_sweep(o->out, grid, results, std::filesystem::path(o->policy).filename().string());
+    std::printf("%s on %s, %d episodes per cell, seed %llu\n", o->policy.c_str(),
+                scenario.name.c_str(), o->episodes, static_cast<unsigned long long>(o->seed));
+    std::printf("%-6s %9s %9s %10s %6s   %s\n", "level", "noise m2", "success", "collision", "lost",
+                "success 95 % CI");
+    for (const rl::EvalResult& r : results) {
+      std::printf("%-6s %9g %9d %10d %6d   [%.1f, %.1f] %%\n",
+                  wave_level_name(r.cell.wave_level).c_str(), r.cell.noise_variance, r.success,
+                  r.collision, r.lost, 100 * r.success_ci.low, 100 * r.success_ci.high);
+    }
+    std::printf("wrote %s/sweep.csv, outcomes_by_noise.svg, success_heatmap.svg\n", o->out.c_str());
+  });
+}
+
+}  // namespace usv::cli

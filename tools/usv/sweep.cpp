@@ -1,0 +1,170 @@
+// usv sweep: the grid, its batched evaluation, its CSV and pictures.
+#include "sweep.hpp"
+
+#include "usvplot/chart.hpp"
+
+#include "usv/error.hpp"
+#include "usv/files.hpp"
+#include "usv/water.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace usv::cli {
+namespace {
+
+std::vector<std::string> split_items(const std::string& text, const std::string& option) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto first = item.find_first_not_of(' ');
+    const auto last = item.find_last_not_of(' ');
+    if (first == std::string::npos) throw InputError(option + ": an empty item in '" + text + "'");
+    items.push_back(item.substr(first, last - first + 1));
+  }
+  if (items.empty()) throw InputError(option + ": no values in '" + text + "'");
+  return items;
+}
+
+std::string noise_label(double variance) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", variance);
+  return text;
+}
+
+std::string level_label(int level) {
+  return level == 0 ? "calm" : "Level " + wave_level_name(level);
+}
+
+}  // namespace
+
+std::vector<int> parse_level_list(const std::string& text, const std::string& option) {
+  std::vector<int> levels;
+  for (const std::string& item : split_items(text, option)) {
+    try {
+      levels.push_back(parse_wave_level(item));
+    } catch (const InputError& error) {
+      throw InputError(option + ": '" + item + "': " + error.what());
+    }
+  }
+  return levels;
+}
+
+std::vector<double> parse_noise_list(const std::string& text, const std::string& option) {
+  std::vector<double> noise;
+  for (const std::string& item : split_items(text, option)) {
+    std::size_t used = 0;
+    double value = std::nan("");
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !std::isfinite(value) || value < 0 || value > 100) {
+      throw InputError(option + ": '" + item + "' is not a variance in [0, 100] m^2");
+    }
+    noise.push_back(value);
+  }
+  return noise;
+}
+
+std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid) {
+  std::vector<rl::EvalCell> cells;
+  for (const int level : grid.levels) {
+    for (const double variance : grid.noise) cells.push_back(rl::EvalCell{level, variance});
+  }
+  return cells;
+}
+
+std::vector<rl::EvalResult> run_sweep(const ScenarioSpec& scenario, rl::Controller& controller,
+                                      const SweepGrid& grid, const rl::EvalSpec& spec) {
+  return rl::evaluate_cells(scenario, controller, sweep_cells(grid), spec);
+}
+
+std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
+  std::ostringstream csv;
+  csv.precision(6);
+  csv << "wave_level,noise_variance,episodes,success,collision,lost,"
+         "success_rate,success_ci_low,success_ci_high,collision_rate,collision_ci_low,"
+         "collision_ci_high,lost_rate,lost_ci_low,lost_ci_high,"
+         "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return\n";
+  for (const rl::EvalResult& r : results) {
+    const double n = r.episodes;
+    csv << wave_level_name(r.cell.wave_level) << ',' << r.cell.noise_variance << ',' << r.episodes
+        << ',' << r.success << ',' << r.collision << ',' << r.lost << ',' << r.success / n << ','
+        << r.success_ci.low << ',' << r.success_ci.high << ',' << r.collision / n << ','
+        << r.collision_ci.low << ',' << r.collision_ci.high << ',' << r.lost / n << ','
+        << r.lost_ci.low << ',' << r.lost_ci.high << ',' << r.collisions_by_kind[0] << ','
+        << r.collisions_by_kind[1] << ',' << r.collisions_by_kind[2] << ',' << r.time_to_goal_s.mean
+        << ',' << r.path_length_m.mean << ',' << r.mean_return << '\n';
+  }
+  return csv.str();
+}
+
+void write_sweep(const std::string& dir, const SweepGrid& grid,
+                 const std::vector<rl::EvalResult>& results, const std::string& method) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw InputError(dir + ": cannot create the folder: " + error.message());
+  const std::size_t columns = grid.noise.size();
+  std::vector<std::string> noise_names;
+  for (const double v : grid.noise) noise_names.push_back(noise_label(v));
+
+  plot::Figure bars;
+  bars.title = method + " on " + results.front().scenario + ": outcomes by lidar noise (" +
+               std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)";
+  bars.columns = grid.levels.size() > 2 ? 2 : 0;
+  const char* outcome_names[3] = {"success", "collision", "lost"};
+  const plot::Color outcome_colors[3] = {{0.2, 0.6, 0.3}, {0.8, 0.25, 0.2}, {0.55, 0.55, 0.6}};
+  for (std::size_t i = 0; i < grid.levels.size(); ++i) {
+    plot::BarChart chart;
+    chart.title = level_label(grid.levels[i]);
+    chart.x_label = "lidar noise variance (m^2)";
+    chart.y_label = "episodes (%)";
+    chart.categories = noise_names;
+    chart.y_limits = {0.0, 100.0};
+    for (int k = 0; k < 3; ++k) {
+      plot::BarSeries series;
+      series.label = outcome_names[k];
+      series.color = outcome_colors[k];
+      for (std::size_t j = 0; j < columns; ++j) {
+        const rl::EvalResult& r = results[i * columns + j];
+        const int count = k == 0 ? r.success : k == 1 ? r.collision : r.lost;
+        const rl::Interval ci = k == 0 ? r.success_ci : k == 1 ? r.collision_ci : r.lost_ci;
+        series.values.push_back(100.0 * count / r.episodes);
+        series.lower.push_back(100.0 * ci.low);
+        series.upper.push_back(100.0 * ci.high);
+      }
+      chart.series.push_back(series);
+    }
+    bars.panels.push_back(chart);
+  }
+
+  plot::HeatMap map;
+  map.title = method + " on " + results.front().scenario + ": success rate (%)";
+  map.x_label = "lidar noise variance (m^2)";
+  map.y_label = "wave level";
+  map.colorbar_label = "success (%)";
+  map.column_labels = noise_names;
+  map.value_limits = {0.0, 100.0};
+  map.decimals = 0;
+  for (std::size_t i = 0; i < grid.levels.size(); ++i) {
+    map.row_labels.push_back(level_label(grid.levels[i]));
+    std::vector<double> row;
+    for (std::size_t j = 0; j < columns; ++j) {
+      const rl::EvalResult& r = results[i * columns + j];
+      row.push_back(100.0 * r.success / r.episodes);
+    }
+    map.values.push_back(row);
+  }
+
+  const std::filesystem::path out(dir);
+  plot::save_figure(bars, (out / "outcomes_by_noise.svg").string());
+  plot::save_chart(map, (out / "success_heatmap.svg").string());
+  write_file_atomic((out / "sweep.csv").string(), sweep_csv(results));
+}
+
+}  // namespace usv::cli

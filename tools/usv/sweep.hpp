@@ -1,0 +1,41 @@
+#pragma once
+// usv sweep: a grid of (wave level, lidar noise variance) cells evaluated as one batch, its CSV
+// and its pictures (the paper's Fig. 18, and a level x noise heat map).
+
+#include "usvrl/controller.hpp"
+#include "usvrl/evaluate.hpp"
+
+#include "usv/scenario.hpp"
+
+#include <string>
+#include <vector>
+
+namespace usv::cli {
+
+struct SweepGrid {
+  std::vector<int> levels;    // wave levels 0..3
+  std::vector<double> noise;  // lidar noise variances [m^2]
+};
+
+/// Parses "I,II,III" (any form parse_wave_level takes) and "0,0.05,0.5,1.0"; InputError naming
+/// `option` and the bad item.
+std::vector<int> parse_level_list(const std::string& text, const std::string& option);
+std::vector<double> parse_noise_list(const std::string& text, const std::string& option);
+
+/// The grid's cells, level-major: cell (i, j) is levels[i] with noise[j].
+std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid);
+
+/// Every cell of the grid, evaluated as one batch (rl::evaluate_cells), in sweep_cells order.
+std::vector<rl::EvalResult> run_sweep(const ScenarioSpec& scenario, rl::Controller& controller,
+                                      const SweepGrid& grid, const rl::EvalSpec& spec);
+
+/// The results as CSV text, one row per cell (docs/cli.md#usv-sweep).
+std::string sweep_csv(const std::vector<rl::EvalResult>& results);
+
+/// DIR/sweep.csv, DIR/outcomes_by_noise.svg (one panel of success, collision and lost bars with
+/// their 95 % intervals per wave level, like Fig. 18) and DIR/success_heatmap.svg, each written
+/// atomically. `method` titles the pictures.
+void write_sweep(const std::string& dir, const SweepGrid& grid,
+                 const std::vector<rl::EvalResult>& results, const std::string& method);
+
+}  // namespace usv::cli
