@@ -96,6 +96,18 @@ class BatchEnv {
   const State& state() const;
   /// Steps taken in the current episode of each world.
   const std::int32_t* episode_steps() const;
+  /// [num_worlds x kNumRewardTerms]: each reward term of the last step (Eqs. 13-18), in
+  /// RewardTerm order; they add up to rewards(). Zero after reset().
+  const float* step_terms() const;
+
+  /// Number of beams per lidar ring, and each beam's angle [rad] from the bow, counter-clockwise
+  /// (beam 0 at the starboard edge of the fan).
+  int num_beams() const;
+  std::vector<float> beam_angles() const;
+  /// Casts the noise-free lidar of `world` at its current pose anew and writes the range [m] of
+  /// every beam of every ring to `ranges` [rings x num_beams()], max_range where a beam returns
+  /// nothing: what true_features() pools. For viewers; allocates, not for the step loop.
+  void cast_beams(int world, float* ranges) const;
 
   /// Share of `samples` reset draws (worlds 0..samples-1, episode 1) whose goal a boat cruising
   /// at `speed` [m/s] reaches within the step limit along the shortest grid path around the

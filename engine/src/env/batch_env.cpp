@@ -40,12 +40,13 @@ struct BatchEnv::Impl {
 
   // batch state, world-major
   State state;
-  AlignedVector<float> obs;                                   // (nworld x obs_dim)
-  AlignedVector<float> final_obs;                             // (nworld x obs_dim)
-  AlignedVector<float> reward;                                // (nworld)
-  AlignedVector<float> true_features;                         // (nworld x rings x sectors) [m]
-  AlignedVector<float> goal_x, goal_y;                        // (nworld) [m]
-  AlignedVector<float> goal_distance;                         // (nworld) [m] at the previous step
+  AlignedVector<float> obs;             // (nworld x obs_dim)
+  AlignedVector<float> final_obs;       // (nworld x obs_dim)
+  AlignedVector<float> reward;          // (nworld)
+  AlignedVector<float> terms;           // (nworld x kNumRewardTerms) of the last step
+  AlignedVector<float> true_features;   // (nworld x rings x sectors) [m]
+  AlignedVector<float> goal_x, goal_y;  // (nworld) [m]
+  AlignedVector<float> goal_distance;   // (nworld) [m] at the previous step
   AlignedVector<float> obstacle_x, obstacle_y, obstacle_yaw;  // (nworld x nobstacle)
   AlignedVector<float> obstacle_vx, obstacle_vy;              // (nworld x nobstacle) [m/s]
   std::vector<std::uint8_t> terminated, truncated;            // (nworld)
@@ -176,7 +177,11 @@ void BatchEnv::Impl::step_world(int w, Scratch& s) {
   EpisodeRecord& episode = running[w];
   episode.episode_return += r.total;
   episode.length = steps[w];
-  for (int t = 0; t < kNumRewardTerms; ++t) episode.terms[t] += r.terms[t];
+  float* step_terms = terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms;
+  for (int t = 0; t < kNumRewardTerms; ++t) {
+    episode.terms[t] += r.terms[t];
+    step_terms[t] = r.terms[t];
+  }
 
   const bool ended_by_limit = steps[w] >= spec.episode.max_steps;
   terminated[w] = r.success || r.collision;
@@ -236,6 +241,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.obs.assign(n * m.obs_dim, 0.0f);
   m.final_obs.assign(n * m.obs_dim, 0.0f);
   m.reward.assign(n, 0.0f);
+  m.terms.assign(n * kNumRewardTerms, 0.0f);
   m.true_features.assign(n * m.num_features, 0.0f);
   m.goal_x.assign(n, 0.0f);
   m.goal_y.assign(n, 0.0f);
@@ -274,6 +280,8 @@ void BatchEnv::reset() {
     m.observe(w, m.scratch[omp_get_thread_num()]);
     m.terminated[w] = m.truncated[w] = 0;
     m.reward[w] = 0;
+    std::fill_n(m.terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms, kNumRewardTerms,
+                0.0f);
   }
 }
 
@@ -320,6 +328,23 @@ const float* BatchEnv::obstacle_yaw() const { return impl_->obstacle_yaw.data();
 int BatchEnv::num_obstacles() const { return impl_->num_obstacles; }
 const State& BatchEnv::state() const { return impl_->state; }
 const std::int32_t* BatchEnv::episode_steps() const { return impl_->steps.data(); }
+const float* BatchEnv::step_terms() const { return impl_->terms.data(); }
+int BatchEnv::num_beams() const { return impl_->lidar.beams; }
+
+std::vector<float> BatchEnv::beam_angles() const {
+  const detail::LidarModel& l = impl_->lidar;
+  std::vector<float> angles(l.beams);
+  for (int b = 0; b < l.beams; ++b) angles[b] = static_cast<float>(l.first_angle + b * l.spacing);
+  return angles;
+}
+
+void BatchEnv::cast_beams(int world, float* ranges) const {
+  const Impl& m = *impl_;
+  detail::LidarScan scan = detail::make_scan(m.lidar);
+  detail::cast_lidar(m.lidar, m.obstacles_of(world), m.state.hull_x[world], m.state.hull_y[world],
+                     m.state.hull_psi[world], scan);
+  std::copy(scan.ranges.begin(), scan.ranges.end(), ranges);
+}
 
 }  // namespace usv
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -269,6 +270,52 @@ TEST(BatchEnv, SingleLineLidarReproducesThePapersOneRingConfiguration) {
   reef_only.episode.clearance = 0.1;
   BatchEnv blind(reef_only, config(1));
   for (int f = 0; f < 30; ++f) EXPECT_EQ(blind.true_features()[f], 10.0f);
+}
+
+TEST(BatchEnv, StepTermsAddUpToTheRewardAndTheRecord) {
+  const ScenarioSpec s = test::scenario("phase1");
+  BatchEnv env(s, config(2));
+  for (int t = 0; t < kNumRewardTerms; ++t) EXPECT_EQ(env.step_terms()[t], 0.0f);
+  const std::vector<float> a = actions(2, 1.0f, 0.3f);
+  float sums[kNumRewardTerms] = {};
+  for (int k = 0; k < 400; ++k) {
+    env.step(a.data());
+    const float* terms = env.step_terms();  // world 0
+    float total = 0;
+    for (int t = 0; t < kNumRewardTerms; ++t) total += terms[t], sums[t] += terms[t];
+    EXPECT_NEAR(total, env.rewards()[0], 1e-4);
+    if (env.terminated()[0] || env.truncated()[0]) {
+      for (int t = 0; t < kNumRewardTerms; ++t) {
+        EXPECT_NEAR(sums[t], env.episode_records()[0].terms[t], 1e-3) << kRewardTermNames[t];
+        sums[t] = 0;
+      }
+    }
+  }
+}
+
+TEST(BatchEnv, CastBeamsPoolToTheTrueFeatures) {
+  const ScenarioSpec s = test::scenario("phase2");
+  BatchEnv env(s, config(3));
+  const std::vector<float> angles = env.beam_angles();
+  ASSERT_EQ(static_cast<int>(angles.size()), env.num_beams());
+  EXPECT_NEAR(angles.front(), -kPi / 2 + kPi / 360, 1e-6);
+  EXPECT_NEAR(angles.back(), kPi / 2 - kPi / 360, 1e-6);
+  const int rings = 3, sectors = 30, beams = env.num_beams(), per = beams / sectors;
+  std::vector<float> ranges(static_cast<std::size_t>(rings) * beams);
+  const std::vector<float> a = actions(3, 1.0f, 0.2f);
+  for (int k = 0; k < 30; ++k) {
+    env.step(a.data());
+    for (int w = 0; w < 3; ++w) {
+      env.cast_beams(w, ranges.data());
+      for (int ring = 0; ring < rings; ++ring) {
+        for (int sector = 0; sector < sectors; ++sector) {
+          const float* first = ranges.data() + ring * beams + sector * per;
+          EXPECT_EQ(*std::min_element(first, first + per),
+                    env.true_features()[(w * rings + ring) * sectors + sector]);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
