@@ -1,5 +1,6 @@
 # The `usv` command-line program: one subcommand per file.
 add_subdirectory(plot)
+add_subdirectory(viewer)
 
 add_executable(usv
   usv/main.cpp
@@ -18,3 +19,5 @@ target_link_libraries(usv PRIVATE usv::engine usv::rl usv::plot usv_bench_suppor
                                   CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_sources(usv PRIVATE usv/cmd_eval.cpp usv/eval_picture.cpp usv/cmd_policy.cpp)
+target_sources(usv PRIVATE usv/cmd_teleop.cpp usv/cmd_view.cpp)
+target_link_libraries(usv PRIVATE usv::viewer)

@@ -15,5 +15,7 @@ void add_demos_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_policy_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
+void add_teleop_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace usv::cli

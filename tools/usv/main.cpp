@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   usv::cli::add_eval_command(app);
   usv::cli::add_policy_command(app);
   usv::cli::add_plot_command(app);
+  usv::cli::add_teleop_command(app);
+  usv::cli::add_view_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -1,0 +1,107 @@
+// usv teleop: the person's episodes, recorded as demonstrations (usvviewer/teleop.hpp).
+#include "usvviewer/teleop.hpp"
+
+#include "usvviewer/demo_recorder.hpp"
+#include "usvviewer/frame.hpp"
+
+#include "usv/env.hpp"
+
+#include <string>
+
+namespace usv::viewer {
+namespace {
+
+const char* outcome_name(Outcome o) {
+  return o == Outcome::kSuccess ? "success" : o == Outcome::kCollision ? "collision" : "lost";
+}
+
+constexpr const char* kHelp =
+    "up: push (held: ramps up; released: returns)\n"
+    "down: brake   left / right: turn to port / starboard\n"
+    "space: pause   .: one step   r: discard, new episode\n"
+    "q / esc: quit (saved episodes are kept)";
+
+}  // namespace
+
+TeleopSummary run_teleop(const TeleopOptions& options) {
+  const ScenarioSpec& scenario = options.scenario;
+  EnvConfig config;
+  BatchEnv probe(scenario, config);
+  DemoRecorder recorder(options.out, scenario.name, probe.obs_dim(), options.successes_only);
+  TeleopSummary summary;
+  summary.loaded = recorder.loaded_episodes();
+  summary.seed = options.seed ? *options.seed : recorder.largest_seed() + 1;
+  // one world, as in training: the same resets, rewards and same-step auto-reset
+  config.seed = summary.seed;
+  BatchEnv env(scenario, config);
+  Session session(options.session, scenario.step.physics_dt * scenario.step.substeps);
+  KeyRamp ramp(options.ramp);
+  Frame frame;
+  std::string last_line = "no episode finished yet";
+  float episode_return = 0;
+  const auto show = [&] {
+    capture_frame(env, frame);
+    frame.push = ramp.push();
+    frame.turn = ramp.turn();
+    frame.episode_return = episode_return;
+    frame.status = {"scenario " + scenario.name + ", seed " + std::to_string(summary.seed) +
+                        " -> " + options.out,
+                    "saved " + std::to_string(recorder.saved_episodes()) + " this session, " +
+                        std::to_string(recorder.demos().episodes.size()) + " in the file",
+                    last_line};
+    frame.help = kHelp;
+    session.present(frame);
+  };
+  show();
+  while (session.wait_for_action()) {
+    if (session.take_restart()) {
+      // R: the episode so far is discarded and a new one begins
+      if (recorder.current_steps() > 0) {
+        ++summary.discarded;
+        summary.discarded_steps += recorder.current_steps();
+      }
+      recorder.discard();
+      env.reset();
+      ramp.reset();
+      frame.track_x.clear();
+      frame.track_y.clear();
+      episode_return = 0;
+      last_line = "episode discarded (r)";
+    }
+    // one action of 0.1 s from the keys held during it
+    ramp.advance(session.keys(), scenario.step.physics_dt * scenario.step.substeps);
+    frame.track_x.push_back(static_cast<float>(env.state().hull_x[0]));
+    frame.track_y.push_back(static_cast<float>(env.state().hull_y[0]));
+    const float action[2] = {ramp.push(), ramp.turn()};
+    recorder.begin_step(env, action[0], action[1]);
+    env.step(action);
+    episode_return += env.rewards()[0];
+    const int kept_before = recorder.saved_episodes();
+    recorder.end_step(env, summary.seed);
+    session.end_action();
+    if (env.terminated()[0] || env.truncated()[0]) {
+      const EpisodeRecord& r = env.episode_records()[0];
+      last_line = "episode " + std::to_string(env.state().world_episode[0] - 1) + ": " +
+                  outcome_name(r.outcome) + " after " + std::to_string(r.length) + " steps, " +
+                  (recorder.saved_episodes() > kept_before ? "saved" : "not kept");
+      frame.track_x.clear();
+      frame.track_y.clear();
+      episode_return = 0;
+      ramp.reset();
+    }
+    show();
+    if (options.max_episodes > 0 && recorder.saved_episodes() >= options.max_episodes) break;
+  }
+  session.finish();
+  // whatever is in progress is incomplete: never stored (Sec. 3.2)
+  if (recorder.current_steps() > 0) {
+    ++summary.discarded;
+    summary.discarded_steps += recorder.current_steps();
+  }
+  summary.saved = recorder.saved_episodes();
+  summary.dropped = recorder.dropped_episodes();
+  summary.total = static_cast<int>(recorder.demos().episodes.size());
+  return summary;
+}
+
+}  // namespace usv::viewer
