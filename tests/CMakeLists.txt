@@ -74,3 +74,11 @@ if(USV_BUILD_TOOLS)
     tools/plot/curves_test.cpp tools/plot/plot_cli_test.cpp LIBS usv::plot usv::rl)
   add_dependencies(plot_test usv)
 endif()
+
+if(USV_BUILD_TOOLS)
+  # The teleop and viewer (docs/teleop.md). teleop_cli_test opens real X windows: under
+  # tools/quickstart.sh test, which starts Xvfb when DISPLAY is unset.
+  usv_add_test(viewer_test SOURCES tools/viewer/key_ramp_test.cpp tools/viewer/key_script_test.cpp
+    tools/viewer/demo_recorder_test.cpp tools/viewer/teleop_cli_test.cpp LIBS usv::viewer)
+  add_dependencies(viewer_test usv)
+endif()
