@@ -109,9 +109,8 @@ void Session::present(Frame& frame) {
   if (paused_) frame.status.push_back("PAUSED (space resumes, . steps)");
   if (options_.speed_keys || pacer_.speed() != 1) {
     char line[64];
-    std::snprintf(line, sizeof line, "speed x%g%s", pacer_.speed(),
-                  options_.real_time ? "" : " (as fast as possible)");
-    frame.status.push_back(line);
+    std::snprintf(line, sizeof line, "speed x%g", pacer_.speed());
+    frame.status.push_back(options_.real_time ? line : "as fast as possible (--fast)");
   }
   render_frame(frame, image_);
   pacer_.wait_until(sim_time_);

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 namespace usv::viewer {
@@ -59,8 +60,8 @@ class PolicySource : public ActionSource {
     return true;
   }
   std::string describe() const override {
-    return "policy " + path_ + " (trained on " + policy_.scenario + "), seed " +
-           std::to_string(seed_) + ", episode " + std::to_string(episode_);
+    return std::filesystem::path(path_).filename().string() + " (trained on " + policy_.scenario +
+           "), seed " + std::to_string(seed_) + ", episode " + std::to_string(episode_);
   }
 
  private:
@@ -103,10 +104,9 @@ class DemoSource : public ActionSource {
   }
   std::string describe() const override {
     const rl::DemoEpisode& e = set_.episodes[index_];
-    return "demos " + path_ + ": episode " + std::to_string(index_ + 1) + " of " +
-           std::to_string(set_.episodes.size()) + " (seed " + std::to_string(e.seed) + ", world " +
-           std::to_string(e.world) + ", episode " + std::to_string(e.episode) + ", " +
-           std::to_string(e.steps()) + " steps)";
+    return std::filesystem::path(path_).filename().string() + ": " + std::to_string(index_ + 1) +
+           " of " + std::to_string(set_.episodes.size()) + " (seed " + std::to_string(e.seed) +
+           ", world " + std::to_string(e.world) + ", episode " + std::to_string(e.episode) + ")";
   }
   const float* recorded(int step) const override {
     const rl::DemoEpisode& e = set_.episodes[index_];
