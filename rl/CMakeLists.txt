@@ -9,6 +9,12 @@ add_library(usv_rl
   src/demos.cpp
   src/expert.cpp
   src/expert_planner.cpp
+  src/sac_replay.cpp
+  src/sac_squash.cpp
+  src/sac_update.cpp
+  src/sac_profile.cpp
+  src/sac_trainer.cpp
+  src/sac_policy.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -74,3 +74,12 @@ if(USV_BUILD_TOOLS)
     tools/plot/curves_test.cpp tools/plot/plot_cli_test.cpp LIBS usv::plot usv::rl)
   add_dependencies(plot_test usv)
 endif()
+
+# SAC (docs/learner.md#sac): its pieces, the trainer, the exported policy and the CLI.
+usv_add_test(sac_test SOURCES rl/sac_squash_test.cpp rl/sac_update_test.cpp
+  rl/sac_replay_test.cpp rl/sac_profile_test.cpp rl/sac_policy_test.cpp rl/sac_trainer_test.cpp
+  LIBS usv::rl tomlplusplus::tomlplusplus)
+if(USV_BUILD_TOOLS)
+  usv_add_test(sac_cli_test SOURCES tools/usv_sac_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(sac_cli_test usv)
+endif()

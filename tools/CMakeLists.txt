@@ -11,6 +11,7 @@ add_executable(usv
   usv/cmd_scenario.cpp
   usv/cmd_train.cpp
   usv/train_run.cpp
+  usv/train_sac.cpp
   usv/cmd_demos.cpp
   usv/cmd_plot.cpp
 )

@@ -175,7 +175,7 @@ TEST(UsvCli, TrainWritesMetricsCsv) {
   int rows = 0;
   while (std::getline(csv, row)) ++rows;
   EXPECT_EQ(rows, 2);  // 6000 steps / 3000 per update
-  EXPECT_NE(usv("train --algo sac --out " + dir.string()).exit_code, 0);
+  EXPECT_NE(usv("train --algo td3 --out " + dir.string()).exit_code, 0);
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "train_run.hpp"
 #include "usvrl/profile_file.hpp"
+#include "usvrl/sac.hpp"
 
 #include "usv/error.hpp"
 
@@ -12,6 +13,23 @@
 #include <string>
 
 namespace usv::cli {
+
+namespace {
+
+// SAC has no checkpoints and no demonstrations (docs/learner.md#sac): their flags are refused,
+// never ignored.
+void refuse_ppo_only_flags(const CLI::App& train) {
+  for (const char* flag : {"--resume", "--checkpoint-every", "--demos", "--demo-mode",
+                           "--demo-fraction", "--bc-weight", "--bc-decay", "--demo-episodes"}) {
+    if (train.count(flag) > 0) {
+      throw InputError(std::string("train: ") + flag +
+                       " is not supported with --algo sac (no SAC checkpoints or "
+                       "demonstrations; docs/learner.md#sac)");
+    }
+  }
+}
+
+}  // namespace
 
 void add_train_command(CLI::App& app) {
   struct Options {
@@ -46,11 +64,14 @@ void add_train_command(CLI::App& app) {
                    "paper: phase 1 for 100,000 steps, then phase 2 for 200,000 (Sec. 4.2); "
                    "defaults to --algo ppo-demo")
       ->check(CLI::IsMember({"paper"}));
-  train->add_option("--algo", o->algo, "ppo or ppo-demo (default ppo; ppo-demo with --curriculum)")
-      ->check(CLI::IsMember({"ppo", "ppo-demo"}));
+  train
+      ->add_option("--algo", o->algo,
+                   "ppo, ppo-demo or sac (default ppo; ppo-demo with --curriculum)")
+      ->check(CLI::IsMember({"ppo", "ppo-demo", "sac"}));
   train
       ->add_option("--profile", o->profile,
-                   "PPO profile: paper (Table 3), modern, or a profile file (scenarios/ppo/)")
+                   "PPO profile: paper (Table 3), modern, or a profile file (scenarios/ppo/); "
+                   "with --algo sac a SAC profile: default, or a file (scenarios/sac/)")
       ->capture_default_str();
   train
       ->add_option("--demo-mode", o->demo_mode,
@@ -91,12 +112,13 @@ void add_train_command(CLI::App& app) {
   train->add_option("--out", o->out, "output folder")->required();
   train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
   train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
-  train->callback([o] {
+  train->callback([o, train] {
     TrainRunOptions run;
     run.algo = !o->algo.empty() ? o->algo : o->curriculum.empty() ? "ppo" : "ppo-demo";
     run.phases = o->curriculum == "paper"
                      ? paper_curriculum()
                      : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, ""}};
+    if (run.algo == "sac") refuse_ppo_only_flags(*train);
     if (!o->demos.empty()) {
       if (run.algo != "ppo-demo") throw InputError("train: --demos needs --algo ppo-demo");
       if (o->demos.size() != run.phases.size()) {
@@ -106,10 +128,13 @@ void add_train_command(CLI::App& app) {
       for (std::size_t i = 0; i < o->demos.size(); ++i) run.phases[i].demo_file = o->demos[i];
     }
     rl::TrainSpec& spec = run.spec;
-    const rl::LearnerProfile profile = rl::load_profile_file(rl::resolve_profile_path(o->profile));
-    spec.ppo = profile.ppo;
-    spec.initial_std = profile.initial_std;
-    spec.learn_std = profile.learn_std;
+    if (run.algo != "sac") {
+      const rl::LearnerProfile profile =
+          rl::load_profile_file(rl::resolve_profile_path(o->profile));
+      spec.ppo = profile.ppo;
+      spec.initial_std = profile.initial_std;
+      spec.learn_std = profile.learn_std;
+    }
     spec.worlds = o->worlds;
     spec.rollout_steps = std::max(1, 3000 / o->worlds);
     spec.seed = o->seed;
@@ -119,6 +144,10 @@ void add_train_command(CLI::App& app) {
       spec.demo_mode = o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper;
       spec.bc_weight = o->bc_weight;
       spec.bc_decay = o->bc_decay;
+    }
+    if (run.algo == "sac") {
+      const std::string name = train->count("--profile") > 0 ? o->profile : "default";
+      run.sac_spec.sac = rl::load_sac_profile_file(rl::resolve_sac_profile_path(name));
     }
     run.profile = o->profile;
     run.out = o->out;

@@ -100,6 +100,7 @@ std::vector<TrainPhase> paper_curriculum() {
 }
 
 void run_training(const TrainRunOptions& o) {
+  if (o.algo == "sac") return run_sac_training(o);
   const std::vector<ScenarioSpec> scenarios = load_phases(o.phases);
   std::error_code error;
   fs::create_directories(o.out, error);

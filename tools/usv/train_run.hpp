@@ -4,6 +4,7 @@
 // folder (docs/cli.md).
 
 #include "usvrl/demos.hpp"
+#include "usvrl/sac_trainer.hpp"
 #include "usvrl/trainer.hpp"
 
 #include "usv/scenario.hpp"
@@ -21,8 +22,9 @@ struct TrainPhase {
 
 struct TrainRunOptions {
   std::vector<TrainPhase> phases;
-  rl::TrainSpec spec;  // spec.demos is set per phase
-  std::string algo;    // ppo | ppo-demo
+  rl::TrainSpec spec;         // spec.demos is set per phase (ppo, ppo-demo)
+  rl::SacTrainSpec sac_spec;  // algo sac: its seed, worlds and threads are spec's
+  std::string algo;           // ppo | ppo-demo | sac
   std::string profile;
   std::string out;
   int demo_episodes = 200;  // expert episodes generated per phase when no file is given
@@ -37,5 +39,9 @@ std::vector<TrainPhase> paper_curriculum();
 
 /// Runs (or resumes) the whole run; throws InputError on bad input.
 void run_training(const TrainRunOptions& options);
+
+/// The same run with SAC (train_sac.cpp): metrics.csv, policy.usvpol and reward_curve.svg; no
+/// checkpoint (the caller refuses --resume).
+void run_sac_training(const TrainRunOptions& options);
 
 }  // namespace usv::cli

@@ -104,6 +104,9 @@ class Mlp {
     return post_.back();
   }
 
+  /// The last forward() output [outputs x batch].
+  const Matrix& output() const { return post_.back(); }
+
   /// Accumulates into gradients() the gradient of a loss whose derivative with respect to the
   /// last forward() output is `output_gradient` [outputs x batch]; returns nothing about the input.
   void backward(const Matrix& output_gradient) {
@@ -126,6 +129,23 @@ class Mlp {
         next = (pre_[l - 1].array() > Scalar(0)).select(next, Scalar(0));
       }
     }
+  }
+
+  /// The gradient with respect to the last forward() input [inputs x batch] of a loss whose
+  /// derivative with respect to that forward's output is `output_gradient`; gradients() is left
+  /// untouched (SAC's actor loss differentiates the critics with respect to the action only).
+  void backward_to_input(const Matrix& output_gradient, Matrix& input_gradient) {
+    Matrix& top = delta_[layers() - 1];
+    top = output_gradient;
+    if (spec_.output == OutputActivation::kTanh) {
+      top.array() *= Scalar(1) - post_.back().array().square();
+    }
+    for (int l = layers() - 1; l > 0; --l) {
+      Matrix& next = delta_[l - 1];
+      next.noalias() = weight(l).transpose() * delta_[l];
+      next = (pre_[l - 1].array() > Scalar(0)).select(next, Scalar(0));
+    }
+    input_gradient.noalias() = weight(0).transpose() * delta_[0];
   }
 
   void zero_gradients() { gradients_.setZero(); }
