@@ -43,7 +43,7 @@ TEST(SacTrainer, BitwiseTheSameForOneAndTwoThreads) {
     spec.seed = seed;
     SacTrainer trainer(phase1(), spec);
     trainer.run([](const UpdateMetrics&) {});
-    EXPECT_EQ(trainer.gradient_steps(), 2 * 51);  // from the vector step reaching 400
+    EXPECT_EQ(trainer.gradient_steps(), spec.sac.updates_per_step * 51);  // from step 400 on
     return hash_model(trainer.model());
   };
   const std::uint64_t one = run(1, 3);
@@ -62,7 +62,7 @@ TEST(SacTrainer, TruncationStoresTheFinalObservationAndIsNotTerminal) {
   trainer.run([](const UpdateMetrics&) {});
   const ReplayBuffer& b = trainer.buffer();
   ASSERT_EQ(b.size, 80);
-  EXPECT_EQ(b.terminal.sum(), 0.0f);
+  EXPECT_EQ(b.terminal.head(80).sum(), 0.0f);
   for (int t = 0; t + 1 < 20; ++t) {
     for (int w = 0; w < 4; ++w) {
       const int i = t * 4 + w, following = (t + 1) * 4 + w;
@@ -73,6 +73,42 @@ TEST(SacTrainer, TruncationStoresTheFinalObservationAndIsNotTerminal) {
     }
   }
   EXPECT_EQ(trainer.gradient_steps(), 0);
+}
+
+}  // namespace
+}  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+// A CI-sized learning check: 36,000 steps of SAC with 128-128 networks on phase 1, then the
+// deterministic policy (the squashed mean) against the untrained one on 100 fixed episodes.
+// DISABLED: not yet a reliable margin at a CI budget. Measured (seed 1, untrained 6 success / 67
+// collision / 27 lost, return -73.0): after 24,000 steps 7 / 36 / 57, return -65.6; after 36,000
+// steps 1 / 87 / 12, return -78.4 (41 s on the loaded machine). The full default run only
+// leaves the collision phase after about 36,000 steps (docs/learner.md#sac).
+TEST(SacTrainer, DISABLED_LearnsPhaseOneBeyondTheUntrainedPolicy) {
+  const ScenarioSpec s = phase1();
+  SacTrainSpec spec;
+  spec.sac.hidden = {128, 128};
+  spec.sac.batch_size = 128;
+  spec.sac.learning_starts = 3000;
+  spec.sac.updates_per_step = 6;
+  spec.worlds = 30;
+  spec.total_steps = 36000;
+  spec.seed = 1;
+  SacTrainer trainer(s, spec);
+  const Policy untrained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
+  std::vector<UpdateMetrics> rows;
+  trainer.run([&](const UpdateMetrics& m) { rows.push_back(m); });
+  const Policy trained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
+  const EvalResult before = evaluate_policy(s, untrained, 100, 1000, 2);
+  const EvalResult after = evaluate_policy(s, trained, 100, 1000, 2);
+  std::printf("untrained: %d success %d collision %d lost, return %.1f; trained: %d %d %d, %.1f\n",
+              before.success, before.collision, before.lost, before.mean_return, after.success,
+              after.collision, after.lost, after.mean_return);
+  EXPECT_GT(after.mean_return, before.mean_return + 50.0);
+  EXPECT_GE(after.success, before.success + 10);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ struct SacSpec {
   int batch_size = 256;
   long long buffer_size = 300000;    // transitions; the oldest is overwritten when full
   long long learning_starts = 5000;  // env steps of uniform random actions before any update
-  int updates_per_step = 2;          // gradient steps after each step of all the worlds
+  int updates_per_step = 4;          // gradient steps after each step of all the worlds
   double actor_learning_rate = 3e-4;
   double critic_learning_rate = 1e-3;
   double alpha_learning_rate = 1e-3;
