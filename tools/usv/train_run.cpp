@@ -20,6 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+}  // namespace
+
 std::vector<ScenarioSpec> load_phases(const TrainRunOptions& o) {
   std::vector<ScenarioSpec> scenarios;
   for (const TrainPhase& p : o.phases) {
@@ -28,6 +30,8 @@ std::vector<ScenarioSpec> load_phases(const TrainRunOptions& o) {
   }
   return scenarios;
 }
+
+namespace {
 
 // Every setting that shapes the learning, so a resume under other settings is refused; the step
 // budget is left out, so a finished run can be extended.
@@ -102,6 +106,7 @@ std::vector<TrainPhase> paper_curriculum() {
 }
 
 void run_training(const TrainRunOptions& o) {
+  if (o.algo == "sac") return run_sac_training(o);
   const std::vector<ScenarioSpec> scenarios = load_phases(o);
   std::error_code error;
   fs::create_directories(o.out, error);
