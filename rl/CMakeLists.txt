@@ -16,3 +16,5 @@ target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build
                                     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/policy_controller.cpp
                               src/evaluate.cpp)
+# The dynamic window baseline (docs/dwa.md).
+target_sources(usv_rl PRIVATE src/dwa.cpp src/dwa_file.cpp)

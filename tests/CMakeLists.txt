@@ -75,3 +75,8 @@ if(USV_BUILD_TOOLS)
     tools/plot/curves_test.cpp tools/plot/plot_cli_test.cpp LIBS usv::plot usv::rl)
   add_dependencies(plot_test usv)
 endif()
+
+# The dynamic window baseline (docs/dwa.md).
+usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
+             LIBS usv::rl tomlplusplus::tomlplusplus)
+usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp LIBS usv::rl)
