@@ -1,5 +1,5 @@
-// Tests `usv eval` and `usv policy info`: JSON that parses and adds up, and bad files refused
-// with a non-zero exit naming the file.
+// Tests `usv eval` (a policy or --algo dwa) and `usv policy info`: JSON that parses and adds up,
+// and bad files or option combinations refused with a non-zero exit naming the problem.
 #include "support/usv_cli.hpp"
 #include "usvrl/policy_file.hpp"
 #include "usvrl/ppo.hpp"
@@ -50,8 +50,10 @@ TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   EXPECT_EQ(json["scenario"].get<std::string>(), "phase1");
   EXPECT_GT(json["mean_steps"].get<double>(), 0.0);
   EXPECT_TRUE(json["mean_return"].is_number());
-  EXPECT_EQ(json.size(), 15u);
-  for (const char* key : {"success_ci", "collision_ci", "lost_ci", "mean_time_s_ci", "mean_path_m_ci"}) {
+  EXPECT_EQ(json["method"].get<std::string>(), "policy");
+  EXPECT_EQ(json.size(), 16u);
+  for (const char* key :
+       {"success_ci", "collision_ci", "lost_ci", "mean_time_s_ci", "mean_path_m_ci"}) {
     EXPECT_EQ(json[key].size(), 2u) << key;
   }
   // the table names the outcomes
@@ -60,6 +62,53 @@ TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   for (const char* word : {"success", "collision", "lost", "180482"}) {
     EXPECT_NE(table.output.find(word), std::string::npos) << table.output;
   }
+  fs::remove_all(dir);
+}
+
+TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
+  const fs::path dir = scratch("dwa");
+  const fs::path picture = dir / "dwa.svg";
+  const CommandResult r =
+      usv("eval --scenario phase1 --algo dwa --episodes 4 --seed 3 --threads 2 "
+          "--json --picture " +
+              picture.string() + " --picture-episodes 2",
+          false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["method"].get<std::string>(), "dwa");
+  EXPECT_EQ(json.size(), 16u);
+  EXPECT_EQ(json["episodes"].get<int>(), 4);
+  EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(), 4);
+  EXPECT_EQ(json["policy_parameters"].get<int>(), 0);
+  EXPECT_TRUE(fs::exists(picture));
+  // the table, with the settings file named
+  const CommandResult table = usv("eval --algo dwa --dwa-config default --episodes 2 --threads 1");
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  for (const char* word : {"dwa", "default.toml", "success", "collision", "lost"}) {
+    EXPECT_NE(table.output.find(word), std::string::npos) << table.output;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(UsvEvalCli, PolicyOrAlgoExactlyOne) {
+  const fs::path dir = scratch("one");
+  const fs::path policy = write_policy(dir, 94);
+  CommandResult r = usv("eval --episodes 2");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("exactly one of --policy FILE and --algo dwa"), std::string::npos)
+      << r.output;
+  r = usv("eval --episodes 2 --algo dwa --policy " + policy.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("excludes"), std::string::npos) << r.output;
+  r = usv("eval --episodes 2 --algo sac");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--algo"), std::string::npos) << r.output;
+  r = usv("eval --episodes 2 --dwa-config default --policy " + policy.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--dwa-config"), std::string::npos) << r.output;
+  r = usv("eval --episodes 2 --algo dwa --dwa-config " + (dir / "missing.toml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find((dir / "missing.toml").string()), std::string::npos) << r.output;
   fs::remove_all(dir);
 }
 

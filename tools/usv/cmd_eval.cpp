@@ -1,7 +1,9 @@
-// usv eval: a policy file's deterministic success, collision and lost counts on a scenario.
+// usv eval: a policy file's or the DWA planner's success, collision and lost counts on a
+// scenario.
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "eval_picture.hpp"
+#include "usvrl/dwa.hpp"
 #include "usvrl/evaluate.hpp"
 #include "usvrl/policy_file.hpp"
 
@@ -9,8 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace usv::cli {
@@ -25,27 +30,124 @@ nlohmann::ordered_json interval_json(const rl::Interval& i) {
   return nlohmann::ordered_json::array({number_json(i.low), number_json(i.high)});
 }
 
+struct Options {
+  std::string scenario = "phase1";
+  std::string policy;
+  std::string algo;
+  std::string dwa_config = "default";
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  double noise = -1;  // < 0: the scenario's own
+  std::string picture;
+  int picture_episodes = 4;
+  bool json = false;
+};
+
+void print_json(const std::string& method, const rl::EvalResult& r) {
+  // ordered: the documented key order (docs/cli.md)
+  const nlohmann::ordered_json out = {{"method", method},
+                                      {"episodes", r.episodes},
+                                      {"success", r.success},
+                                      {"collision", r.collision},
+                                      {"lost", r.lost},
+                                      {"mean_return", r.mean_return},
+                                      {"mean_steps", r.mean_steps},
+                                      {"success_ci", interval_json(r.success_ci)},
+                                      {"collision_ci", interval_json(r.collision_ci)},
+                                      {"lost_ci", interval_json(r.lost_ci)},
+                                      {"mean_time_s", number_json(r.time_to_goal_s.mean)},
+                                      {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
+                                      {"mean_path_m", number_json(r.path_length_m.mean)},
+                                      {"mean_path_m_ci", interval_json(r.path_length_m.ci)},
+                                      {"policy_parameters", r.policy_parameters},
+                                      {"scenario", r.scenario}};
+  std::printf("%s\n", out.dump().c_str());
+}
+
+void print_table(const rl::EvalResult& r, double seconds) {
+  const double n = r.episodes;
+  std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
+  const auto row = [n](const char* name, int count, const rl::Interval& ci) {
+    std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
+                100 * ci.low, 100 * ci.high);
+  };
+  row("success", r.success, r.success_ci);
+  row("collision", r.collision, r.collision_ci);
+  row("lost", r.lost, r.lost_ci);
+  std::printf("%-10s %9d\n", "total", r.episodes);
+  std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
+  std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
+              r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
+              r.time_to_goal_s.n);
+  std::printf("mean path to the goal %.2f m, 95 %% CI [%.2f, %.2f] m\n", r.path_length_m.mean,
+              r.path_length_m.ci.low, r.path_length_m.ci.high);
+  std::printf("evaluated in %.1f s\n", seconds);
+}
+
+void run_eval(const Options& o) {
+  if (o.policy.empty() == o.algo.empty()) {
+    throw CLI::ValidationError("--policy, --algo",
+                               "give exactly one of --policy FILE and --algo dwa");
+  }
+  ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(o.scenario));
+  if (o.noise >= 0) scenario.lidar.noise_variance = o.noise;
+  rl::EvalSpec spec;
+  spec.episodes = o.episodes;
+  spec.seed = o.seed;
+  spec.threads = o.threads;
+  spec.traced_episodes = o.picture.empty() ? 0 : o.picture_episodes;
+  std::vector<rl::EpisodeTrace> traces;
+  std::optional<rl::Policy> policy;
+  std::unique_ptr<rl::Controller> controller;
+  std::string dwa_path;
+  if (!o.policy.empty()) {
+    policy = rl::load_policy(o.policy);
+    controller = std::make_unique<rl::PolicyController>(*policy, o.threads, o.policy);
+  } else {
+    dwa_path = rl::resolve_dwa_path(o.dwa_config);
+    controller = std::make_unique<rl::DwaPlanner>(scenario, rl::load_dwa_file(dwa_path), o.threads);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const rl::EvalResult r = rl::evaluate(scenario, *controller, spec, &traces);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.picture.empty()) save_trajectory_picture(scenario, traces, o.picture);
+  if (o.json) {
+    print_json(policy ? "policy" : o.algo, r);
+    return;
+  }
+  if (policy) {
+    std::printf("policy %s (%lld parameters, trained on %s) on %s, seed %llu\n", o.policy.c_str(),
+                static_cast<long long>(r.policy_parameters), policy->scenario.c_str(),
+                r.scenario.c_str(), static_cast<unsigned long long>(o.seed));
+  } else {
+    std::printf("dwa planner (%s, lidar only) on %s, seed %llu\n", dwa_path.c_str(),
+                r.scenario.c_str(), static_cast<unsigned long long>(o.seed));
+  }
+  print_table(r, seconds);
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
-  struct Options {
-    std::string scenario = "phase1";
-    std::string policy;
-    int episodes = 100;
-    std::uint64_t seed = 1;
-    int threads = 2;
-    double noise = -1;  // < 0: the scenario's own
-    std::string picture;
-    int picture_episodes = 4;
-    bool json = false;
-  };
   auto options = std::make_shared<Options>();
   CLI::App* eval = app.add_subcommand(
       "eval",
-      "evaluate a policy file (docs/policy-format.md): one episode in each of N worlds, the "
-      "deterministic action (the Gaussian's mean), counted by outcome");
+      "evaluate a policy file (docs/policy-format.md; the deterministic action, the Gaussian's "
+      "mean) or the dynamic window planner (docs/dwa.md): one episode in each of N worlds, "
+      "counted by outcome");
   eval->add_option("--scenario", options->scenario, "scenario name or file")->capture_default_str();
-  eval->add_option("--policy", options->policy, "policy file (.usvpol or .json)")->required();
+  CLI::Option* policy =
+      eval->add_option("--policy", options->policy, "policy file (.usvpol or .json)");
+  CLI::Option* algo =
+      eval->add_option("--algo", options->algo, "a planner instead of a policy: dwa")
+          ->check(CLI::IsMember({"dwa"}));
+  policy->excludes(algo);
+  eval->add_option("--dwa-config", options->dwa_config,
+                   "DWA settings: 'default' (scenarios/dwa/default.toml) or a .toml file")
+      ->needs(algo)
+      ->capture_default_str();
   eval->add_option("--episodes", options->episodes, "episodes (one per world)")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
@@ -62,59 +164,7 @@ void add_eval_command(CLI::App& app) {
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
   eval->add_flag("--json", options->json, "print one JSON object");
-  eval->callback([options] {
-    ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
-    if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
-    const rl::Policy policy = rl::load_policy(options->policy);
-    rl::EvalSpec spec;
-    spec.episodes = options->episodes;
-    spec.seed = options->seed;
-    spec.threads = options->threads;
-    spec.traced_episodes = options->picture.empty() ? 0 : options->picture_episodes;
-    std::vector<rl::EpisodeTrace> traces;
-    const rl::EvalResult r = rl::evaluate_policy(scenario, policy, spec, options->policy, &traces);
-    if (!options->picture.empty()) save_trajectory_picture(scenario, traces, options->picture);
-    if (options->json) {
-      // ordered: the documented key order (docs/cli.md)
-      const nlohmann::ordered_json out = {{"episodes", r.episodes},
-                                          {"success", r.success},
-                                          {"collision", r.collision},
-                                          {"lost", r.lost},
-                                          {"mean_return", r.mean_return},
-                                          {"mean_steps", r.mean_steps},
-                                          {"success_ci", interval_json(r.success_ci)},
-                                          {"collision_ci", interval_json(r.collision_ci)},
-                                          {"lost_ci", interval_json(r.lost_ci)},
-                                          {"mean_time_s", number_json(r.time_to_goal_s.mean)},
-                                          {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
-                                          {"mean_path_m", number_json(r.path_length_m.mean)},
-                                          {"mean_path_m_ci", interval_json(r.path_length_m.ci)},
-                                          {"policy_parameters", r.policy_parameters},
-                                          {"scenario", r.scenario}};
-      std::printf("%s\n", out.dump().c_str());
-      return;
-    }
-    const double n = r.episodes;
-    std::printf("policy %s (%lld parameters, trained on %s) on %s, seed %llu\n",
-                options->policy.c_str(), static_cast<long long>(r.policy_parameters),
-                policy.scenario.c_str(), r.scenario.c_str(),
-                static_cast<unsigned long long>(options->seed));
-    std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
-    const auto row = [n](const char* name, int count, const rl::Interval& ci) {
-      std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
-                  100 * ci.low, 100 * ci.high);
-    };
-    row("success", r.success, r.success_ci);
-    row("collision", r.collision, r.collision_ci);
-    row("lost", r.lost, r.lost_ci);
-    std::printf("%-10s %9d\n", "total", r.episodes);
-    std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
-    std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
-                r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
-                r.time_to_goal_s.n);
-    std::printf("mean path to the goal %.2f m, 95 %% CI [%.2f, %.2f] m\n", r.path_length_m.mean,
-                r.path_length_m.ci.low, r.path_length_m.ci.high);
-  });
+  eval->callback([options] { run_eval(*options); });
 }
 
 }  // namespace usv::cli
