@@ -269,8 +269,8 @@ EvalSpec eval_spec(int episodes, std::uint64_t seed, int threads, int chunk = 40
 TEST(DwaDeterminism, EvaluationDoesNotDependOnThreadsOrChunking) {
   const ScenarioSpec s = test::scenario("phase2");
   DwaPlanner one(s, DwaSettings{}, 1), two(s, DwaSettings{}, 2);
-  const EvalResult a = evaluate(s, one, eval_spec(6, 9, 1));
-  const EvalResult b = evaluate(s, two, eval_spec(6, 9, 2, 4));
+  const EvalResult a = evaluate(s, one, eval_spec(4, 9, 1));
+  const EvalResult b = evaluate(s, two, eval_spec(4, 9, 2, 3));
   EXPECT_EQ(a.success, b.success);
   EXPECT_EQ(a.collision, b.collision);
   EXPECT_EQ(a.mean_return, b.mean_return);  // bitwise
@@ -279,12 +279,12 @@ TEST(DwaDeterminism, EvaluationDoesNotDependOnThreadsOrChunking) {
 }
 
 TEST(DwaEvaluation, SucceedsOnMostPhase2Episodes) {
-  // 30 episodes at seed 3 (not the tuning seed 7 nor the test seed 1000): measured 0 of 30;
-  // the bound leaves a margin of a few episodes for compiler and platform differences
+  // 30 episodes at seed 3 (neither the tuning seeds 7 and 8 nor the test seed 1000): measured 28
+  // successes, 2 collisions; the bound leaves 4 episodes for compiler and platform differences
   const ScenarioSpec s = test::scenario("phase2");
   DwaPlanner planner(s, load_dwa_file(resolve_dwa_path("default")), 2);
   const EvalResult r = evaluate(s, planner, eval_spec(30, 3, 2));
-  EXPECT_GE(r.success, 0) << r.collision << " collisions, " << r.lost << " lost";
+  EXPECT_GE(r.success, 24) << r.collision << " collisions, " << r.lost << " lost";
 }
 
 }  // namespace

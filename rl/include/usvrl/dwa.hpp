@@ -30,11 +30,11 @@ namespace usv::rl {
 /// Weights of the objective G = heading + clearance + speed + progress - smoothness, each term
 /// normalised to about [0, 1] (docs/dwa.md#weights).
 struct DwaWeights {
-  double heading = 1.0;      // [-] 1 - |goal bearing at the roll-out's end| / pi
-  double clearance = 0.5;    // [-] min(nearest gap along the roll-out, clearance_cap) / cap
-  double speed = 0.2;        // [-] surge speed at the roll-out's end / top speed
-  double progress = 1.5;     // [-] goal distance gained / (top speed x horizon)
-  double smoothness = 0.05;  // [-] per unit of |push change| + |turn change| / 2
+  double heading = 1.0;     // [-] 1 - |goal bearing at the roll-out's end| / pi
+  double clearance = 0.5;   // [-] min(nearest gap along the roll-out, clearance_cap) / cap
+  double speed = 0.2;       // [-] surge speed at the roll-out's end / top speed
+  double progress = 1.5;    // [-] goal distance gained / (top speed x horizon)
+  double smoothness = 0.0;  // [-] per unit of |push change| + |turn change| / 2
 };
 
 /// Every setting of the planner. scenarios/dwa/default.toml holds exactly these defaults (a test
@@ -46,11 +46,11 @@ struct DwaSettings {
   int turn_samples = 11;   // [-] grid points in turn
   double push_step = 1.0;  // [-] largest change of push in one action period
   double turn_step = 2.0;  // [-] largest change of turn in one action period
-  double min_push = 0.25;  // [-] lowest push sampled (the jets steer only with thrust)
+  double min_push = 0.5;   // [-] lowest push sampled (the jets steer only with thrust)
   // the roll-out
   double horizon = 4.0;  // [s] each candidate is held this long (at least one action period)
   // safety
-  double margin = 0.15;        // [m] added to the hull box and to the lidar collision range
+  double margin = 0.2;         // [m] added to the hull box and to the lidar collision range
   double clearance_cap = 2.0;  // [m] gaps beyond this count as open water
   double goal_margin = 0.25;   // [m] a roll-out arrives inside goal_radius minus this
   double free_water = 0.97;    // [-] downward-ring returns beyond this x water reach are water
@@ -76,7 +76,7 @@ struct DwaCandidate {
   double score = 0;          // G; very negative when infeasible
   bool feasible = false;     // no predicted gap below the margin before arrival or the horizon
   bool arrived = false;      // reached the goal within the horizon
-  float min_gap = 0;         // [m] smallest gap to a point along the roll-out
+  float min_gap = 0;         // [m] smallest gap to a point along the roll-out, at most the cap
   float end_x = 0, end_y = 0, end_psi = 0;  // [m], [m], [rad] in the starting body frame
 };
 
