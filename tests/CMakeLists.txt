@@ -92,3 +92,8 @@ if(USV_BUILD_TOOLS)
   usv_add_test(sac_cli_test SOURCES tools/usv_sac_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(sac_cli_test usv)
 endif()
+
+# The dynamic window baseline (docs/dwa.md).
+usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
+             LIBS usv::rl tomlplusplus::tomlplusplus)
+usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp LIBS usv::rl)

@@ -1,16 +1,19 @@
-// usv eval: a policy file's deterministic success, collision and lost counts on a scenario.
+// usv eval: a policy file's or the DWA planner's success, collision and lost counts on a
+// scenario.
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "eval_picture.hpp"
+#include "method.hpp"
 #include "usvrl/evaluate.hpp"
-#include "usvrl/policy_file.hpp"
 
 #include "usv/scenario.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace usv::cli {
@@ -25,28 +28,101 @@ nlohmann::ordered_json interval_json(const rl::Interval& i) {
   return nlohmann::ordered_json::array({number_json(i.low), number_json(i.high)});
 }
 
+struct Options {
+  std::string scenario = "phase1";
+  MethodOptions method;
+  int episodes = 100;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  double noise = -1;  // < 0: the scenario's own
+  std::string picture;
+  int picture_episodes = 4;
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+
+void print_json(const std::string& method, const rl::EvalResult& r) {
+  // ordered: the documented key order (docs/cli.md)
+  const nlohmann::ordered_json out = {{"method", method},
+                                      {"episodes", r.episodes},
+                                      {"success", r.success},
+                                      {"collision", r.collision},
+                                      {"lost", r.lost},
+                                      {"collision_by_kind",
+                                       {{"buoy", r.collisions_by_kind[0]},
+                                        {"drum", r.collisions_by_kind[1]},
+                                        {"reef", r.collisions_by_kind[2]}}},
+                                      {"mean_return", r.mean_return},
+                                      {"mean_steps", r.mean_steps},
+                                      {"success_ci", interval_json(r.success_ci)},
+                                      {"collision_ci", interval_json(r.collision_ci)},
+                                      {"lost_ci", interval_json(r.lost_ci)},
+                                      {"mean_time_s", number_json(r.time_to_goal_s.mean)},
+                                      {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
+                                      {"mean_path_m", number_json(r.path_length_m.mean)},
+                                      {"mean_path_m_ci", interval_json(r.path_length_m.ci)},
+                                      {"policy_parameters", r.policy_parameters},
+                                      {"scenario", r.scenario}};
+  std::printf("%s\n", out.dump().c_str());
+}
+
+void print_table(const rl::EvalResult& r, double seconds) {
+  const double n = r.episodes;
+  std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
+  const auto row = [n](const char* name, int count, const rl::Interval& ci) {
+    std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
+                100 * ci.low, 100 * ci.high);
+  };
+  row("success", r.success, r.success_ci);
+  row("collision", r.collision, r.collision_ci);
+  row("lost", r.lost, r.lost_ci);
+  std::printf("collisions by obstacle: %d buoy, %d drum, %d reef\n", r.collisions_by_kind[0],
+              r.collisions_by_kind[1], r.collisions_by_kind[2]);
+  std::printf("%-10s %9d\n", "total", r.episodes);
+  std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
+  std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
+              r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
+              r.time_to_goal_s.n);
+  std::printf("mean path to the goal %.2f m, 95 %% CI [%.2f, %.2f] m\n", r.path_length_m.mean,
+              r.path_length_m.ci.low, r.path_length_m.ci.high);
+  std::printf("evaluated in %.1f s\n", seconds);
+}
+
+void run_eval(const Options& o) {
+  ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(o.scenario), o.overrides);
+  if (o.noise >= 0) scenario.lidar.noise_variance = o.noise;
+  rl::EvalSpec spec;
+  spec.episodes = o.episodes;
+  spec.seed = o.seed;
+  spec.threads = o.threads;
+  spec.traced_episodes = o.picture.empty() ? 0 : o.picture_episodes;
+  std::vector<rl::EpisodeTrace> traces;
+  const Method method = load_method(o.method, scenario, o.threads);
+  const auto start = std::chrono::steady_clock::now();
+  const rl::EvalResult r = rl::evaluate(scenario, *method.controller, spec, &traces);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.picture.empty()) save_trajectory_picture(scenario, traces, o.picture);
+  if (o.json) {
+    print_json(method.name, r);
+    return;
+  }
+  std::printf("%s on %s, seed %llu\n", method.description.c_str(), r.scenario.c_str(),
+              static_cast<unsigned long long>(o.seed));
+  print_table(r, seconds);
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
-  struct Options {
-    std::string scenario = "phase1";
-    std::string policy;
-    int episodes = 100;
-    std::uint64_t seed = 1;
-    int threads = 2;
-    double noise = -1;  // < 0: the scenario's own
-    std::string picture;
-    int picture_episodes = 4;
-    std::vector<std::string> overrides;
-    bool json = false;
-  };
   auto options = std::make_shared<Options>();
   CLI::App* eval = app.add_subcommand(
       "eval",
-      "evaluate a policy file (docs/policy-format.md): one episode in each of N worlds, the "
-      "deterministic action (the Gaussian's mean), counted by outcome");
+      "evaluate a policy file (docs/policy-format.md; the deterministic action, the Gaussian's "
+      "mean) or the dynamic window planner (docs/dwa.md): one episode in each of N worlds, "
+      "counted by outcome");
   eval->add_option("--scenario", options->scenario, "scenario name or file")->capture_default_str();
-  eval->add_option("--policy", options->policy, "policy file (.usvpol or .json)")->required();
+  add_method_options(eval, options->method);
   eval->add_option("--episodes", options->episodes, "episodes (one per world)")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
@@ -64,66 +140,7 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   eval->add_flag("--json", options->json, "print one JSON object");
   add_scenario_overrides(eval, options->overrides);
-  eval->callback([options] {
-    ScenarioSpec scenario =
-        load_scenario_file(resolve_scenario_path(options->scenario), options->overrides);
-    if (options->noise >= 0) scenario.lidar.noise_variance = options->noise;
-    const rl::Policy policy = rl::load_policy(options->policy);
-    rl::EvalSpec spec;
-    spec.episodes = options->episodes;
-    spec.seed = options->seed;
-    spec.threads = options->threads;
-    spec.traced_episodes = options->picture.empty() ? 0 : options->picture_episodes;
-    std::vector<rl::EpisodeTrace> traces;
-    const rl::EvalResult r = rl::evaluate_policy(scenario, policy, spec, options->policy, &traces);
-    if (!options->picture.empty()) save_trajectory_picture(scenario, traces, options->picture);
-    if (options->json) {
-      // ordered: the documented key order (docs/cli.md)
-      const nlohmann::ordered_json out = {{"episodes", r.episodes},
-                                          {"success", r.success},
-                                          {"collision", r.collision},
-                                          {"lost", r.lost},
-                                          {"collision_by_kind",
-                                           {{"buoy", r.collisions_by_kind[0]},
-                                            {"drum", r.collisions_by_kind[1]},
-                                            {"reef", r.collisions_by_kind[2]}}},
-                                          {"mean_return", r.mean_return},
-                                          {"mean_steps", r.mean_steps},
-                                          {"success_ci", interval_json(r.success_ci)},
-                                          {"collision_ci", interval_json(r.collision_ci)},
-                                          {"lost_ci", interval_json(r.lost_ci)},
-                                          {"mean_time_s", number_json(r.time_to_goal_s.mean)},
-                                          {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
-                                          {"mean_path_m", number_json(r.path_length_m.mean)},
-                                          {"mean_path_m_ci", interval_json(r.path_length_m.ci)},
-                                          {"policy_parameters", r.policy_parameters},
-                                          {"scenario", r.scenario}};
-      std::printf("%s\n", out.dump().c_str());
-      return;
-    }
-    const double n = r.episodes;
-    std::printf("policy %s (%lld parameters, trained on %s) on %s, seed %llu\n",
-                options->policy.c_str(), static_cast<long long>(r.policy_parameters),
-                policy.scenario.c_str(), r.scenario.c_str(),
-                static_cast<unsigned long long>(options->seed));
-    std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
-    const auto row = [n](const char* name, int count, const rl::Interval& ci) {
-      std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
-                  100 * ci.low, 100 * ci.high);
-    };
-    row("success", r.success, r.success_ci);
-    row("collision", r.collision, r.collision_ci);
-    row("lost", r.lost, r.lost_ci);
-    std::printf("collisions by obstacle: %d buoy, %d drum, %d reef\n", r.collisions_by_kind[0],
-                r.collisions_by_kind[1], r.collisions_by_kind[2]);
-    std::printf("%-10s %9d\n", "total", r.episodes);
-    std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
-    std::printf("mean time to the goal %.2f s, 95 %% CI [%.2f, %.2f] s (%d successful episodes)\n",
-                r.time_to_goal_s.mean, r.time_to_goal_s.ci.low, r.time_to_goal_s.ci.high,
-                r.time_to_goal_s.n);
-    std::printf("mean path to the goal %.2f m, 95 %% CI [%.2f, %.2f] m\n", r.path_length_m.mean,
-                r.path_length_m.ci.low, r.path_length_m.ci.high);
-  });
+  eval->callback([options] { run_eval(*options); });
 }
 
 }  // namespace usv::cli

@@ -1,9 +1,8 @@
 // usv sweep: a policy over a grid of wave levels and lidar noise variances, as one batch.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "method.hpp"
 #include "sweep.hpp"
-#include "usvrl/controller.hpp"
-#include "usvrl/policy_file.hpp"
 
 #include "usv/scenario.hpp"
 #include "usv/water.hpp"
@@ -18,7 +17,7 @@ namespace usv::cli {
 void add_sweep_command(CLI::App& app) {
   struct Options {
     std::string scenario = "test";
-    std::string policy;
+    MethodOptions method;
     std::string levels = "I,II,III";
     std::string noise = "0,0.05,0.5,1.0";
     int episodes = 100;
@@ -30,10 +29,11 @@ void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<Options>();
   CLI::App* sweep = app.add_subcommand(
       "sweep",
-      "evaluate a policy on every (wave level, lidar noise) cell of a grid, all cells as worlds "
+      "evaluate a policy or the DWA planner on every (wave level, lidar noise) cell of a grid, all "
+      "cells as worlds "
       "of one batch; writes DIR/sweep.csv, DIR/outcomes_by_noise.svg, DIR/success_heatmap.svg");
   sweep->add_option("--scenario", o->scenario, "scenario name or file")->capture_default_str();
-  sweep->add_option("--policy", o->policy, "policy file (.usvpol or .json)")->required();
+  add_method_options(sweep, o->method);
   sweep->add_option("--levels", o->levels, "wave levels, comma-separated (calm, I, II, III)")
       ->capture_default_str();
   sweep->add_option("--noise", o->noise, "lidar noise variances [m^2], comma-separated")
@@ -53,15 +53,16 @@ void add_sweep_command(CLI::App& app) {
     grid.noise = parse_noise_list(o->noise, "--noise");
     const ScenarioSpec scenario =
         load_scenario_file(resolve_scenario_path(o->scenario), o->overrides);
-    const rl::Policy policy = rl::load_policy(o->policy);
-    rl::PolicyController controller(policy, o->threads, o->policy);
+    const Method method = load_method(o->method, scenario, o->threads);
     rl::EvalSpec spec;
     spec.episodes = o->episodes;
     spec.seed = o->seed;
     spec.threads = o->threads;
-    const std::vector<rl::EvalResult> results = run_sweep(scenario, controller, grid, spec);
-    write_sweep(o->out, grid, results, std::filesystem::path(o->policy).filename().string());
-    std::printf("%s on %s, %d episodes per cell, seed %llu\n", o->policy.c_str(),
+    const std::vector<rl::EvalResult> results = run_sweep(scenario, *method.controller, grid, spec);
+    const std::string label =
+        method.policy ? std::filesystem::path(o->method.policy).filename().string() : method.name;
+    write_sweep(o->out, grid, results, label);
+    std::printf("%s on %s, %d episodes per cell, seed %llu\n", method.description.c_str(),
                 scenario.name.c_str(), o->episodes, static_cast<unsigned long long>(o->seed));
     std::printf("%-6s %9s %9s %10s %6s   %s\n", "level", "noise m2", "success", "collision", "lost",
                 "success 95 % CI");
