@@ -40,6 +40,7 @@ void add_train_command(CLI::App& app) {
     std::string profile = "modern";
     std::string demo_mode = "bc";
     long long steps = 100000;
+    std::vector<long long> phase_steps;  // --curriculum: steps of each phase
     std::uint64_t seed = 1;
     int worlds = 30;
     int threads = 2;
@@ -83,6 +84,12 @@ void add_train_command(CLI::App& app) {
   train->add_option("--steps", o->steps, "environment steps (without --curriculum)")
       ->check(CLI::Range(1LL, 1000000000LL))
       ->capture_default_str();
+  train
+      ->add_option("--phase-steps", o->phase_steps,
+                   "with --curriculum: environment steps of each phase, comma-separated "
+                   "(default 100000,200000)")
+      ->delimiter(',')
+      ->check(CLI::Range(1LL, 1000000000LL));
   train->add_option("--seed", o->seed, "seed")->capture_default_str();
   train->add_option("--worlds", o->worlds, "lockstep worlds (samples per update = 3000)")
       ->check(CLI::Range(1, 3000))
@@ -121,6 +128,14 @@ void add_train_command(CLI::App& app) {
     run.phases = o->curriculum == "paper"
                      ? paper_curriculum()
                      : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, ""}};
+    if (!o->phase_steps.empty()) {
+      if (o->curriculum.empty()) throw InputError("train: --phase-steps needs --curriculum");
+      if (o->phase_steps.size() != run.phases.size()) {
+        throw InputError("train: --phase-steps: " + std::to_string(o->phase_steps.size()) +
+                         " values for " + std::to_string(run.phases.size()) + " phases");
+      }
+      for (std::size_t i = 0; i < run.phases.size(); ++i) run.phases[i].steps = o->phase_steps[i];
+    }
     if (run.algo == "sac") refuse_ppo_only_flags(*train);
     if (!o->demos.empty()) {
       if (run.algo != "ppo-demo") throw InputError("train: --demos needs --algo ppo-demo");

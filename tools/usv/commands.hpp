@@ -16,6 +16,7 @@ void add_eval_command(CLI::App& app);
 void add_policy_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_teleop_command(CLI::App& app);
 void add_view_command(CLI::App& app);
 

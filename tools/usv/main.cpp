@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   usv::cli::add_policy_command(app);
   usv::cli::add_plot_command(app);
   usv::cli::add_sweep_command(app);
+  usv::cli::add_report_command(app);
   usv::cli::add_teleop_command(app);
   usv::cli::add_view_command(app);
   try {

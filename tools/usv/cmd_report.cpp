@@ -1,0 +1,405 @@
+// usv report: regenerates the reproduction of the paper (docs/results.md) by running the
+// documented commands: Tables 1 and 2, the curriculum's reward curves of ppo, ppo-demo and sac
+// over seeds (Fig. 12, 14), the 100-episode test of all four methods (Fig. 15, Table 5), noise
+// robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), and trajectories
+// (Fig. 16). `--quick` runs the same steps at a CI-sized budget.
+#include "command_runner.hpp"
+#include "commands.hpp"
+#include "usvplot/chart.hpp"
+#include "usvplot/curves.hpp"
+#include "usvrl/statistics.hpp"
+
+#include "usv/error.hpp"
+#include "usv/files.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace usv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReportOptions {
+  std::string out = "docs/results/report";
+  std::string runs = "runs/report";
+  bool quick = false;
+  int seeds = 3;
+  int threads = 2;
+  int jobs = 2;
+};
+
+// The budget of one report: the paper's in full, a few thousand steps with --quick.
+struct Budget {
+  std::string phase_steps;  // --phase-steps of usv train; empty: the paper's 100k + 200k
+  int demo_episodes = 200;  // expert episodes per phase
+  int episodes = 100;       // evaluation episodes per policy and per sweep cell
+  std::uint64_t eval_seed = 1000;
+};
+
+// A trained method: how `usv train` is called for it, and how its policy is evaluated.
+struct TrainedMethod {
+  std::string name;       // row label and run-folder prefix
+  std::string train;      // usv train options beyond the curriculum, seed and folder
+  std::string overrides;  // --set options shared by train and eval
+};
+
+const std::vector<TrainedMethod>& trained_methods() {
+  static const std::vector<TrainedMethod> methods = {
+      {"ppo", "--algo ppo", ""},
+      {"ppo-demo", "--algo ppo-demo", ""},
+      {"sac", "--algo sac", ""},
+      {"ppo-demo single-line", "--algo ppo-demo", "--set 'lidar.rings_deg = [1]'"},
+  };
+  return methods;
+}
+
+std::string folder_name(const std::string& method) {
+  std::string name = method;
+  std::replace(name.begin(), name.end(), ' ', '-');
+  return name;
+}
+
+struct Evaluation {
+  std::string method;
+  int seed = 0;  // 0: a planner
+  nlohmann::json result;
+};
+
+int count(const nlohmann::json& j, const char* key) { return j.at(key).get<int>(); }
+
+std::string percent(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", 100 * x);
+  return text;
+}
+
+std::string number(const nlohmann::json& x, const char* format) {
+  if (x.is_null()) return "-";
+  char text[48];
+  std::snprintf(text, sizeof text, format, x.get<double>());
+  return text;
+}
+
+std::string interval(const nlohmann::json& ci, const char* format, double scale = 1) {
+  if (ci.at(0).is_null()) return "-";
+  char text[64], low[24], high[24];
+  std::snprintf(low, sizeof low, format, scale * ci.at(0).get<double>());
+  std::snprintf(high, sizeof high, format, scale * ci.at(1).get<double>());
+  std::snprintf(text, sizeof text, "[%s, %s]", low, high);
+  return text;
+}
+
+// All seeds of a method as one sample of episodes.
+struct Pooled {
+  int episodes = 0, success = 0, collision = 0, lost = 0, reef = 0;
+};
+
+Pooled pool(const std::vector<Evaluation>& evaluations, const std::string& method) {
+  Pooled p;
+  for (const Evaluation& e : evaluations) {
+    if (e.method != method) continue;
+    p.episodes += count(e.result, "episodes");
+    p.success += count(e.result, "success");
+    p.collision += count(e.result, "collision");
+    p.lost += count(e.result, "lost");
+    p.reef += e.result.at("collision_by_kind").at("reef").get<int>();
+  }
+  return p;
+}
+
+// Fig. 15: outcome rates of every method over all its seeds, with 95 % Wilson intervals.
+void save_method_bars(const std::vector<std::string>& methods,
+                      const std::vector<Evaluation>& evaluations, const std::string& path,
+                      const std::string& title) {
+  plot::BarChart chart;
+  chart.title = title;
+  chart.x_label = "method";
+  chart.y_label = "episodes (%)";
+  chart.categories = methods;
+  chart.y_limits = {0.0, 100.0};
+  const char* names[3] = {"success", "collision", "lost"};
+  const plot::Color colors[3] = {{0.2, 0.6, 0.3}, {0.8, 0.25, 0.2}, {0.55, 0.55, 0.6}};
+  for (int k = 0; k < 3; ++k) {
+    plot::BarSeries series;
+    series.label = names[k];
+    series.color = colors[k];
+    for (const std::string& m : methods) {
+      const Pooled p = pool(evaluations, m);
+      const int c = k == 0 ? p.success : k == 1 ? p.collision : p.lost;
+      const rl::Interval ci = rl::wilson_interval(c, p.episodes);
+      series.values.push_back(100.0 * c / p.episodes);
+      series.lower.push_back(100 * ci.low);
+      series.upper.push_back(100 * ci.high);
+    }
+    chart.series.push_back(series);
+  }
+  plot::save_chart(chart, path);
+}
+
+std::string machine_line(int threads) {
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpu, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " +
+         std::to_string(threads) + " threads";
+}
+
+void run_report(const ReportOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  Budget budget;
+  if (o.quick) {
+    budget.phase_steps = "3000,3000";
+    budget.demo_episodes = 10;
+    budget.episodes = 10;
+  }
+  std::error_code error;
+  fs::create_directories(o.out, error);
+  if (error) throw InputError(o.out + ": cannot create the folder: " + error.message());
+  fs::create_directories(o.runs, error);
+  if (error) throw InputError(o.runs + ": cannot create the folder: " + error.message());
+  CommandRunner usv;
+  const std::string threads = " --threads " + std::to_string(o.threads);
+  const std::string eval_common = " --episodes " + std::to_string(budget.episodes) + " --seed " +
+                                  std::to_string(budget.eval_seed) + threads;
+  std::ostringstream md;
+
+  // Tables 1 and 2
+  const nlohmann::json braking = nlohmann::json::parse(usv.run("maneuver braking --json"));
+  const nlohmann::json turning = nlohmann::json::parse(usv.run("maneuver turning --json"));
+
+  // the curriculum of every trained method and seed
+  const std::string curriculum =
+      "train --curriculum paper" +
+      (budget.phase_steps.empty() ? "" : " --phase-steps " + budget.phase_steps);
+  std::map<std::string, std::vector<std::string>> runs;  // method -> run folders
+  std::vector<std::string> trainings;
+  // trainings run `jobs` at a time with their share of the threads: a run's result does not
+  // depend on its thread count
+  const std::string train_threads = " --threads " + std::to_string(std::max(1, o.threads / o.jobs));
+  for (const TrainedMethod& m : trained_methods()) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const std::string dir =
+          (fs::path(o.runs) / (folder_name(m.name) + "-" + std::to_string(seed))).string();
+      fs::remove_all(dir, error);
+      std::string demo = m.train.find("ppo-demo") != std::string::npos
+                             ? " --demo-episodes " + std::to_string(budget.demo_episodes)
+                             : "";
+      trainings.push_back(curriculum + " " + m.train + demo +
+                          (m.overrides.empty() ? "" : " " + m.overrides) + " --seed " +
+                          std::to_string(seed) + train_threads + " --out " + dir + " --quiet");
+      runs[m.name].push_back(dir);
+    }
+  }
+  usv.run_all(trainings, o.jobs);
+  std::map<std::string, double> train_seconds;  // method -> summed wall time of its seeds
+  for (const TrainedMethod& m : trained_methods()) {
+    for (const std::string& dir : runs[m.name]) {
+      const plot::CsvTable metrics = plot::read_csv_table(dir + "/metrics.csv");
+      train_seconds[m.name] += metrics.rows.back()[metrics.column("wall_s")];
+    }
+  }
+  const auto runs_of = [&](const std::string& method) {
+    std::string list;
+    for (const std::string& d : runs[method]) list += (list.empty() ? "" : ",") + d;
+    return list;
+  };
+  for (const char* column : {"mean_return", "success_rate"}) {
+    std::string series;
+    for (const char* m : {"ppo", "ppo-demo", "sac"}) {
+      series += " --runs " + runs_of(m) + " --label " + m;
+    }
+    usv.run("plot curves" + series + " --column " + column + " --title 'Curriculum, " +
+            std::to_string(o.seeds) + " seeds: mean and min-max' --out " +
+            (fs::path(o.out) / ("curves_" + std::string(column) + ".svg")).string());
+  }
+  usv.run("plot curves --runs " + runs_of("ppo-demo") + " --label '3-ring lidar' --runs " +
+          runs_of("ppo-demo single-line") +
+          " --label 'single-line lidar' --column mean_return --title 'ppo-demo: 3-ring against "
+          "single-line lidar' --out " +
+          (fs::path(o.out) / "lidar_curves.svg").string());
+
+  // the test of every policy and of the planner on the test scenario
+  std::vector<Evaluation> evaluations;
+  for (const TrainedMethod& m : trained_methods()) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const std::string policy = runs[m.name][seed - 1] + "/policy.usvpol";
+      evaluations.push_back(
+          {m.name, seed,
+           nlohmann::json::parse(usv.run("eval --scenario test --policy " + policy +
+                                         (m.overrides.empty() ? "" : " " + m.overrides) +
+                                         eval_common + " --json"))});
+    }
+  }
+  evaluations.push_back({"dwa", 0,
+                         nlohmann::json::parse(usv.run("eval --scenario test --algo dwa" +
+                                                       eval_common + " --json"))});
+  int best_seed = 1, best_success = -1;
+  for (const Evaluation& e : evaluations) {
+    if (e.method == "ppo-demo" && count(e.result, "success") > best_success) {
+      best_success = count(e.result, "success");
+      best_seed = e.seed;
+    }
+  }
+  const std::string best_policy = runs["ppo-demo"][best_seed - 1] + "/policy.usvpol";
+  usv.run("eval --scenario test --policy " + best_policy + eval_common + " --picture " +
+          (fs::path(o.out) / "trajectories_test.svg").string() + " --picture-episodes 4");
+  usv.run("sweep --scenario test --policy " + best_policy +
+          " --levels I,II,III --noise 0,0.05,0.5,1.0 --episodes " +
+          std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
+          threads + " --out " + (fs::path(o.out) / "noise").string());
+  const std::vector<std::string> four = {"ppo-demo", "ppo", "sac", "dwa"};
+  save_method_bars(four, evaluations, (fs::path(o.out) / "test_outcomes.svg").string(),
+                   "Test scenario: " + std::to_string(budget.episodes) +
+                       " episodes per policy, all seeds pooled (95 % intervals)");
+
+  // evaluation.csv: every evaluated policy
+  std::ostringstream csv;
+  csv << "method,seed,episodes,success,collision,lost,collision_reef,mean_time_s,mean_path_m\n";
+  for (const Evaluation& e : evaluations) {
+    const nlohmann::json& r = e.result;
+    csv << e.method << ',' << e.seed << ',' << count(r, "episodes") << ',' << count(r, "success")
+        << ',' << count(r, "collision") << ',' << count(r, "lost") << ','
+        << r.at("collision_by_kind").at("reef").get<int>() << ','
+        << number(r.at("mean_time_s"), "%.3f") << ',' << number(r.at("mean_path_m"), "%.3f")
+        << '\n';
+  }
+  write_file_atomic((fs::path(o.out) / "evaluation.csv").string(), csv.str());
+
+  // report.md
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  md << "# Reproduction report" << (o.quick ? " (quick: a CI-sized budget, not results)" : "")
+     << "\n\nGenerated by `usv report --out " << o.out << (o.quick ? " --quick" : "") << "` in "
+     << static_cast<int>(seconds / 60) << " min " << static_cast<int>(seconds) % 60 << " s on "
+     << machine_line(o.threads) << ". " << o.seeds << " seeds per trained method; "
+     << budget.episodes << " evaluation episodes per policy at seed " << budget.eval_seed
+     << ". docs/results.md explains what each part shows.\n\n";
+
+  md << "## Tables 1 and 2: braking and turning trials\n\n"
+     << "| trial | measured (m) | paper's model (m) | ours (m) | our error "
+        "|\n|---|---|---|---|---|\n";
+  for (const nlohmann::json& t : braking.at("trials")) {
+    md << "| braking from " << number(t.at("speed_mps"), "%.1f") << " m/s | "
+       << number(t.at("actual_m"), "%.2f") << " | " << number(t.at("paper_simulated_m"), "%.2f")
+       << " | " << number(t.at("ours_m"), "%.2f") << " | " << percent(t.at("rel_err").get<double>())
+       << " % |\n";
+  }
+  for (const nlohmann::json& t : turning.at("trials")) {
+    md << "| turning " << t.at("scenario").get<int>() << ", " << t.at("metric").get<std::string>()
+       << " | " << number(t.at("actual_m"), "%.2f") << " | "
+       << number(t.at("paper_simulated_m"), "%.2f") << " | " << number(t.at("ours_m"), "%.2f")
+       << " | " << percent(t.at("rel_err").get<double>()) << " % |\n";
+  }
+  md << "\nMean relative error: braking " << percent(braking.at("mean_rel_err").get<double>())
+     << " % (the paper's model " << percent(braking.at("paper_mean_rel_err").get<double>())
+     << " %), turning " << percent(turning.at("mean_rel_err").get<double>()) << " % (the paper's "
+     << percent(turning.at("paper_mean_rel_err").get<double>()) << " %).\n\n";
+
+  md << "## Reward curves of the curriculum (Fig. 12, 14)\n\n"
+     << "![mean return](curves_mean_return.svg)\n\n![success rate](curves_success_rate.svg)\n\n"
+     << "Training wall time, summed over the seeds (runs " << o.jobs << " at a time):";
+  for (const TrainedMethod& m : trained_methods()) {
+    md << " " << m.name << " " << static_cast<int>(train_seconds[m.name]) << " s;";
+  }
+  md << "\n\n## The test scenario: all four methods (Fig. 15, Table 5)\n\n"
+     << "Ranked by success over all seeds' episodes; the best seed's mean time and path to the "
+        "goal, with 95 % intervals.\n\n"
+     << "| rank | method | success, all seeds (95 % CI) | collision | lost | best seed: success "
+        "| mean time (s) | mean path (m) |\n|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> ranked = four;
+  std::stable_sort(ranked.begin(), ranked.end(), [&](const std::string& a, const std::string& b) {
+    const Pooled pa = pool(evaluations, a), pb = pool(evaluations, b);
+    return pa.success * pb.episodes > pb.success * pa.episodes;
+  });
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    const Pooled p = pool(evaluations, ranked[i]);
+    const rl::Interval ci = rl::wilson_interval(p.success, p.episodes);
+    const Evaluation* best = nullptr;
+    for (const Evaluation& e : evaluations) {
+      if (e.method == ranked[i] &&
+          (best == nullptr || count(e.result, "success") > count(best->result, "success"))) {
+        best = &e;
+      }
+    }
+    md << "| " << i + 1 << " | " << ranked[i] << " | " << p.success << " / " << p.episodes << " = "
+       << percent(static_cast<double>(p.success) / p.episodes) << " % [" << percent(ci.low) << ", "
+       << percent(ci.high) << "] | " << p.collision << " | " << p.lost << " | "
+       << count(best->result, "success") << " / " << count(best->result, "episodes") << " "
+       << interval(best->result.at("success_ci"), "%.1f", 100) << " % | "
+       << number(best->result.at("mean_time_s"), "%.2f") << " "
+       << interval(best->result.at("mean_time_s_ci"), "%.2f") << " | "
+       << number(best->result.at("mean_path_m"), "%.2f") << " |\n";
+  }
+  md << "\n![outcomes of the four methods](test_outcomes.svg)\n\n"
+     << "Every policy: [evaluation.csv](evaluation.csv). Trajectories of the best ppo-demo seed "
+        "(seed "
+     << best_seed << "), like Fig. 16:\n\n![trajectories](trajectories_test.svg)\n\n";
+
+  md << "## Lidar noise (Fig. 17, 18)\n\nThe best ppo-demo policy over wave levels I-III and "
+        "noise variances 0-1.0 m^2, all cells as one batch with common random numbers "
+        "([noise/sweep.csv](noise/sweep.csv)).\n\n"
+     << "![outcomes by noise](noise/outcomes_by_noise.svg)\n\n"
+     << "![success heat map](noise/success_heatmap.svg)\n\n";
+
+  md << "## Single-line against 3-ring lidar (Fig. 12(b))\n\n"
+     << "| lidar | success, all seeds | collisions | of which with a reef |\n|---|---|---|---|\n";
+  for (const char* m : {"ppo-demo", "ppo-demo single-line"}) {
+    const Pooled p = pool(evaluations, m);
+    md << "| "
+       << (std::string(m) == "ppo-demo" ? "3 rings (+1, -7, -15 deg)" : "single line (+1 deg)")
+       << " | " << p.success << " / " << p.episodes << " | " << p.collision << " | " << p.reef
+       << " |\n";
+  }
+  md << "\n![lidar curves](lidar_curves.svg)\n\n## Commands\n\nRun in this order by `usv "
+        "report`:\n\n```\n";
+  for (const std::string& command : usv.log()) md << command << "\n";
+  md << "```\n";
+  write_file_atomic((fs::path(o.out) / "report.md").string(), md.str());
+  std::printf("wrote %s/report.md and its pictures in %.0f s\n", o.out.c_str(), seconds);
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "regenerate the reproduction of the paper: Tables 1-2, curriculum curves of ppo, ppo-demo "
+      "and sac over seeds, the test of all four methods, noise sweeps, single-line vs 3-ring "
+      "lidar; writes OUT/report.md with its pictures (docs/results.md)");
+  report->add_option("--out", o->out, "folder of report.md and its pictures")
+      ->capture_default_str();
+  report->add_option("--runs", o->runs, "folder of the training runs (policies, metrics)")
+      ->capture_default_str();
+  report->add_flag("--quick", o->quick,
+                   "a CI-sized budget: 3,000 + 3,000 steps, 10 demos, 10 episodes");
+  report->add_option("--seeds", o->seeds, "seeds per trained method")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  report->add_option("--threads", o->threads, "threads of every command")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  report->add_option("--jobs", o->jobs, "training runs at a time (each with threads / jobs)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  report->callback([o] { run_report(*o); });
+}
+
+}  // namespace usv::cli
