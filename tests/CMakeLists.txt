@@ -68,6 +68,9 @@ if(USV_BUILD_TOOLS)
   usv_add_test(eval_cli_test SOURCES tools/usv_eval_cli_test.cpp
                LIBS usv::rl nlohmann_json::nlohmann_json)
   add_dependencies(eval_cli_test usv)
+  # usv sweep and usv report --quick (docs/results.md)
+  usv_add_test(report_cli_test SOURCES tools/usv_report_cli_test.cpp)
+  add_dependencies(report_cli_test usv)
 endif()
 
 if(USV_BUILD_TOOLS)

@@ -1,0 +1,120 @@
+// Tests `usv sweep` and `usv report --quick` end to end: the sweep grid's CSV and pictures, its
+// refusals, and a whole CI-sized reproduction report with every table and picture in place.
+#include "support/scratch_dir.hpp"
+#include "support/usv_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace usv::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cells_in(line);
+    std::string cell;
+    while (std::getline(cells_in, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
+  const ScratchDir dir;
+  const CommandResult r =
+      usv("sweep --scenario phase1 --algo dwa --levels calm,I,III --noise 0,1.0 "
+          "--episodes 6 --seed 2 --threads 2 --out " +
+          dir.file("sweep"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = read_csv(dir.file("sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 1u + 6u);  // header, then level-major cells
+  EXPECT_EQ(rows[0][0], "wave_level");
+  const std::vector<std::pair<std::string, std::string>> cells = {
+      {"calm", "0"}, {"calm", "1"}, {"I", "0"}, {"I", "1"}, {"III", "0"}, {"III", "1"}};
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const auto& row = rows[c + 1];
+    EXPECT_EQ(row[0], cells[c].first);
+    EXPECT_EQ(row[1], cells[c].second);
+    EXPECT_EQ(row[2], "6");
+    EXPECT_EQ(std::stoi(row[3]) + std::stoi(row[4]) + std::stoi(row[5]), 6) << "cell " << c;
+  }
+  for (const char* picture : {"outcomes_by_noise.svg", "success_heatmap.svg"}) {
+    EXPECT_NE(read_text(dir.file(std::string("sweep/") + picture)).find("<svg"), std::string::npos)
+        << picture;
+  }
+  // phase 1 is Level I: its cell with noise 1.0 is `usv eval --noise 1.0`, episode for episode
+  // (common random numbers: the cell's episode e is world e of eval)
+  const CommandResult eval =
+      usv("eval --scenario phase1 --algo dwa --noise 1.0 --episodes 6 --seed 2 --threads 1 --json",
+          false);
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const std::string counts = "\"success\":" + rows[4][3] + ",\"collision\":" + rows[4][4] +
+                             ",\"lost\":" + rows[4][5] + ",";
+  EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
+}
+
+TEST(UsvSweepCli, BadGridsAreRefusedAndWriteNothing) {
+  const ScratchDir dir;
+  for (const std::string& grid : {std::string("--levels I,IV"), std::string("--noise 0,x"),
+                                  std::string("--noise 0,-1"), std::string("--levels ,I")}) {
+    const CommandResult r = usv("sweep --scenario phase1 --algo dwa --episodes 2 " + grid +
+                                " --out " + dir.file("never"));
+    EXPECT_EQ(r.exit_code, 2) << grid << ": " << r.output;
+    EXPECT_NE(r.output.find(grid.substr(0, grid.find(' '))), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir.file("never"))) << grid;
+  }
+  const CommandResult neither = usv("sweep --scenario phase1 --out " + dir.file("never"));
+  EXPECT_NE(neither.exit_code, 0);
+}
+
+TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
+  const ScratchDir dir;
+  const std::string out = dir.file("report"), runs = dir.file("runs");
+  const CommandResult r =
+      usv("report --quick --seeds 2 --jobs 2 --threads 2 --out " + out + " --runs " + runs);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(out + "/report.md");
+  for (const char* section :
+       {"## Tables 1 and 2", "## Reward curves", "## The test scenario: all four methods",
+        "## Lidar noise", "## Single-line against 3-ring lidar", "## Commands",
+        "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
+        "usv sweep --scenario test"}) {
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  }
+  // the four methods are ranked, each once
+  for (const char* method : {"| ppo-demo |", "| ppo |", "| sac |", "| dwa |"}) {
+    EXPECT_NE(md.find(method), std::string::npos) << method;
+  }
+  // every trained method and seed, and the planner, evaluated on 10 test episodes
+  const auto rows = read_csv(out + "/evaluation.csv");
+  ASSERT_EQ(rows.size(), 1u + 4u * 2u + 1u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][2], "10");
+    EXPECT_EQ(std::stoi(rows[i][3]) + std::stoi(rows[i][4]) + std::stoi(rows[i][5]), 10);
+  }
+  EXPECT_EQ(read_csv(out + "/noise/sweep.csv").size(), 1u + 3u * 4u);  // levels I-III x 4 noises
+  for (const char* picture : {"curves_mean_return.svg", "curves_success_rate.svg",
+                              "lidar_curves.svg", "test_outcomes.svg", "trajectories_test.svg",
+                              "noise/outcomes_by_noise.svg", "noise/success_heatmap.svg"}) {
+    EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
+  }
+}
+
+}  // namespace
+}  // namespace usv::test
