@@ -23,7 +23,8 @@ usv_add_test(dynamics_test SOURCES
   engine/dynamics/step_test.cpp
   engine/dynamics/wave_forces_test.cpp
   engine/dynamics/fast_math_test.cpp)
-usv_add_test(allocation_test SOURCES engine/dynamics/allocation_test.cpp)
+usv_add_test(allocation_test SOURCES engine/dynamics/allocation_test.cpp
+             support/counting_allocator.cpp)
 usv_add_test(trials_test SOURCES
   engine/trials/braking_test.cpp
   engine/trials/turning_test.cpp
@@ -99,4 +100,5 @@ endif()
 # The dynamic window baseline (docs/dwa.md).
 usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
-usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp LIBS usv::rl)
+usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp support/counting_allocator.cpp
+             LIBS usv::rl)

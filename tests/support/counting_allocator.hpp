@@ -1,0 +1,10 @@
+#pragma once
+// The allocation tests (style.md 8.2 item 9) link counting_allocator.cpp, which replaces every
+// global operator new and delete of the test program with a counting one.
+
+namespace usv::test {
+
+/// Calls of any operator new so far, in this process.
+long allocation_count();
+
+}  // namespace usv::test
