@@ -190,8 +190,9 @@ void run_report(const ReportOptions& o) {
       (budget.phase_steps.empty() ? "" : " --phase-steps " + budget.phase_steps);
   std::map<std::string, std::vector<std::string>> runs;  // method -> run folders
   std::vector<std::string> trainings;
-  // trainings run `jobs` at a time with their share of the threads: a run's result does not
-  // depend on its thread count
+  // trainings run `jobs` at a time with their share of the threads. A PPO run is reproducible
+  // at a given thread count, not across counts (Eigen's threaded products sum in another order),
+  // so the logged command names its --threads.
   const std::string train_threads = " --threads " + std::to_string(std::max(1, o.threads / o.jobs));
   for (const TrainedMethod& m : trained_methods()) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
