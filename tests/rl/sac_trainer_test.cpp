@@ -1,11 +1,14 @@
 // Tests rl/src/sac_trainer.cpp: a run is bitwise the same for 1 and 2 threads, a truncation
-// stores the final observation and is not terminal, and a short seeded run learns phase 1.
+// stores the final observation and is not terminal, and a short seeded run learns to reach goals
+// in open water.
 #include "usvrl/sac_trainer.hpp"
 
+#include "support/scenes.hpp"
 #include "usvrl/evaluate.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 
 namespace usv::rl {
@@ -75,32 +78,31 @@ TEST(SacTrainer, TruncationStoresTheFinalObservationAndIsNotTerminal) {
   EXPECT_EQ(trainer.gradient_steps(), 0);
 }
 
-}  // namespace
-}  // namespace usv::rl
-
-namespace usv::rl {
-namespace {
-
-// A CI-sized learning check: 36,000 steps of SAC with 128-128 networks on phase 1, then the
+// A CI-sized learning check: goal reaching in open water (calm, no obstacles) from a random
+// start and heading, goals 3-6 m away. 60,000 env steps of SAC with 64-64 networks, then the
 // deterministic policy (the squashed mean) against the untrained one on 100 fixed episodes.
-// DISABLED: not yet a reliable margin at a CI budget. Measured (seed 1, untrained 6 success / 67
-// collision / 27 lost, return -73.0): after 24,000 steps 7 / 36 / 57, return -65.6; after 36,000
-// steps 1 / 87 / 12, return -78.4 (41 s on the loaded machine). The full default run only
-// leaves the collision phase after about 36,000 steps (docs/learner.md#sac).
-TEST(SacTrainer, DISABLED_LearnsPhaseOneBeyondTheUntrainedPolicy) {
-  const ScenarioSpec s = phase1();
+// Measured at 60,000 steps (docs/learner.md#sac), untrained 9-10 success / 90-91 lost, return
+// -34 to -36 on every seed; trained, seed 1: 100 success, return 107.4 (twice); seeds 2-5: 95,
+// 97, 100, 100 success, return 101.2-107.8. 14-15 s on the shared 2-core machine. A flipped sign
+// of the actor's Q term, a frozen target critic or a reversed temperature step each fail it.
+TEST(SacTrainer, LearnsToReachGoalsInOpenWater) {
+  ScenarioSpec s = test::open_water();
+  s.name = "open_water";
+  s.episode.start = StartRule::kRandom;
+  s.episode.min_goal_distance = 3;
+  s.episode.max_goal_distance = 6;
+  s.episode.max_steps = 100;
   SacTrainSpec spec;
-  spec.sac.hidden = {128, 128};
+  spec.sac.hidden = {64, 64};
   spec.sac.batch_size = 128;
-  spec.sac.learning_starts = 3000;
-  spec.sac.updates_per_step = 6;
-  spec.worlds = 30;
-  spec.total_steps = 36000;
+  spec.sac.learning_starts = 2000;
+  spec.sac.updates_per_step = 8;
+  spec.worlds = 16;
+  spec.total_steps = 60000;
   spec.seed = 1;
   SacTrainer trainer(s, spec);
   const Policy untrained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
-  std::vector<UpdateMetrics> rows;
-  trainer.run([&](const UpdateMetrics& m) { rows.push_back(m); });
+  trainer.run([](const UpdateMetrics&) {});
   const Policy trained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
   EvalSpec eval;
   eval.episodes = 100;
@@ -111,8 +113,9 @@ TEST(SacTrainer, DISABLED_LearnsPhaseOneBeyondTheUntrainedPolicy) {
   std::printf("untrained: %d success %d collision %d lost, return %.1f; trained: %d %d %d, %.1f\n",
               before.success, before.collision, before.lost, before.mean_return, after.success,
               after.collision, after.lost, after.mean_return);
-  EXPECT_GT(after.mean_return, before.mean_return + 50.0);
-  EXPECT_GE(after.success, before.success + 10);
+  EXPECT_LE(before.success, 20);  // the task is not solved by chance
+  EXPECT_GE(after.success, 75);
+  EXPECT_GT(after.mean_return, before.mean_return + 80.0);
 }
 
 }  // namespace
