@@ -79,7 +79,6 @@ TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto json = nlohmann::json::parse(r.output);
   EXPECT_EQ(json["method"].get<std::string>(), "dwa");
-  EXPECT_EQ(json["method"].get<std::string>(), "policy");
   EXPECT_EQ(json.size(), 17u);
   EXPECT_EQ(json["episodes"].get<int>(), 4);
   EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(), 4);
