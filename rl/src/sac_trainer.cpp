@@ -89,13 +89,7 @@ void SacTrainer::collect_step(UpdateMetrics& metrics) {
     buffer_.add(obs_.col(w).data(), actions_.col(w).data(), env_.rewards()[w], next,
                 env_.terminated()[w] != 0);
     if (!ended) continue;
-    const EpisodeRecord& e = env_.episode_records()[w];
-    ++metrics.episodes;
-    metrics.mean_return += e.episode_return;
-    metrics.success_rate += e.outcome == Outcome::kSuccess;
-    metrics.collision_rate += e.outcome == Outcome::kCollision;
-    metrics.lost_rate += e.outcome == Outcome::kLost;
-    for (int k = 0; k < kNumRewardTerms; ++k) metrics.terms[k] += e.terms[k];
+    metrics.add_episode(env_.episode_records()[w]);
   }
 }
 

@@ -146,13 +146,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
       rollout_.truncated[i] = env_.truncated()[w];
       any_truncated |= env_.truncated()[w] != 0;
       if (env_.terminated()[w] || env_.truncated()[w]) {
-        const EpisodeRecord& e = env_.episode_records()[w];
-        ++metrics.episodes;
-        metrics.mean_return += e.episode_return;
-        metrics.success_rate += e.outcome == Outcome::kSuccess;
-        metrics.collision_rate += e.outcome == Outcome::kCollision;
-        metrics.lost_rate += e.outcome == Outcome::kLost;
-        for (int k = 0; k < kNumRewardTerms; ++k) metrics.terms[k] += e.terms[k];
+        metrics.add_episode(env_.episode_records()[w]);
       }
     }
     if (any_truncated && spec_.ppo.bootstrap_truncation) {

@@ -56,6 +56,16 @@ struct UpdateMetrics {
   PpoStats ppo;
   double demo_weight = 0;  // lambda_k of the bc term (0 when none)
   double steps_per_second = 0;
+
+  /// Counts a finished episode into the sums that the update later divides by `episodes`.
+  void add_episode(const EpisodeRecord& e) {
+    ++episodes;
+    mean_return += e.episode_return;
+    success_rate += e.outcome == Outcome::kSuccess;
+    collision_rate += e.outcome == Outcome::kCollision;
+    lost_rate += e.outcome == Outcome::kLost;
+    for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
+  }
 };
 
 /// The policy's environment action: push = (a0 + 1) / 2 and turn = a1 from the tanh-scaled mean
