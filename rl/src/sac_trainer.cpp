@@ -122,13 +122,7 @@ void SacTrainer::run(const std::function<void(const UpdateMetrics&)>& on_report)
     metrics.env_steps = steps_;
     metrics.wall_seconds = elapsed();
     metrics.steps_per_second = steps_ / metrics.wall_seconds;
-    if (metrics.episodes > 0) {
-      metrics.mean_return /= metrics.episodes;
-      metrics.success_rate /= metrics.episodes;
-      metrics.collision_rate /= metrics.episodes;
-      metrics.lost_rate /= metrics.episodes;
-      for (double& term : metrics.terms) term /= metrics.episodes;
-    }
+    metrics.average_episodes();
     if (updates > 0) {
       metrics.ppo.policy_loss /= updates;
       metrics.ppo.value_loss /= updates;

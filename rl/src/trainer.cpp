@@ -160,13 +160,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
   model_.obs_norm.apply(obs);
   rollout_.last_values = model_.critic.forward(obs).row(0);
   rollout_.values = model_.critic.forward(rollout_.observations).row(0);
-  if (metrics.episodes > 0) {
-    metrics.mean_return /= metrics.episodes;
-    metrics.success_rate /= metrics.episodes;
-    metrics.collision_rate /= metrics.episodes;
-    metrics.lost_rate /= metrics.episodes;
-    for (double& term : metrics.terms) term /= metrics.episodes;
-  }
+  metrics.average_episodes();
 }
 
 void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages) {

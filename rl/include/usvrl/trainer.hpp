@@ -66,6 +66,15 @@ struct UpdateMetrics {
     lost_rate += e.outcome == Outcome::kLost;
     for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
   }
+  /// Turns the sums of add_episode into means per episode (nothing when none ended).
+  void average_episodes() {
+    if (episodes == 0) return;
+    mean_return /= episodes;
+    success_rate /= episodes;
+    collision_rate /= episodes;
+    lost_rate /= episodes;
+    for (double& term : terms) term /= episodes;
+  }
 };
 
 /// The policy's environment action: push = (a0 + 1) / 2 and turn = a1 from the tanh-scaled mean
