@@ -16,6 +16,7 @@ add_library(usv_engine
   src/sensors/lidar_box2d.cpp
   src/tasks/resets.cpp
   src/env/batch_env.cpp
+  src/env/env_spec.cpp
 )
 add_library(usv::engine ALIAS usv_engine)
 target_include_directories(usv_engine

@@ -57,35 +57,27 @@ DwaPlanner::DwaPlanner(const ScenarioSpec& scenario, const DwaSettings& settings
   WaterSpec calm;
   calm.density = scenario.water.density;
   model_ = compile_model(scenario.vessel, calm, scenario.step);
-  period_ = scenario.step.physics_dt * scenario.step.substeps;
+  const EnvSpec env = describe(scenario);
+  period_ = env.action_period;
   horizon_steps_ = std::max(1, static_cast<int>(std::lround(settings_.horizon / period_)));
   goal_radius_ = scenario.reward.goal_radius;
   collision_range_ = scenario.reward.collision_range;
   half_length_ = 0.5 * scenario.vessel.hull.length;
   half_beam_ = 0.5 * scenario.vessel.hull.beam;
 
-  // the observation's layout and scaling, exactly as BatchEnv writes it (batch_env.cpp)
-  const LidarSpec& lidar = scenario.lidar;
-  rings_ = static_cast<int>(lidar.ring_elevations.size());
-  sectors_ = lidar.sectors;
-  obs_dim_ = 4 + rings_ * sectors_;
-  fan_ = lidar.fan;
-  max_range_ = lidar.max_range;
-  top_speed_ = top_speed(compile_model(scenario.vessel, scenario.water, scenario.step));
-  if (scenario.observation.normalize) {
-    scale_distance_ = 1.0 / std::hypot(scenario.arena_width, scenario.arena_height);
-    scale_angle_ = 1.0 / kPi;
-    scale_speed_ = 1.0 / top_speed_;
-    scale_rate_ = 1.0;
-    scale_range_ = 1.0 / lidar.max_range;
-  }
-  // where each ring's beams meet the water (BatchEnv::ring_reach): max range for rising rings
-  for (const double elevation : lidar.ring_elevations) {
-    const double slope = std::tan(elevation);
-    double reach = lidar.max_range;
-    if (slope < 0) reach = std::min(reach, lidar.mount_height / -slope);
-    ring_reach_.push_back(static_cast<float>(reach));
-  }
+  // the observation's layout and scaling, as the env writes it
+  rings_ = env.num_rings;
+  sectors_ = env.sectors;
+  obs_dim_ = env.obs_dim;
+  fan_ = scenario.lidar.fan;
+  max_range_ = env.max_range;
+  top_speed_ = env.top_speed;
+  scale_distance_ = env.scale.goal_distance;
+  scale_angle_ = env.scale.goal_bearing;
+  scale_speed_ = env.scale.surge;
+  scale_rate_ = env.scale.yaw_rate;
+  scale_range_ = env.scale.range;
+  ring_reach_ = env.ring_reach;
   thread_scratch_.resize(threads_);
   for (ThreadScratch& t : thread_scratch_) {
     t.push.reserve(settings_.push_samples);

@@ -119,7 +119,7 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
   r.episodes = episodes;
   double return_sum = 0, step_sum = 0;
   std::vector<double> times, paths;
-  const double action_period = scenario.step.physics_dt * scenario.step.substeps;
+  const double action_period = describe(scenario).action_period;
   for (int e = 0; e < episodes; ++e) {
     r.success += w[e].outcome == Outcome::kSuccess;
     r.collision += w[e].outcome == Outcome::kCollision;

@@ -34,8 +34,8 @@ class Expert {
  public:
   Expert(const BatchEnv& env, const ScenarioSpec& scenario) : env_(env), scenario_(scenario) {
     plans_.resize(env.num_worlds());
-    spec_.period = scenario.step.physics_dt * scenario.step.substeps;
-    spec_.top_speed = top_speed(env.model());
+    spec_.period = env.spec().action_period;
+    spec_.top_speed = env.spec().top_speed;
     spec_.goal_radius = scenario.reward.goal_radius;
   }
 
@@ -138,14 +138,15 @@ DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::u
       40LL * episodes * scenario.episode.max_steps / worlds + scenario.episode.max_steps;
   for (long long step = 0; step < step_limit; ++step) {
     for (int w = 0; w < worlds; ++w) {
-      const float push = 1.0f, turn = static_cast<float>(expert.turn(w));
-      actions[2 * w] = push;
-      actions[2 * w + 1] = turn;
+      float* env_action = &actions[2 * w];
+      env_action[0] = 1.0f;  // full push
+      env_action[1] = static_cast<float>(expert.turn(w));
       DemoEpisode& e = current[w];
       const float* obs = env.observations() + static_cast<std::size_t>(w) * set.obs_dim;
       e.observations.insert(e.observations.end(), obs, obs + set.obs_dim);
-      e.actions.push_back(2.0f * push - 1.0f);  // policy space (to_env_action's inverse)
-      e.actions.push_back(turn);
+      float policy_action[kActionDim];
+      env_to_policy_action(env_action, policy_action);
+      e.actions.insert(e.actions.end(), policy_action, policy_action + kActionDim);
     }
     env.step(actions.data());
     for (int w = 0; w < worlds; ++w) {

@@ -123,17 +123,6 @@ void Policy::act(const float* observations, int n, float* env_actions, int threa
   }
 }
 
-std::string observation_layout(const ScenarioSpec& scenario) {
-  const std::string rings = std::to_string(scenario.lidar.ring_elevations.size());
-  const std::string sectors = std::to_string(scenario.lidar.sectors);
-  const std::string scaled = scenario.observation.normalize ? "scaled" : "unscaled";
-  return "d,theta,u,r,lidar[" + rings + "x" + sectors +
-         "]: goal distance, goal bearing (>0 to port), surge speed, yaw rate, then the shortest "
-         "range per sector, index 4 + ring * " +
-         sectors + " + sector, sector 0 at the starboard edge; " + scaled +
-         " per docs/environment.md#observation";
-}
-
 Policy policy_from_model(const ActorCritic& model, const std::string& scenario_name,
                          const std::string& layout) {
   Policy p;
@@ -154,12 +143,14 @@ Policy policy_from_model(const ActorCritic& model, const std::string& scenario_n
     p.normalizer.inv_std = Eigen::VectorXf::Ones(d);
   }
   p.log_std = model.log_std;
-  // to_env_action: push = (a0 + 1) / 2 = 0.5 a0 + 0.5 exactly (halving is exact), turn = a1
+  // policy_to_env_action as scale and offset (env_spec.hpp: the same bits)
   p.action_scale = Eigen::VectorXf::Ones(m);
   p.action_offset = Eigen::VectorXf::Zero(m);
-  if (m == 2) {
-    p.action_scale[0] = 0.5f;
-    p.action_offset[0] = 0.5f;
+  if (m == kActionDim) {
+    for (int k = 0; k < m; ++k) {
+      p.action_scale[k] = kPolicyActionScale[k];
+      p.action_offset[k] = kPolicyActionOffset[k];
+    }
   }
   p.scenario = scenario_name;
   p.observation_layout =

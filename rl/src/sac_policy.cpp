@@ -37,8 +37,8 @@ Policy sac_policy_from_model(const SacModel& model, const SacSpec& spec,
   p.action_scale.resize(m);
   p.action_offset.resize(m);
   for (int k = 0; k < m; ++k) {
-    p.action_scale[k] = kSacActionScale[k];
-    p.action_offset[k] = kSacActionOffset[k];
+    p.action_scale[k] = kPolicyActionScale[k];
+    p.action_offset[k] = kPolicyActionOffset[k];
   }
   p.scenario = scenario_name;
   p.observation_layout =

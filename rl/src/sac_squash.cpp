@@ -27,7 +27,7 @@ void squashed_gaussian_sample(const SacSpec& spec, const Matrix& head, const Mat
       out.action(k, b) = a;
       // log N(u; mean, std) with (u - mean) / std = eps, minus log |d env / du|
       log_prob += -0.5f * eps * eps - log_std - constant -
-                  std::log(kSacActionScale[k] * (1.0f - a * a) + kSquashEpsilon);
+                  std::log(kPolicyActionScale[k] * (1.0f - a * a) + kSquashEpsilon);
     }
     out.log_prob[b] = log_prob;
   }
@@ -44,7 +44,7 @@ void squashed_gaussian_backward(const SacSpec& spec, const Matrix& head, const M
       const float a = out.action(k, b), eps = noise(k, b);
       const float std = std::exp(out.log_std(k, b));
       const float one_minus = 1.0f - a * a;  // d tanh(u) / du
-      const float s = kSacActionScale[k];
+      const float s = kPolicyActionScale[k];
       // d log pi / du: only the correction depends on u once eps is fixed
       const float dlogp_du = 2.0f * a * s * one_minus / (s * one_minus + kSquashEpsilon);
       const float dloss_du = logp_weight * dlogp_du + action_gradient(k, b) * one_minus;

@@ -74,11 +74,7 @@ void SacTrainer::collect_step(UpdateMetrics& metrics) {
       for (int k = 0; k < 2; ++k) actions_(k, w) = static_cast<float>(rng.uniform(-1.0, 1.0));
     }
   }
-  for (int w = 0; w < W; ++w) {
-    for (int k = 0; k < 2; ++k) {
-      env_actions_[2 * w + k] = kSacActionScale[k] * actions_(k, w) + kSacActionOffset[k];
-    }
-  }
+  for (int w = 0; w < W; ++w) policy_to_env_action(&actions_(0, w), &env_actions_[2 * w]);
   env_.step(env_actions_.data());
   for (int w = 0; w < W; ++w) {
     const bool ended = env_.terminated()[w] || env_.truncated()[w];

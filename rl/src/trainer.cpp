@@ -135,7 +135,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
         rollout_.actions(k, t * W + w) =
             mean(k, w) + std::exp(model_.log_std[k]) * static_cast<float>(rng.normal());
       }
-      to_env_action(&rollout_.actions(0, t * W + w), &env_actions[2 * w]);
+      policy_to_env_action(&rollout_.actions(0, t * W + w), &env_actions[2 * w]);
     }
     env_.step(env_actions.data());
     bool any_truncated = false;

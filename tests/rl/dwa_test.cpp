@@ -24,7 +24,7 @@ constexpr double kDegree = kPi / 180;
 // at "no return" until set.
 struct Scene {
   ScenarioSpec scenario = test::scenario("phase2");
-  double top = top_speed(compile_model(scenario.vessel, scenario.water, scenario.step));
+  double top = compile_model(scenario.vessel, scenario.water, scenario.step).top_speed;
   std::vector<float> obs = std::vector<float>(94, 1.0f);
 
   Scene(double goal_distance, double goal_bearing, double u, double r) {

@@ -160,8 +160,8 @@ TEST(PolicyFile, JsonRoundTripIsBitwise) {
   fs::remove_all(dir);
 }
 
-// act() is the training-time actor: normaliser, Mlp forward (Eigen, tanh), to_env_action. The
-// summation order differs from Eigen's product, so agreement is to float rounding.
+// act() is the training-time actor: normaliser, Mlp forward (Eigen, tanh), policy_to_env_action.
+// The summation order differs from Eigen's product, so agreement is to float rounding.
 void expect_act_matches_the_model(bool normalise) {
   const int d = 94, n = 45;
   const ActorCritic model = trained_like_model(d, normalise, normalise ? 7 : 8);
@@ -179,7 +179,7 @@ void expect_act_matches_the_model(bool normalise) {
   float spread = 0;
   for (int w = 0; w < n; ++w) {
     float expected[2];
-    to_env_action(&mean(0, w), expected);
+    policy_to_env_action(&mean(0, w), expected);
     EXPECT_NEAR(actions[2 * w], expected[0], 1e-5f) << "world " << w;
     EXPECT_NEAR(actions[2 * w + 1], expected[1], 1e-5f) << "world " << w;
     spread = std::max(spread, std::abs(mean(1, w)));

@@ -47,7 +47,7 @@ TEST(SquashedGaussian, LogProbIsTheChangeOfVariablesOfTheGaussian) {
       const double a = std::tanh(u);
       EXPECT_NEAR(s.action(k, b), a, 1e-6);
       expected += -0.5 * z * z - log_std - 0.5 * std::log(2 * M_PI) -
-                  std::log(kSacActionScale[k] * (1 - a * a));
+                  std::log(kPolicyActionScale[k] * (1 - a * a));
     }
     // kSquashEpsilon = 1e-6 against scale (1 - a^2) >= 0.05 here: at most 2e-5 apart
     EXPECT_NEAR(s.log_prob[b], expected, 1e-4) << b;
@@ -62,7 +62,7 @@ TEST(SquashedGaussian, DensityOfTheEnvActionIntegratesToOne) {
   Matrix head(4, n * n), noise(2, n * n);
   const float mean[2] = {0.4f, -0.3f}, raw_log_std[2] = {-0.45f, -0.3f};
   double cell = 1;
-  for (int k = 0; k < 2; ++k) cell *= 2.0 * kSacActionScale[k] / n;
+  for (int k = 0; k < 2; ++k) cell *= 2.0 * kPolicyActionScale[k] / n;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       const int b = i * n + j;

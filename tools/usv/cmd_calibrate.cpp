@@ -45,13 +45,13 @@ void add_calibrate_command(CLI::App& app) {
       print_json({{"out", options->out},
                   {"cost", result.cost},
                   {"evaluations", result.evaluations},
-                  {"top_speed_mps", top_speed(model)},
+                  {"top_speed_mps", model.top_speed},
                   {"braking", braking},
                   {"turning", turning}});
       return;
     }
     std::printf("%s\nwrote %s\n\n", result.report.c_str(), options->out.c_str());
-    std::printf("top speed at full push: %.3f m/s (reference %.2f m/s)\n\n", top_speed(model),
+    std::printf("top speed at full push: %.3f m/s (reference %.2f m/s)\n\n", model.top_speed,
                 data.top_speed);
     if (!data.braking.empty()) print_braking_table(braking);
     std::printf("\n");

@@ -158,7 +158,7 @@ void run_training(const TrainRunOptions& o) {
   const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
   const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
   rl::save_policy(rl::policy_from_model(trainer.model(), scenarios.back().name,
-                                        rl::observation_layout(scenarios.back())),
+                                        describe(scenarios.back()).observation_layout),
                   policy_path);
   plot::save_reward_curve(metrics_path, curve_path);
   std::printf("wrote %s, %s, %s and %s (%lld steps, %d updates)\n", metrics_path.c_str(),

@@ -55,7 +55,7 @@ void run_sac_training(const TrainRunOptions& o) {
   const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
   const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
   rl::save_policy(rl::sac_policy_from_model(trainer.model(), spec.sac, scenarios.back().name,
-                                            rl::observation_layout(scenarios.back())),
+                                            describe(scenarios.back()).observation_layout),
                   policy_path);
   plot::save_reward_curve(metrics_path, curve_path);
   std::printf("wrote %s, %s and %s (%lld steps, %lld gradient steps, alpha %.4g)\n",

@@ -4,6 +4,7 @@
 /// and flags are written into preallocated world-major buffers; an episode that ends is reset in
 /// the same step, its last observation kept in final_observations (docs/environment.md).
 
+#include "usv/env_spec.hpp"
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"
 
@@ -85,6 +86,8 @@ class BatchEnv {
 
   int num_worlds() const;
   int obs_dim() const;  // 4 + rings x sectors
+  /// The observation and action contract of this env (usv/env_spec.hpp).
+  const EnvSpec& spec() const;
   const ScenarioSpec& scenario() const;
   const Model& model() const;
 

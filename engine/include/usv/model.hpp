@@ -71,6 +71,10 @@ struct Model {
 
   Real dt;  // [s] physics step
   int substeps;
+
+  /// [m/s] straight-line speed at full push in calm water, still air: where push_for_speed
+  /// (trials.hpp) reaches 1. The surge observation's full scale and the planners' cruise speed.
+  double top_speed;
 };
 
 /// Builds a Model; throws InputError if a value is out of range or the combination is invalid.

@@ -58,9 +58,6 @@ struct TrialProtocol {
 /// unreachable).
 double push_for_speed(const Model& model, double u);
 
-/// Straight-line speed at full push in calm water and still air [m/s].
-double top_speed(const Model& model);
-
 struct BrakingResult {
   double speed = 0;          // [m/s] approach speed
   double glide = 0;          // [m] distance run from thrust cut until u < stop_speed

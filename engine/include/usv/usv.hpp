@@ -4,6 +4,7 @@
 
 #include "usv/dynamics.hpp"
 #include "usv/env.hpp"
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 #include "usv/model.hpp"

@@ -37,8 +37,8 @@ struct BatchEnv::Impl {
   std::vector<int> drums;                      // indices of the drifting obstacles
   detail::EpisodeStart fallback{};
   detail::DrumDrift drift{};
+  EnvSpec env_spec;  // the contract: observation scaling, action period, ring reach
   int num_obstacles = 0, num_features = 0, obs_dim = 0;
-  float scale_distance = 1, scale_angle = 1, scale_speed = 1, scale_rate = 1, scale_range = 1;
 
   // batch state, world-major
   State state;
@@ -132,11 +132,12 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
   detail::clear_scan(lidar, s.scan);
   float* out = obs.data() + static_cast<std::size_t>(w) * obs_dim;
   const Real dx = goal_x[w] - x, dy = goal_y[w] - y;
-  out[0] = std::sqrt(dx * dx + dy * dy) * scale_distance;
-  out[1] = math::wrap_angle<Real>(math::atan2(dy, dx) - psi) * scale_angle;
-  out[2] = state.hull_u[w] * scale_speed;
-  out[3] = state.hull_r[w] * scale_rate;
-  for (int f = 0; f < num_features; ++f) out[4 + f] = seen[f] * scale_range;
+  const ObservationScale& scale = env_spec.scale;
+  out[kObsGoalDistance] = std::sqrt(dx * dx + dy * dy) * scale.goal_distance;
+  out[kObsGoalBearing] = math::wrap_angle<Real>(math::atan2(dy, dx) - psi) * scale.goal_bearing;
+  out[kObsSurge] = state.hull_u[w] * scale.surge;
+  out[kObsYawRate] = state.hull_r[w] * scale.yaw_rate;
+  for (int f = 0; f < num_features; ++f) out[kObsLidar + f] = seen[f] * scale.range;
 }
 
 int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
@@ -300,6 +301,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.spec = scenario;
   m.config = config;
   m.model = compile_model(scenario.vessel, scenario.water, scenario.step);
+  m.env_spec = describe(scenario);
   m.lidar = detail::compile_lidar(scenario.lidar);
   m.collision = detail::make_collision_shapes(scenario, m.model.draft);
   m.num_obstacles = static_cast<int>(scenario.obstacles.size());
@@ -312,21 +314,13 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
     if (spec.kind == ObstacleKind::kDrum) m.drums.push_back(i);
   }
   m.fallback = detail::find_fallback(m.reset_context());
-  const double period = scenario.step.physics_dt * scenario.step.substeps;
+  const double period = m.env_spec.action_period;
   m.drift.dt = static_cast<Real>(period);
   m.drift.blend = static_cast<Real>(1.0 - std::exp(-period / scenario.drums.time_constant));
   m.drift.wind_x = static_cast<Real>(m.model.wind_x * scenario.drums.windage);
   m.drift.wind_y = static_cast<Real>(m.model.wind_y * scenario.drums.windage);
   m.num_features = m.lidar.num_rings * m.lidar.sectors;
-  m.obs_dim = 4 + m.num_features;
-  if (scenario.observation.normalize) {
-    m.scale_distance =
-        static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
-    m.scale_angle = static_cast<float>(1.0 / kPi);
-    m.scale_speed = static_cast<float>(1.0 / top_speed(m.model));
-    m.scale_rate = 1.0f;
-    m.scale_range = static_cast<float>(1.0 / scenario.lidar.max_range);
-  }
+  m.obs_dim = m.env_spec.obs_dim;
 
   const auto n = static_cast<std::size_t>(config.num_worlds);
   const auto no = n * m.num_obstacles;
@@ -407,6 +401,7 @@ void BatchEnv::step(const float* actions) {
 
 int BatchEnv::num_worlds() const { return impl_->config.num_worlds; }
 int BatchEnv::obs_dim() const { return impl_->obs_dim; }
+const EnvSpec& BatchEnv::spec() const { return impl_->env_spec; }
 const ScenarioSpec& BatchEnv::scenario() const { return impl_->spec; }
 const Model& BatchEnv::model() const { return impl_->model; }
 const float* BatchEnv::observations() const { return impl_->obs.data(); }
@@ -448,14 +443,11 @@ namespace usv {
 
 BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples) const {
   const Impl& m = *impl_;
-  const double period = m.spec.step.physics_dt * m.spec.step.substeps;
-  const detail::Feasibility f =
-      detail::reset_feasibility(m.reset_context(), speed, period, samples, m.config.seed);
+  const detail::Feasibility f = detail::reset_feasibility(
+      m.reset_context(), speed, m.env_spec.action_period, samples, m.config.seed);
   return ResetFeasibility{f.feasible_fraction, f.mean_detour, f.fallback_fraction};
 }
 
-std::vector<float> BatchEnv::ring_reach() const {
-  return std::vector<float>(impl_->lidar.ring_limit.begin(), impl_->lidar.ring_limit.end());
-}
+std::vector<float> BatchEnv::ring_reach() const { return impl_->env_spec.ring_reach; }
 
 }  // namespace usv

@@ -1,6 +1,7 @@
 // Spec -> Model: validation, unit conversion and the constants a step needs.
 #include "usv/error.hpp"
 #include "usv/model.hpp"
+#include "usv/trials.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +117,16 @@ void compile_waves(const WaveSpec& waves, const VesselSpec& vessel, Model& m) {
   m.wave_domega = (hi - lo) / waves.components;
 }
 
+// Bisection on push_for_speed(u) = 1 (it rises monotonically with u).
+double solve_top_speed(const Model& m) {
+  double lo = 0.0, hi = 50.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (push_for_speed(m, mid) < 1.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 Model compile_model(const VesselSpec& vessel, const WaterSpec& water, const StepSpec& step) {
@@ -141,6 +152,7 @@ Model compile_model(const VesselSpec& vessel, const WaterSpec& water, const Step
   compile_jets(vessel, step, m);
   compile_environment(vessel, water, m);
   compile_waves(water.waves, vessel, m);
+  m.top_speed = solve_top_speed(m);
   return m;
 }
 

@@ -14,15 +14,6 @@ double push_for_speed(const Model& model, double u) {
   return (surge_resistance(model, static_cast<Real>(u)) + air_drag) / (2.0 * model.jet_max_thrust);
 }
 
-double top_speed(const Model& model) {
-  double lo = 0.0, hi = 50.0;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (push_for_speed(model, mid) < 1.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 BrakingResult run_braking(const Model& model, double speed, const TrialProtocol& protocol) {
   BrakingResult result;
   result.speed = speed;

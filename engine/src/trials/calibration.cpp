@@ -117,7 +117,7 @@ struct TrialResiduals {
       }
       residual[row++] = r.yaw_rate / ref.yaw_rate - 1.0;
     }
-    residual[row++] = top_speed(model) / data.top_speed - 1.0;
+    residual[row++] = model.top_speed / data.top_speed - 1.0;
     return 0;
   }
 
@@ -195,7 +195,7 @@ CalibrationResult calibrate_vessel(const VesselSpec& initial, const WaterSpec& w
       residuals.parameterisation.decode(solutions[best], initial, result.approach_speeds);
   // A requested approach above the top speed runs at full push, i.e. at the top speed: store
   // the speed the trial actually uses.
-  const double fastest = top_speed(compile_model(result.vessel, water));
+  const double fastest = compile_model(result.vessel, water).top_speed;
   for (double& speed : result.approach_speeds) speed = std::min(speed, fastest);
   result.vessel.trial_approach_speeds = result.approach_speeds;
   Eigen::VectorXd final_residual(residuals.values());

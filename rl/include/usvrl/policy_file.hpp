@@ -10,6 +10,7 @@
 #include "usvrl/mlp.hpp"
 #include "usvrl/ppo.hpp"
 
+#include "usv/env_spec.hpp"
 #include "usv/scenario.hpp"
 
 #include <Eigen/Dense>
@@ -41,8 +42,8 @@ struct Policy {
   std::vector<PolicyLayer> layers;
   PolicyNormalizer normalizer;
   Eigen::VectorXf log_std;  // (action_dim) of the Gaussian; act() uses its mean only
-  /// env action k = action_scale[k] * a_k + action_offset[k] (to_env_action: push = (a0 + 1) / 2,
-  /// turn = a1).
+  /// env action k = action_scale[k] * a_k + action_offset[k] (policy_to_env_action: push = (a0 + 1)
+  /// / 2, turn = a1).
   Eigen::VectorXf action_scale, action_offset;
   std::string scenario;            // name of the scenario it was trained on
   std::string observation_layout;  // what each observation index means
@@ -62,11 +63,9 @@ struct Policy {
   void mean_action(const float* observations, int n, float* raw_actions, int threads = 1) const;
 };
 
-/// The observation layout of `scenario`'s env, e.g. "d,theta,u,r,lidar[3x30] ring-major ...".
-std::string observation_layout(const ScenarioSpec& scenario);
-
 /// The deployable part of a trained model: actor, normaliser (copied as the trainer applies it),
-/// log_std and the to_env_action mapping. `layout` defaults to the default lidar's description.
+/// log_std and the policy_to_env_action mapping. `layout` defaults to the default lidar's
+/// description.
 Policy policy_from_model(const ActorCritic& model, const std::string& scenario_name,
                          const std::string& layout = "");
 

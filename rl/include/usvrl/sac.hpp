@@ -12,6 +12,8 @@
 #include "usvrl/mlp.hpp"
 #include "usvrl/ppo.hpp"
 
+#include "usv/env_spec.hpp"
+
 #include <Eigen/Dense>
 
 #include <cstdint>
@@ -49,11 +51,9 @@ SacSpec load_sac_profile_file(const std::string& path);
 /// path.
 std::string resolve_sac_profile_path(const std::string& name_or_path);
 
-/// The env action of a squashed action a in [-1, 1]^2: push = 0.5 a0 + 0.5, turn = a1 (the
-/// same mapping as PPO's to_env_action). Its Jacobian, diag(0.5, 1), enters the log-prob, so the
-/// entropy and target_entropy are measured in env-action units, as CleanRL's action_scale is.
-inline constexpr float kSacActionScale[2] = {0.5f, 1.0f};
-inline constexpr float kSacActionOffset[2] = {0.5f, 0.0f};
+// The env action of a squashed action a in [-1, 1]^2 is policy_to_env_action's (env_spec.hpp).
+// Its Jacobian, diag(kPolicyActionScale), enters the log-prob, so the entropy and target_entropy
+// are measured in env-action units, as CleanRL's action_scale is.
 /// Added inside the log of the tanh correction, as in CleanRL and SB3.
 inline constexpr float kSquashEpsilon = 1e-6f;
 

@@ -71,8 +71,8 @@ class SacTrainer {
 };
 
 /// The deployable actor of `model`: the mean rows of the actor's output layer with a tanh
-/// output, so Policy::act computes the squashed mean tanh(mean), mapped by kSacActionScale and
-/// kSacActionOffset; log_std holds log_std_max-bounded values of the head's bias, for
+/// output, so Policy::act computes the squashed mean tanh(mean), mapped by kPolicyActionScale and
+/// kPolicyActionOffset; log_std holds log_std_max-bounded values of the head's bias, for
 /// information only (SAC's std depends on the state). No observation normalisation.
 Policy sac_policy_from_model(const SacModel& model, const SacSpec& spec,
                              const std::string& scenario_name, const std::string& layout = "");

@@ -77,13 +77,6 @@ struct UpdateMetrics {
   }
 };
 
-/// The policy's environment action: push = (a0 + 1) / 2 and turn = a1 from the tanh-scaled mean
-/// plus Gaussian noise, clipped by the environment.
-inline void to_env_action(const float* raw, float* env_action) {
-  env_action[0] = 0.5f * (raw[0] + 1.0f);
-  env_action[1] = raw[1];
-}
-
 class Trainer {
  public:
   /// Starts phase 0 on `scenario` with spec.demos.

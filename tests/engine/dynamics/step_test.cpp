@@ -19,7 +19,7 @@ TEST(Step, FullPushReachesASteadyTopSpeedOfOnePointTwoToOnePointSix) {
   EXPECT_LE(s.hull_u[0], 1.6f);
   EXPECT_NEAR(s.hull_u[0], before, 1e-3 * before);  // steady
   EXPECT_NEAR(s.hull_y[0], 0.0f, 1e-6f);            // straight
-  EXPECT_NEAR(s.hull_u[0], top_speed(m), 2e-3);
+  EXPECT_NEAR(s.hull_u[0], m.top_speed, 2e-3);
 }
 
 TEST(Step, CoastingInCalmWaterSlowsMonotonically) {

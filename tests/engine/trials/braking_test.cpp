@@ -40,7 +40,7 @@ TEST(Braking, PushForSpeedHoldsTheSpeed) {
   const double push = push_for_speed(m, 0.9);
   EXPECT_GT(push, 0.0);
   EXPECT_LT(push, 1.0);
-  EXPECT_NEAR(push_for_speed(m, top_speed(m)), 1.0, 1e-6);
+  EXPECT_NEAR(push_for_speed(m, m.top_speed), 1.0, 1e-6);
 }
 
 }  // namespace

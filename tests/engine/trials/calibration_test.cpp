@@ -73,13 +73,13 @@ TEST(Calibration, RecoversAKnownVesselFromItsOwnTrials) {
     data.turning[t].yaw_rate = r.yaw_rate;
     for (int k = 0; k < 4; ++k) data.turning[t].actual[k] = r.metric[k];
   }
-  data.top_speed = top_speed(model);
+  data.top_speed = model.top_speed;
   const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, data);
   const Model fitted = compile_model(r.vessel, WaterSpec{});
   for (const BrakingReference& b : data.braking) {
     EXPECT_NEAR(run_braking(fitted, b.speed).glide, b.actual, 0.02 * b.actual);
   }
-  EXPECT_NEAR(top_speed(fitted), data.top_speed, 0.01 * data.top_speed);
+  EXPECT_NEAR(fitted.top_speed, data.top_speed, 0.01 * data.top_speed);
   EXPECT_LT(r.cost, 5e-3);
 }
 

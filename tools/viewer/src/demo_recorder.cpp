@@ -32,8 +32,10 @@ void DemoRecorder::begin_step(const BatchEnv& env, float push, float turn) {
   }
   const float* obs = env.observations();
   current_.observations.insert(current_.observations.end(), obs, obs + set_.obs_dim);
-  current_.actions.push_back(2.0f * push - 1.0f);  // policy space: to_env_action's inverse
-  current_.actions.push_back(turn);
+  const float env_action[kActionDim] = {push, turn};
+  float policy_action[kActionDim];
+  env_to_policy_action(env_action, policy_action);
+  current_.actions.insert(current_.actions.end(), policy_action, policy_action + kActionDim);
 }
 
 bool DemoRecorder::end_step(const BatchEnv& env, std::uint64_t seed) {

@@ -34,7 +34,8 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
   // one world, as in training: the same resets, rewards and same-step auto-reset
   config.seed = summary.seed;
   BatchEnv env(scenario, config);
-  Session session(options.session, scenario.step.physics_dt * scenario.step.substeps);
+  const double action_period = env.spec().action_period;
+  Session session(options.session, action_period);
   KeyRamp ramp(options.ramp);
   Frame frame;
   std::string last_line = "no episode finished yet";
@@ -69,7 +70,7 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
       last_line = "episode discarded (r)";
     }
     // one action of 0.1 s from the keys held during it
-    ramp.advance(session.keys(), scenario.step.physics_dt * scenario.step.substeps);
+    ramp.advance(session.keys(), action_period);
     frame.track_x.push_back(static_cast<float>(env.state().hull_x[0]));
     frame.track_y.push_back(static_cast<float>(env.state().hull_y[0]));
     const float action[2] = {ramp.push(), ramp.turn()};

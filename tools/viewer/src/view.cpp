@@ -93,8 +93,7 @@ class DemoSource : public ActionSource {
   bool action(const BatchEnv&, int step, float* env_action) override {
     const rl::DemoEpisode& e = set_.episodes[index_];
     if (step >= e.steps()) return false;
-    env_action[0] = (e.actions[2 * step] + 1.0f) / 2.0f;  // to_env_action
-    env_action[1] = e.actions[2 * step + 1];
+    policy_to_env_action(&e.actions[2 * step], env_action);
     return true;
   }
   bool next() override {
@@ -127,14 +126,15 @@ ViewSummary run_view(const ViewOptions& options) {
     throw InputError("view: give one of --policy and --demos");
   }
   const ScenarioSpec& scenario = options.scenario;
-  const int obs_dim = BatchEnv(scenario, EnvConfig{}).obs_dim();
+  const EnvSpec env_spec = describe(scenario);
+  const int obs_dim = env_spec.obs_dim;
   std::unique_ptr<ActionSource> source;
   if (!options.policy.empty()) {
     source = std::make_unique<PolicySource>(options.policy, obs_dim, options.seed);
   } else {
     source = std::make_unique<DemoSource>(options.demos, scenario, obs_dim);
   }
-  Session session(options.session, scenario.step.physics_dt * scenario.step.substeps);
+  Session session(options.session, env_spec.action_period);
   ViewSummary summary;
   std::unique_ptr<BatchEnv> env = source->begin(scenario);
   Frame frame;

@@ -1,0 +1,65 @@
+// The env's contract (usv/env_spec.hpp): observation scaling, action period, ring reach and top
+// speed, derived from a scenario once, for the env and every consumer alike.
+#include "usv/env_spec.hpp"
+
+#include "sensors/lidar.hpp"
+
+#include <cmath>
+
+namespace usv {
+
+namespace {
+
+ObservationScale observation_scale(const ScenarioSpec& scenario, double top_speed) {
+  ObservationScale s;
+  if (!scenario.observation.normalize) return s;
+  // docs/environment.md#observation: each entry about unit size at its typical extreme
+  s.goal_distance =
+      static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
+  s.goal_bearing = static_cast<float>(1.0 / kPi);
+  s.surge = static_cast<float>(1.0 / top_speed);
+  s.yaw_rate = 1.0f;
+  s.range = static_cast<float>(1.0 / scenario.lidar.max_range);
+  return s;
+}
+
+std::string layout_line(const ScenarioSpec& scenario) {
+  const std::string rings = std::to_string(scenario.lidar.ring_elevations.size());
+  const std::string sectors = std::to_string(scenario.lidar.sectors);
+  const std::string scaled = scenario.observation.normalize ? "scaled" : "unscaled";
+  return "d,theta,u,r,lidar[" + rings + "x" + sectors +
+         "]: goal distance, goal bearing (>0 to port), surge speed, yaw rate, then the shortest "
+         "range per sector, index 4 + ring * " +
+         sectors + " + sector, sector 0 at the starboard edge; " + scaled +
+         " per docs/environment.md#observation";
+}
+
+}  // namespace
+
+EnvSpec describe(const ScenarioSpec& scenario) {
+  const Model model = compile_model(scenario.vessel, scenario.water, scenario.step);
+  const detail::LidarModel lidar = detail::compile_lidar(scenario.lidar);
+  EnvSpec e;
+  e.num_rings = lidar.num_rings;
+  e.sectors = lidar.sectors;
+  e.obs_dim = kObsLidar + e.num_rings * e.sectors;
+  e.action_period = scenario.step.physics_dt * scenario.step.substeps;
+  e.top_speed = model.top_speed;
+  e.max_range = scenario.lidar.max_range;
+  e.ring_reach.assign(lidar.ring_limit.begin(), lidar.ring_limit.end());
+  e.scale = observation_scale(scenario, model.top_speed);
+  e.observation = {
+      {"goal_distance", "m", kObsGoalDistance, 1, e.scale.goal_distance},
+      {"goal_bearing", "rad", kObsGoalBearing, 1, e.scale.goal_bearing},
+      {"surge", "m/s", kObsSurge, 1, e.scale.surge},
+      {"yaw_rate", "rad/s", kObsYawRate, 1, e.scale.yaw_rate},
+  };
+  for (int k = 0; k < e.num_rings; ++k) {
+    e.observation.push_back({"lidar_ring" + std::to_string(k), "m", kObsLidar + k * e.sectors,
+                             e.sectors, e.scale.range});
+  }
+  e.observation_layout = layout_line(scenario);
+  return e;
+}
+
+}  // namespace usv
