@@ -1,26 +1,27 @@
 # The learner. It sees the engine only through engine/include/usv (style.md 8.1).
 add_library(usv_rl
-  src/returns.cpp
-  src/ppo_update.cpp
-  src/trainer.cpp
-  src/checkpoint.cpp
-  src/profile_file.cpp
-  src/statistics.cpp
-  src/demos.cpp
-  src/expert.cpp
-  src/expert_planner.cpp
-  src/sac_replay.cpp
-  src/sac_squash.cpp
-  src/sac_update.cpp
-  src/sac_profile.cpp
-  src/sac_trainer.cpp
-  src/sac_policy.cpp
+  src/ppo/returns.cpp
+  src/ppo/ppo_update.cpp
+  src/ppo/trainer.cpp
+  src/ppo/checkpoint.cpp
+  src/ppo/profile_file.cpp
+  src/eval/statistics.cpp
+  src/demos/demos.cpp
+  src/planners/expert.cpp
+  src/planners/expert_planner.cpp
+  src/sac/sac_replay.cpp
+  src/sac/sac_squash.cpp
+  src/sac/sac_update.cpp
+  src/sac/sac_profile.cpp
+  src/sac/sac_trainer.cpp
+  src/sac/sac_policy.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
-target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
                                     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
-target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/policy_controller.cpp
-                              src/evaluate.cpp)
+target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp src/policy/policy_controller.cpp
+                              src/eval/evaluate.cpp)
 # The dynamic window baseline (docs/dwa.md).
-target_sources(usv_rl PRIVATE src/dwa.cpp src/dwa_file.cpp)
+target_sources(usv_rl PRIVATE src/planners/dwa.cpp src/planners/dwa_file.cpp)

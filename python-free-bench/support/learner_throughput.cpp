@@ -1,7 +1,7 @@
 #include "support/learner_throughput.hpp"
 
-#include "usvrl/gaussian.hpp"
-#include "usvrl/ppo.hpp"
+#include "usvrl/nn/gaussian.hpp"
+#include "usvrl/ppo/ppo.hpp"
 
 #include "usv/env.hpp"
 #include "usv/error.hpp"

@@ -1,6 +1,6 @@
 #include "support/training_throughput.hpp"
 
-#include "usvrl/demos.hpp"
+#include "usvrl/demos/demos.hpp"
 
 #include "usv/error.hpp"
 

@@ -2,7 +2,7 @@
 // End-to-end training throughput: environment steps per second of a whole Trainer (rollouts,
 // returns, updates) on a scenario, with or without demonstrations.
 
-#include "usvrl/trainer.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
 #include <string>
 

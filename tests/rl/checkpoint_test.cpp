@@ -2,7 +2,7 @@
 // state bitwise, a resumed run is reproducible from it, bad checkpoints change nothing, and the
 // curriculum carries the networks from phase to phase.
 #include "support/scratch_dir.hpp"
-#include "usvrl/trainer.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
 

@@ -1,7 +1,7 @@
 // Tests rl/src/demos.cpp and rl/src/expert.cpp: both file forms round-trip, every kind of bad file
 // is refused with its file and field, writes are atomic, and the expert stores complete
 // successful episodes only and reaches the goal in nearly every episode.
-#include "usvrl/demos.hpp"
+#include "usvrl/demos/demos.hpp"
 
 #include "support/scratch_dir.hpp"
 

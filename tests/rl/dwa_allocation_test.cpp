@@ -2,7 +2,7 @@
 // (style.md 8.2 item 9): every global operator new is replaced by a counting one.
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"
-#include "usvrl/dwa.hpp"
+#include "usvrl/planners/dwa.hpp"
 
 #include <gtest/gtest.h>
 

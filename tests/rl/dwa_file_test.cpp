@@ -1,7 +1,7 @@
 // Tests rl/src/dwa_file.cpp: the shipped settings file is exactly the defaults in code, and a bad
 // file is refused naming its line and key.
 #include "support/scratch_dir.hpp"
-#include "usvrl/dwa.hpp"
+#include "usvrl/planners/dwa.hpp"
 
 #include "usv/error.hpp"
 #include "usv/toml_fields.hpp"

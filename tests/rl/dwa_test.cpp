@@ -1,9 +1,9 @@
 // Tests rl/src/dwa.cpp: the lidar features as points, the window, the choice in hand-built
 // scenes, that no colliding roll-out is chosen, determinism, and a small phase 2 evaluation.
-#include "usvrl/dwa.hpp"
+#include "usvrl/planners/dwa.hpp"
 
 #include "support/scenes.hpp"
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
 
 #include "usv/dynamics.hpp"
 #include "usv/trials.hpp"

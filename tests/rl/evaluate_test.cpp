@@ -1,8 +1,8 @@
 // Tests rl/src/evaluate.cpp: outcome counts of a policy, their independence of threads and
 // chunking, trivially bad policies, and the obs_dim check.
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
 
-#include "usvrl/ppo.hpp"
+#include "usvrl/ppo/ppo.hpp"
 
 #include "usv/error.hpp"
 

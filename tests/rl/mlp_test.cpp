@@ -1,10 +1,10 @@
 // Tests rl/include/usvrl/mlp.hpp, adam.hpp and gaussian.hpp: the paper's parameter count,
 // gradients against finite differences, Adam against its closed form, and the Gaussian head
 // against closed forms.
-#include "usvrl/mlp.hpp"
+#include "usvrl/nn/mlp.hpp"
 
-#include "usvrl/adam.hpp"
-#include "usvrl/gaussian.hpp"
+#include "usvrl/nn/adam.hpp"
+#include "usvrl/nn/gaussian.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tests rl/src/policy_file.cpp and policy_act.cpp: the deployable actor, its file, its errors.
-#include "usvrl/policy_file.hpp"
+#include "usvrl/policy/policy_file.hpp"
 
-#include "usvrl/trainer.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
 

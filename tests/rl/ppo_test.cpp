@@ -1,9 +1,9 @@
 // Tests rl/src/returns.cpp and rl/src/ppo_update.cpp: returns and advantages with termination,
 // truncation and buffer cuts; ratio exactly 1 on the first epoch; the update improving the
 // surrogate and the value fit; bitwise determinism.
-#include "usvrl/ppo.hpp"
+#include "usvrl/ppo/ppo.hpp"
 
-#include "usvrl/gaussian.hpp"
+#include "usvrl/nn/gaussian.hpp"
 
 #include "usv/rng.hpp"
 

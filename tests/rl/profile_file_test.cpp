@@ -1,6 +1,6 @@
 // Tests rl/src/profile_file.cpp: the shipped profile files are exactly the profiles in code, and
 // a bad file is refused with its line and key.
-#include "usvrl/profile_file.hpp"
+#include "usvrl/ppo/profile_file.hpp"
 
 #include "usv/error.hpp"
 #include "usv/toml_fields.hpp"

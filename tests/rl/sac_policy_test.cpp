@@ -1,8 +1,8 @@
 // Tests rl/src/sac_policy.cpp: the exported USVPOL1 actor's deterministic action is the squashed
 // mean of the SAC actor, mapped to (push, turn), and the file loads back.
 #include "support/scratch_dir.hpp"
-#include "usvrl/policy_file.hpp"
-#include "usvrl/sac_trainer.hpp"
+#include "usvrl/policy/policy_file.hpp"
+#include "usvrl/sac/sac_trainer.hpp"
 
 #include "usv/rng.hpp"
 

@@ -1,7 +1,7 @@
 // Tests rl/src/sac_profile.cpp: scenarios/sac/default.toml is exactly the defaults in code, and
 // a bad file is refused with its line and key.
 #include "support/scratch_dir.hpp"
-#include "usvrl/sac.hpp"
+#include "usvrl/sac/sac.hpp"
 
 #include "usv/error.hpp"
 #include "usv/toml_fields.hpp"

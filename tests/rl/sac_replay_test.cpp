@@ -1,6 +1,6 @@
 // Tests rl/src/sac_replay.cpp: the ring overwrites its oldest transitions, and minibatches are
 // uniform draws of stored columns, the same for the same key.
-#include "usvrl/sac.hpp"
+#include "usvrl/sac/sac.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Tests rl/src/sac_trainer.cpp: a run is bitwise the same for 1 and 2 threads, a truncation
 // stores the final observation and is not terminal, and a short seeded run learns to reach goals
 // in open water.
-#include "usvrl/sac_trainer.hpp"
+#include "usvrl/sac/sac_trainer.hpp"
 
 #include "support/scenes.hpp"
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tests rl/src/sac_update.cpp: the soft Bellman target on a hand-computed case, Polyak
 // averaging, the direction alpha moves, the critics' input gradient, and that the critics fit a
 // fixed target.
-#include "usvrl/sac.hpp"
+#include "usvrl/sac/sac.hpp"
 
 #include "usv/rng.hpp"
 

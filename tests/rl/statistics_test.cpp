@@ -1,5 +1,5 @@
 // Tests rl/src/statistics.cpp against published values.
-#include "usvrl/statistics.hpp"
+#include "usvrl/eval/statistics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Tests rl/src/trainer.cpp: a short seeded PPO run learns phase 1 (a reward-curve regression test
 // with margins), and training is bitwise reproducible for a seed.
-#include "usvrl/trainer.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Tests `usv eval` (a policy or --algo dwa) and `usv policy info`: JSON that parses and adds up,
 // and bad files or option combinations refused with a non-zero exit naming the problem.
 #include "support/usv_cli.hpp"
-#include "usvrl/policy_file.hpp"
-#include "usvrl/ppo.hpp"
+#include "usvrl/policy/policy_file.hpp"
+#include "usvrl/ppo/ppo.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

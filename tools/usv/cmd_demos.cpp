@@ -1,7 +1,7 @@
 // usv demos generate|check: demonstration sets (docs/demos.md).
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "usvrl/demos.hpp"
+#include "usvrl/demos/demos.hpp"
 
 #include "usv/env.hpp"
 

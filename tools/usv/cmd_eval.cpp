@@ -4,7 +4,7 @@
 #include "commands.hpp"
 #include "eval_picture.hpp"
 #include "method.hpp"
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
 
 #include "usv/scenario.hpp"
 

@@ -1,7 +1,7 @@
 // usv policy info: what a policy file holds (docs/policy-format.md).
 #include "cli_support.hpp"
 #include "commands.hpp"
-#include "usvrl/policy_file.hpp"
+#include "usvrl/policy/policy_file.hpp"
 
 #include <nlohmann/json.hpp>
 

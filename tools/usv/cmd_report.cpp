@@ -8,7 +8,7 @@
 #include "report_document.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
-#include "usvrl/statistics.hpp"
+#include "usvrl/eval/statistics.hpp"
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"

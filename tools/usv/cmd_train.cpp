@@ -2,8 +2,8 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "train_run.hpp"
-#include "usvrl/profile_file.hpp"
-#include "usvrl/sac.hpp"
+#include "usvrl/ppo/profile_file.hpp"
+#include "usvrl/sac/sac.hpp"
 
 #include "usv/error.hpp"
 

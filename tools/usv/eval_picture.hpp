@@ -2,7 +2,7 @@
 // The trajectory picture of `usv eval --picture` (the paper's Fig. 16): one top-down panel per
 // traced episode with the arena, the obstacles by kind, the start, the goal and the path.
 
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
 
 #include "usv/scenario.hpp"
 

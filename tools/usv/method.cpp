@@ -1,7 +1,7 @@
 // --policy FILE | --algo dwa: the evaluated method as an rl::Controller.
 #include "method.hpp"
 
-#include "usvrl/dwa.hpp"
+#include "usvrl/planners/dwa.hpp"
 
 namespace usv::cli {
 

@@ -2,8 +2,8 @@
 // The method a command evaluates, chosen as `--policy FILE` or `--algo dwa [--dwa-config F]`:
 // usv eval and usv sweep (and the report) drive both through one rl::Controller.
 
-#include "usvrl/controller.hpp"
-#include "usvrl/policy_file.hpp"
+#include "usvrl/policy/controller.hpp"
+#include "usvrl/policy/policy_file.hpp"
 
 #include "usv/scenario.hpp"
 

@@ -1,7 +1,7 @@
 // The report's documents: report.md and evaluation.csv from what usv report measured.
 #include "report_document.hpp"
 
-#include "usvrl/statistics.hpp"
+#include "usvrl/eval/statistics.hpp"
 
 #include <algorithm>
 #include <cstdio>

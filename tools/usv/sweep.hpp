@@ -2,8 +2,8 @@
 // usv sweep: a grid of (wave level, lidar noise variance) cells evaluated as one batch, its CSV
 // and its pictures (the paper's Fig. 18, and a level x noise heat map).
 
-#include "usvrl/controller.hpp"
-#include "usvrl/evaluate.hpp"
+#include "usvrl/eval/evaluate.hpp"
+#include "usvrl/policy/controller.hpp"
 
 #include "usv/scenario.hpp"
 

@@ -2,7 +2,7 @@
 #include "train_run.hpp"
 
 #include "usvplot/curves.hpp"
-#include "usvrl/policy_file.hpp"
+#include "usvrl/policy/policy_file.hpp"
 
 #include "usv/env.hpp"
 #include "usv/error.hpp"

@@ -3,9 +3,9 @@
 // sets they use, metrics.csv, checkpoints and resume, and the final artefacts in the output
 // folder (docs/cli.md).
 
-#include "usvrl/demos.hpp"
-#include "usvrl/sac_trainer.hpp"
-#include "usvrl/trainer.hpp"
+#include "usvrl/demos/demos.hpp"
+#include "usvrl/ppo/trainer.hpp"
+#include "usvrl/sac/sac_trainer.hpp"
 
 #include "usv/scenario.hpp"
 

@@ -2,8 +2,8 @@
 // metrics.csv, policy.usvpol and reward_curve.svg (docs/learner.md#sac).
 #include "train_run.hpp"
 #include "usvplot/curves.hpp"
-#include "usvrl/policy_file.hpp"
-#include "usvrl/sac_trainer.hpp"
+#include "usvrl/policy/policy_file.hpp"
+#include "usvrl/sac/sac_trainer.hpp"
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"

@@ -3,7 +3,7 @@
 #include "usvplot/curves.hpp"
 
 #include "plot_test_support.hpp"
-#include "usvrl/trainer.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
 

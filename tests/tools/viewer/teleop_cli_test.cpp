@@ -4,7 +4,7 @@
 // file trains `usv train --algo ppo-demo`, and the viewer replays it exactly.
 #include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
-#include "usvrl/demos.hpp"
+#include "usvrl/demos/demos.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // usv view: a policy live, or a demonstration set replayed (usvviewer/view.hpp).
 #include "usvviewer/view.hpp"
 
-#include "usvrl/demos.hpp"
-#include "usvrl/policy_file.hpp"
+#include "usvrl/demos/demos.hpp"
+#include "usvrl/policy/policy_file.hpp"
 #include "usvviewer/frame.hpp"
 
 #include "usv/env.hpp"

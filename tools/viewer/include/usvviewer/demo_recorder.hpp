@@ -6,7 +6,7 @@
 /// the whole set rewritten atomically after each kept episode, so quitting or a crash never
 /// loses what was saved. An episode cut short (quit, or discarded with R) is dropped.
 
-#include "usvrl/demos.hpp"
+#include "usvrl/demos/demos.hpp"
 
 #include "usv/env.hpp"
 

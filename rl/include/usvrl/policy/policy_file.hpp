@@ -1,0 +1,83 @@
+#pragma once
+/// @file policy_file.hpp
+/// The deployable actor: the trained MLP, its observation normaliser, log_std and the action
+/// mapping, as a self-describing little-endian binary file "USVPOL1\0" with an FNV-1a checksum
+/// (docs/policy-format.md). Loading validates everything and throws InputError naming the file
+/// and the field; nothing is returned half-loaded. The actor is evaluated by a fixed-order kernel
+/// (act()), so an action is a pure function of the file and the observation: independent of
+/// batch size, chunking and thread count, and reproducible bitwise by a plain C loop.
+
+#include "usvrl/nn/mlp.hpp"
+#include "usvrl/ppo/ppo.hpp"
+
+#include "usv/env_spec.hpp"
+#include "usv/scenario.hpp"
+
+#include <Eigen/Dense>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace usv::rl {
+
+/// One affine layer, weights row-major (out x in) as in the file: row o holds output o's inputs.
+struct PolicyLayer {
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weight;
+  Eigen::VectorXf bias;
+};
+
+/// The normalisation the trainer applied: o' = clip((o - mean) * inv_std, -clip, clip), with
+/// inv_std = 1 / sqrt(var + eps) exactly as ObservationNormalizer::apply computed it in float.
+/// Disabled, observations enter the actor as they are.
+struct PolicyNormalizer {
+  bool enabled = false;
+  Eigen::VectorXf mean;     // (obs_dim)
+  Eigen::VectorXf inv_std;  // (obs_dim)
+  float clip = 10.0f;
+};
+
+struct Policy {
+  MlpSpec spec;  // sizes {obs_dim, hidden..., action_dim}; ReLU hidden layers; output tanh/linear
+  std::vector<PolicyLayer> layers;
+  PolicyNormalizer normalizer;
+  Eigen::VectorXf log_std;  // (action_dim) of the Gaussian; act() uses its mean only
+  /// env action k = action_scale[k] * a_k + action_offset[k] (policy_to_env_action: push = (a0 + 1)
+  /// / 2, turn = a1).
+  Eigen::VectorXf action_scale, action_offset;
+  std::string scenario;            // name of the scenario it was trained on
+  std::string observation_layout;  // what each observation index means
+
+  int obs_dim() const { return spec.sizes.front(); }
+  int action_dim() const { return spec.sizes.back(); }
+  /// Weights and biases of the actor (180,482 for the paper's 94 -> 512 -> 256 -> 2).
+  std::int64_t parameter_count() const { return rl::parameter_count(spec); }
+  /// The actor's parameters in Mlp<float>'s flat layout (per layer column-major weight, bias).
+  Vector mlp_parameters() const;
+
+  /// Deterministic actions (the mean of the Gaussian): `observations` [n x obs_dim] world-major,
+  /// raw as the env writes them; `env_actions` [n x action_dim] (push, turn). Thread-safe; each
+  /// output depends only on its own observation. `threads` > 1 splits blocks of samples.
+  void act(const float* observations, int n, float* env_actions, int threads = 1) const;
+  /// The actor's output a in [-1, 1]^action_dim before the action mapping.
+  void mean_action(const float* observations, int n, float* raw_actions, int threads = 1) const;
+};
+
+/// The deployable part of a trained model: actor, normaliser (copied as the trainer applies it),
+/// log_std and the policy_to_env_action mapping. `layout` defaults to the default lidar's
+/// description.
+Policy policy_from_model(const ActorCritic& model, const std::string& scenario_name,
+                         const std::string& layout = "");
+
+/// Checks shapes, activations, finiteness and ranges; throws InputError naming `source`.
+void validate_policy(const Policy& policy, const std::string& source);
+
+/// Writes atomically: the binary form (docs/policy-format.md), or JSON for a ".json" path.
+void save_policy(const Policy& policy, const std::string& path);
+
+/// Reads either form (binary files start with "USVPOL1\0"), validates, and refuses bad magic,
+/// unknown versions, truncation, checksum mismatches, non-finite values and, when
+/// `expected_obs_dim` > 0, another observation size; InputError names the file and the field.
+Policy load_policy(const std::string& path, int expected_obs_dim = 0);
+
+}  // namespace usv::rl

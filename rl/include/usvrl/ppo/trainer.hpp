@@ -1,0 +1,135 @@
+#pragma once
+/// @file trainer.hpp
+/// On-policy training: batched rollouts from a BatchEnv, PPO updates, per-update metrics.
+
+#include "usvrl/demos/demos.hpp"
+#include "usvrl/ppo/ppo.hpp"
+
+#include "usv/env.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace usv::rl {
+
+/// How demonstrations enter the update (learner.md 2.7, 2.8).
+enum class DemoMode {
+  kPaper,  // demo transitions are ordinary samples of the clipped surrogate, scored under the
+           // old policy (Sec. 3.2); the critic fits their returns too
+  kBc,     // a separate behaviour-cloning term with a weight lambda_0 * lambda_1^k that decays
+           // per update (DAPG); everything else sees on-policy samples only
+};
+
+struct TrainSpec {
+  PpoSpec ppo = paper_profile();
+  int worlds = 15;          // lockstep worlds; worlds x rollout_steps samples per update
+  int rollout_steps = 200;  // 15 x 200 = 3,000: the paper's update_timestep (Table 3)
+  long long total_steps = 100000;
+  std::uint64_t seed = 1;
+  double initial_std = 0.5;  // of the Gaussian policy
+  bool learn_std = true;     // the paper keeps it fixed (PPO-PyTorch action_std)
+  int threads = 2;
+  /// Demonstrations mixed into every batch (the paper's mode, Sec. 3.2): a fraction rho of each
+  /// update's samples are demo transitions, entering the clipped surrogate as ordinary samples
+  /// scored under the old policy. rho = 0 is plain PPO, bitwise.
+  const DemoSet* demos = nullptr;
+  double demo_fraction = 0.0;
+  DemoMode demo_mode = DemoMode::kPaper;
+  double bc_weight = 3.0;  // lambda_0 (bc mode)
+  double bc_decay = 0.97;  // lambda_1, per update since the demonstrations were attached
+  /// Steps of the whole run, over which the learning rate anneals (0: total_steps); a
+  /// curriculum sets it to the sum of its phases.
+  long long schedule_steps = 0;
+};
+
+/// One row of metrics.csv.
+struct UpdateMetrics {
+  int phase = 0;  // curriculum phase
+  long long env_steps = 0;
+  double wall_seconds = 0;
+  int episodes = 0;  // episodes that ended during the rollout
+  double mean_return = 0;
+  double success_rate = 0, collision_rate = 0, lost_rate = 0;
+  double terms[kNumRewardTerms] = {};  // mean per episode
+  PpoStats ppo;
+  double demo_weight = 0;  // lambda_k of the bc term (0 when none)
+  double steps_per_second = 0;
+
+  /// Counts a finished episode into the sums that the update later divides by `episodes`.
+  void add_episode(const EpisodeRecord& e) {
+    ++episodes;
+    mean_return += e.episode_return;
+    success_rate += e.outcome == Outcome::kSuccess;
+    collision_rate += e.outcome == Outcome::kCollision;
+    lost_rate += e.outcome == Outcome::kLost;
+    for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
+  }
+  /// Turns the sums of add_episode into means per episode (nothing when none ended).
+  void average_episodes() {
+    if (episodes == 0) return;
+    mean_return /= episodes;
+    success_rate /= episodes;
+    collision_rate /= episodes;
+    lost_rate /= episodes;
+    for (double& term : terms) term /= episodes;
+  }
+};
+
+class Trainer {
+ public:
+  /// Starts phase 0 on `scenario` with spec.demos.
+  Trainer(const ScenarioSpec& scenario, const TrainSpec& spec);
+  /// Moves training to curriculum phase `phase` on `scenario` (same observation size): networks,
+  /// optimisers and the normaliser carry over, the worlds start fresh episodes, `demos` (may be
+  /// null) replace the previous set, and run() then trains until `total_steps` in all. Entering
+  /// the phase a checkpoint was taken in keeps that phase's demo cursor and bc schedule.
+  void begin_phase(int phase, const ScenarioSpec& scenario, const DemoSet* demos,
+                   long long total_steps);
+  /// Runs until total_steps, calling `on_update` after every update.
+  void run(const std::function<void(const UpdateMetrics&)>& on_update);
+
+  /// The whole learner state (networks, optimisers, normaliser, counters) in a checksummed
+  /// binary file written atomically; `config` names the run's settings, and loading refuses a
+  /// checkpoint of other settings. Resumed worlds start fresh episodes: a resumed run is
+  /// reproducible from its checkpoint, not bitwise the uninterrupted run (docs/learner.md).
+  void save_checkpoint(const std::string& path, const std::string& config) const;
+  void load_checkpoint(const std::string& path, const std::string& config);
+
+  const ActorCritic& model() const { return model_; }
+  ActorCritic& model() { return model_; }
+  long long steps() const { return steps_; }
+  int updates() const { return updates_; }
+  int phase() const { return phase_; }
+
+ private:
+  void restart_worlds(const ScenarioSpec& scenario);
+  void attach_demos(const DemoSet* demos);
+  void collect(UpdateMetrics& metrics);
+  /// Appends the next demo transitions (whole episodes, cycling through the set) to the batch.
+  void mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages);
+  /// The bc term of this update: the demo set normalised with the current statistics.
+  DemoTerm bc_term();
+  /// Sets the optimisers' rates for the coming update (anneal_learning_rate).
+  void anneal_learning_rates();
+  TrainSpec spec_;
+  BatchEnv env_;
+  ActorCritic model_;
+  Rollout rollout_;
+  const DemoSet* demos_ = nullptr;
+  Matrix demo_observations_raw_, demo_observations_, demo_actions_;  // (dim x transitions)
+  long long steps_ = 0;
+  int updates_ = 0;
+  int phase_ = 0;
+  int phase_updates_ = 0;  // updates since this phase's demonstrations were attached
+  std::size_t next_demo_ = 0;
+  double wall_offset_ = 0;  // [s] spent before this run() (earlier phases, before a resume)
+  bool resumed_ = false;
+};
+
+/// The CSV header of metrics.csv, and one row.
+std::string metrics_header();
+std::string metrics_row(const UpdateMetrics& m);
+
+}  // namespace usv::rl

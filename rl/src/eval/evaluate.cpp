@@ -1,0 +1,194 @@
+// Evaluation (usv eval, usv sweep): first episodes of independent worlds, counted by outcome.
+#include "usvrl/eval/evaluate.hpp"
+
+#include "usv/env.hpp"
+#include "usv/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace usv::rl {
+namespace {
+
+// What the first episode of one world did; kept per global world and summed in world order at
+// the end, so that no mean depends on the chunking.
+struct WorldOutcome {
+  Outcome outcome = Outcome::kNone;
+  double episode_return = 0, steps = 0, path_length = 0;
+  int collision_kind = -1;  // ObstacleKind of the obstacle hit
+};
+
+EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
+  if (cell.wave_level < -1 || cell.wave_level > 3) {
+    throw InputError("evaluate: wave_level: " + std::to_string(cell.wave_level) +
+                     " is not a wave level 0..3");
+  }
+  if (!std::isfinite(cell.noise_variance) || cell.noise_variance > 100.0) {
+    throw InputError("evaluate: noise_variance: must be in [0, 100] m^2");
+  }
+  EvalCell resolved = cell;
+  if (cell.noise_variance < 0) resolved.noise_variance = scenario.lidar.noise_variance;
+  return resolved;
+}
+
+// The chunk [first, first + n) of the grid's worlds: world g is episode g % episodes of cell
+// g / episodes, keyed by its episode so that every cell meets the same draws.
+EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec, int first, int n) {
+  EnvConfig config;
+  config.num_worlds = n;
+  config.num_threads = spec.threads;
+  config.seed = spec.seed;
+  config.world_key.resize(n);
+  config.world_wave_level.resize(n);
+  config.world_noise_variance.resize(n);
+  for (int w = 0; w < n; ++w) {
+    const int g = first + w;
+    const EvalCell& cell = cells[g / spec.episodes];
+    config.world_key[w] = static_cast<std::uint32_t>(g % spec.episodes);
+    config.world_wave_level[w] = cell.wave_level;
+    config.world_noise_variance[w] = cell.noise_variance;
+  }
+  return config;
+}
+
+void start_trace(const BatchEnv& env, int w, int world, EpisodeTrace& t) {
+  const int m = env.num_obstacles();
+  t.world = world;
+  t.goal_x = env.goal_x()[w];
+  t.goal_y = env.goal_y()[w];
+  t.obstacle_x.assign(env.obstacle_x() + w * m, env.obstacle_x() + (w + 1) * m);
+  t.obstacle_y.assign(env.obstacle_y() + w * m, env.obstacle_y() + (w + 1) * m);
+  t.obstacle_yaw.assign(env.obstacle_yaw() + w * m, env.obstacle_yaw() + (w + 1) * m);
+}
+
+// Runs every world of `env` (global worlds first..) to the end of its first episode, writing
+// outcomes[w] and, for w < traced, traces[w].
+void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* traces, int traced,
+               WorldOutcome* outcomes) {
+  const int n = env.num_worlds();
+  env.reset();
+  for (int w = 0; w < n; ++w) controller.begin_episode(env, w);
+  for (int w = 0; w < traced; ++w) start_trace(env, w, first + w, traces[w]);
+  std::vector<float> actions(static_cast<std::size_t>(n) * 2, 0.0f), active_actions(2 * n);
+  std::vector<int> active(n);
+  std::vector<std::uint8_t> done(n, 0);
+  int remaining = n;
+  while (remaining > 0) {
+    // only unfinished worlds ask the controller (each action depends on its own world alone,
+    // so this changes no result); finished worlds drift with action (0, 0) and their later
+    // episodes are ignored
+    int k = 0;
+    for (int w = 0; w < n; ++w) {
+      if (!done[w]) active[k++] = w;
+    }
+    controller.act(env, active.data(), k, active_actions.data());
+    for (int i = 0; i < k; ++i) {
+      actions[2 * active[i]] = active_actions[2 * i];
+      actions[2 * active[i] + 1] = active_actions[2 * i + 1];
+    }
+    for (int w = 0; w < traced; ++w) {
+      if (done[w]) continue;
+      traces[w].x.push_back(static_cast<float>(env.state().hull_x[w]));
+      traces[w].y.push_back(static_cast<float>(env.state().hull_y[w]));
+    }
+    env.step(actions.data());
+    for (int w = 0; w < n; ++w) {
+      if (done[w] || !(env.terminated()[w] || env.truncated()[w])) continue;
+      const EpisodeRecord& e = env.episode_records()[w];
+      done[w] = 1;
+      actions[2 * w] = actions[2 * w + 1] = 0.0f;
+      --remaining;
+      outcomes[w] = WorldOutcome{e.outcome, e.episode_return, static_cast<double>(e.length),
+                                 e.path_length, -1};
+      if (e.collision_obstacle >= 0) {
+        const ObstacleSpec& hit = env.scenario().obstacles[e.collision_obstacle];
+        outcomes[w].collision_kind = static_cast<int>(hit.kind);
+      }
+      if (w < traced) traces[w].outcome = e.outcome;
+    }
+  }
+}
+
+EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const WorldOutcome* w,
+                     int episodes) {
+  EvalResult r;
+  r.scenario = scenario.name;
+  r.cell = cell;
+  r.episodes = episodes;
+  double return_sum = 0, step_sum = 0;
+  std::vector<double> times, paths;
+  const double action_period = describe(scenario).action_period;
+  for (int e = 0; e < episodes; ++e) {
+    r.success += w[e].outcome == Outcome::kSuccess;
+    r.collision += w[e].outcome == Outcome::kCollision;
+    if (w[e].outcome == Outcome::kCollision && w[e].collision_kind >= 0) {
+      r.collisions_by_kind[w[e].collision_kind] += 1;
+    }
+    // the step limit, and anything the env did not classify, is lost
+    r.lost += w[e].outcome != Outcome::kSuccess && w[e].outcome != Outcome::kCollision;
+    return_sum += w[e].episode_return;
+    step_sum += w[e].steps;
+    if (w[e].outcome == Outcome::kSuccess) {
+      times.push_back(w[e].steps * action_period);
+      paths.push_back(w[e].path_length);
+    }
+  }
+  r.mean_return = return_sum / episodes;
+  r.mean_steps = step_sum / episodes;
+  r.success_ci = wilson_interval(r.success, episodes);
+  r.collision_ci = wilson_interval(r.collision, episodes);
+  r.lost_ci = wilson_interval(r.lost, episodes);
+  r.time_to_goal_s = mean_interval(times);
+  r.path_length_m = mean_interval(paths);
+  return r;
+}
+
+}  // namespace
+
+std::vector<EvalResult> evaluate_cells(const ScenarioSpec& scenario, Controller& controller,
+                                       const std::vector<EvalCell>& cells, const EvalSpec& spec,
+                                       std::vector<EpisodeTrace>* traces) {
+  if (spec.episodes < 1) throw InputError("evaluate: episodes: must be at least 1");
+  if (spec.chunk_worlds < 1) throw InputError("evaluate: chunk_worlds: must be at least 1");
+  if (cells.empty()) throw InputError("evaluate: cells: the grid is empty");
+  const std::int64_t total64 = static_cast<std::int64_t>(cells.size()) * spec.episodes;
+  if (total64 > std::numeric_limits<std::int32_t>::max()) {
+    throw InputError("evaluate: cells x episodes: more than 2^31 worlds");
+  }
+  const int total = static_cast<int>(total64);
+  std::vector<EvalCell> resolved;
+  for (const EvalCell& cell : cells) resolved.push_back(resolve(cell, scenario));
+  const int traced = traces != nullptr ? std::clamp(spec.traced_episodes, 0, spec.episodes) : 0;
+  if (traces != nullptr) traces->assign(traced, EpisodeTrace{});
+  std::vector<WorldOutcome> outcomes(total);
+  for (int first = 0; first < total; first += spec.chunk_worlds) {
+    const int n = std::min(spec.chunk_worlds, total - first);
+    BatchEnv env(scenario, chunk_config(resolved, spec, first, n));
+    controller.check(env);
+    const int chunk_traced = std::clamp(traced - first, 0, n);
+    run_chunk(env, controller, first, chunk_traced > 0 ? traces->data() + first : nullptr,
+              chunk_traced, outcomes.data() + first);
+  }
+  std::vector<EvalResult> results;
+  for (std::size_t c = 0; c < resolved.size(); ++c) {
+    results.push_back(
+        summarize(scenario, resolved[c], outcomes.data() + c * spec.episodes, spec.episodes));
+    results.back().policy_parameters = controller.parameter_count();
+  }
+  return results;
+}
+
+EvalResult evaluate(const ScenarioSpec& scenario, Controller& controller, const EvalSpec& spec,
+                    std::vector<EpisodeTrace>* traces) {
+  return evaluate_cells(scenario, controller, {EvalCell{}}, spec, traces).front();
+}
+
+EvalResult evaluate_policy(const ScenarioSpec& scenario, const Policy& policy, const EvalSpec& spec,
+                           const std::string& source, std::vector<EpisodeTrace>* traces) {
+  PolicyController controller(policy, spec.threads, source);
+  return evaluate(scenario, controller, spec, traces);
+}
+
+}  // namespace usv::rl

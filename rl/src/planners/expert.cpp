@@ -1,0 +1,186 @@
+// A scripted expert standing in for the paper's human operator (Sec. 3.2): it knows the goal and
+// every obstacle's true position and drives the same actuators with the same 0.1 s action period
+// as a policy. It runs at full push, and picks each turn command by predictive rollouts scored on
+// a cost-to-go field of the map (expert_planner.hpp), rebuilt as the drums drift.
+#include "planners/expert_planner.hpp"
+#include "usvrl/demos/demos.hpp"
+
+#include "usv/env.hpp"
+#include "usv/error.hpp"
+#include "usv/trials.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace usv::rl {
+namespace {
+
+constexpr double kRebuildDrift = 1.0;   // [m] a drum that drifted this far gets a new field
+constexpr double kVelocityBlend = 0.3;  // [-] weight of the newest drift-velocity estimate
+constexpr double kNearSlack = 2.0;      // [m] beyond what a rollout can reach
+
+// What the expert remembers about one world between steps.
+struct WorldPlan {
+  bool started = false;
+  std::uint32_t episode = 0;  // the env episode this plan belongs to
+  std::vector<expert::Footprint> obstacles;
+  std::vector<double> built_x, built_y;  // obstacle positions the field was built on
+  expert::GoalField field;
+  double turn = 0;  // last command
+};
+
+class Expert {
+ public:
+  Expert(const BatchEnv& env, const ScenarioSpec& scenario) : env_(env), scenario_(scenario) {
+    plans_.resize(env.num_worlds());
+    spec_.period = env.spec().action_period;
+    spec_.top_speed = env.spec().top_speed;
+    spec_.goal_radius = scenario.reward.goal_radius;
+  }
+
+  // The turn for world w now; push is always full (expert_planner.hpp).
+  double turn(int w) {
+    WorldPlan& p = plans_[w];
+    const State& s = env_.state();
+    if (!p.started || p.episode != s.world_episode[w]) begin(w);
+    const int n = env_.num_obstacles();
+    bool drifted = false;  // only drums move; reefs keep the yaw read at the episode start
+    for (int i = 0; i < n; ++i) {
+      expert::Footprint& f = p.obstacles[i];
+      const double x = env_.obstacle_x()[w * n + i], y = env_.obstacle_y()[w * n + i];
+      f.vx += kVelocityBlend * ((x - f.x) / spec_.period - f.vx);
+      f.vy += kVelocityBlend * ((y - f.y) / spec_.period - f.vy);
+      f.x = x;
+      f.y = y;
+      const double moved_sq =
+          (x - p.built_x[i]) * (x - p.built_x[i]) + (y - p.built_y[i]) * (y - p.built_y[i]);
+      drifted |= moved_sq > kRebuildDrift * kRebuildDrift;
+    }
+    if (drifted) build(w);
+    const expert::Pose pose{s.hull_x[w], s.hull_y[w], s.hull_psi[w], s.hull_u[w], s.hull_r[w]};
+    const double reach = expert::kHorizon * spec_.period * spec_.top_speed + kNearSlack;
+    near_.clear();
+    for (const expert::Footprint& f : p.obstacles) {
+      const double r = reach + f.bound;
+      if ((f.x - pose.x) * (f.x - pose.x) + (f.y - pose.y) * (f.y - pose.y) < r * r) {
+        near_.push_back(f);
+      }
+    }
+    p.turn = expert::choose_turn(spec_, p.field, near_, pose, env_.goal_x()[w], env_.goal_y()[w],
+                                 p.turn);
+    return p.turn;
+  }
+
+ private:
+  void begin(int w) {
+    WorldPlan& p = plans_[w];
+    p.started = true;
+    p.episode = env_.state().world_episode[w];
+    p.turn = 0;
+    p.obstacles.clear();
+    const int n = env_.num_obstacles();
+    for (int i = 0; i < n; ++i) {
+      const ObstacleSpec& o = scenario_.obstacles[i];
+      expert::Footprint f;
+      f.kind = o.kind;
+      f.x = env_.obstacle_x()[w * n + i];
+      f.y = env_.obstacle_y()[w * n + i];
+      f.yaw = env_.obstacle_yaw()[w * n + i];
+      f.cos_yaw = std::cos(f.yaw);
+      f.sin_yaw = std::sin(f.yaw);
+      f.radius = o.radius;
+      f.half_length = 0.5 * o.length;
+      f.half_width = 0.5 * o.width;
+      f.bound = o.kind == ObstacleKind::kReef ? std::hypot(f.half_length, f.half_width) : o.radius;
+      p.obstacles.push_back(f);
+    }
+    build(w);
+  }
+
+  void build(int w) {
+    WorldPlan& p = plans_[w];
+    p.built_x.clear();
+    p.built_y.clear();
+    for (const expert::Footprint& f : p.obstacles) {
+      p.built_x.push_back(f.x);
+      p.built_y.push_back(f.y);
+    }
+    const State& s = env_.state();
+    p.field.build(scenario_, p.obstacles, s.hull_x[w], s.hull_y[w], env_.goal_x()[w],
+                  env_.goal_y()[w]);
+  }
+
+  const BatchEnv& env_;
+  const ScenarioSpec& scenario_;
+  expert::PilotSpec spec_;
+  std::vector<WorldPlan> plans_;
+  std::vector<expert::Footprint> near_;  // scratch
+};
+
+}  // namespace
+
+DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::uint64_t seed,
+                              bool successes_only, int worlds, ExpertStats* stats) {
+  if (episodes < 1) throw InputError("demos: episodes must be at least 1");
+  EnvConfig config;
+  config.num_worlds = worlds;
+  config.seed = seed;
+  BatchEnv env(scenario, config);
+  Expert expert(env, scenario);
+  DemoSet set;
+  set.scenario = scenario.name;
+  set.obs_dim = env.obs_dim();
+  ExpertStats counts;
+  std::vector<DemoEpisode> current(worlds);
+  std::vector<float> actions(2 * worlds);
+  const long long step_limit =
+      40LL * episodes * scenario.episode.max_steps / worlds + scenario.episode.max_steps;
+  for (long long step = 0; step < step_limit; ++step) {
+    for (int w = 0; w < worlds; ++w) {
+      float* env_action = &actions[2 * w];
+      env_action[0] = 1.0f;  // full push
+      env_action[1] = static_cast<float>(expert.turn(w));
+      DemoEpisode& e = current[w];
+      const float* obs = env.observations() + static_cast<std::size_t>(w) * set.obs_dim;
+      e.observations.insert(e.observations.end(), obs, obs + set.obs_dim);
+      float policy_action[kActionDim];
+      env_to_policy_action(env_action, policy_action);
+      e.actions.insert(e.actions.end(), policy_action, policy_action + kActionDim);
+    }
+    env.step(actions.data());
+    for (int w = 0; w < worlds; ++w) {
+      DemoEpisode& e = current[w];
+      const bool ended = env.terminated()[w] || env.truncated()[w];
+      e.rewards.push_back(env.rewards()[w]);
+      e.dones.push_back(ended ? 1 : 0);
+      if (!ended) continue;
+      const Outcome outcome = env.episode_records()[w].outcome;
+      e.outcome = outcome == Outcome::kSuccess     ? DemoOutcome::kSuccess
+                  : outcome == Outcome::kCollision ? DemoOutcome::kCollision
+                                                   : DemoOutcome::kLost;
+      counts.episodes += 1;
+      counts.successes += e.outcome == DemoOutcome::kSuccess;
+      counts.collisions += e.outcome == DemoOutcome::kCollision;
+      counts.lost += e.outcome == DemoOutcome::kLost;
+      e.seed = seed;
+      e.world = static_cast<std::uint32_t>(w);
+      e.episode = env.state().world_episode[w] - 1;
+      if ((!successes_only || e.outcome == DemoOutcome::kSuccess) &&
+          static_cast<int>(set.episodes.size()) < episodes) {
+        set.episodes.push_back(std::move(e));
+      }
+      e = DemoEpisode{};
+    }
+    if (static_cast<int>(set.episodes.size()) >= episodes) break;
+  }
+  if (stats != nullptr) *stats = counts;
+  // episodes still running are incomplete and never stored (Sec. 3.2)
+  if (static_cast<int>(set.episodes.size()) < episodes) {
+    throw InputError("demos: the expert completed only " + std::to_string(set.episodes.size()) +
+                     " of " + std::to_string(episodes) + " episodes in " + scenario.name);
+  }
+  return set;
+}
+
+}  // namespace usv::rl

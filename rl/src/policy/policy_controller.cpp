@@ -1,0 +1,30 @@
+// A policy file as a Controller: gathers the asked worlds' observations and runs Policy::act.
+#include "usvrl/policy/controller.hpp"
+
+#include "usv/error.hpp"
+
+#include <algorithm>
+
+namespace usv::rl {
+
+PolicyController::PolicyController(const Policy& policy, int threads, std::string source)
+    : policy_(policy), threads_(threads), source_(std::move(source)) {}
+
+void PolicyController::check(const BatchEnv& env) const {
+  if (env.obs_dim() != policy_.obs_dim()) {
+    throw InputError(source_ + ": obs_dim: " + std::to_string(policy_.obs_dim()) +
+                     " does not match scenario '" + env.scenario().name + "' observation size " +
+                     std::to_string(env.obs_dim()));
+  }
+}
+
+void PolicyController::act(const BatchEnv& env, const int* worlds, int count, float* actions) {
+  const auto d = static_cast<std::size_t>(env.obs_dim());
+  if (observations_.size() < count * d) observations_.resize(count * d);
+  for (int i = 0; i < count; ++i) {
+    std::copy_n(env.observations() + worlds[i] * d, d, observations_.data() + i * d);
+  }
+  policy_.act(observations_.data(), count, actions, threads_);
+}
+
+}  // namespace usv::rl

@@ -1,0 +1,61 @@
+// PPO profile files (docs/learner.md).
+#include "usvrl/ppo/profile_file.hpp"
+
+#include "usv/scenario.hpp"
+#include "usv/toml_fields.hpp"
+
+#include <filesystem>
+
+namespace usv::rl {
+
+LearnerProfile load_profile_file(const std::string& path) {
+  const toml::table root = parse_toml(read_text_file(path), path);
+  TomlFields top(root, path, "");
+  LearnerProfile p;
+  {
+    TomlFields t = top.table("ppo");
+    PpoSpec& s = p.ppo;
+    s.profile = std::filesystem::path(path).stem().string();
+    s.epochs = static_cast<int>(t.integer("epochs", 1, 10000));
+    s.minibatches = static_cast<int>(t.integer("minibatches", 1, 100000));
+    s.gamma = t.number("gamma", 0.0, 1.0);
+    s.gae_lambda = t.number("gae_lambda", 0.0, 1.0);
+    s.clip = t.number("clip", 0.0, 10.0);
+    s.actor_learning_rate = t.number("actor_learning_rate", 0.0, 1.0);
+    s.critic_learning_rate = t.number("critic_learning_rate", 0.0, 1.0);
+    s.value_coefficient = t.number("value_coefficient", 0.0, 1000.0);
+    s.entropy_coefficient = t.number("entropy_coefficient", -1.0, 1.0);
+    const auto flag = [&t](const char* key) {
+      if (!t.has(key)) t.fail(key, "missing (required true or false)");
+      return t.boolean_or(key, false);
+    };
+    s.normalize_returns = flag("normalize_returns");
+    s.normalize_advantages = flag("normalize_advantages");
+    s.normalize_observations = flag("normalize_observations");
+    s.anneal_learning_rate = flag("anneal_learning_rate");
+    s.max_grad_norm = t.number("max_grad_norm", 0.0, 1e6);
+    s.target_kl = t.number("target_kl", 0.0, 100.0);
+    s.bootstrap_truncation = flag("bootstrap_truncation");
+    s.bootstrap_cut = flag("bootstrap_cut");
+    t.finish();
+  }
+  {
+    TomlFields t = top.table("policy");
+    p.initial_std = t.number("initial_std", 1e-6, 100.0);
+    if (!t.has("learn_std")) t.fail("learn_std", "missing (required true or false)");
+    p.learn_std = t.boolean_or("learn_std", true);
+    t.finish();
+  }
+  top.finish();
+  return p;
+}
+
+std::string resolve_profile_path(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
+    return name_or_path;
+  }
+  const std::filesystem::path scenario = resolve_scenario_path(name_or_path);
+  return (scenario.parent_path() / "ppo" / scenario.filename()).string();
+}
+
+}  // namespace usv::rl
