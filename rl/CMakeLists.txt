@@ -21,7 +21,8 @@ target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURC
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
                                     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
-target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp src/policy/policy_controller.cpp
+target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp
+                              src/policy/policy_binary.cpp src/policy/policy_json.cpp src/policy/policy_controller.cpp
                               src/eval/evaluate.cpp)
 # The dynamic window baseline (docs/dwa.md).
 target_sources(usv_rl PRIVATE src/planners/dwa.cpp src/planners/dwa_file.cpp)

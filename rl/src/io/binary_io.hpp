@@ -52,6 +52,12 @@ inline void put_string(std::string& out, const std::string& s) {
   out += s;
 }
 
+/// u32 length, the bytes, zero padding to a multiple of 4, so the floats after it stay aligned.
+inline void put_padded_string(std::string& out, const std::string& s) {
+  put_string(out, s);
+  out.append((4 - s.size() % 4) % 4, '\0');
+}
+
 /// Appends the checksum of everything before it.
 inline void seal(std::string& out) { put(out, fnv1a(out, out.size())); }
 
@@ -93,10 +99,21 @@ class Reader {
     get_array(chars, get<std::uint32_t>(field + " length"), field);
     return std::string(chars.begin(), chars.end());
   }
+  /// The put_padded_string form; refuses a length over `max_length`.
+  std::string get_padded_string(const std::string& field, std::uint32_t max_length) {
+    const auto length = get<std::uint32_t>(field + " length");
+    if (length > max_length) {
+      throw InputError(source_ + ": " + field + ": length " + std::to_string(length) + " exceeds " +
+                       std::to_string(max_length));
+    }
+    std::vector<char> chars;
+    get_array(chars, length + (4 - length % 4) % 4, field);
+    return std::string(chars.begin(), chars.begin() + length);
+  }
   std::size_t offset() const { return at_; }
+  std::size_t remaining() const { return end_ - at_; }
   const std::string& source() const { return source_; }
-
- private:
+  /// Refuses, before anything is allocated, `count` items of `size` bytes that are not there.
   void check(std::size_t count, std::size_t size, const std::string& field) const {
     if (count > (end_ - at_) / size) {
       throw InputError(source_ + ": " + field + ": file truncated (needs " +
@@ -104,6 +121,8 @@ class Reader {
                        std::to_string(at_) + ")");
     }
   }
+
+ private:
   void take(void* data, std::size_t size, const std::string& field) {
     if (size > end_ - at_) {
       throw InputError(source_ + ": " + field + ": file truncated at offset " +
