@@ -10,6 +10,8 @@ add_library(usv_viewer STATIC
   src/demo_recorder.cpp
   src/frame.cpp
   src/scene_renderer.cpp
+  src/scene_drawing.cpp
+  src/panel_drawing.cpp
   src/window.cpp
   src/pacer.cpp
   src/session.cpp
