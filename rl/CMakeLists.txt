@@ -15,6 +15,8 @@ add_library(usv_rl
   src/sac/sac_profile.cpp
   src/sac/sac_trainer.cpp
   src/sac/sac_policy.cpp
+  src/train/metrics.cpp
+  src/train/collector.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

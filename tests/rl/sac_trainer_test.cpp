@@ -1,4 +1,4 @@
-// Tests rl/src/sac_trainer.cpp: a run is bitwise the same for 1 and 2 threads, a truncation
+// Tests rl/src/sac/sac_trainer.cpp: a run is bitwise the same for 1 and 2 threads, a truncation
 // stores the final observation and is not terminal, and a short seeded run learns to reach goals
 // in open water.
 #include "usvrl/sac/sac_trainer.hpp"
@@ -45,7 +45,7 @@ TEST(SacTrainer, BitwiseTheSameForOneAndTwoThreads) {
     spec.threads = threads;
     spec.seed = seed;
     SacTrainer trainer(phase1(), spec);
-    trainer.run([](const UpdateMetrics&) {});
+    trainer.run([](const SacMetrics&) {});
     EXPECT_EQ(trainer.gradient_steps(), spec.sac.updates_per_step * 51);  // from step 400 on
     return hash_model(trainer.model());
   };
@@ -62,7 +62,7 @@ TEST(SacTrainer, TruncationStoresTheFinalObservationAndIsNotTerminal) {
   spec.total_steps = 4 * 20;
   spec.sac.learning_starts = 1000000;  // uniform actions throughout, no update
   SacTrainer trainer(s, spec);
-  trainer.run([](const UpdateMetrics&) {});
+  trainer.run([](const SacMetrics&) {});
   const ReplayBuffer& b = trainer.buffer();
   ASSERT_EQ(b.size, 80);
   EXPECT_EQ(b.terminal.head(80).sum(), 0.0f);
@@ -102,7 +102,7 @@ TEST(SacTrainer, LearnsToReachGoalsInOpenWater) {
   spec.seed = 1;
   SacTrainer trainer(s, spec);
   const Policy untrained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
-  trainer.run([](const UpdateMetrics&) {});
+  trainer.run([](const SacMetrics&) {});
   const Policy trained = sac_policy_from_model(trainer.model(), spec.sac, s.name);
   EvalSpec eval;
   eval.episodes = 100;

@@ -37,7 +37,7 @@ void run_sac_training(const TrainRunOptions& o) {
   long long phase_end = 0;
   for (std::size_t p = 0; p < scenarios.size(); ++p) {
     trainer.begin_phase(static_cast<int>(p), scenarios[p], phase_end += o.phases[p].steps);
-    trainer.run([&](const rl::UpdateMetrics& m) {
+    trainer.run([&](const rl::SacMetrics& m) {
       csv << rl::metrics_row(m) << "\n" << std::flush;
       if (!quiet) {
         const double eta = (total - m.env_steps) / m.steps_per_second;

@@ -9,42 +9,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 namespace usv::rl {
 
-namespace {
-
-// Worlds of phase p restarted at update k draw their episodes from seed + 2^40 p + 2^20 k, so a
-// fresh run's first phase keeps the plain seed, and a resumed or later phase gets episodes of its
-// own.
-std::uint64_t world_seed(std::uint64_t seed, int phase, int update) {
-  return seed + (static_cast<std::uint64_t>(phase) << 40) +
-         (static_cast<std::uint64_t>(update) << 20);
-}
-
-EnvConfig env_config(int worlds, int threads, std::uint64_t seed) {
-  EnvConfig config;
-  config.num_worlds = worlds;
-  config.num_threads = threads;
-  config.seed = seed;
-  return config;
-}
-
-}  // namespace
-
 Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
     : spec_(spec),
-      env_(scenario, env_config(spec.worlds, spec.threads, spec.seed)),
-      model_(env_.obs_dim(), 2, spec.ppo, spec.initial_std, spec.seed) {
+      collector_(scenario, spec.worlds, spec.threads, spec.seed),
+      model_(collector_.obs_dim(), kActionDim, spec.ppo, spec.initial_std, spec.seed) {
   model_.learn_log_std = spec.learn_std;
   Eigen::setNbThreads(spec.threads);
   const int n = spec.worlds * spec.rollout_steps;
   rollout_.steps = spec.rollout_steps;
   rollout_.worlds = spec.worlds;
-  rollout_.obs_dim = env_.obs_dim();
+  rollout_.obs_dim = collector_.obs_dim();
   rollout_.observations.resize(rollout_.obs_dim, n);
-  rollout_.actions.resize(2, n);
+  rollout_.actions.resize(kActionDim, n);
   rollout_.rewards.resize(n);
   rollout_.terminated.resize(n);
   rollout_.truncated.resize(n);
@@ -54,13 +33,7 @@ Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
 }
 
 void Trainer::restart_worlds(const ScenarioSpec& scenario) {
-  BatchEnv env(scenario,
-               env_config(spec_.worlds, spec_.threads, world_seed(spec_.seed, phase_, updates_)));
-  if (env.obs_dim() != rollout_.obs_dim) {
-    throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
-                     " differs from the policy's " + std::to_string(rollout_.obs_dim));
-  }
-  env_ = std::move(env);
+  collector_.restart(scenario, phase_world_seed(spec_.seed, phase_, updates_));
 }
 
 void Trainer::begin_phase(int phase, const ScenarioSpec& scenario, const DemoSet* demos,
@@ -92,13 +65,13 @@ void Trainer::attach_demos(const DemoSet* demos) {
   }
   const auto n = static_cast<Eigen::Index>(demos_->transitions());
   demo_observations_raw_.resize(rollout_.obs_dim, n);
-  demo_actions_.resize(2, n);
+  demo_actions_.resize(kActionDim, n);
   Eigen::Index at = 0;
   for (const DemoEpisode& e : demos_->episodes) {
     demo_observations_raw_.middleCols(at, e.steps()) =
         Eigen::Map<const Matrix>(e.observations.data(), rollout_.obs_dim, e.steps());
     demo_actions_.middleCols(at, e.steps()) =
-        Eigen::Map<const Matrix>(e.actions.data(), 2, e.steps());
+        Eigen::Map<const Matrix>(e.actions.data(), kActionDim, e.steps());
     at += e.steps();
   }
 }
@@ -118,45 +91,40 @@ DemoTerm Trainer::bc_term() {
 }
 
 void Trainer::collect(UpdateMetrics& metrics) {
-  const int W = spec_.worlds, D = env_.obs_dim();
-  std::vector<float> env_actions(2 * W);
-  Matrix obs(D, W), final_obs(D, W);
+  const BatchEnv& env = collector_.env();
+  const int W = spec_.worlds, D = env.obs_dim();
+  Matrix obs(D, W), final_obs(D, W), noise;
   for (int t = 0; t < spec_.rollout_steps; ++t) {
-    obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+    obs = Eigen::Map<const Matrix>(env.observations(), D, W);
     model_.obs_norm.update(obs);
     model_.obs_norm.apply(obs);
     rollout_.observations.middleCols(t * W, W) = obs;
     const Matrix mean = model_.actor.forward(obs);
+    // exploration noise keyed by (seed, world, update, step): reproducible for any threads
+    collector_.normals(spec_.seed, static_cast<std::uint32_t>(updates_),
+                       static_cast<std::uint32_t>(t), noise);
     for (int w = 0; w < W; ++w) {
-      // exploration noise keyed by (seed, world, update, step): reproducible for any threads
-      Rng rng(spec_.seed, static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(updates_),
-              static_cast<std::uint32_t>(t), RngStream::kPolicy);
-      for (int k = 0; k < 2; ++k) {
-        rollout_.actions(k, t * W + w) =
-            mean(k, w) + std::exp(model_.log_std[k]) * static_cast<float>(rng.normal());
+      for (int k = 0; k < kActionDim; ++k) {
+        rollout_.actions(k, t * W + w) = mean(k, w) + std::exp(model_.log_std[k]) * noise(k, w);
       }
-      policy_to_env_action(&rollout_.actions(0, t * W + w), &env_actions[2 * w]);
     }
-    env_.step(env_actions.data());
+    collector_.step(&rollout_.actions(0, t * W), metrics);
     bool any_truncated = false;
     for (int w = 0; w < W; ++w) {
       const int i = t * W + w;
-      rollout_.rewards[i] = env_.rewards()[w];
-      rollout_.terminated[i] = env_.terminated()[w];
-      rollout_.truncated[i] = env_.truncated()[w];
-      any_truncated |= env_.truncated()[w] != 0;
-      if (env_.terminated()[w] || env_.truncated()[w]) {
-        metrics.add_episode(env_.episode_records()[w]);
-      }
+      rollout_.rewards[i] = env.rewards()[w];
+      rollout_.terminated[i] = env.terminated()[w];
+      rollout_.truncated[i] = env.truncated()[w];
+      any_truncated |= env.truncated()[w] != 0;
     }
     if (any_truncated && spec_.ppo.bootstrap_truncation) {
-      final_obs = Eigen::Map<const Matrix>(env_.final_observations(), D, W);
+      final_obs = Eigen::Map<const Matrix>(env.final_observations(), D, W);
       model_.obs_norm.apply(final_obs);
       const Matrix v = model_.critic.forward(final_obs);
       for (int w = 0; w < W; ++w) rollout_.truncation_values[t * W + w] = v(0, w);
     }
   }
-  obs = Eigen::Map<const Matrix>(env_.observations(), D, W);
+  obs = Eigen::Map<const Matrix>(env.observations(), D, W);
   model_.obs_norm.apply(obs);
   rollout_.last_values = model_.critic.forward(obs).row(0);
   rollout_.values = model_.critic.forward(rollout_.observations).row(0);
@@ -185,7 +153,7 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
   demo.steps = n;
   demo.observations = Eigen::Map<const Matrix>(obs.data(), set.obs_dim, n);
   model_.obs_norm.apply(demo.observations);
-  demo.actions = Eigen::Map<const Matrix>(act.data(), 2, n);
+  demo.actions = Eigen::Map<const Matrix>(act.data(), kActionDim, n);
   demo.rewards = Eigen::Map<const RowVector>(rew.data(), n);
   demo.terminated = done;
   demo.truncated.assign(n, 0);
@@ -267,23 +235,16 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
   wall_offset_ = elapsed();
 }
 
-std::string metrics_header() {
-  std::string h = "env_steps,wall_s,episodes,mean_return,success_rate,collision_rate,lost_rate";
-  for (const char* name : kRewardTermNames) h += std::string(",term_") + name;
-  return h +
-         ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s,phase,demo_loss,"
-         "demo_weight";
-}
-
 std::string metrics_row(const UpdateMetrics& m) {
-  std::ostringstream out;
-  out << m.env_steps << "," << m.wall_seconds << "," << m.episodes << "," << m.mean_return << ","
-      << m.success_rate << "," << m.collision_rate << "," << m.lost_rate;
-  for (const double term : m.terms) out << "," << term;
-  out << "," << m.ppo.policy_loss << "," << m.ppo.value_loss << "," << m.ppo.approx_kl << ","
-      << m.ppo.clip_fraction << "," << m.ppo.entropy << "," << m.steps_per_second << "," << m.phase
-      << "," << m.ppo.demo_loss << "," << m.demo_weight;
-  return out.str();
+  LearnerColumns learner;
+  learner.policy_loss = m.ppo.policy_loss;
+  learner.value_loss = m.ppo.value_loss;
+  learner.approx_kl = m.ppo.approx_kl;
+  learner.clip_fraction = m.ppo.clip_fraction;
+  learner.entropy = m.ppo.entropy;
+  learner.demo_loss = m.ppo.demo_loss;
+  learner.demo_weight = m.demo_weight;
+  return metrics_row(m, learner);
 }
 
 }  // namespace usv::rl

@@ -4,6 +4,8 @@
 
 #include "usvrl/demos/demos.hpp"
 #include "usvrl/ppo/ppo.hpp"
+#include "usvrl/train/collector.hpp"
+#include "usvrl/train/metrics.hpp"
 
 #include "usv/env.hpp"
 
@@ -14,7 +16,7 @@
 
 namespace usv::rl {
 
-/// How demonstrations enter the update (learner.md 2.7, 2.8).
+/// How demonstrations enter the update (../shared/reference/learner.md §2.7, §2.8).
 enum class DemoMode {
   kPaper,  // demo transitions are ordinary samples of the clipped surrogate, scored under the
            // old policy (Sec. 3.2); the critic fits their returns too
@@ -44,37 +46,10 @@ struct TrainSpec {
   long long schedule_steps = 0;
 };
 
-/// One row of metrics.csv.
-struct UpdateMetrics {
-  int phase = 0;  // curriculum phase
-  long long env_steps = 0;
-  double wall_seconds = 0;
-  int episodes = 0;  // episodes that ended during the rollout
-  double mean_return = 0;
-  double success_rate = 0, collision_rate = 0, lost_rate = 0;
-  double terms[kNumRewardTerms] = {};  // mean per episode
+/// One row of metrics.csv: the episodes since the last update and this update's statistics.
+struct UpdateMetrics : EpisodeMetrics {
   PpoStats ppo;
   double demo_weight = 0;  // lambda_k of the bc term (0 when none)
-  double steps_per_second = 0;
-
-  /// Counts a finished episode into the sums that the update later divides by `episodes`.
-  void add_episode(const EpisodeRecord& e) {
-    ++episodes;
-    mean_return += e.episode_return;
-    success_rate += e.outcome == Outcome::kSuccess;
-    collision_rate += e.outcome == Outcome::kCollision;
-    lost_rate += e.outcome == Outcome::kLost;
-    for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
-  }
-  /// Turns the sums of add_episode into means per episode (nothing when none ended).
-  void average_episodes() {
-    if (episodes == 0) return;
-    mean_return /= episodes;
-    success_rate /= episodes;
-    collision_rate /= episodes;
-    lost_rate /= episodes;
-    for (double& term : terms) term /= episodes;
-  }
 };
 
 class Trainer {
@@ -114,7 +89,7 @@ class Trainer {
   /// Sets the optimisers' rates for the coming update (anneal_learning_rate).
   void anneal_learning_rates();
   TrainSpec spec_;
-  BatchEnv env_;
+  Collector collector_;
   ActorCritic model_;
   Rollout rollout_;
   const DemoSet* demos_ = nullptr;
@@ -128,8 +103,7 @@ class Trainer {
   bool resumed_ = false;
 };
 
-/// The CSV header of metrics.csv, and one row.
-std::string metrics_header();
+/// A metrics.csv row of a PPO update (metrics_header() heads the file).
 std::string metrics_row(const UpdateMetrics& m);
 
 }  // namespace usv::rl

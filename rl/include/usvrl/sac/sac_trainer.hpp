@@ -2,11 +2,13 @@
 /// @file sac_trainer.hpp
 /// Off-policy training with SAC: every world of a BatchEnv takes one step, the transitions go to
 /// the replay buffer, then `updates_per_step` gradient steps run; curriculum phases keep the
-/// networks, optimisers, alpha and the buffer. Metrics rows have PPO's columns (trainer.hpp).
+/// networks, optimisers, alpha and the buffer. Metrics rows have the shared columns
+/// (train/metrics.hpp).
 
 #include "usvrl/policy/policy_file.hpp"
-#include "usvrl/ppo/trainer.hpp"
 #include "usvrl/sac/sac.hpp"
+#include "usvrl/train/collector.hpp"
+#include "usvrl/train/metrics.hpp"
 
 #include "usv/env.hpp"
 
@@ -30,6 +32,12 @@ struct SacTrainSpec {
   long long report_every = 3000;
 };
 
+/// One row of metrics.csv: the episodes since the last row and the means of its gradient steps.
+struct SacMetrics : EpisodeMetrics {
+  SacStats sac;            // actor_loss, critic_loss, entropy: means over the row's steps
+  int gradient_steps = 0;  // in this row
+};
+
 class SacTrainer {
  public:
   /// Starts phase 0 on `scenario`: fresh networks, an empty buffer.
@@ -38,9 +46,8 @@ class SacTrainer {
   /// fresh episodes keyed by (seed, phase); everything learned, and the buffer, carry over.
   void begin_phase(int phase, const ScenarioSpec& scenario, long long total_steps);
   /// Trains until total_steps env steps in all, calling `on_report` every report_every steps and
-  /// at the end. UpdateMetrics.ppo holds actor_loss as policy_loss, critic_loss as value_loss and
-  /// the entropy estimate; approx_kl, clip_fraction, demo_loss and demo_weight are 0.
-  void run(const std::function<void(const UpdateMetrics&)>& on_report);
+  /// at the end.
+  void run(const std::function<void(const SacMetrics&)>& on_report);
 
   const SacModel& model() const { return model_; }
   const ReplayBuffer& buffer() const { return buffer_; }
@@ -53,9 +60,9 @@ class SacTrainer {
 
  private:
   /// One step of every world: actions, env step, transitions into the buffer, episode metrics.
-  void collect_step(UpdateMetrics& metrics);
+  void collect_step(SacMetrics& metrics);
   SacTrainSpec spec_;
-  BatchEnv env_;
+  Collector collector_;
   SacModel model_;
   Mlp<float> behaviour_;  // the actor's copy for the W-column rollout forward
   ReplayBuffer buffer_;
@@ -63,7 +70,6 @@ class SacTrainer {
   Matrix obs_;              // (obs_dim x worlds) observations the next actions see
   Matrix noise_, actions_;  // (2 x worlds) the draws and the squashed actions
   SquashedSample squashed_;
-  std::vector<float> env_actions_;
   long long steps_ = 0, vector_steps_ = 0, gradient_steps_ = 0;
   int reports_ = 0, phase_ = 0;
   SacStats last_;
@@ -76,5 +82,9 @@ class SacTrainer {
 /// information only (SAC's std depends on the state). No observation normalisation.
 Policy sac_policy_from_model(const SacModel& model, const SacSpec& spec,
                              const std::string& scenario_name, const std::string& layout = "");
+
+/// A metrics.csv row of SAC: actor_loss as policy_loss, critic_loss as value_loss, the entropy
+/// estimate; approx_kl, clip_fraction, demo_loss and demo_weight are 0.
+std::string metrics_row(const SacMetrics& m);
 
 }  // namespace usv::rl

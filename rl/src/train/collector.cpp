@@ -1,0 +1,72 @@
+// The env side of both trainers (usvrl/train/collector.hpp).
+#include "usvrl/train/collector.hpp"
+
+#include "usv/env_spec.hpp"
+#include "usv/error.hpp"
+#include "usv/rng.hpp"
+
+#include <string>
+
+namespace usv::rl {
+namespace {
+
+EnvConfig env_config(int worlds, int threads, std::uint64_t seed) {
+  EnvConfig config;
+  config.num_worlds = worlds;
+  config.num_threads = threads;
+  config.seed = seed;
+  return config;
+}
+
+}  // namespace
+
+std::uint64_t phase_world_seed(std::uint64_t seed, int phase, int update) {
+  return seed + (static_cast<std::uint64_t>(phase) << 40) +
+         (static_cast<std::uint64_t>(update) << 20);
+}
+
+Collector::Collector(const ScenarioSpec& scenario, int worlds, int threads, std::uint64_t env_seed)
+    : worlds_(worlds),
+      threads_(threads),
+      env_(scenario, env_config(worlds, threads, env_seed)),
+      env_actions_(static_cast<std::size_t>(kActionDim) * worlds) {}
+
+void Collector::restart(const ScenarioSpec& scenario, std::uint64_t env_seed) {
+  BatchEnv env(scenario, env_config(worlds_, threads_, env_seed));
+  if (env.obs_dim() != env_.obs_dim()) {
+    throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
+                     " differs from the policy's " + std::to_string(env_.obs_dim()));
+  }
+  env_ = std::move(env);
+}
+
+void Collector::normals(std::uint64_t seed, std::uint32_t a, std::uint32_t b,
+                        Eigen::MatrixXf& out) const {
+  out.resize(kActionDim, worlds_);
+  for (int w = 0; w < worlds_; ++w) {
+    Rng rng(seed, static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
+    for (int k = 0; k < kActionDim; ++k) out(k, w) = static_cast<float>(rng.normal());
+  }
+}
+
+void Collector::uniforms(std::uint64_t seed, std::uint32_t a, std::uint32_t b,
+                         Eigen::MatrixXf& out) const {
+  out.resize(kActionDim, worlds_);
+  for (int w = 0; w < worlds_; ++w) {
+    Rng rng(seed, static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
+    for (int k = 0; k < kActionDim; ++k) out(k, w) = static_cast<float>(rng.uniform(-1.0, 1.0));
+  }
+}
+
+void Collector::step(const float* policy_actions, EpisodeMetrics& metrics) {
+  for (int w = 0; w < worlds_; ++w) {
+    policy_to_env_action(policy_actions + static_cast<std::size_t>(kActionDim) * w,
+                         &env_actions_[static_cast<std::size_t>(kActionDim) * w]);
+  }
+  env_.step(env_actions_.data());
+  for (int w = 0; w < worlds_; ++w) {
+    if (env_.terminated()[w] || env_.truncated()[w]) metrics.add_episode(env_.episode_records()[w]);
+  }
+}
+
+}  // namespace usv::rl
