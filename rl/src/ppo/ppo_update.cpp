@@ -1,5 +1,5 @@
 // The PPO-Clip update (Eqs. 10-11), with the paper's and the modern profile's details
-// (learner.md 1.1, 1.4).
+// (../shared/reference/learner.md §1.1, §1.4).
 #include "usvrl/nn/gaussian.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -60,6 +60,139 @@ void shuffle(std::vector<int>& order, std::uint64_t seed, int epoch) {
   }
 }
 
+// PPO-PyTorch: normalised Monte-Carlo returns are the value targets and A = R_norm - V.
+void normalize_returns(const Rollout& rollout, RowVector& returns, RowVector& advantages) {
+  const float mean = returns.mean();
+  const float std = std::sqrt((returns.array() - mean).square().mean());
+  returns = (returns.array() - mean) / (std + 1e-7f);
+  advantages = returns - rollout.values;
+}
+
+// Per-minibatch advantage normalisation (the modern profile), with the unbiased variance.
+void normalize_advantages(RowVector& adv, int batch) {
+  const float mean = adv.mean();
+  const float std = std::sqrt((adv.array() - mean).square().sum() / std::max(1, batch - 1));
+  adv = (adv.array() - mean) / (std + 1e-8f);
+}
+
+// One minibatch as the terms see it; the demo samples (bc mode) are not part of it.
+struct Minibatch {
+  const Matrix& obs;
+  const Matrix& act;
+  const RowVector& old_lp;
+  const RowVector& adv;
+  const RowVector& ret;
+  int size = 0;        // on-policy samples
+  int index = 0;       // b within the epoch
+  bool first = false;  // epoch 0, minibatch 0: the ratio must be exactly 1
+};
+
+// Sums of one minibatch's terms, before the division by its size.
+struct TermSums {
+  double policy_loss = 0, kl = 0, clipped = 0, value_error = 0, demo_nll = 0;
+};
+
+// The clipped surrogate (Eq. 10): d(-min(r A, clip(r) A))/d log_prob = -r A where the
+// unclipped term is the min; writes dlp[0, size).
+void surrogate_term(const Minibatch& mb, const RowVector& lp, float clip, RowVector& dlp,
+                    TermSums& sums, PpoStats& stats) {
+  const int batch = mb.size;
+  const RowVector ratio = (lp.leftCols(batch) - mb.old_lp).array().exp();
+  for (int i = 0; i < batch; ++i) {
+    const float r = ratio[i], a = mb.adv[i];
+    const float unclipped = r * a, limited = std::clamp(r, 1 - clip, 1 + clip) * a;
+    sums.policy_loss -= std::min(unclipped, limited);
+    dlp[i] = unclipped <= limited ? -r * a / batch : 0.0f;
+    sums.kl += (r - 1) - std::log(r);
+    sums.clipped += std::fabs(r - 1) > clip;
+    if (mb.first) {
+      stats.first_epoch_max_ratio_error =
+          std::max(stats.first_epoch_max_ratio_error, static_cast<double>(std::fabs(r - 1)));
+    }
+  }
+}
+
+// The bc term: -lambda_k * mean(max(log pi, -max_nlogp)) over the nd demo samples after the
+// minibatch; no gradient where the clamp holds. Writes dlp[size, size + nd).
+void bc_term(const DemoTerm& demo, const RowVector& lp, int batch, int nd, RowVector& dlp,
+             TermSums& sums) {
+  const float floor = static_cast<float>(-demo.max_nlogp);
+  const float w = static_cast<float>(demo.weight) / nd;
+  for (int j = 0; j < nd; ++j) {
+    const float l = lp[batch + j];
+    sums.demo_nll -= std::max(l, floor);
+    dlp[batch + j] = l > floor ? -w : 0.0f;
+  }
+}
+
+// The log_std step with the entropy bonus: d(-c H)/d log_std = -c per dimension. The bc term
+// trains the mean only: the spread stays PPO's, so cloning does not collapse exploration.
+void log_std_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, const Matrix& mean,
+                  const RowVector& dlp) {
+  Vector grad = (gaussian_log_prob_grad_log_std(mb.act, Matrix(mean.leftCols(mb.size)), m.log_std)
+                     .array()
+                     .rowwise() *
+                 dlp.leftCols(mb.size).array())
+                    .rowwise()
+                    .sum();
+  grad.array() -= static_cast<float>(spec.entropy_coefficient);
+  m.log_std_optimiser.step(m.log_std, grad);
+}
+
+// The actor's scratch: the minibatch followed by its demo samples (bc mode), and gradients.
+struct ActorScratch {
+  Matrix obs, act, dmean;
+};
+
+// The actor's step: surrogate and bc term in one forward and backward pass (the demo samples
+// ride along), then log_std.
+void policy_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, const DemoTerm* demo,
+                 const std::vector<int>& demo_order, ActorScratch& scratch, TermSums& sums,
+                 PpoStats& stats) {
+  const Matrix* actor_in = &mb.obs;
+  const Matrix* actor_target = &mb.act;
+  const int batch = mb.size;
+  int nd = 0;
+  if (demo) {
+    nd = demo->per_minibatch;
+    const int demo_n = static_cast<int>(demo_order.size());
+    scratch.obs.resize(mb.obs.rows(), batch + nd);
+    scratch.act.resize(mb.act.rows(), batch + nd);
+    scratch.obs.leftCols(batch) = mb.obs;
+    scratch.act.leftCols(batch) = mb.act;
+    for (int j = 0; j < nd; ++j) {
+      const int k = demo_order[(static_cast<long long>(mb.index) * nd + j) % demo_n];
+      scratch.obs.col(batch + j) = demo->observations->col(k);
+      scratch.act.col(batch + j) = demo->actions->col(k);
+    }
+    actor_in = &scratch.obs;
+    actor_target = &scratch.act;
+  }
+  const Matrix mean = m.actor.forward(*actor_in);
+  const RowVector lp = gaussian_log_prob(*actor_target, mean, m.log_std);
+  RowVector dlp(batch + nd);
+  surrogate_term(mb, lp, static_cast<float>(spec.clip), dlp, sums, stats);
+  if (demo) bc_term(*demo, lp, batch, nd, dlp, sums);
+  scratch.dmean =
+      gaussian_log_prob_grad_mean(*actor_target, mean, m.log_std).array().rowwise() * dlp.array();
+  m.actor.zero_gradients();
+  m.actor.backward(scratch.dmean);
+  m.actor_optimiser.step(m.actor.parameters(), m.actor.gradients());
+  if (m.learn_log_std) log_std_step(spec, m, mb, mean, dlp);
+}
+
+// The value term: c_v * mean((V - R)^2); its step, and the sum of squared errors.
+void value_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, Matrix& dvalue,
+                TermSums& sums) {
+  const Matrix value = m.critic.forward(mb.obs);
+  const RowVector error = value.row(0) - mb.ret;
+  dvalue = (2.0f * static_cast<float>(spec.value_coefficient) / mb.size) * error;
+  m.critic.zero_gradients();
+  m.critic.backward(dvalue);
+  m.critic_optimiser.step(m.critic.parameters(), m.critic.gradients());
+  sums.value_error = error.squaredNorm();
+}
+
 }  // namespace
 
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
@@ -71,13 +204,7 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
                              : nullptr;  // a zero-weight term is skipped: bitwise plain PPO
   const int n = rollout.steps * rollout.worlds;
   RowVector returns = returns_in, advantages = advantages_in;
-  if (spec.normalize_returns) {
-    // PPO-PyTorch: normalised Monte-Carlo returns are the value targets and A = R_norm - V
-    const float mean = returns.mean();
-    const float std = std::sqrt((returns.array() - mean).square().mean());
-    returns = (returns.array() - mean) / (std + 1e-7f);
-    advantages = returns - rollout.values;
-  }
+  if (spec.normalize_returns) normalize_returns(rollout, returns, advantages);
   // Old log-probabilities: every sample is re-scored under the parameters the update starts
   // from. For on-policy samples this equals the recorded behaviour log-prob; it is how the paper
   // scores demonstrations (Sec. 3.2); and it runs in the same single-threaded Eigen context as
@@ -96,14 +223,13 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
   const int batch = n / spec.minibatches;
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
-  Matrix obs_mb, act_mb, dmean, dvalue;
-  Matrix actor_obs, actor_act;  // the minibatch followed by its demo samples (bc mode)
+  Matrix obs_mb, act_mb, dvalue;
+  ActorScratch scratch;
   const int demo_n = demo ? static_cast<int>(demo->observations->cols()) : 0;
   std::vector<int> demo_order(demo_n);
   const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
   RowVector old_lp_mb, adv_mb, ret_mb;
   PpoStats stats;
-  const float clip = static_cast<float>(spec.clip);
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
     if (spec.minibatches > 1) shuffle(order, seed, epoch);
     if (demo) shuffle(demo_order, demo_seed, epoch);
@@ -118,109 +244,33 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
         adv_mb = advantages(Eigen::all, index);
         ret_mb = returns(Eigen::all, index);
       }
-      const Matrix& obs = full ? rollout.observations : obs_mb;
-      const Matrix& act = full ? rollout.actions : act_mb;
-      const RowVector& old_lp = full ? behaviour_lp : old_lp_mb;
       RowVector adv = full ? advantages : adv_mb;
-      const RowVector& ret = full ? returns : ret_mb;
-      if (spec.normalize_advantages) {
-        const float mean = adv.mean();
-        const float std = std::sqrt((adv.array() - mean).square().sum() / std::max(1, batch - 1));
-        adv = (adv.array() - mean) / (std + 1e-8f);
-      }
-
-      double policy_loss = 0, kl = 0, clipped = 0, value_error = 0, demo_nll = 0;
-      const auto update_policy = [&] {
-        // bc mode: the demo samples ride along in the same forward and backward pass
-        const Matrix* actor_in = &obs;
-        const Matrix* actor_target = &act;
-        int nd = 0;
-        if (demo) {
-          nd = demo->per_minibatch;
-          actor_obs.resize(obs.rows(), batch + nd);
-          actor_act.resize(act.rows(), batch + nd);
-          actor_obs.leftCols(batch) = obs;
-          actor_act.leftCols(batch) = act;
-          for (int j = 0; j < nd; ++j) {
-            const int k = demo_order[(static_cast<long long>(b) * nd + j) % demo_n];
-            actor_obs.col(batch + j) = demo->observations->col(k);
-            actor_act.col(batch + j) = demo->actions->col(k);
-          }
-          actor_in = &actor_obs;
-          actor_target = &actor_act;
-        }
-        // policy: d(-min(r A, clip(r) A))/d log_prob = -r A where the unclipped term is the min
-        const Matrix mean = m.actor.forward(*actor_in);
-        const RowVector lp = gaussian_log_prob(*actor_target, mean, m.log_std);
-        const RowVector ratio = (lp.leftCols(batch) - old_lp).array().exp();
-        RowVector dlp(batch + nd);
-        for (int i = 0; i < batch; ++i) {
-          const float r = ratio[i], a = adv[i];
-          const float unclipped = r * a, limited = std::clamp(r, 1 - clip, 1 + clip) * a;
-          policy_loss -= std::min(unclipped, limited);
-          dlp[i] = unclipped <= limited ? -r * a / batch : 0.0f;
-          kl += (r - 1) - std::log(r);
-          clipped += std::fabs(r - 1) > clip;
-          if (epoch == 0 && b == 0) {
-            stats.first_epoch_max_ratio_error =
-                std::max(stats.first_epoch_max_ratio_error, static_cast<double>(std::fabs(r - 1)));
-          }
-        }
-        if (demo) {
-          // -lambda_k * mean(max(log pi, -max_nlogp)): no gradient where the clamp holds
-          const float floor = static_cast<float>(-demo->max_nlogp);
-          const float w = static_cast<float>(demo->weight) / nd;
-          for (int j = 0; j < nd; ++j) {
-            const float l = lp[batch + j];
-            demo_nll -= std::max(l, floor);
-            dlp[batch + j] = l > floor ? -w : 0.0f;
-          }
-        }
-        dmean = gaussian_log_prob_grad_mean(*actor_target, mean, m.log_std).array().rowwise() *
-                dlp.array();
-        m.actor.zero_gradients();
-        m.actor.backward(dmean);
-        m.actor_optimiser.step(m.actor.parameters(), m.actor.gradients());
-        if (m.learn_log_std) {
-          // entropy bonus: d(-c H)/d log_std = -c per dimension. The bc term trains the mean
-          // only: the spread stays PPO's, so cloning does not collapse exploration.
-          Vector grad =
-              (gaussian_log_prob_grad_log_std(act, Matrix(mean.leftCols(batch)), m.log_std)
-                   .array()
-                   .rowwise() *
-               dlp.leftCols(batch).array())
-                  .rowwise()
-                  .sum();
-          grad.array() -= static_cast<float>(spec.entropy_coefficient);
-          m.log_std_optimiser.step(m.log_std, grad);
-        }
-      };
-      const auto update_value = [&] {
-        // value: c_v * mean((V - R)^2)
-        const Matrix value = m.critic.forward(obs);
-        const RowVector error = value.row(0) - ret;
-        dvalue = (2.0f * static_cast<float>(spec.value_coefficient) / batch) * error;
-        m.critic.zero_gradients();
-        m.critic.backward(dvalue);
-        m.critic_optimiser.step(m.critic.parameters(), m.critic.gradients());
-        value_error = error.squaredNorm();
-      };
+      if (spec.normalize_advantages) normalize_advantages(adv, batch);
+      const Minibatch mb{full ? rollout.observations : obs_mb,
+                         full ? rollout.actions : act_mb,
+                         full ? behaviour_lp : old_lp_mb,
+                         adv,
+                         full ? returns : ret_mb,
+                         batch,
+                         b,
+                         epoch == 0 && b == 0};
+      TermSums sums;
       // Actor and critic are independent within a minibatch and cost the same: one thread each
       // (Eigen runs single-threaded inside a parallel region) scales better than splitting
       // every GEMM, whose thin shapes and elementwise passes do not parallelise well.
 #pragma omp parallel sections num_threads(team)
       {
 #pragma omp section
-        update_policy();
+        policy_step(spec, m, mb, demo, demo_order, scratch, sums, stats);
 #pragma omp section
-        update_value();
+        value_step(spec, m, mb, dvalue, sums);
       }
 
-      policy_sum += policy_loss / batch;
-      value_sum += value_error / batch;
-      kl_sum += kl / batch;
-      clip_sum += clipped / batch;
-      if (demo) demo_sum += demo_nll / demo->per_minibatch;
+      policy_sum += sums.policy_loss / batch;
+      value_sum += sums.value_error / batch;
+      kl_sum += sums.kl / batch;
+      clip_sum += sums.clipped / batch;
+      if (demo) demo_sum += sums.demo_nll / demo->per_minibatch;
     }
     stats.policy_loss = policy_sum / spec.minibatches;
     stats.value_loss = value_sum / spec.minibatches;
