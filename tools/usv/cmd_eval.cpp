@@ -1,5 +1,6 @@
 // usv eval: a policy file's or the DWA planner's success, collision and lost counts on a
 // scenario.
+#include "cli_options.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "eval_picture.hpp"
@@ -121,15 +122,11 @@ void add_eval_command(CLI::App& app) {
       "evaluate a policy file (docs/policy-format.md; the deterministic action, the Gaussian's "
       "mean) or the dynamic window planner (docs/dwa.md): one episode in each of N worlds, "
       "counted by outcome");
-  eval->add_option("--scenario", options->scenario, "scenario name or file")->capture_default_str();
+  add_scenario_option(eval, options->scenario);
   add_method_options(eval, options->method);
-  eval->add_option("--episodes", options->episodes, "episodes (one per world)")
-      ->check(CLI::Range(1, 10000000))
-      ->capture_default_str();
-  eval->add_option("--seed", options->seed, "environment seed")->capture_default_str();
-  eval->add_option("--threads", options->threads, "threads")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  add_episodes_option(eval, options->episodes, 10000000, "episodes (one per world)");
+  add_seed_option(eval, options->seed);
+  add_threads_option(eval, options->threads);
   eval->add_option("--noise", options->noise,
                    "lidar noise variance [m^2] per beam, replacing the scenario's (Fig. 17, 18)")
       ->check(CLI::Range(0.0, 100.0));

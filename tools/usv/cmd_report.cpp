@@ -3,6 +3,7 @@
 // over seeds (Fig. 12, 14), the 100-episode test of all four methods (Fig. 15, Table 5), noise
 // robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), and trajectories
 // (Fig. 16). `--quick` runs the same steps at a CI-sized budget.
+#include "cli_options.hpp"
 #include "command_runner.hpp"
 #include "commands.hpp"
 #include "report_document.hpp"
@@ -265,9 +266,7 @@ void add_report_command(CLI::App& app) {
   report->add_option("--seeds", o->seeds, "seeds per trained method")
       ->check(CLI::Range(1, 20))
       ->capture_default_str();
-  report->add_option("--threads", o->threads, "threads of every command")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  add_threads_option(report, o->threads, "threads of every command");
   report->add_option("--jobs", o->jobs, "training runs at a time (each with threads / jobs)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

@@ -1,4 +1,5 @@
 // usv sweep: a policy over a grid of wave levels and lidar noise variances, as one batch.
+#include "cli_options.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "method.hpp"
@@ -32,20 +33,16 @@ void add_sweep_command(CLI::App& app) {
       "evaluate a policy or the DWA planner on every (wave level, lidar noise) cell of a grid, all "
       "cells as worlds "
       "of one batch; writes DIR/sweep.csv, DIR/outcomes_by_noise.svg, DIR/success_heatmap.svg");
-  sweep->add_option("--scenario", o->scenario, "scenario name or file")->capture_default_str();
+  add_scenario_option(sweep, o->scenario);
   add_method_options(sweep, o->method);
   sweep->add_option("--levels", o->levels, "wave levels, comma-separated (calm, I, II, III)")
       ->capture_default_str();
   sweep->add_option("--noise", o->noise, "lidar noise variances [m^2], comma-separated")
       ->capture_default_str();
-  sweep->add_option("--episodes", o->episodes, "episodes per cell")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
-  sweep->add_option("--seed", o->seed, "environment seed")->capture_default_str();
-  sweep->add_option("--threads", o->threads, "threads")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-  sweep->add_option("--out", o->out, "output folder")->required();
+  add_episodes_option(sweep, o->episodes, 1000000, "episodes per cell");
+  add_seed_option(sweep, o->seed);
+  add_threads_option(sweep, o->threads);
+  add_out_option(sweep, o->out);
   add_scenario_overrides(sweep, o->overrides);
   sweep->callback([o] {
     SweepGrid grid;

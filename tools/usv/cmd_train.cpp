@@ -1,4 +1,5 @@
 // usv train: PPO or demonstration-enhanced PPO on a scenario or the paper's curriculum.
+#include "cli_options.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "train_run.hpp"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace usv::cli {
 
@@ -36,7 +38,7 @@ void add_train_command(CLI::App& app) {
     std::string scenario = "phase1";
     std::string curriculum;
     std::vector<std::string> overrides;
-    std::string algo;
+    TrainAlgo algo = TrainAlgo::kPpo;  // or kPpoDemo with --curriculum, unless --algo says
     std::string profile = "modern";
     std::string demo_mode = "bc";
     long long steps = 100000;
@@ -59,17 +61,20 @@ void add_train_command(CLI::App& app) {
       "train",
       "train a policy on a scenario or the paper's curriculum; writes DIR/metrics.csv (a row "
       "per update) and DIR/checkpoint.usvckpt (resumable with --resume)");
-  train->add_option("--scenario", o->scenario, "scenario name or file (without --curriculum)")
-      ->capture_default_str();
+  add_scenario_option(train, o->scenario, "scenario name or file (without --curriculum)");
   train
       ->add_option("--curriculum", o->curriculum,
                    "paper: phase 1 for 100,000 steps, then phase 2 for 200,000 (Sec. 4.2); "
                    "defaults to --algo ppo-demo")
       ->check(CLI::IsMember({"paper"}));
+  // parsed straight into TrainAlgo: only the names are accepted, never their numbers
+  std::vector<std::string> algo_names;
+  for (const auto& [name, algo] : train_algo_names()) algo_names.push_back(name);
   train
-      ->add_option("--algo", o->algo,
-                   "ppo, ppo-demo or sac (default ppo; ppo-demo with --curriculum)")
-      ->check(CLI::IsMember({"ppo", "ppo-demo", "sac"}));
+      ->add_option_function<std::string>(
+          "--algo", [o](const std::string& name) { o->algo = train_algo_names().at(name); },
+          "ppo, ppo-demo or sac (default ppo; ppo-demo with --curriculum)")
+      ->check(CLI::IsMember(algo_names));
   train
       ->add_option("--profile", o->profile,
                    "PPO profile: paper (Table 3), modern, or a profile file (scenarios/ppo/); "
@@ -90,13 +95,11 @@ void add_train_command(CLI::App& app) {
                    "(default 100000,200000)")
       ->delimiter(',')
       ->check(CLI::Range(1LL, 1000000000LL));
-  train->add_option("--seed", o->seed, "seed")->capture_default_str();
+  add_seed_option(train, o->seed, "seed");
   train->add_option("--worlds", o->worlds, "lockstep worlds (samples per update = 3000)")
       ->check(CLI::Range(1, 3000))
       ->capture_default_str();
-  train->add_option("--threads", o->threads, "threads")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  add_threads_option(train, o->threads);
   train->add_option("--demos", o->demos,
                     "demonstration file, one per phase (ppo-demo; default: the scripted "
                     "expert's episodes, generated into DIR)");
@@ -117,13 +120,15 @@ void add_train_command(CLI::App& app) {
   train->add_option("--checkpoint-every", o->checkpoint_every, "updates between checkpoints")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  train->add_option("--out", o->out, "output folder")->required();
+  add_out_option(train, o->out);
   train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
   train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
   add_scenario_overrides(train, o->overrides);
   train->callback([o, train] {
     TrainRunOptions run;
-    run.algo = !o->algo.empty() ? o->algo : o->curriculum.empty() ? "ppo" : "ppo-demo";
+    run.algo = train->count("--algo") > 0 ? o->algo
+               : o->curriculum.empty()    ? TrainAlgo::kPpo
+                                          : TrainAlgo::kPpoDemo;
     run.scenario_overrides = o->overrides;
     run.phases = o->curriculum == "paper"
                      ? paper_curriculum()
@@ -136,9 +141,9 @@ void add_train_command(CLI::App& app) {
       }
       for (std::size_t i = 0; i < run.phases.size(); ++i) run.phases[i].steps = o->phase_steps[i];
     }
-    if (run.algo == "sac") refuse_ppo_only_flags(*train);
+    if (run.algo == TrainAlgo::kSac) refuse_ppo_only_flags(*train);
     if (!o->demos.empty()) {
-      if (run.algo != "ppo-demo") throw InputError("train: --demos needs --algo ppo-demo");
+      if (run.algo != TrainAlgo::kPpoDemo) throw InputError("train: --demos needs --algo ppo-demo");
       if (o->demos.size() != run.phases.size()) {
         throw InputError("train: --demos: " + std::to_string(o->demos.size()) + " files for " +
                          std::to_string(run.phases.size()) + " phases");
@@ -146,7 +151,7 @@ void add_train_command(CLI::App& app) {
       for (std::size_t i = 0; i < o->demos.size(); ++i) run.phases[i].demo_file = o->demos[i];
     }
     rl::TrainSpec& spec = run.spec;
-    if (run.algo != "sac") {
+    if (run.algo != TrainAlgo::kSac) {
       const rl::LearnerProfile profile =
           rl::load_profile_file(rl::resolve_profile_path(o->profile));
       spec.ppo = profile.ppo;
@@ -157,13 +162,13 @@ void add_train_command(CLI::App& app) {
     spec.rollout_steps = std::max(1, 3000 / o->worlds);
     spec.seed = o->seed;
     spec.threads = o->threads;
-    if (run.algo == "ppo-demo") {
+    if (run.algo == TrainAlgo::kPpoDemo) {
       spec.demo_fraction = o->demo_fraction;
       spec.demo_mode = o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper;
       spec.bc_weight = o->bc_weight;
       spec.bc_decay = o->bc_decay;
     }
-    if (run.algo == "sac") {
+    if (run.algo == TrainAlgo::kSac) {
       const std::string name = train->count("--profile") > 0 ? o->profile : "default";
       run.sac_spec.sac = rl::load_sac_profile_file(rl::resolve_sac_profile_path(name));
     }

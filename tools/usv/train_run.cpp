@@ -37,9 +37,9 @@ namespace {
 // budget is left out, so a finished run can be extended.
 std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>& scenarios) {
   std::ostringstream c;
-  c << "algo=" << o.algo << ";profile=" << o.profile << ";seed=" << o.spec.seed
+  c << "algo=" << to_string(o.algo) << ";profile=" << o.profile << ";seed=" << o.spec.seed
     << ";worlds=" << o.spec.worlds << ";rollout=" << o.spec.rollout_steps;
-  if (o.algo == "ppo-demo") {
+  if (o.algo == TrainAlgo::kPpoDemo) {
     c << ";demo_mode=" << (o.spec.demo_mode == rl::DemoMode::kBc ? "bc" : "paper")
       << ";rho=" << o.spec.demo_fraction << ";bc_weight=" << o.spec.bc_weight
       << ";bc_decay=" << o.spec.bc_decay;
@@ -57,7 +57,7 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
 std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
                                                       const std::vector<ScenarioSpec>& scenarios) {
   std::vector<std::unique_ptr<rl::DemoSet>> sets(scenarios.size());
-  if (o.algo != "ppo-demo") return sets;
+  if (o.algo != TrainAlgo::kPpoDemo) return sets;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const BatchEnv probe(scenarios[i], EnvConfig{});
     std::string file = o.phases[i].demo_file;
@@ -101,12 +101,25 @@ void truncate_metrics(const std::string& path, long long steps) {
 
 }  // namespace
 
+const std::map<std::string, TrainAlgo>& train_algo_names() {
+  static const std::map<std::string, TrainAlgo> names{
+      {"ppo", TrainAlgo::kPpo}, {"ppo-demo", TrainAlgo::kPpoDemo}, {"sac", TrainAlgo::kSac}};
+  return names;
+}
+
+std::string to_string(TrainAlgo algo) {
+  for (const auto& [name, value] : train_algo_names()) {
+    if (value == algo) return name;
+  }
+  return "unknown";
+}
+
 std::vector<TrainPhase> paper_curriculum() {
   return {TrainPhase{"phase1", 100000, ""}, TrainPhase{"phase2", 200000, ""}};
 }
 
 void run_training(const TrainRunOptions& o) {
-  if (o.algo == "sac") return run_sac_training(o);
+  if (o.algo == TrainAlgo::kSac) return run_sac_training(o);
   const std::vector<ScenarioSpec> scenarios = load_phases(o);
   std::error_code error;
   fs::create_directories(o.out, error);

@@ -9,10 +9,18 @@
 
 #include "usv/scenario.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace usv::cli {
+
+/// `usv train --algo`: what learns (docs/learner.md).
+enum class TrainAlgo { kPpo, kPpoDemo, kSac };
+
+/// The command-line names of TrainAlgo ("ppo", "ppo-demo", "sac"), as checkpoints record them.
+const std::map<std::string, TrainAlgo>& train_algo_names();
+std::string to_string(TrainAlgo algo);
 
 struct TrainPhase {
   std::string scenario;   // name or file
@@ -25,7 +33,7 @@ struct TrainRunOptions {
   std::vector<std::string> scenario_overrides;  // --set: TOML lines merged over every phase's file
   rl::TrainSpec spec;                           // spec.demos is set per phase (ppo, ppo-demo)
   rl::SacTrainSpec sac_spec;                    // algo sac: its seed, worlds and threads are spec's
-  std::string algo;                             // ppo | ppo-demo | sac
+  TrainAlgo algo = TrainAlgo::kPpo;
   std::string profile;
   std::string out;
   int demo_episodes = 200;  // expert episodes generated per phase when no file is given
