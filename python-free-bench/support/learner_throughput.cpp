@@ -4,6 +4,7 @@
 #include "usvrl/ppo/ppo.hpp"
 
 #include "usv/env.hpp"
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
 
@@ -44,25 +45,24 @@ rl::Rollout phase2_rollout(rl::ActorCritic& model, int samples) {
   r.obs_dim = env.obs_dim();
   const int n = r.steps * r.worlds;
   r.observations.resize(r.obs_dim, n);
-  r.actions.resize(2, n);
+  r.actions.resize(kActionDim, n);
   r.rewards.resize(n);
   r.terminated.resize(n);
   r.truncated.resize(n);
   r.truncation_values = rl::RowVector::Zero(n);
   r.last_values = rl::RowVector::Zero(r.worlds);
   Rng rng(2025, 0, 0, 0, RngStream::kPolicy);
-  std::vector<float> actions(2 * r.worlds);
+  std::vector<float> actions(static_cast<std::size_t>(kActionDim) * r.worlds);
   for (int t = 0; t < r.steps; ++t) {
     const rl::Matrix obs = Eigen::Map<const rl::Matrix>(env.observations(), r.obs_dim, r.worlds);
     r.observations.middleCols(t * r.worlds, r.worlds) = obs;
     const rl::Matrix mean = model.actor.forward(obs);
     for (int w = 0; w < r.worlds; ++w) {
-      for (int k = 0; k < 2; ++k) {
+      for (int k = 0; k < kActionDim; ++k) {
         const float a = mean(k, w) + std::exp(model.log_std[k]) * static_cast<float>(rng.normal());
         r.actions(k, t * r.worlds + w) = a;
       }
-      actions[2 * w] = 0.5f * (r.actions(0, t * r.worlds + w) + 1.0f);
-      actions[2 * w + 1] = r.actions(1, t * r.worlds + w);
+      policy_to_env_action(&r.actions(0, t * r.worlds + w), &actions[kActionDim * w]);
     }
     env.step(actions.data());
     for (int w = 0; w < r.worlds; ++w) {
@@ -84,7 +84,8 @@ LearnerThroughput measure_learner(const std::string& profile, int threads, int s
   }
   Eigen::setNbThreads(threads);
   const rl::PpoSpec spec = profile == "paper" ? rl::paper_profile() : rl::modern_profile();
-  rl::ActorCritic model(94, 2, spec, 0.1, 1);
+  const EnvSpec env = describe(load_scenario_file(resolve_scenario_path("phase2")));
+  rl::ActorCritic model(env.obs_dim, kActionDim, spec, 0.1, 1);
   const rl::Rollout rollout = phase2_rollout(model, samples);
   rl::RowVector returns, advantages;
   rl::compute_returns(spec, rollout, returns, advantages);

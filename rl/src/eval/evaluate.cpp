@@ -2,6 +2,7 @@
 #include "usvrl/eval/evaluate.hpp"
 
 #include "usv/env.hpp"
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 
 #include <algorithm>
@@ -71,7 +72,8 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
   env.reset();
   for (int w = 0; w < n; ++w) controller.begin_episode(env, w);
   for (int w = 0; w < traced; ++w) start_trace(env, w, first + w, traces[w]);
-  std::vector<float> actions(static_cast<std::size_t>(n) * 2, 0.0f), active_actions(2 * n);
+  std::vector<float> actions(static_cast<std::size_t>(n) * kActionDim, 0.0f),
+      active_actions(static_cast<std::size_t>(n) * kActionDim);
   std::vector<int> active(n);
   std::vector<std::uint8_t> done(n, 0);
   int remaining = n;
@@ -85,8 +87,9 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
     }
     controller.act(env, active.data(), k, active_actions.data());
     for (int i = 0; i < k; ++i) {
-      actions[2 * active[i]] = active_actions[2 * i];
-      actions[2 * active[i] + 1] = active_actions[2 * i + 1];
+      for (int a = 0; a < kActionDim; ++a) {
+        actions[kActionDim * active[i] + a] = active_actions[kActionDim * i + a];
+      }
     }
     for (int w = 0; w < traced; ++w) {
       if (done[w]) continue;
@@ -98,7 +101,7 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
       if (done[w] || !(env.terminated()[w] || env.truncated()[w])) continue;
       const EpisodeRecord& e = env.episode_records()[w];
       done[w] = 1;
-      actions[2 * w] = actions[2 * w + 1] = 0.0f;
+      std::fill_n(&actions[kActionDim * w], kActionDim, 0.0f);
       --remaining;
       outcomes[w] = WorldOutcome{e.outcome, e.episode_return, static_cast<double>(e.length),
                                  e.path_length, -1};

@@ -3,6 +3,7 @@
 #include "usvrl/planners/dwa.hpp"
 
 #include "usv/dynamics.hpp"
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/trials.hpp"
 
@@ -176,7 +177,7 @@ void DwaPlanner::ensure_capacity(int worlds) {
   capacity_ = worlds;
   const std::size_t lanes = static_cast<std::size_t>(worlds) * candidate_count();
   rollout_ = make_state(static_cast<int>(lanes), 0);
-  actions_.assign(2 * lanes, 0);
+  actions_.assign(kActionDim * lanes, 0);
   path_.assign(static_cast<std::size_t>(horizon_steps_) * lanes * kPathValues, 0);
   results_.resize(lanes);
   rows_.resize(worlds);
@@ -199,8 +200,8 @@ void DwaPlanner::plan_group(const float* const* observations, const ActuatorStat
     const Real r0 = static_cast<Real>(observations[i][3] / scale_rate_);
     for (int c = 0; c < candidates; ++c) {
       const int l = i * candidates + c;
-      actions_[2 * l] = push[c / settings_.turn_samples];
-      actions_[2 * l + 1] = turn[c % settings_.turn_samples];
+      actions_[kActionDim * l] = push[c / settings_.turn_samples];
+      actions_[kActionDim * l + 1] = turn[c % settings_.turn_samples];
       rollout_.hull_x[l] = rollout_.hull_y[l] = rollout_.hull_psi[l] = rollout_.hull_v[l] = 0;
       rollout_.hull_u[l] = u0;
       rollout_.hull_r[l] = r0;
@@ -251,8 +252,8 @@ void DwaPlanner::score_world(int i, const float* observation, const ActuatorStat
     const int l = i * candidates + c;
     DwaCandidate& k = results_[l];
     k = DwaCandidate{};
-    k.push = actions_[2 * l];
-    k.turn = actions_[2 * l + 1];
+    k.push = actions_[kActionDim * l];
+    k.turn = actions_[kActionDim * l + 1];
     k.feasible = true;
     k.min_gap = kOpenWater;
     // walk the roll-out until it collides, arrives or ends
@@ -323,8 +324,8 @@ void DwaPlanner::act(const BatchEnv& env, const int* worlds, int count, float* a
     }
     plan_group(rows_.data(), now_.data(), n, chosen_.data());
     for (int i = 0; i < n; ++i) {
-      actions[2 * (first + i)] = chosen_[i].push;
-      actions[2 * (first + i) + 1] = chosen_[i].turn;
+      actions[kActionDim * (first + i)] = chosen_[i].push;
+      actions[kActionDim * (first + i) + 1] = chosen_[i].turn;
     }
   }
 }
