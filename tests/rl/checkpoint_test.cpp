@@ -1,4 +1,4 @@
-// Tests rl/src/checkpoint.cpp and the trainer's phases: a checkpoint holds the whole learner
+// Tests rl/src/ppo/checkpoint.cpp and the trainer's phases: a checkpoint holds the whole learner
 // state bitwise, a resumed run is reproducible from it, bad checkpoints change nothing, and the
 // curriculum carries the networks from phase to phase.
 #include "support/scratch_dir.hpp"

@@ -1,6 +1,6 @@
-// Tests rl/src/demos.cpp and rl/src/expert.cpp: both file forms round-trip, every kind of bad file
-// is refused with its file and field, writes are atomic, and the expert stores complete
-// successful episodes only and reaches the goal in nearly every episode.
+// Tests rl/src/demos/demos.cpp and rl/src/planners/expert.cpp: both file forms round-trip, every
+// kind of bad file is refused with its file and field, writes are atomic, and the expert stores
+// complete successful episodes only and reaches the goal in nearly every episode.
 #include "usvrl/demos/demos.hpp"
 
 #include "support/scratch_dir.hpp"

@@ -1,5 +1,6 @@
-// Tests that rl/src/dwa.cpp allocates nothing per act once its scratch has grown to the batch
-// (style.md 8.2 item 9): every global operator new is replaced by a counting one.
+// Tests that rl/src/planners/dwa.cpp allocates nothing per act once its scratch has grown to the
+// batch (../shared/reference/style.md §8.2 item 9): every global operator new is replaced by a
+// counting one.
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"
 #include "usvrl/planners/dwa.hpp"

@@ -1,5 +1,5 @@
-// Tests rl/src/dwa_file.cpp: the shipped settings file is exactly the defaults in code, and a bad
-// file is refused naming its line and key.
+// Tests rl/src/planners/dwa_file.cpp: the shipped settings file is exactly the defaults in code,
+// and a bad file is refused naming its line and key.
 #include "support/scratch_dir.hpp"
 #include "usvrl/planners/dwa.hpp"
 

@@ -1,4 +1,4 @@
-// Tests rl/src/dwa.cpp: the lidar features as points, the window, the choice in hand-built
+// Tests rl/src/planners/dwa.cpp: the lidar features as points, the window, the choice in hand-built
 // scenes, that no colliding roll-out is chosen, determinism, and a small phase 2 evaluation.
 #include "usvrl/planners/dwa.hpp"
 

@@ -1,4 +1,4 @@
-// Tests rl/src/evaluate.cpp: outcome counts of a policy, their independence of threads and
+// Tests rl/src/eval/evaluate.cpp: outcome counts of a policy, their independence of threads and
 // chunking, trivially bad policies, and the obs_dim check.
 #include "usvrl/eval/evaluate.hpp"
 

@@ -1,4 +1,4 @@
-// Tests rl/include/usvrl/mlp.hpp, adam.hpp and gaussian.hpp: the paper's parameter count,
+// Tests rl/include/usvrl/nn/mlp.hpp, adam.hpp and gaussian.hpp: the paper's parameter count,
 // gradients against finite differences, Adam against its closed form, and the Gaussian head
 // against closed forms.
 #include "usvrl/nn/mlp.hpp"

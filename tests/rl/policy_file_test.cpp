@@ -1,4 +1,5 @@
-// Tests rl/src/policy_file.cpp and policy_act.cpp: the deployable actor, its file, its errors.
+// Tests rl/src/policy/policy_file.cpp and policy_act.cpp: the deployable actor, its file, its
+// errors.
 #include "usvrl/policy/policy_file.hpp"
 
 #include "usvrl/ppo/trainer.hpp"

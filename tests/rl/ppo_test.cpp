@@ -1,6 +1,6 @@
-// Tests rl/src/returns.cpp and rl/src/ppo_update.cpp: returns and advantages with termination,
-// truncation and buffer cuts; ratio exactly 1 on the first epoch; the update improving the
-// surrogate and the value fit; bitwise determinism.
+// Tests rl/src/ppo/returns.cpp and rl/src/ppo/ppo_update.cpp: returns and advantages with
+// termination, truncation and buffer cuts; ratio exactly 1 on the first epoch; the update improving
+// the surrogate and the value fit; bitwise determinism.
 #include "usvrl/ppo/ppo.hpp"
 
 #include "usvrl/nn/gaussian.hpp"

@@ -1,5 +1,5 @@
-// Tests rl/src/profile_file.cpp: the shipped profile files are exactly the profiles in code, and
-// a bad file is refused with its line and key.
+// Tests rl/src/ppo/profile_file.cpp: the shipped profile files are exactly the profiles in code,
+// and a bad file is refused with its line and key.
 #include "usvrl/ppo/profile_file.hpp"
 
 #include "usv/error.hpp"

@@ -1,5 +1,5 @@
-// Tests rl/src/sac_policy.cpp: the exported USVPOL1 actor's deterministic action is the squashed
-// mean of the SAC actor, mapped to (push, turn), and the file loads back.
+// Tests rl/src/sac/sac_policy.cpp: the exported USVPOL1 actor's deterministic action is the
+// squashed mean of the SAC actor, mapped to (push, turn), and the file loads back.
 #include "support/scratch_dir.hpp"
 #include "usvrl/policy/policy_file.hpp"
 #include "usvrl/sac/sac_trainer.hpp"

@@ -1,4 +1,4 @@
-// Tests rl/src/sac_profile.cpp: scenarios/sac/default.toml is exactly the defaults in code, and
+// Tests rl/src/sac/sac_profile.cpp: scenarios/sac/default.toml is exactly the defaults in code, and
 // a bad file is refused with its line and key.
 #include "support/scratch_dir.hpp"
 #include "usvrl/sac/sac.hpp"

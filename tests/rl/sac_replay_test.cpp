@@ -1,4 +1,4 @@
-// Tests rl/src/sac_replay.cpp: the ring overwrites its oldest transitions, and minibatches are
+// Tests rl/src/sac/sac_replay.cpp: the ring overwrites its oldest transitions, and minibatches are
 // uniform draws of stored columns, the same for the same key.
 #include "usvrl/sac/sac.hpp"
 

@@ -1,4 +1,4 @@
-// Tests rl/src/sac_squash.cpp: the tanh-squashed Gaussian's log-probability is the density of
+// Tests rl/src/sac/sac_squash.cpp: the tanh-squashed Gaussian's log-probability is the density of
 // the env action (change of variables, and it integrates to one), and its gradient matches
 // finite differences.
 #include "usvrl/sac/sac.hpp"

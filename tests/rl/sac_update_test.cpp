@@ -1,4 +1,4 @@
-// Tests rl/src/sac_update.cpp: the soft Bellman target on a hand-computed case, Polyak
+// Tests rl/src/sac/sac_update.cpp: the soft Bellman target on a hand-computed case, Polyak
 // averaging, the direction alpha moves, the critics' input gradient, and that the critics fit a
 // fixed target.
 #include "usvrl/sac/sac.hpp"

@@ -1,4 +1,4 @@
-// Tests rl/src/statistics.cpp against published values.
+// Tests rl/src/eval/statistics.cpp against published values.
 #include "usvrl/eval/statistics.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Tests rl/src/trainer.cpp: a short seeded PPO run learns phase 1 (a reward-curve regression test
-// with margins), and training is bitwise reproducible for a seed.
+// Tests rl/src/ppo/trainer.cpp: a short seeded PPO run learns phase 1 (a reward-curve regression
+// test with margins), and training is bitwise reproducible for a seed.
 #include "usvrl/ppo/trainer.hpp"
 
 #include <gtest/gtest.h>

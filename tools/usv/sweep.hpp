@@ -29,7 +29,7 @@ std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid);
 std::vector<rl::EvalResult> run_sweep(const ScenarioSpec& scenario, rl::Controller& controller,
                                       const SweepGrid& grid, const rl::EvalSpec& spec);
 
-/// The results as CSV text, one row per cell (docs/cli.md#usv-sweep).
+/// The results as CSV text, one row per cell (docs/cli.md#policies-and-evaluation).
 std::string sweep_csv(const std::vector<rl::EvalResult>& results);
 
 /// DIR/sweep.csv, DIR/outcomes_by_noise.svg (one panel of success, collision and lost bars with

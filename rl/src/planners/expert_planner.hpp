@@ -1,8 +1,8 @@
 #pragma once
-// The scripted expert's pilot (rl/src/expert.cpp): a cost-to-go field to the goal on a grid of
-// the map, and a short-horizon predictive choice of the turn command over a fitted model of the
-// boat. The boat turns no tighter than about 1.8 m at any push, so a purely geometric path is not
-// enough: the rollouts decide which way round to turn and how early.
+// The scripted expert's pilot (rl/src/planners/expert.cpp): a cost-to-go field to the goal on a
+// grid of the map, and a short-horizon predictive choice of the turn command over a fitted model of
+// the boat. The boat turns no tighter than about 1.8 m at any push, so a purely geometric path is
+// not enough: the rollouts decide which way round to turn and how early.
 
 #include "usv/scenario.hpp"
 

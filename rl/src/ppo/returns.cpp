@@ -1,4 +1,4 @@
-// Returns and advantages (learner.md 1.4 items 5-6; Eq. 9).
+// Returns and advantages (../shared/reference/learner.md §1.4 items 5-6; Eq. 9).
 #include "usvrl/ppo/ppo.hpp"
 
 namespace usv::rl {

@@ -1,6 +1,6 @@
-// SAC's deployable actor (rl/include/usvrl/sac_trainer.hpp, docs/policy-format.md#sac): the
-// mean rows of the actor's head with a tanh output, so the USVPOL1 file's deterministic action
-// is the squashed mean.
+// SAC's deployable actor (rl/include/usvrl/sac/sac_trainer.hpp,
+// docs/policy-format.md#what-the-policy-computes): the mean rows of the actor's head with a tanh
+// output, so the USVPOL1 file's deterministic action is the squashed mean.
 #include "usvrl/sac/sac_trainer.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The SAC replay buffer (rl/include/usvrl/sac.hpp): a preallocated ring of transitions in
+// The SAC replay buffer (rl/include/usvrl/sac/sac.hpp): a preallocated ring of transitions in
 // columns, and uniform minibatches drawn by the counter-based Rng.
 #include "usvrl/sac/sac.hpp"
 

@@ -1,4 +1,4 @@
-// One SAC gradient step (rl/include/usvrl/sac.hpp): the soft Bellman target, twin critics, the
+// One SAC gradient step (rl/include/usvrl/sac/sac.hpp): the soft Bellman target, twin critics, the
 // reparameterised actor loss, the temperature and the Polyak-averaged targets.
 #include "usvrl/sac/sac.hpp"
 

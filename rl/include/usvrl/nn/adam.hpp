@@ -1,7 +1,7 @@
 #pragma once
 /// @file adam.hpp
 /// Adam (Kingma & Ba 2015) over a flat parameter vector, with optional global gradient-norm
-/// clipping (the modern PPO profile, learner.md 1.4).
+/// clipping (the modern PPO profile, ../shared/reference/learner.md §1.4).
 
 #include <Eigen/Dense>
 

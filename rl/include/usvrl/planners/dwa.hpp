@@ -28,7 +28,7 @@
 namespace usv::rl {
 
 /// Weights of the objective G = heading + clearance + speed + progress - smoothness, each term
-/// normalised to about [0, 1] (docs/dwa.md#weights).
+/// normalised to about [0, 1] (docs/dwa.md#settings).
 struct DwaWeights {
   double heading = 1.0;     // [-] 1 - |goal bearing at the roll-out's end| / pi
   double clearance = 0.5;   // [-] min(nearest gap along the roll-out, clearance_cap) / cap
@@ -41,7 +41,7 @@ struct DwaWeights {
 /// keeps the two equal).
 struct DwaSettings {
   DwaWeights weights;
-  // the window (docs/dwa.md#window)
+  // the window (docs/dwa.md#design)
   int push_samples = 4;    // [-] grid points in push
   int turn_samples = 11;   // [-] grid points in turn
   double push_step = 1.0;  // [-] largest change of push in one action period
@@ -145,7 +145,7 @@ class DwaPlanner final : public Controller {
   double goal_radius_ = 1;                        // [m]
   double collision_range_ = 0.5;                  // [m] Eq. 14's lidar range
   double half_length_ = 0.5, half_beam_ = 0.225;  // [m] the hull box
-  // observation layout and scaling (docs/environment.md#observation)
+  // observation layout and scaling (docs/environment.md#observation-sec-34)
   int obs_dim_ = 0, rings_ = 0, sectors_ = 0;
   double fan_ = kPi, max_range_ = 10;
   double scale_distance_ = 1, scale_angle_ = 1, scale_speed_ = 1, scale_rate_ = 1, scale_range_ = 1;

@@ -20,7 +20,8 @@ using Vector = Eigen::VectorXf;
 using RowVector = Eigen::RowVectorXf;
 
 /// Hyperparameters. `paper` follows Table 3 and the PPO-PyTorch code it comes from
-/// (learner.md 1.1); `modern` follows CleanRL / the 37 details (learner.md 1.2, 1.4).
+/// (../shared/reference/learner.md §1.1); `modern` follows CleanRL / the 37 details
+/// (../shared/reference/learner.md §1.2, §1.4).
 struct PpoSpec {
   std::string profile = "paper";
   int epochs = 80;      // K_epochs
@@ -88,11 +89,11 @@ struct ActorCritic {
               std::uint64_t seed);
 };
 
-/// Demonstrations as a separate behaviour-cloning term (learner.md 2.8, DAPG; Rajeswaran et al.
-/// 2018): every minibatch adds `per_minibatch` demo samples, drawn without replacement within an
-/// epoch, whose loss is -weight * mean(max(log pi(a | s), -max_nlogp)) (the clamp is SIL's
-/// max_nlogp). The surrogate, advantage normalisation, KL and the critic see on-policy samples
-/// only.
+/// Demonstrations as a separate behaviour-cloning term (../shared/reference/learner.md §2.8, DAPG;
+/// Rajeswaran et al. 2018): every minibatch adds `per_minibatch` demo samples, drawn without
+/// replacement within an epoch, whose loss is -weight * mean(max(log pi(a | s), -max_nlogp)) (the
+/// clamp is SIL's max_nlogp). The surrogate, advantage normalisation, KL and the critic see
+/// on-policy samples only.
 struct DemoTerm {
   const Matrix* observations = nullptr;  // (obs_dim x N) normalised like the rollout
   const Matrix* actions = nullptr;       // (action_dim x N) policy space
