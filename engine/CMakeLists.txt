@@ -1,3 +1,6 @@
+# Reading user files and writing results (usv::io) sit below the engine.
+add_subdirectory(io)
+
 add_library(usv_engine
   src/model/compile_model.cpp
   src/model/vessel_file.cpp
@@ -9,7 +12,6 @@ add_library(usv_engine
   src/trials/turning.cpp
   src/trials/calibration.cpp
   src/trials/trial_data.cpp
-  src/util/toml_fields.cpp
   src/scenario/scenario_file.cpp
   src/collision/shapes.cpp
   src/sensors/lidar.cpp
@@ -24,11 +26,11 @@ target_include_directories(usv_engine
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE usv::build_flags tomlplusplus::tomlplusplus fcl box2d::box2d)
+  PRIVATE usv::build_flags usv::io fcl box2d::box2d)
 # Tests reach the private headers, as Box2D's do (style.md 8.1).
 add_library(usv_engine_private INTERFACE)
 target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(usv_engine_private INTERFACE usv::engine tomlplusplus::tomlplusplus)
+target_link_libraries(usv_engine_private INTERFACE usv::engine usv::io)
 # The wave kernel is ~80 % of a Level II step. Fused multiply-adds there are still bitwise
 # reproducible for any thread count or batch size (every world runs the same lane code of the
 # same binary); they only make results depend on the ISA, which -march=native does anyway.

@@ -22,7 +22,7 @@ add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
-                                    nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+                                    nlohmann_json::nlohmann_json usv::io)
 target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp
                               src/policy/policy_binary.cpp src/policy/policy_json.cpp src/policy/policy_controller.cpp
                               src/eval/evaluate.cpp)

@@ -16,7 +16,7 @@ add_executable(usv
   usv/cmd_demos.cpp
   usv/cmd_plot.cpp
 )
-target_link_libraries(usv PRIVATE usv::engine usv::rl usv::plot usv_bench_support usv::build_flags
+target_link_libraries(usv PRIVATE usv::engine usv::io usv::rl usv::plot usv_bench_support usv::build_flags
                                   CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_sources(usv PRIVATE usv/cmd_eval.cpp usv/eval_picture.cpp usv/cmd_policy.cpp)

@@ -18,4 +18,4 @@ add_library(usv::plot ALIAS usv_plot)
 target_include_directories(usv_plot PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The engine for usv::InputError and usv::write_file_atomic only; cairo stays private.
-target_link_libraries(usv_plot PUBLIC usv::engine PRIVATE PkgConfig::CAIRO usv::build_flags)
+target_link_libraries(usv_plot PUBLIC usv::engine PRIVATE usv::io PkgConfig::CAIRO usv::build_flags)

@@ -21,4 +21,4 @@ add_library(usv_viewer STATIC
 add_library(usv::viewer ALIAS usv_viewer)
 target_include_directories(usv_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(usv_viewer PUBLIC usv::engine usv::rl
-                                 PRIVATE usv::plot PkgConfig::CAIRO PkgConfig::SDL2 usv::build_flags)
+                                 PRIVATE usv::io usv::plot PkgConfig::CAIRO PkgConfig::SDL2 usv::build_flags)

@@ -6,7 +6,6 @@
 #include "usv/env.hpp"
 #include "usv/env_spec.hpp"
 #include "usv/error.hpp"
-#include "usv/files.hpp"
 #include "usv/model.hpp"
 #include "usv/real.hpp"
 #include "usv/rng.hpp"

@@ -4,10 +4,8 @@
 #include "usv/files.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace usv {
 
@@ -157,29 +155,6 @@ std::string read_text_file(const std::string& path) {
 
 void write_text_file_atomic(const std::string& path, const std::string& text) {
   write_file_atomic(path, text);
-}
-
-}  // namespace usv
-
-namespace usv {
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (file == nullptr) throw InputError(path + ": cannot open for writing");
-    const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-    const bool flushed = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-    const bool closed = std::fclose(file) == 0;
-    if (!written || !flushed || !closed) {
-      std::remove(temporary.c_str());
-      throw InputError(path + ": write failed");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": cannot rename temporary file into place");
-  }
 }
 
 }  // namespace usv
