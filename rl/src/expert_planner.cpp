@@ -1,12 +1,11 @@
 // The expert's pilot: a Dijkstra cost-to-go field and predictive rollouts (expert_planner.hpp).
 #include "expert_planner.hpp"
 
+#include "usv/geometry.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
-#include <utility>
 
 namespace usv::rl::expert {
 namespace {
@@ -51,14 +50,8 @@ constexpr double kGoalMargin = 0.25;  // [m] inside the success radius, for the 
 }  // namespace
 
 double footprint_gap(const Footprint& f, double x, double y, double px, double py) {
-  const double dx = px - x, dy = py - y;
-  if (f.kind != ObstacleKind::kReef) return std::sqrt(dx * dx + dy * dy) - f.radius;
-  const double c = f.cos_yaw, s = f.sin_yaw;
-  const double lx = std::fabs(c * dx + s * dy) - f.half_length;
-  const double ly = std::fabs(-s * dx + c * dy) - f.half_width;
-  const double ox = std::max(lx, 0.0), oy = std::max(ly, 0.0);
-  const double outside = std::sqrt(ox * ox + oy * oy);
-  return outside > 0 ? outside : std::max(lx, ly);
+  return geometry::footprint_gap<double>(f.kind, f.radius, f.half_length, f.half_width, f.cos_yaw,
+                                         f.sin_yaw, px - x, py - y);
 }
 
 void GoalField::build(const ScenarioSpec& scenario, const std::vector<Footprint>& obstacles,
@@ -103,42 +96,7 @@ void GoalField::build(const ScenarioSpec& scenario, const std::vector<Footprint>
 
   // Dijkstra over 16 neighbours (the knight moves cut the 8-neighbour metric's 8 % anisotropy
   // to 3 %, so the field's descent points nearly straight at what it can see)
-  static constexpr int kMoves[16][2] = {{1, 0},  {-1, 0},  {0, 1},  {0, -1}, {1, 1},  {1, -1},
-                                        {-1, 1}, {-1, -1}, {2, 1},  {2, -1}, {-2, 1}, {-2, -1},
-                                        {1, 2},  {1, -2},  {-1, 2}, {-1, -2}};
-  float length[16];
-  for (int k = 0; k < 16; ++k) {
-    length[k] = static_cast<float>(
-        kCell * std::sqrt(kMoves[k][0] * kMoves[k][0] + kMoves[k][1] * kMoves[k][1]));
-  }
-  cost_.assign(cells, kInfinity);
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  cost_[goal] = 0;
-  open.push({0.0f, goal});
-  while (!open.empty()) {
-    const auto [d, index] = open.top();
-    open.pop();
-    if (d > cost_[index]) continue;
-    const int ci = index % nx_, cj = index / nx_;
-    for (const auto& m : kMoves) {
-      const int i = ci + m[0], j = cj + m[1];
-      if (i < 0 || j < 0 || i >= nx_ || j >= ny_) continue;
-      const int next = j * nx_ + i;
-      if (scale_[next] == 0) continue;
-      if (std::abs(m[0]) + std::abs(m[1]) == 3) {
-        // a knight move crosses the two cells beside its midpoint: both must be free
-        const int ai = ci + m[0] / 2, aj = cj + m[1] / 2;
-        const int bi = ci + (m[0] - m[0] / 2), bj = cj + (m[1] - m[1] / 2);
-        if (scale_[aj * nx_ + ai] == 0 || scale_[bj * nx_ + bi] == 0) continue;
-      }
-      const float step = length[&m - kMoves] * 0.5f * (scale_[index] + scale_[next]);
-      if (d + step < cost_[next]) {
-        cost_[next] = d + step;
-        open.push({d + step, next});
-      }
-    }
-  }
+  geometry::grid_search<float>(scale_, nx_, ny_, kCell, 16, goal, -1, cost_);
 }
 
 double GoalField::at(double x, double y) const {

@@ -3,7 +3,7 @@
 // and drums, boxes for reefs. The lidar's cross-sections and the Box2D oracle are derived from
 // them; hull contact is decided by FCL with libccd as narrowphase.
 
-#include "sensors/lidar.hpp"
+#include "geometry/shapes.hpp"
 
 #include "usv/scenario.hpp"
 

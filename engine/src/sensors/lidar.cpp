@@ -34,41 +34,6 @@ LidarModel compile_lidar(const LidarSpec& spec) {
   return l;
 }
 
-bool ray_footprint(const ObstacleShape& shape, Real ox, Real oy, Real cos_yaw, Real sin_yaw, Real c,
-                   Real s, Real& enter, Real& exit) {
-  if (shape.kind != ObstacleKind::kReef) {
-    const Real along = ox * c + oy * s;
-    const Real across = ox * s - oy * c;
-    const Real disc = shape.radius * shape.radius - across * across;
-    if (disc < 0) return false;
-    const Real half_chord = std::sqrt(disc);
-    exit = along + half_chord;
-    enter = std::max(Real(0), along - half_chord);
-    return exit >= 0;
-  }
-  // slab test in the box frame: origin at -o, direction (c, s), both rotated by -yaw
-  const Real px = -(ox * cos_yaw + oy * sin_yaw), py = -(-ox * sin_yaw + oy * cos_yaw);
-  const Real dx = c * cos_yaw + s * sin_yaw, dy = -c * sin_yaw + s * cos_yaw;
-  Real t_min = 0, t_max = Real(1e30);
-  const Real half[2] = {shape.half_length, shape.half_width};
-  const Real p[2] = {px, py}, d[2] = {dx, dy};
-  for (int axis = 0; axis < 2; ++axis) {
-    if (std::fabs(d[axis]) < Real(1e-12)) {
-      if (std::fabs(p[axis]) > half[axis]) return false;
-      continue;
-    }
-    const Real inverse = Real(1) / d[axis];
-    Real t1 = (-half[axis] - p[axis]) * inverse, t2 = (half[axis] - p[axis]) * inverse;
-    if (t1 > t2) std::swap(t1, t2);
-    t_min = std::max(t_min, t1);
-    t_max = std::min(t_max, t2);
-    if (t_min > t_max) return false;
-  }
-  enter = t_min;
-  exit = t_max;
-  return true;
-}
-
 LidarScan make_scan(const LidarModel& lidar) {
   LidarScan scan;
   scan.ranges.assign(static_cast<std::size_t>(lidar.num_rings) * lidar.beams, lidar.max_range);
@@ -157,14 +122,11 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
       const Real radius_sq = shape.radius * shape.radius;
 #pragma omp simd
       for (int j = 0; j < count; ++j) {
-        const Real c = lidar.beam_cos[first + j], s = lidar.beam_sin[first + j];
-        const Real along = ox * c + oy * s, across = ox * s - oy * c;
-        const Real disc = radius_sq - across * across;
-        const Real half_chord = std::sqrt(disc > 0 ? disc : Real(0));
-        const bool crosses = disc >= 0 && along + half_chord >= 0;
-        const Real in = along - half_chord;
-        enter[j] = crosses ? (in > 0 ? in : Real(0)) : lidar.max_range;
-        exit[j] = crosses ? along + half_chord : lidar.max_range;
+        Real in, out;
+        const bool crosses = ray_circle(ox, oy, radius_sq, lidar.beam_cos[first + j],
+                                        lidar.beam_sin[first + j], in, out);
+        enter[j] = crosses ? in : lidar.max_range;
+        exit[j] = crosses ? out : lidar.max_range;
       }
     }
     for (int k = 0; k < lidar.num_rings; ++k) {

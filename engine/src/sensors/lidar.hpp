@@ -2,22 +2,15 @@
 // 2D ray casting of each lidar ring against the obstacles' cross-sections with height gating,
 // and the sector pooling of Sec. 3.4 (docs/scenario-format.md#lidar).
 
+#include "geometry/ray.hpp"
+#include "geometry/shapes.hpp"
+
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"
 
 #include <vector>
 
 namespace usv::detail {
-
-/// An obstacle's geometry as the lidar sees it, derived from its FCL shape (collision/shapes).
-struct ObstacleShape {
-  ObstacleKind kind;
-  Real radius;        // [m] cylinders
-  Real half_length;   // [m] boxes, along their yaw
-  Real half_width;    // [m] boxes
-  Real height;        // [m] top above the water
-  Real bound_radius;  // [m] horizontal bounding circle
-};
 
 /// Compiled lidar: beam directions in the lidar frame (x forward), ring slopes and the range at
 /// which each ring's beams reach the water.
@@ -93,11 +86,6 @@ void add_noise(const LidarModel& lidar, Real sigma, LidarScan& scan, Normal&& no
 
 /// Restores the windows of `scan` to max_range, ready for the next cast.
 void clear_scan(const LidarModel& lidar, LidarScan& scan);
-
-/// Horizontal entry and exit ranges of a ray from the origin along (c, s) through an obstacle
-/// centred at (ox, oy) (lidar frame), with box yaw `yaw` in that frame; false if it misses.
-bool ray_footprint(const ObstacleShape& shape, Real ox, Real oy, Real cos_yaw, Real sin_yaw, Real c,
-                   Real s, Real& enter, Real& exit);
 
 /// The height rule: a ring beam that crosses a footprint over [enter, exit] hits the side at
 /// `enter` if its height there is within [0, height], or the top where its height equals the top;

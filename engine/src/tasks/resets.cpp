@@ -7,19 +7,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <vector>
 
 namespace usv::detail {
 
-Real footprint_gap(const ObstacleShape& shape, Real ox, Real oy, Real yaw, Real x, Real y) {
-  const Real dx = x - ox, dy = y - oy;
-  if (shape.kind != ObstacleKind::kReef) return std::sqrt(dx * dx + dy * dy) - shape.radius;
-  const Real c = std::cos(yaw), s = std::sin(yaw);
-  const Real lx = std::fabs(c * dx + s * dy) - shape.half_length;
-  const Real ly = std::fabs(-s * dx + c * dy) - shape.half_width;
-  const Real outside = std::hypot(std::max(lx, Real(0)), std::max(ly, Real(0)));
-  return outside > 0 ? outside : std::max(lx, ly);
+ResetRules compile_reset_rules(const ScenarioSpec& scenario) {
+  ResetRules r;
+  r.episode = scenario.episode;
+  r.arena_width = scenario.arena_width;
+  r.arena_height = scenario.arena_height;
+  r.half_hull = 0.5 * scenario.vessel.hull.length;
+  r.half_beam = 0.5 * scenario.vessel.hull.beam;
+  r.goal_radius = scenario.reward.goal_radius;
+  r.source = scenario.source;
+  return r;
 }
 
 namespace {
@@ -37,9 +38,9 @@ bool clear_of(const ResetContext& c, const Real* x, const Real* y, const Real* y
 // One draw of start and goal for a given layout; false if none fits within kAttempts.
 bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, const Real* yaw,
                EpisodeStart& out) {
-  const EpisodeSpec& e = c.scenario.episode;
-  const double half_hull = 0.5 * c.scenario.vessel.hull.length;
-  const double w = c.scenario.arena_width, h = c.scenario.arena_height, m = e.margin;
+  const EpisodeSpec& e = c.rules.episode;
+  const double half_hull = c.rules.half_hull;
+  const double w = c.rules.arena_width, h = c.rules.arena_height, m = e.margin;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     if (e.start == StartRule::kFixed) {
       out.start_x = static_cast<Real>(e.start_x);
@@ -68,7 +69,7 @@ bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, co
 
 EpisodeStart sample_episode(const ResetContext& c, std::uint64_t seed, std::uint32_t world,
                             std::uint32_t episode, Real* x, Real* y, Real* yaw) {
-  const double jitter = c.scenario.episode.obstacle_jitter;
+  const double jitter = c.rules.episode.obstacle_jitter;
   Rng layout(seed, world, episode, 0, RngStream::kObstacles);
   for (int i = 0; i < c.num_obstacles; ++i) {
     x[i] = c.base_x[i] + static_cast<Real>(jitter > 0 ? layout.uniform(-jitter, jitter) : 0.0);
@@ -87,71 +88,44 @@ EpisodeStart sample_episode(const ResetContext& c, std::uint64_t seed, std::uint
   return out;
 }
 
-namespace {
-
-// Shortest 8-connected path on a grid of free cells, Dijkstra; -1 if unreachable.
-double grid_path(const std::vector<std::uint8_t>& free, int nx, int ny, double cell, int sx, int sy,
-                 int gx, int gy) {
-  std::vector<double> cost(free.size(), 1e300);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const int start = sy * nx + sx, goal = gy * nx + gx;
-  cost[start] = 0;
-  open.push({0, start});
-  while (!open.empty()) {
-    const auto [d, index] = open.top();
-    open.pop();
-    if (index == goal) return d;
-    if (d > cost[index]) continue;
-    const int cx = index % nx, cy = index / nx;
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int x = cx + dx, y = cy + dy;
-        if ((dx == 0 && dy == 0) || x < 0 || y < 0 || x >= nx || y >= ny) continue;
-        if (!free[y * nx + x]) continue;
-        const double step = cell * ((dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0);
-        if (d + step < cost[y * nx + x]) {
-          cost[y * nx + x] = d + step;
-          open.push({d + step, y * nx + x});
-        }
-      }
-    }
-  }
-  return -1;
-}
-
-}  // namespace
-
 Feasibility reset_feasibility(const ResetContext& c, double speed, double action_period,
                               int samples, std::uint64_t seed) {
   Feasibility f;
   const double cell = 0.1;
-  const int nx = static_cast<int>(std::ceil(c.scenario.arena_width / cell));
-  const int ny = static_cast<int>(std::ceil(c.scenario.arena_height / cell));
+  const int nx = static_cast<int>(std::ceil(c.rules.arena_width / cell));
+  const int ny = static_cast<int>(std::ceil(c.rules.arena_height / cell));
   std::vector<Real> x(c.num_obstacles), y(c.num_obstacles), yaw(c.num_obstacles);
-  const double reach = speed * action_period * c.scenario.episode.max_steps;
+  const double reach = speed * action_period * c.rules.episode.max_steps;
+  std::vector<float> free(static_cast<std::size_t>(nx) * ny);
+  std::vector<double> cost;
   int feasible = 0, fallbacks = 0;
   double detour = 0;
   for (int s = 0; s < samples; ++s) {
     const EpisodeStart e =
         sample_episode(c, seed, static_cast<std::uint32_t>(s), 1, x.data(), y.data(), yaw.data());
     fallbacks += e.fallback;
-    std::vector<std::uint8_t> free(static_cast<std::size_t>(nx) * ny, 1);
+    // 1 where the hull's half beam clears every footprint, 0 where blocked
     for (int j = 0; j < ny; ++j) {
       for (int i = 0; i < nx; ++i) {
         const Real px = static_cast<Real>((i + 0.5) * cell),
                    py = static_cast<Real>((j + 0.5) * cell);
         free[j * nx + i] = clear_of(c, x.data(), y.data(), yaw.data(), px, py,
-                                    static_cast<Real>(0.5 * c.scenario.vessel.hull.beam));
+                                    static_cast<Real>(c.rules.half_beam))
+                               ? 1.0f
+                               : 0.0f;
       }
     }
     const auto index = [&](Real v, int n) {
       return std::clamp(static_cast<int>(v / cell), 0, n - 1);
     };
-    const double path = grid_path(free, nx, ny, cell, index(e.start_x, nx), index(e.start_y, ny),
-                                  index(e.goal_x, nx), index(e.goal_y, ny));
+    // the start's own cell is never tested: only the cells a path enters
+    const int start = index(e.start_y, ny) * nx + index(e.start_x, nx);
+    free[start] = 1.0f;
+    const double reached = geometry::grid_search<double>(
+        free, nx, ny, cell, 8, start, index(e.goal_y, ny) * nx + index(e.goal_x, nx), cost);
+    const double path = std::isfinite(reached) ? reached : -1.0;
     const double straight = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
-    if (path >= 0 && path - c.scenario.reward.goal_radius <= reach) ++feasible;
+    if (path >= 0 && path - c.rules.goal_radius <= reach) ++feasible;
     if (path >= 0) detour += path / std::max(straight, 1e-9);
   }
   f.feasible_fraction = static_cast<double>(feasible) / samples;
@@ -170,7 +144,7 @@ EpisodeStart find_fallback(const ResetContext& c) {
     Rng rng(0x5eed, draw, 0, 0, RngStream::kGoal);
     if (draw_pair(c, rng, c.base_x, c.base_y, c.base_yaw, out)) return out;
   }
-  throw InputError(c.scenario.source +
+  throw InputError(c.rules.source +
                    ": episode: no start and goal satisfy clearance_m, margin_m and the goal "
                    "distance range in this arena (16384 draws)");
 }

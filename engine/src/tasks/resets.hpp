@@ -2,7 +2,7 @@
 // Episode starts: obstacle jitter, start pose and goal, drawn from the counter-based RNG keyed by
 // (seed, world, episode) with bounded rejection sampling (Sec. 4.2).
 
-#include "sensors/lidar.hpp"
+#include "geometry/shapes.hpp"
 
 #include "usv/scenario.hpp"
 
@@ -14,11 +14,19 @@ struct EpisodeStart {
   bool fallback;                         // rejection sampling failed: the scenario's fallback
 };
 
-/// Horizontal gap from (x, y) to an obstacle footprint at (ox, oy, yaw) [m], negative inside.
-Real footprint_gap(const ObstacleShape& shape, Real ox, Real oy, Real yaw, Real x, Real y);
+/// The episode rules and arena that the resets read, compiled from the scenario once.
+struct ResetRules {
+  EpisodeSpec episode;
+  double arena_width = 0, arena_height = 0;  // [m]
+  double half_hull = 0;                      // [m] half the hull length (start clearance)
+  double half_beam = 0;                      // [m] half the hull beam (feasibility grid)
+  double goal_radius = 0;                    // [m] success radius (feasibility)
+  std::string source;                        // scenario file, for messages
+};
+ResetRules compile_reset_rules(const ScenarioSpec& scenario);
 
 struct ResetContext {
-  const ScenarioSpec& scenario;
+  const ResetRules& rules;
   const ObstacleShape* shapes;
   const Real* base_x;  // obstacle positions of the scenario file
   const Real* base_y;
