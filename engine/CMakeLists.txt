@@ -4,6 +4,7 @@ add_library(usv_engine
   src/model/water.cpp
   src/state/state.cpp
   src/dynamics/step.cpp
+  src/dynamics/wave_field.cpp
   src/dynamics/wave_forces.cpp
   src/trials/braking.cpp
   src/trials/turning.cpp
@@ -15,7 +16,12 @@ add_library(usv_engine
   src/sensors/lidar.cpp
   src/sensors/lidar_box2d.cpp
   src/tasks/resets.cpp
+  src/env/analysis.cpp
   src/env/batch_env.cpp
+  src/env/compile_env.cpp
+  src/env/episode.cpp
+  src/env/observe.cpp
+  src/geometry/ray.cpp
   src/env/env_spec.cpp
 )
 add_library(usv::engine ALIAS usv_engine)
@@ -25,7 +31,7 @@ target_include_directories(usv_engine
 target_link_libraries(usv_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE usv::build_flags tomlplusplus::tomlplusplus fcl box2d::box2d)
-# Tests reach the private headers, as Box2D's do (style.md 8.1).
+# Tests reach the private headers, as Box2D's do (../shared/reference/style.md §8.1).
 add_library(usv_engine_private INTERFACE)
 target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_engine_private INTERFACE usv::engine tomlplusplus::tomlplusplus)

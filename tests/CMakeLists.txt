@@ -30,7 +30,9 @@ usv_add_test(trials_test SOURCES
   engine/trials/turning_test.cpp
   engine/trials/trial_data_test.cpp
   engine/trials/calibration_test.cpp)
-usv_add_test(determinism_test SOURCES determinism/step_determinism_test.cpp)
+usv_add_test(determinism_test SOURCES
+  determinism/step_determinism_test.cpp
+  determinism/env_determinism_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(cli_test usv)

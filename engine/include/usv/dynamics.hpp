@@ -16,9 +16,9 @@ namespace usv {
 bool apply_action(State& state, int w, Real push, Real turn);
 
 /// Advances every world by one action period (model.substeps physics steps). `actions` holds
-/// (push, turn) per world, world-major [num_worlds x 2]. Worlds are split into static chunks
-/// over `num_threads` OpenMP threads; results are bitwise identical for any thread count and
-/// any batch size. Allocates nothing.
+/// (push, turn) per world, world-major [num_worlds x 2]. Blocks of kLanes worlds go out in
+/// dynamic chunks over `num_threads` OpenMP threads, by the loop BatchEnv::step runs too; results
+/// are bitwise identical for any thread count and any batch size. Allocates nothing.
 void step_dynamics(const Model& model, State& state, const Real* actions, int num_threads);
 
 /// Calm-water surge resistance [N] at surge speed u (the lumped law alone).

@@ -19,7 +19,7 @@ enum class LidarBackend {
   kBox2D,       // the reference: one b2World::RayCast per beam
 };
 
-/// Run-time settings, separate from the scenario (style.md 8.9).
+/// Run-time settings, separate from the scenario (../shared/reference/style.md §8.9).
 struct EnvConfig {
   int num_worlds = 1;
   int num_threads = 1;
@@ -139,6 +139,13 @@ class BatchEnv {
 
   /// Range [m] at which each lidar ring's beams meet the water (max_range for rising rings).
   std::vector<float> ring_reach() const;
+
+  /// FNV-1a hash of the whole mutable state: the vessel State and every per-world env field
+  /// (observations, rewards, flags, goals, obstacles, episode bookkeeping). Equal for any
+  /// thread count (determinism tests).
+  std::uint64_t state_hash() const;
+  /// The same over world w alone: equal for the same world whatever the batch size.
+  std::uint64_t world_hash(int w) const;
 
  private:
   struct Impl;

@@ -1,5 +1,6 @@
-// One physics step of a block of worlds, and the batched, OpenMP-parallel action step.
+// One physics step of a block of worlds, and the batched action step (dynamics/block_loop.hpp).
 #include "dynamics/actuators.hpp"
+#include "dynamics/block_loop.hpp"
 #include "dynamics/hull_forces.hpp"
 #include "dynamics/lane_block.hpp"
 #include "dynamics/wave_forces.hpp"
@@ -29,7 +30,7 @@ void substep_block(const Model& m, LaneBlock& b) {
   const Lanes current_v = -current_x * sin_psi + current_y * cos_psi;
 
   // The hull damps against the water's velocity, including the waves' orbital velocity at its
-  // centre (a Morison drag term, usv_physics.md 3.4 step 6).
+  // centre (a Morison drag term, ../shared/reference/usv_physics.md §3.4 step 6).
   const WaveLoad waves = wave_load(m, b, cos_psi, sin_psi);
   const Lanes u_rel = b.u - current_u;
   const Lanes v_rel = b.v - current_v;
@@ -88,20 +89,7 @@ bool apply_action(State& s, int w, Real push, Real turn) {
 Real surge_resistance(const Model& m, Real u) { return -surge_damping<Real>(m, u); }
 
 void step_dynamics(const Model& m, State& s, const Real* actions, int num_threads) {
-  const int num_blocks = (s.num_worlds + kLanes - 1) / kLanes;
-  // more threads than blocks would only add fork/join cost
-  const int team = std::max(1, std::min(num_threads, num_blocks));
-#pragma omp parallel for schedule(static) num_threads(team)
-  for (int block_index = 0; block_index < num_blocks; ++block_index) {
-    const int first = block_index * kLanes;
-    const int count = std::min(kLanes, s.num_worlds - first);
-    for (int w = first; w < first + count; ++w)
-      apply_action(s, w, actions[2 * w], actions[2 * w + 1]);
-    detail::LaneBlock block;
-    detail::load_block(m, s, first, count, block);
-    for (int sub = 0; sub < m.substeps; ++sub) detail::substep_block(m, block);
-    detail::store_block(block, s);
-  }
+  detail::step_lane_blocks(m, s, actions, num_threads, [](const detail::LaneBlock&) {});
 }
 
 }  // namespace usv

@@ -1,0 +1,146 @@
+// Compiling an env: the immutable env model from the scenario, the per-world variants of
+// EnvConfig (RNG keys, sea states, lidar noise), and the allocation of every per-world field.
+#include "env/env_impl.hpp"
+
+#include "usv/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace usv {
+
+EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
+  EnvModel m;
+  m.model = compile_model(scenario.vessel, scenario.water, scenario.step);
+  m.spec = describe(scenario);
+  m.lidar = detail::compile_lidar(scenario.lidar);
+  m.lidar_backend = config.lidar;
+  m.collision = detail::make_collision_shapes(scenario, m.model.draft);
+  const int num_obstacles = static_cast<int>(scenario.obstacles.size());
+  for (int i = 0; i < num_obstacles; ++i) {
+    const ObstacleSpec& spec = scenario.obstacles[i];
+    m.shapes.push_back(detail::lidar_shape(m.collision, spec, i));
+    m.base_x.push_back(static_cast<Real>(spec.x));
+    m.base_y.push_back(static_cast<Real>(spec.y));
+    m.base_yaw.push_back(static_cast<Real>(spec.kind == ObstacleKind::kReef ? spec.yaw : 0.0));
+    if (spec.kind == ObstacleKind::kDrum) m.drums.push_back(i);
+  }
+  m.resets = detail::compile_reset_rules(scenario);
+  m.fallback = detail::find_fallback(detail::ResetContext{m.resets,
+                                                          m.shapes.data(),
+                                                          m.base_x.data(),
+                                                          m.base_y.data(),
+                                                          m.base_yaw.data(),
+                                                          num_obstacles,
+                                                          {}});
+  const double period = m.spec.action_period;
+  m.drift.dt = static_cast<Real>(period);
+  m.drift.blend = static_cast<Real>(1.0 - std::exp(-period / scenario.drums.time_constant));
+  m.drift.wind_x = static_cast<Real>(m.model.wind_x * scenario.drums.windage);
+  m.drift.wind_y = static_cast<Real>(m.model.wind_y * scenario.drums.windage);
+  m.reward = scenario.reward;
+  m.collision_rule = scenario.episode.collision;
+  m.max_steps = scenario.episode.max_steps;
+  m.seed = config.seed;
+  m.dims.num_obstacles = num_obstacles;
+  m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
+  m.dims.obs_dim = m.spec.obs_dim;
+  return m;
+}
+
+namespace {
+
+template <class T>
+void check_per_world(const std::vector<T>& values, int worlds, const char* field) {
+  if (!values.empty() && static_cast<int>(values.size()) != worlds) {
+    throw InputError(std::string("env: ") + field + ": has " + std::to_string(values.size()) +
+                     " entries for " + std::to_string(worlds) + " worlds");
+  }
+}
+
+}  // namespace
+
+void BatchEnv::Impl::allocate() {
+  const auto n = static_cast<std::size_t>(config.num_worlds);
+  const EnvDims& dims = env.dims;
+#define USV_ALLOCATE_ENV_FIELD(name, type, width) \
+  name.assign(n* static_cast<std::size_t>(width), type{});
+  USV_ENV_FIELDS(USV_ALLOCATE_ENV_FIELD)
+#undef USV_ALLOCATE_ENV_FIELD
+  records.assign(n, EpisodeRecord{});
+  running.assign(n, EpisodeRecord{});
+}
+
+// The per-world overrides of EnvConfig: RNG keys, sea states (one compiled Model per distinct
+// wave level) and lidar noise. The stepping model keeps the scenario's constants and iterates
+// the wave lanes of the largest sea; a smaller sea's unused lanes hold zero amplitude.
+void BatchEnv::Impl::compile_world_variants() {
+  const int n = config.num_worlds;
+  check_per_world(config.world_key, n, "world_key");
+  check_per_world(config.world_wave_level, n, "world_wave_level");
+  check_per_world(config.world_noise_variance, n, "world_noise_variance");
+  for (int w = 0; w < n; ++w) {
+    state.world_key[w] = config.world_key.empty()
+                             ? config.first_world + static_cast<std::uint32_t>(w)
+                             : config.world_key[w];
+  }
+  env.sea_models.assign(1, env.model);
+  std::fill(world_sea.begin(), world_sea.end(), std::uint8_t{0});
+  int sea_of_level[4] = {-1, -1, -1, -1};
+  for (std::size_t w = 0; w < config.world_wave_level.size(); ++w) {
+    const int level = config.world_wave_level[w];
+    if (level == -1) continue;
+    if (level < 0 || level > 3) {
+      throw InputError("env: world_wave_level: " + std::to_string(level) + " of world " +
+                       std::to_string(w) + " is not a wave level 0..3 (or -1)");
+    }
+    if (sea_of_level[level] < 0) {
+      WaterSpec water = scenario.water;
+      water.waves = wave_level(level);
+      water.waves.direction = scenario.water.waves.direction;
+      sea_of_level[level] = static_cast<int>(env.sea_models.size());
+      env.sea_models.push_back(compile_model(scenario.vessel, water, scenario.step));
+      env.model.num_wave_components =
+          std::max(env.model.num_wave_components, env.sea_models.back().num_wave_components);
+    }
+    world_sea[w] = static_cast<std::uint8_t>(sea_of_level[level]);
+  }
+  std::fill(world_noise_sigma.begin(), world_noise_sigma.end(), env.lidar.noise_sigma);
+  for (std::size_t w = 0; w < config.world_noise_variance.size(); ++w) {
+    const double variance = config.world_noise_variance[w];
+    if (!std::isfinite(variance) || variance < 0 || variance > 100.0) {
+      throw InputError("env: world_noise_variance: " + std::to_string(variance) + " of world " +
+                       std::to_string(w) + " is not a variance in [0, 100] m^2");
+    }
+    world_noise_sigma[w] = static_cast<Real>(std::sqrt(variance));
+  }
+}
+
+BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (config.num_worlds < 1) throw InputError("env: num_worlds must be at least 1");
+  if (config.num_threads < 1) throw InputError("env: num_threads must be at least 1");
+  m.scenario = scenario;
+  m.config = config;
+  m.env = compile_env(scenario, config);
+  m.state = make_state(config.num_worlds, config.seed);
+  m.allocate();
+  m.compile_world_variants();
+  m.scratch.resize(config.num_threads);
+  for (Impl::Scratch& s : m.scratch) {
+    s.scan = detail::make_scan(m.env.lidar);
+    s.noisy_features.assign(m.env.dims.num_features, 0);
+    if (config.lidar == LidarBackend::kBox2D) {
+      s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes);
+    }
+  }
+  reset();
+}
+
+BatchEnv::~BatchEnv() = default;
+BatchEnv::BatchEnv(BatchEnv&&) noexcept = default;
+BatchEnv& BatchEnv::operator=(BatchEnv&&) noexcept = default;
+
+}  // namespace usv

@@ -1,0 +1,122 @@
+#pragma once
+// BatchEnv's insides (private): the immutable env model compiled once from the scenario, the
+// per-world env fields beside the vessel State, and per-thread scratch. The step reads the model
+// and the mutable state only (docs/environment.md).
+
+#include "collision/shapes.hpp"
+#include "dynamics/drums.hpp"
+#include "dynamics/lane_block.hpp"
+#include "geometry/shapes.hpp"
+#include "sensors/lidar.hpp"
+#include "sensors/lidar_box2d.hpp"
+#include "tasks/resets.hpp"
+
+#include "usv/env.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace usv {
+
+/// Sizes of the env's per-world fields.
+struct EnvDims {
+  int obs_dim = 0;        // kObsLidar + rings x sectors
+  int num_features = 0;   // rings x sectors
+  int num_obstacles = 0;  // of the scenario
+};
+
+/// Everything a step reads besides the mutable state, compiled from the scenario and the
+/// per-world overrides of EnvConfig; immutable once the env is built.
+struct EnvModel {
+  Model model;  // steps every world; its wave lanes cover the largest sea in sea_models
+  std::vector<Model> sea_models;  // [0] the scenario's sea, then one per overriding wave level
+  detail::LidarModel lidar;
+  LidarBackend lidar_backend = LidarBackend::kVectorized;
+  detail::CollisionShapes collision;
+  std::vector<detail::ObstacleShape> shapes;   // (num_obstacles)
+  std::vector<Real> base_x, base_y, base_yaw;  // (num_obstacles) [m], [m], [rad] of the file
+  std::vector<int> drums;                      // indices of the drifting obstacles
+  detail::ResetRules resets;                   // start and goal rules, arena
+  detail::EpisodeStart fallback{};
+  detail::DrumDrift drift{};
+  RewardSpec reward;                                           // Eqs. 13-18
+  CollisionRule collision_rule = CollisionRule::kHullOrLidar;  // Eq. 14 or hull contact only
+  int max_steps = 0;                                           // then `truncated`
+  std::uint64_t seed = 0;                                      // of every RNG key
+  EnvSpec spec;  // the contract: observation scaling, action period, ring reach
+  EnvDims dims;
+};
+
+// The env's per-world fields: X(name, type, width per world, in terms of `dims`). One table
+// drives allocation and the state hash, so the determinism tests cover all of them.
+// clang-format off
+#define USV_ENV_FIELDS(X)                                                                    \
+  X(obs, float, dims.obs_dim)               /* [-] observation, scaled per the spec */      \
+  X(final_obs, float, dims.obs_dim)         /* [-] last observation of an ended episode */  \
+  X(reward, float, 1)                       /* [-] of the last step */                      \
+  X(terms, float, kNumRewardTerms)          /* [-] reward terms of the last step */         \
+  X(true_features, float, dims.num_features) /* [m] noise-free pooled ranges */             \
+  X(goal_x, float, 1)                       /* [m] */                                       \
+  X(goal_y, float, 1)                       /* [m] */                                       \
+  X(goal_distance, float, 1)                /* [m] at the previous step */                  \
+  X(last_x, float, 1)                       /* [m] hull at the last action */               \
+  X(last_y, float, 1)                       /* [m] */                                       \
+  X(obstacle_x, float, dims.num_obstacles)  /* [m] */                                       \
+  X(obstacle_y, float, dims.num_obstacles)  /* [m] */                                       \
+  X(obstacle_yaw, float, dims.num_obstacles) /* [rad] */                                    \
+  X(obstacle_vx, float, dims.num_obstacles) /* [m/s] drift */                               \
+  X(obstacle_vy, float, dims.num_obstacles) /* [m/s] */                                     \
+  X(terminated, std::uint8_t, 1)            /* goal or collision this step */               \
+  X(truncated, std::uint8_t, 1)             /* step limit this step */                      \
+  X(steps, std::int32_t, 1)                 /* in this episode */                           \
+  X(world_sea, std::uint8_t, 1)             /* index into EnvModel::sea_models */           \
+  X(world_noise_sigma, Real, 1)             /* [m] lidar noise */
+// clang-format on
+
+struct BatchEnv::Impl {
+  ScenarioSpec scenario;  // as given, for scenario(); the step never reads it
+  EnvConfig config;
+  EnvModel env;
+
+  // mutable batch state, world-major
+  State state;
+#define USV_DECLARE_ENV_FIELD(name, type, width) AlignedVector<type> name;
+  USV_ENV_FIELDS(USV_DECLARE_ENV_FIELD)
+#undef USV_DECLARE_ENV_FIELD
+  std::vector<EpisodeRecord> records, running;  // (nworld) finished, current
+
+  // per-thread scratch
+  struct Scratch {
+    detail::LidarScan scan;
+    AlignedVector<Real> noisy_features;  // (rings x sectors) [m]
+    fcl::CollisionResultd contact;
+    std::unique_ptr<detail::Box2dLidar> box2d;
+  };
+  std::vector<Scratch> scratch;
+
+  detail::ResetContext reset_context() const {
+    return detail::ResetContext{env.resets,        env.shapes.data(),   env.base_x.data(),
+                                env.base_y.data(), env.base_yaw.data(), env.dims.num_obstacles,
+                                env.fallback};
+  }
+  detail::ObstacleView obstacles_of(int w) const {
+    const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+    return detail::ObstacleView{env.shapes.data(), obstacle_x.data() + o, obstacle_y.data() + o,
+                                obstacle_yaw.data() + o, env.dims.num_obstacles};
+  }
+
+  void allocate();                                   // compile_env.cpp
+  void compile_world_variants();                     // compile_env.cpp
+  void observe(int w, Scratch& s);                   // observe.cpp
+  void begin_episode(int w);                         // episode.cpp
+  void step_world(int w, Scratch& s);                // episode.cpp
+  int obstacle_in_contact(int w, Scratch& s);        // episode.cpp; its index, or -1
+  int nearest_obstacle(int w) const;                 // episode.cpp
+  void drift_block(const detail::LaneBlock& block);  // batch_env.cpp
+};
+
+/// Compiles the immutable part of the env from a scenario (without the per-world variants).
+EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config);
+
+}  // namespace usv

@@ -1,0 +1,129 @@
+// Episodes of one world: the start drawn at a reset, and after each step the reward facts
+// (Eqs. 13-18), termination, the episode record and the same-step auto-reset
+// (docs/environment.md).
+#include "env/env_impl.hpp"
+#include "tasks/reward.hpp"
+#include "util/fast_math.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace usv {
+
+void BatchEnv::Impl::begin_episode(int w) {
+  const int num_obstacles = env.dims.num_obstacles;
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
+  const detail::EpisodeStart e =
+      detail::sample_episode(reset_context(), env.seed, state.world_key[w], episode,
+                             obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
+  std::fill_n(obstacle_vx.data() + o, num_obstacles, 0.0f);
+  std::fill_n(obstacle_vy.data() + o, num_obstacles, 0.0f);
+  WorldStart start;
+  start.x = e.start_x;
+  start.y = e.start_y;
+  start.psi = e.start_heading;
+  reset_world(env.sea_models[world_sea[w]], state, w, start);
+  goal_x[w] = e.goal_x;
+  goal_y[w] = e.goal_y;
+  goal_distance[w] = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
+  last_x[w] = e.start_x;
+  last_y[w] = e.start_y;
+  steps[w] = 0;
+  running[w] = EpisodeRecord{};
+}
+
+int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
+  const int num_obstacles = env.dims.num_obstacles;
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  for (int i = 0; i < num_obstacles; ++i) {
+    if (detail::hull_contact(env.collision, env.shapes[i], i, state.hull_x[w], state.hull_y[w],
+                             state.hull_psi[w], obstacle_x[o + i], obstacle_y[o + i],
+                             obstacle_yaw[o + i], s.contact)) {
+      return i;
+    }
+  }
+  return -1;
+}
+
+// A collision by the lidar rule (Eq. 14) has no contact to name: it is the obstacle whose
+// footprint is nearest the lidar, at the hull centre.
+int BatchEnv::Impl::nearest_obstacle(int w) const {
+  const int num_obstacles = env.dims.num_obstacles;
+  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  int nearest = -1;
+  Real best = std::numeric_limits<Real>::max();
+  for (int i = 0; i < num_obstacles; ++i) {
+    const Real gap = detail::footprint_gap(env.shapes[i], obstacle_x[o + i], obstacle_y[o + i],
+                                           obstacle_yaw[o + i], state.hull_x[w], state.hull_y[w]);
+    if (gap < best) best = gap, nearest = i;
+  }
+  return nearest;
+}
+
+void BatchEnv::Impl::step_world(int w, Scratch& s) {
+  steps[w] += 1;
+  observe(w, s);
+
+  // Eqs. 13-18 on the noise-free ranges and the true geometry
+  const int num_features = env.dims.num_features, obs_dim = env.dims.obs_dim;
+  const float* truth = true_features.data() + static_cast<std::size_t>(w) * num_features;
+  const Real dx = goal_x[w] - state.hull_x[w], dy = goal_y[w] - state.hull_y[w];
+  detail::StepFacts facts;
+  facts.goal_distance = std::sqrt(dx * dx + dy * dy);
+  facts.previous_distance = goal_distance[w];
+  facts.goal_bearing = math::wrap_angle<Real>(math::atan2(dy, dx) - state.hull_psi[w]);
+  facts.min_range = *std::min_element(truth, truth + num_features);
+  const int contact = obstacle_in_contact(w, s);
+  facts.hull_contact = contact >= 0;
+  const detail::StepReward r = detail::compute_reward(env.reward, env.collision_rule, facts);
+  goal_distance[w] = static_cast<float>(facts.goal_distance);
+  reward[w] = r.total;
+  EpisodeRecord& episode = running[w];
+  episode.episode_return += r.total;
+  episode.length = steps[w];
+  float* step_terms = terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms;
+  for (int t = 0; t < kNumRewardTerms; ++t) {
+    episode.terms[t] += r.terms[t];
+    step_terms[t] = r.terms[t];
+  }
+  const float x = state.hull_x[w], y = state.hull_y[w];
+  episode.path_length += std::hypot(x - last_x[w], y - last_y[w]);
+  last_x[w] = x;
+  last_y[w] = y;
+
+  const bool ended_by_limit = steps[w] >= env.max_steps;
+  terminated[w] = r.success || r.collision;
+  truncated[w] = !terminated[w] && ended_by_limit;
+  if (terminated[w] || truncated[w]) {
+    episode.outcome = r.success     ? Outcome::kSuccess
+                      : r.collision ? Outcome::kCollision
+                                    : Outcome::kLost;
+    if (r.collision) episode.collision_obstacle = contact >= 0 ? contact : nearest_obstacle(w);
+    records[w] = episode;
+    std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
+                obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
+    begin_episode(w);
+    observe(w, s);
+  }
+}
+
+void BatchEnv::reset() {
+  Impl& m = *impl_;
+  const int n = m.config.num_worlds;
+#pragma omp parallel for schedule(static) num_threads(m.config.num_threads)
+  for (int w = 0; w < n; ++w) {
+    m.begin_episode(w);
+    m.observe(w, m.scratch[omp_get_thread_num()]);
+    m.terminated[w] = m.truncated[w] = 0;
+    m.reward[w] = 0;
+    std::fill_n(m.terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms, kNumRewardTerms,
+                0.0f);
+  }
+}
+
+}  // namespace usv

@@ -1,0 +1,45 @@
+// The observation of one world (docs/environment.md#observation): the lidar cast and pooled into
+// sectors, noise on what the policy sees only, and the navigation entries, scaled per the spec.
+#include "env/env_impl.hpp"
+#include "util/fast_math.hpp"
+
+#include "usv/rng.hpp"
+
+#include <cmath>
+
+namespace usv {
+
+void BatchEnv::Impl::observe(int w, Scratch& s) {
+  const detail::LidarModel& lidar = env.lidar;
+  const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+  if (env.lidar_backend == LidarBackend::kBox2D) {
+    s.box2d->set_poses(obstacles_of(w));
+    s.box2d->cast(x, y, psi, s.scan);
+  } else {
+    detail::cast_lidar(lidar, obstacles_of(w), x, y, psi, s.scan);
+  }
+  const int num_features = env.dims.num_features;
+  float* truth = true_features.data() + static_cast<std::size_t>(w) * num_features;
+  detail::pool_sectors(lidar, s.scan, s.scan.ranges.data(), truth);
+  const float* seen = truth;
+  // Noise changes what the policy observes only: returns are perturbed before pooling, beams
+  // without a return stay at max range (there is no point to perturb).
+  if (world_noise_sigma[w] > 0) {
+    Rng rng(env.seed, state.world_key[w], state.world_episode[w],
+            static_cast<std::uint32_t>(steps[w]), RngStream::kSensorNoise);
+    detail::add_noise(lidar, world_noise_sigma[w], s.scan, [&rng] { return rng.normal(); });
+    detail::pool_sectors(lidar, s.scan, s.scan.noisy.data(), s.noisy_features.data());
+    seen = s.noisy_features.data();
+  }
+  detail::clear_scan(lidar, s.scan);
+  float* out = obs.data() + static_cast<std::size_t>(w) * env.dims.obs_dim;
+  const Real dx = goal_x[w] - x, dy = goal_y[w] - y;
+  const ObservationScale& scale = env.spec.scale;
+  out[kObsGoalDistance] = std::sqrt(dx * dx + dy * dy) * scale.goal_distance;
+  out[kObsGoalBearing] = math::wrap_angle<Real>(math::atan2(dy, dx) - psi) * scale.goal_bearing;
+  out[kObsSurge] = state.hull_u[w] * scale.surge;
+  out[kObsYawRate] = state.hull_r[w] * scale.yaw_rate;
+  for (int f = 0; f < num_features; ++f) out[kObsLidar + f] = seen[f] * scale.range;
+}
+
+}  // namespace usv
