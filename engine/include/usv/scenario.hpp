@@ -73,7 +73,7 @@ struct EpisodeSpec {
 };
 
 /// Drifting drums: first-order relaxation toward the local water velocity plus windage
-/// (usv_physics.md 3.6).
+/// (../shared/reference/usv_physics.md §3.6).
 struct DrumSpec {
   double windage = 0.035;      // [-] drift speed / wind speed (drag balance, ~3 %)
   double time_constant = 2.0;  // [s] relaxation of the drum's velocity

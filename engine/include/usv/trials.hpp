@@ -39,7 +39,8 @@ struct TrialData {
   double top_speed = 1.5;  // [m/s] straight-line speed at full push (Sec. 2.2.1, "1.5")
 };
 
-/// Tables 1 and 2 of the paper, and its stated top speed (read as m/s, usv_physics.md 2.4).
+/// Tables 1 and 2 of the paper, and its stated top speed (read as m/s,
+/// ../shared/reference/usv_physics.md §2.4).
 TrialData paper_trial_data();
 
 /// Reads trial data from CSV (docs/maneuvering.md#csv); throws InputError naming file and line.

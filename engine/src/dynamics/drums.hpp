@@ -1,7 +1,7 @@
 #pragma once
-// Drifting oil drums (usv_physics.md 3.6): each drum's velocity relaxes toward the local water
-// velocity (current, Stokes drift, wave orbital velocity at the drum) plus windage. Stepped per
-// lane block, one drum of 16 worlds at a time, once per action period.
+// Drifting oil drums (../shared/reference/usv_physics.md §3.6): each drum's velocity relaxes toward
+// the local water velocity (current, Stokes drift, wave orbital velocity at the drum) plus windage.
+// Stepped per lane block, one drum of 16 worlds at a time, once per action period.
 
 #include "dynamics/lane_block.hpp"
 #include "util/fast_math.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Strip-theory Froude-Krylov wave excitation (usv_physics.md 3.4).
+// Strip-theory Froude-Krylov wave excitation (../shared/reference/usv_physics.md §3.4).
 
 #include "dynamics/lane_block.hpp"
 

@@ -1,4 +1,5 @@
-// Wave spectra (usv_physics.md 3.2, after MSS waveSpectrum.m) and the wave-level presets.
+// Wave spectra (../shared/reference/usv_physics.md §3.2, after MSS waveSpectrum.m) and the
+// wave-level presets.
 #include "usv/water.hpp"
 
 #include "usv/error.hpp"
