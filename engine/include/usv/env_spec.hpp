@@ -4,7 +4,7 @@
 /// action bounds and their mapping to the jets, the action period, the lidar geometry that the
 /// observation is pooled from, and the boat's top speed. Trainers, the expert, DWA, policy files,
 /// the viewer, the demo recorder, the benchmarks and the deployment library all read it; none
-/// re-derives it (docs/environment.md#the-env-spec).
+/// re-derives it (docs/architecture.md#the-envs-contract-one-envspec).
 
 #include "usv/scenario.hpp"
 
