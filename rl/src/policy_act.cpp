@@ -1,5 +1,6 @@
 // The deployable actor (docs/policy-format.md): construction from a trained model and the
-// fixed-order forward pass.
+// fixed-order forward pass (rl/deploy/src/policy_kernel.hpp).
+#include "policy_kernel.hpp"
 #include "usvrl/policy_file.hpp"
 
 #include <algorithm>
@@ -9,76 +10,25 @@
 namespace usv::rl {
 namespace {
 
-// Samples per block. The layer loop runs over a block in lockstep (the engine's lane idea): the
-// innermost loop is over samples, so it vectorises without reassociating any sample's sum.
-constexpr int kBlock = 16;
-// Outputs computed together: four independent accumulator rows hide the add latency.
-constexpr int kRows = 4;
-
-// y[o][s] = b[o] + sum_i W[o][i] x[i][s], the sum in increasing i for every sample: the same
-// operations, in the same order, as the reference C loop of docs/policy-format.md (compiled,
-// like everything here, with -ffp-contract=off).
-void affine(const PolicyLayer& layer, const float* x, float* y) {
-  const int out = static_cast<int>(layer.weight.rows());
-  const int in = static_cast<int>(layer.weight.cols());
-  const float* w = layer.weight.data();
-  int o = 0;
-  for (; o + kRows <= out; o += kRows) {
-    float acc[kRows][kBlock];
-    for (int r = 0; r < kRows; ++r) std::fill_n(acc[r], kBlock, layer.bias[o + r]);
-    for (int i = 0; i < in; ++i) {
-      const float* xi = x + i * kBlock;
-      for (int r = 0; r < kRows; ++r) {
-        const float wr = w[static_cast<std::size_t>(o + r) * in + i];
-        for (int s = 0; s < kBlock; ++s) acc[r][s] += wr * xi[s];
-      }
-    }
-    for (int r = 0; r < kRows; ++r) std::copy_n(acc[r], kBlock, y + (o + r) * kBlock);
+// The policy as the shared kernel's plain view (policy_kernel.hpp: one forward pass for rl and
+// libusvpolicy, so `usv eval` and a boat act alike to the bit).
+kernel::Network network_of(const Policy& p) {
+  kernel::Network net;
+  net.num_layers = static_cast<int>(p.layers.size());
+  for (int l = 0; l < net.num_layers; ++l) {
+    const PolicyLayer& layer = p.layers[l];
+    net.layers[l] =
+        kernel::Layer{layer.weight.data(), layer.bias.data(), static_cast<int>(layer.weight.cols()),
+                      static_cast<int>(layer.weight.rows())};
   }
-  for (; o < out; ++o) {
-    float acc[kBlock];
-    std::fill_n(acc, kBlock, layer.bias[o]);
-    for (int i = 0; i < in; ++i) {
-      const float wo = w[static_cast<std::size_t>(o) * in + i];
-      for (int s = 0; s < kBlock; ++s) acc[s] += wo * x[i * kBlock + s];
-    }
-    std::copy_n(acc, kBlock, y + o * kBlock);
-  }
-}
-
-// One block of up to kBlock samples (the rest zero-padded; each sample is independent).
-void forward_block(const Policy& p, const float* observations, int count, float* raw,
-                   std::vector<float>& a, std::vector<float>& b) {
-  const int d = p.obs_dim();
-  std::fill(a.begin(), a.end(), 0.0f);
-  for (int s = 0; s < count; ++s) {
-    const float* o = observations + static_cast<std::size_t>(s) * d;
-    for (int i = 0; i < d; ++i) {
-      float v = o[i];
-      if (p.normalizer.enabled) {
-        // ObservationNormalizer::apply: clip((o - mean) * inv_std, -clip, clip)
-        v = (v - p.normalizer.mean[i]) * p.normalizer.inv_std[i];
-        v = v < -p.normalizer.clip ? -p.normalizer.clip : v;
-        v = v > p.normalizer.clip ? p.normalizer.clip : v;
-      }
-      a[i * kBlock + s] = v;
-    }
-  }
-  const int layers = static_cast<int>(p.layers.size());
-  for (int l = 0; l < layers; ++l) {
-    affine(p.layers[l], a.data(), b.data());
-    const int n = static_cast<int>(p.layers[l].bias.size()) * kBlock;
-    if (l + 1 < layers) {
-      for (int k = 0; k < n; ++k) b[k] = b[k] > 0.0f ? b[k] : 0.0f;  // ReLU
-    } else if (p.spec.output == OutputActivation::kTanh) {
-      for (int k = 0; k < n; ++k) b[k] = std::tanh(b[k]);
-    }
-    std::swap(a, b);
-  }
-  const int m = p.action_dim();
-  for (int s = 0; s < count; ++s) {
-    for (int k = 0; k < m; ++k) raw[static_cast<std::size_t>(s) * m + k] = a[k * kBlock + s];
-  }
+  net.tanh_output = p.spec.output == OutputActivation::kTanh;
+  net.normalize = p.normalizer.enabled;
+  net.mean = p.normalizer.mean.data();
+  net.inv_std = p.normalizer.inv_std.data();
+  net.clip = p.normalizer.clip;
+  net.obs_dim = p.obs_dim();
+  net.action_dim = p.action_dim();
+  return net;
 }
 
 }  // namespace
@@ -93,8 +43,9 @@ Vector Policy::mlp_parameters() const {
 }
 
 void Policy::mean_action(const float* observations, int n, float* raw_actions, int threads) const {
-  int widest = obs_dim();
-  for (const int size : spec.sizes) widest = std::max(widest, size);
+  const kernel::Network net = network_of(*this);
+  const int widest = net.widest();
+  constexpr int kBlock = kernel::kBlock;
   const int blocks = (n + kBlock - 1) / kBlock;
   // threads only pay off with several blocks each (a parallel region per step costs ~10 us)
   const int team = std::max(1, std::min(threads, blocks / 4));
@@ -105,9 +56,10 @@ void Policy::mean_action(const float* observations, int n, float* raw_actions, i
 #pragma omp for schedule(static)
     for (int k = 0; k < blocks; ++k) {
       const int first = k * kBlock;
-      forward_block(*this, observations + static_cast<std::size_t>(first) * obs_dim(),
-                    std::min(kBlock, n - first),
-                    raw_actions + static_cast<std::size_t>(first) * action_dim(), a, b);
+      kernel::forward_block(net, observations + static_cast<std::size_t>(first) * obs_dim(),
+                            std::min(kBlock, n - first),
+                            raw_actions + static_cast<std::size_t>(first) * action_dim(), a.data(),
+                            b.data());
     }
   }
 }

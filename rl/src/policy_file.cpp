@@ -22,7 +22,8 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
               "policy files are little-endian and written by memcpy");
 
 constexpr char kMagic[8] = {'U', 'S', 'V', 'P', 'O', 'L', '1', '\0'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 appends the observation contract after the last bias; version 1 files still load.
+constexpr std::uint32_t kVersion = 2;
 // Activation codes of the file (docs/policy-format.md).
 constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
 // Bounds that keep a corrupted header from asking for absurd allocations.
@@ -98,6 +99,56 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void put_contract(std::string& out, const ObservationContract& c) {
+  put(out, static_cast<std::uint32_t>(c.present ? 1 : 0));
+  if (!c.present) return;
+  put(out, static_cast<std::uint32_t>(c.ring_elevations.size()));
+  put(out, static_cast<std::uint32_t>(c.sectors));
+  put(out, static_cast<std::uint32_t>(c.beams));
+  for (const double v : {c.fan, c.beam_spacing, c.max_range, c.mount_height, c.action_period}) {
+    put(out, v);
+  }
+  for (const double e : c.ring_elevations) put(out, e);
+  put_floats(out, c.ring_reach.data(), static_cast<Eigen::Index>(c.ring_reach.size()));
+  for (const float v : {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                        c.scale.yaw_rate, c.scale.range}) {
+    put(out, v);
+  }
+}
+
+ObservationContract get_contract(Reader& r, const std::string& source) {
+  ObservationContract c;
+  const auto present = r.get<std::uint32_t>("contract.present");
+  if (present > 1) {
+    throw InputError(source + ": contract.present: " + std::to_string(present) +
+                     " (must be 0 or 1)");
+  }
+  if (present == 0) return c;
+  c.present = true;
+  const auto rings = r.get<std::uint32_t>("contract.num_rings");
+  if (rings < 1 || rings > kMaxLayers) {
+    throw InputError(source + ": contract.num_rings: " + std::to_string(rings) + " out of [1, 64]");
+  }
+  c.sectors = static_cast<int>(r.get<std::uint32_t>("contract.sectors"));
+  c.beams = static_cast<int>(r.get<std::uint32_t>("contract.beams"));
+  c.fan = r.get<double>("contract.fan");
+  c.beam_spacing = r.get<double>("contract.beam_spacing");
+  c.max_range = r.get<double>("contract.max_range");
+  c.mount_height = r.get<double>("contract.mount_height");
+  c.action_period = r.get<double>("contract.action_period");
+  for (std::uint32_t k = 0; k < rings; ++k) {
+    c.ring_elevations.push_back(r.get<double>("contract.ring_elevations"));
+  }
+  const Eigen::VectorXf reach = r.floats(rings, "contract.ring_reach");
+  c.ring_reach.assign(reach.data(), reach.data() + reach.size());
+  c.scale.goal_distance = r.get<float>("contract.scale");
+  c.scale.goal_bearing = r.get<float>("contract.scale");
+  c.scale.surge = r.get<float>("contract.scale");
+  c.scale.yaw_rate = r.get<float>("contract.scale");
+  c.scale.range = r.get<float>("contract.scale");
+  return c;
+}
+
 std::string to_binary(const Policy& p) {
   std::string out(kMagic, sizeof kMagic);
   put(out, kVersion);
@@ -119,6 +170,7 @@ std::string to_binary(const Policy& p) {
     put_floats(out, layer.weight.data(), layer.weight.size());  // row-major storage
     put_floats(out, layer.bias.data(), layer.bias.size());
   }
+  put_contract(out, p.contract);
   put(out, fnv1a(out, out.size()));
   return out;
 }
@@ -127,9 +179,10 @@ Policy from_binary(const std::string& bytes, const std::string& source) {
   Reader r(bytes, source);
   r.get<std::uint64_t>("magic");  // checked by the caller
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kVersion) {
+  if (version != 1 && version != kVersion) {
     throw InputError(source + ": version: " + std::to_string(version) +
-                     " unsupported (this build reads version " + std::to_string(kVersion) + ")");
+                     " unsupported (this build reads versions 1 and " + std::to_string(kVersion) +
+                     ")");
   }
   const auto obs_dim = r.get<std::uint32_t>("obs_dim");
   const auto action_dim = r.get<std::uint32_t>("action_dim");
@@ -196,6 +249,7 @@ Policy from_binary(const std::string& bytes, const std::string& source) {
     layer.bias = r.floats(static_cast<std::size_t>(out), field + ".bias");
     p.layers.push_back(std::move(layer));
   }
+  if (version >= 2) p.contract = get_contract(r, source);
   const std::size_t body = r.offset();
   r.get<std::uint64_t>("checksum");
   if (r.remaining() != 0) {
@@ -230,21 +284,36 @@ std::string to_json(const Policy& p) {
                       {"weight", rows},
                       {"bias", floats_json(layer.bias)}});
   }
-  const nlohmann::json root = {{"format", "usv-policy"},
-                               {"version", kVersion},
-                               {"obs_dim", p.obs_dim()},
-                               {"action_dim", p.action_dim()},
-                               {"scenario", p.scenario},
-                               {"observation_layout", p.observation_layout},
-                               {"normalizer",
-                                {{"enabled", p.normalizer.enabled},
-                                 {"clip", p.normalizer.clip},
-                                 {"mean", floats_json(p.normalizer.mean)},
-                                 {"inv_std", floats_json(p.normalizer.inv_std)}}},
-                               {"log_std", floats_json(p.log_std)},
-                               {"action_scale", floats_json(p.action_scale)},
-                               {"action_offset", floats_json(p.action_offset)},
-                               {"layers", layers}};
+  nlohmann::json root = {{"format", "usv-policy"},
+                         {"version", kVersion},
+                         {"obs_dim", p.obs_dim()},
+                         {"action_dim", p.action_dim()},
+                         {"scenario", p.scenario},
+                         {"observation_layout", p.observation_layout},
+                         {"normalizer",
+                          {{"enabled", p.normalizer.enabled},
+                           {"clip", p.normalizer.clip},
+                           {"mean", floats_json(p.normalizer.mean)},
+                           {"inv_std", floats_json(p.normalizer.inv_std)}}},
+                         {"log_std", floats_json(p.log_std)},
+                         {"action_scale", floats_json(p.action_scale)},
+                         {"action_offset", floats_json(p.action_offset)},
+                         {"layers", layers}};
+  const ObservationContract& c = p.contract;
+  if (c.present) {
+    root["observation_contract"] = {{"ring_elevations", c.ring_elevations},
+                                    {"sectors", c.sectors},
+                                    {"beams", c.beams},
+                                    {"fan", c.fan},
+                                    {"beam_spacing", c.beam_spacing},
+                                    {"max_range", c.max_range},
+                                    {"mount_height", c.mount_height},
+                                    {"action_period", c.action_period},
+                                    {"ring_reach", c.ring_reach},
+                                    {"scale",
+                                     {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                                      c.scale.yaw_rate, c.scale.range}}};
+  }
   // doubles print with round-trip precision, and every float is exactly a double: bitwise
   return root.dump();
 }
@@ -270,11 +339,30 @@ Policy from_json(const std::string& text, const std::string& source) {
       throw InputError(source + ": format: expected \"usv-policy\"");
     }
     const auto version = field(root, "version", "").get<std::uint32_t>();
-    if (version != kVersion) {
+    if (version != 1 && version != kVersion) {
       throw InputError(source + ": version: " + std::to_string(version) +
-                       " unsupported (this build reads version " + std::to_string(kVersion) + ")");
+                       " unsupported (this build reads versions 1 and " + std::to_string(kVersion) +
+                       ")");
     }
     Policy p;
+    if (root.contains("observation_contract")) {
+      const nlohmann::json& jc = field(root, "observation_contract", "");
+      const std::string prefix = "observation_contract.";
+      ObservationContract& c = p.contract;
+      c.present = true;
+      c.ring_elevations = field(jc, "ring_elevations", prefix).get<std::vector<double>>();
+      c.sectors = field(jc, "sectors", prefix).get<int>();
+      c.beams = field(jc, "beams", prefix).get<int>();
+      c.fan = field(jc, "fan", prefix).get<double>();
+      c.beam_spacing = field(jc, "beam_spacing", prefix).get<double>();
+      c.max_range = field(jc, "max_range", prefix).get<double>();
+      c.mount_height = field(jc, "mount_height", prefix).get<double>();
+      c.action_period = field(jc, "action_period", prefix).get<double>();
+      c.ring_reach = field(jc, "ring_reach", prefix).get<std::vector<float>>();
+      const auto scale = field(jc, "scale", prefix).get<std::vector<float>>();
+      if (scale.size() != 5) throw InputError(source + ": " + path + ": needs 5 values");
+      c.scale = ObservationScale{scale[0], scale[1], scale[2], scale[3], scale[4]};
+    }
     p.scenario = field(root, "scenario", "").get<std::string>();
     p.observation_layout = field(root, "observation_layout", "").get<std::string>();
     const nlohmann::json& norm = field(root, "normalizer", "");
@@ -352,6 +440,42 @@ void require_size(Eigen::Index actual, int expected, const std::string& where) {
   }
 }
 
+void validate_contract(const ObservationContract& c, int obs_dim, const std::string& source) {
+  const std::string where = source + ": contract.";
+  const int rings = static_cast<int>(c.ring_elevations.size());
+  if (rings < 1 || rings > static_cast<int>(kMaxLayers)) {
+    throw InputError(where + "num_rings: " + std::to_string(rings) + " out of [1, 64]");
+  }
+  if (c.sectors < 1 || c.beams < c.sectors || c.beams > static_cast<int>(kMaxSize)) {
+    throw InputError(where + "sectors/beams: " + std::to_string(c.sectors) + " sectors of " +
+                     std::to_string(c.beams) + " beams (needs 1 <= sectors <= beams <= 100000)");
+  }
+  if (kObsLidar + rings * c.sectors != obs_dim) {
+    throw InputError(where + "sectors: " + std::to_string(rings) + " x " +
+                     std::to_string(c.sectors) + " lidar features do not make obs_dim " +
+                     std::to_string(obs_dim));
+  }
+  for (const auto& [v, name] :
+       {std::pair{c.fan, "fan"}, std::pair{c.beam_spacing, "beam_spacing"},
+        std::pair{c.max_range, "max_range"}, std::pair{c.mount_height, "mount_height"},
+        std::pair{c.action_period, "action_period"}}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + name + ": must be positive");
+  }
+  for (const double e : c.ring_elevations) {
+    if (!std::isfinite(e) || std::fabs(e) >= 0.5 * kPi) {
+      throw InputError(where + "ring_elevations: must be finite and within (-pi/2, pi/2)");
+    }
+  }
+  require_size(static_cast<Eigen::Index>(c.ring_reach.size()), rings, where + "ring_reach");
+  for (const float r : c.ring_reach) {
+    if (!std::isfinite(r) || !(r > 0)) throw InputError(where + "ring_reach: must be positive");
+  }
+  for (const float v : {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                        c.scale.yaw_rate, c.scale.range}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + "scale: must be positive");
+  }
+}
+
 }  // namespace
 
 void validate_policy(const Policy& p, const std::string& source) {
@@ -407,6 +531,7 @@ void validate_policy(const Policy& p, const std::string& source) {
   if (p.scenario.size() > kMaxText || p.observation_layout.size() > kMaxText) {
     throw InputError(source + ": scenario/observation_layout: longer than 65536 bytes");
   }
+  if (p.contract.present) validate_contract(p.contract, p.obs_dim(), source);
 }
 
 void save_policy(const Policy& policy, const std::string& path) {

@@ -4,6 +4,7 @@
 #include "usvrl/trainer.hpp"
 
 #include "usv/error.hpp"
+#include "usv/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -160,6 +161,42 @@ TEST(PolicyFile, JsonRoundTripIsBitwise) {
   fs::remove_all(dir);
 }
 
+// Version 2: the observation contract survives both forms exactly, and is validated.
+TEST(PolicyFile, ObservationContractRoundTripsAndIsValidated) {
+  ScenarioSpec scenario = load_scenario_file(resolve_scenario_path("phase2"));
+  const EnvSpec env = describe(scenario);
+  Policy p = policy_from_model(trained_like_model(env.obs_dim, true, 5), "phase2");
+  p.contract = observation_contract(scenario);
+  EXPECT_EQ(p.contract.beams, 180);
+  EXPECT_EQ(p.contract.ring_reach, env.ring_reach);
+  EXPECT_EQ(p.contract.scale.range, env.scale.range);
+  const fs::path dir = scratch("contract");
+  for (const std::string name : {"p.usvpol", "p.json"}) {
+    const std::string path = (dir / name).string();
+    save_policy(p, path);
+    const ObservationContract c = load_policy(path).contract;
+    ASSERT_TRUE(c.present) << name;
+    EXPECT_EQ(c.ring_elevations, p.contract.ring_elevations) << name;
+    EXPECT_EQ(c.sectors, 30);
+    EXPECT_EQ(c.beams, 180);
+    EXPECT_EQ(c.fan, scenario.lidar.fan);
+    EXPECT_EQ(c.beam_spacing, scenario.lidar.beam_spacing);
+    EXPECT_EQ(c.max_range, scenario.lidar.max_range);
+    EXPECT_EQ(c.mount_height, scenario.lidar.mount_height);
+    EXPECT_EQ(c.action_period, env.action_period);
+    EXPECT_EQ(c.ring_reach, env.ring_reach) << name;
+    EXPECT_EQ(std::memcmp(&c.scale, &env.scale, sizeof c.scale), 0) << name;
+  }
+  Policy bad = p;
+  bad.contract.sectors = 29;  // 3 x 29 lidar features do not make obs_dim 94
+  EXPECT_THROW(save_policy(bad, (dir / "bad.usvpol").string()), InputError);
+  bad = p;
+  bad.contract.mount_height = -1;
+  EXPECT_THROW(save_policy(bad, (dir / "bad.usvpol").string()), InputError);
+  EXPECT_FALSE(fs::exists(dir / "bad.usvpol"));
+  fs::remove_all(dir);
+}
+
 // act() is the training-time actor: normaliser, Mlp forward (Eigen, tanh), policy_to_env_action.
 // The summation order differs from Eigen's product, so agreement is to float rounding.
 void expect_act_matches_the_model(bool normalise) {
@@ -267,7 +304,7 @@ TEST(PolicyFile, DocumentedLayoutReproducesActionsBitwise) {
   }
   // the sizes the document gives: header, normaliser, texts, weights, checksum
   const std::size_t expected =
-      8 + 4 * 4 + 4 * 4 + 4 * 3 + 4 + 4 + 94 * 8 + 2 * 12 + (4 + 8) + (4 + 20) + 180482 * 4 + 8;
+      8 + 4 * 4 + 4 * 4 + 4 * 3 + 4 + 4 + 94 * 8 + 2 * 12 + (4 + 8) + (4 + 20) + 180482 * 4 + 4 + 8;
   EXPECT_EQ(bytes.size(), expected);
   fs::remove_all(dir);
 }
@@ -290,7 +327,7 @@ TEST(PolicyFile, CorruptionsAreRefusedNamingTheFileAndField) {
   magic[3] = 'X';
   expect_refused(bad, magic, "magic");
   std::string version = bytes;
-  version[8] = 2;
+  version[8] = 3;
   expect_refused(bad, version, "version");
   expect_refused(bad, bytes + '\0', "trailing");
   expect_refused(bad, bytes, "obs_dim", 90);

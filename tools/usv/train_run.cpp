@@ -157,9 +157,10 @@ void run_training(const TrainRunOptions& o) {
   trainer.save_checkpoint(checkpoint_path, config);
   const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
   const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
-  rl::save_policy(rl::policy_from_model(trainer.model(), scenarios.back().name,
-                                        describe(scenarios.back()).observation_layout),
-                  policy_path);
+  rl::Policy policy = rl::policy_from_model(trainer.model(), scenarios.back().name,
+                                            describe(scenarios.back()).observation_layout);
+  policy.contract = rl::observation_contract(scenarios.back());  // for libusvpolicy
+  rl::save_policy(policy, policy_path);
   plot::save_reward_curve(metrics_path, curve_path);
   std::printf("wrote %s, %s, %s and %s (%lld steps, %d updates)\n", metrics_path.c_str(),
               checkpoint_path.c_str(), policy_path.c_str(), curve_path.c_str(), trainer.steps(),

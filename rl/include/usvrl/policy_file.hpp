@@ -1,11 +1,12 @@
 #pragma once
 /// @file policy_file.hpp
 /// The deployable actor: the trained MLP, its observation normaliser, log_std and the action
-/// mapping, as a self-describing little-endian binary file "USVPOL1\0" with an FNV-1a checksum
-/// (docs/policy-format.md). Loading validates everything and throws InputError naming the file
-/// and the field; nothing is returned half-loaded. The actor is evaluated by a fixed-order kernel
-/// (act()), so an action is a pure function of the file and the observation: independent of
-/// batch size, chunking and thread count, and reproducible bitwise by a plain C loop.
+/// mapping, as a self-describing little-endian binary file "USVPOL1\0" (version 2 adds the
+/// observation contract) with an FNV-1a checksum (docs/policy-format.md). Loading validates
+/// everything and throws InputError naming the file and the field; nothing is returned half-loaded.
+/// The actor is evaluated by a fixed-order kernel (act()), so an action is a pure function of the
+/// file and the observation: independent of batch size, chunking and thread count, and reproducible
+/// bitwise by a plain C loop.
 
 #include "usvrl/mlp.hpp"
 #include "usvrl/ppo.hpp"
@@ -37,6 +38,27 @@ struct PolicyNormalizer {
   float clip = 10.0f;
 };
 
+/// What a deployed policy needs to build its observation from a real lidar itself (policy file
+/// version 2, docs/policy-format.md#observation-contract): the lidar geometry and the
+/// ObservationScale of the env it was trained in, as describe(scenario) gives them. Version-1
+/// files carry none (present = false).
+struct ObservationContract {
+  bool present = false;
+  std::vector<double> ring_elevations;  // [rad] per ring of the observation, > 0 up
+  int sectors = 0;                      // per ring
+  int beams = 0;                        // per ring, beam 0 at the starboard edge of the fan
+  double fan = 0;                       // [rad] centred on the bow
+  double beam_spacing = 0;              // [rad]
+  double max_range = 0;                 // [m] horizontal range of "no return"
+  double mount_height = 0;              // [m] of the lidar above the water
+  double action_period = 0;             // [s] one action per period
+  std::vector<float> ring_reach;        // [m] EnvSpec::ring_reach: returns beyond are water
+  ObservationScale scale;               // observed = physical * scale
+};
+
+/// The contract of the env `scenario` compiles to (describe(scenario) and its lidar).
+ObservationContract observation_contract(const ScenarioSpec& scenario);
+
 struct Policy {
   MlpSpec spec;  // sizes {obs_dim, hidden..., action_dim}; ReLU hidden layers; output tanh/linear
   std::vector<PolicyLayer> layers;
@@ -47,6 +69,7 @@ struct Policy {
   Eigen::VectorXf action_scale, action_offset;
   std::string scenario;            // name of the scenario it was trained on
   std::string observation_layout;  // what each observation index means
+  ObservationContract contract;    // the observation's lidar geometry and scales (deployment)
 
   int obs_dim() const { return spec.sizes.front(); }
   int action_dim() const { return spec.sizes.back(); }
@@ -75,9 +98,9 @@ void validate_policy(const Policy& policy, const std::string& source);
 /// Writes atomically: the binary form (docs/policy-format.md), or JSON for a ".json" path.
 void save_policy(const Policy& policy, const std::string& path);
 
-/// Reads either form (binary files start with "USVPOL1\0"), validates, and refuses bad magic,
-/// unknown versions, truncation, checksum mismatches, non-finite values and, when
-/// `expected_obs_dim` > 0, another observation size; InputError names the file and the field.
+/// Reads either form (binary files start with "USVPOL1\0"; versions 1 and 2), validates, and
+/// refuses bad magic, unknown versions, truncation, checksum mismatches, non-finite values and,
+/// when `expected_obs_dim` > 0, another observation size; InputError names the file and the field.
 Policy load_policy(const std::string& path, int expected_obs_dim = 0);
 
 }  // namespace usv::rl
