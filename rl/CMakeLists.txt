@@ -20,7 +20,10 @@ add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build_flags
                                     nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
-target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/policy_controller.cpp
+target_sources(usv_rl PRIVATE src/policy_act.cpp src/policy_file.cpp src/observation_contract.cpp src/policy_controller.cpp
                               src/evaluate.cpp)
 # The dynamic window baseline (docs/dwa.md).
 target_sources(usv_rl PRIVATE src/dwa.cpp src/dwa_file.cpp)
+# The deployable actor as a C library (docs/deployment.md); its forward pass is also Policy::act's.
+target_include_directories(usv_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/deploy/src)
+add_subdirectory(deploy)

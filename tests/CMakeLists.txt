@@ -103,3 +103,21 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp support/counting_allocator.cpp
              LIBS usv::rl)
+
+# ---- issue 15: libusvpolicy (docs/deployment.md) ----
+usv_add_test(deploy_test SOURCES deploy/policy_library_test.cpp deploy/point_cloud_test.cpp
+             support/counting_allocator.cpp LIBS usv::rl usv::usvpolicy)
+if(USV_BUILD_TOOLS)
+  # `cmake --install` of this build, then the example C program built out of tree against it
+  # through pkg-config and through find_package(usv), run on a trained policy.
+  usv_add_test(deploy_install_test SOURCES deploy/out_of_tree_test.cpp LIBS usv::rl)
+  target_compile_definitions(deploy_install_test PRIVATE
+    USV_DEPLOY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/deploy/install_and_build.sh"
+    USV_DEPLOY_EXAMPLE="${PROJECT_SOURCE_DIR}/docs/examples/policy_client")
+  add_dependencies(deploy_install_test usv usvpolicy)
+  if(TARGET usv_onnx)
+    usv_add_test(onnx_export_test SOURCES deploy/onnx_export_test.cpp LIBS usv::onnx)
+    add_dependencies(onnx_export_test usv)
+  endif()
+endif()
+# ---- end issue 15 ----

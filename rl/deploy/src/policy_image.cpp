@@ -1,0 +1,222 @@
+// Reading a binary policy file for libusvpolicy (docs/policy-format.md), with the rules of
+// rl::load_policy: every field bounds-checked and named, every float finite, the checksum right,
+// nothing after it. The reader is the library's own so the library needs neither Eigen nor the
+// engine; tests/deploy compares what it loads with rl::load_policy's actions bitwise.
+#include "policy_image.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace usv::deploy {
+namespace {
+
+constexpr char kMagic[8] = {'U', 'S', 'V', 'P', 'O', 'L', '1', '\0'};
+constexpr std::uint32_t kMaxSize = 100000, kMaxText = 65536;
+constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
+
+std::uint64_t fnv1a(const unsigned char* bytes, std::size_t length) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < length; ++i) {
+    h ^= bytes[i];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+class Reader {
+ public:
+  Reader(const unsigned char* bytes, std::size_t size, const std::string& name)
+      : bytes_(bytes), size_(size), name_(name) {}
+  [[noreturn]] void fail(const std::string& field, const std::string& why) const {
+    throw std::runtime_error(name_ + ": " + field + ": " + why);
+  }
+  template <class T>
+  T get(const std::string& field) {
+    need(sizeof(T), field);
+    T v;
+    std::memcpy(&v, bytes_ + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  std::uint32_t bounded(const std::string& field, std::uint32_t low, std::uint32_t high) {
+    const auto v = get<std::uint32_t>(field);
+    if (v < low || v > high) {
+      fail(field, std::to_string(v) + " out of [" + std::to_string(low) + ", " +
+                      std::to_string(high) + "]");
+    }
+    return v;
+  }
+  // `count` finite floats; returns their offset in the file (a multiple of 4)
+  std::size_t floats(std::size_t count, const std::string& field) {
+    if (count > (size_ - at_) / 4) need(count * 4, field);
+    const std::size_t start = at_;
+    for (std::size_t i = 0; i < count; ++i) {
+      float v;
+      std::memcpy(&v, bytes_ + at_ + 4 * i, 4);
+      if (!std::isfinite(v)) fail(field, "non-finite value at index " + std::to_string(i));
+    }
+    at_ += count * 4;
+    return start;
+  }
+  std::string text(const std::string& field) {
+    const std::uint32_t length = get<std::uint32_t>(field + " length");
+    if (length > kMaxText) fail(field, "length " + std::to_string(length) + " exceeds 65536");
+    const std::size_t padded = length + (4 - length % 4) % 4;
+    need(padded, field);
+    std::string s(reinterpret_cast<const char*>(bytes_ + at_), length);
+    at_ += padded;
+    return s;
+  }
+  std::size_t offset() const { return at_; }
+  std::size_t remaining() const { return size_ - at_; }
+
+ private:
+  void need(std::size_t n, const std::string& field) const {
+    if (n > size_ - at_) {
+      fail(field, "file truncated (needs " + std::to_string(n) + " bytes at offset " +
+                      std::to_string(at_) + ", " + std::to_string(size_ - at_) + " left)");
+    }
+  }
+  const unsigned char* bytes_;
+  std::size_t size_, at_ = 0;
+  const std::string& name_;
+};
+
+void read_contract(Reader& r, int obs_dim, Contract& c) {
+  const auto present = r.bounded("contract.present", 0, 1);
+  if (present == 0) return;
+  c.present = true;
+  c.rings = static_cast<int>(r.bounded("contract.num_rings", 1, 64));
+  c.sectors = static_cast<int>(r.bounded("contract.sectors", 1, kMaxSize));
+  c.beams = static_cast<int>(r.bounded("contract.beams", 1, kMaxSize));
+  if (c.beams < c.sectors) r.fail("contract.beams", "fewer beams than sectors");
+  if (4 + c.rings * c.sectors != obs_dim) {
+    r.fail("contract.sectors", std::to_string(c.rings) + " x " + std::to_string(c.sectors) +
+                                   " lidar features do not make obs_dim " +
+                                   std::to_string(obs_dim));
+  }
+  double v[5];
+  const char* names[5] = {"fan", "beam_spacing", "max_range", "mount_height", "action_period"};
+  for (int i = 0; i < 5; ++i) {
+    v[i] = r.get<double>(std::string("contract.") + names[i]);
+    if (!std::isfinite(v[i]) || !(v[i] > 0)) r.fail(std::string("contract.") + names[i], "not > 0");
+  }
+  c.beams_per_sector = c.beams / c.sectors;
+  // the engine's own float roundings (sensors/lidar.cpp compile_lidar)
+  c.fan_edge = static_cast<float>(-0.5 * v[0]);
+  c.spacing = static_cast<float>(v[1]);
+  c.max_range = static_cast<float>(v[2]);
+  c.mount_height = static_cast<float>(v[3]);
+  c.action_period = v[4];
+  for (int k = 0; k < c.rings; ++k) {
+    const double e = r.get<double>("contract.ring_elevations");
+    if (!std::isfinite(e) || std::fabs(e) >= 1.5) {
+      r.fail("contract.ring_elevations", "must be finite and within (-1.5, 1.5) rad");
+    }
+    c.elevation.push_back(e);
+    c.slope_low.push_back(static_cast<float>(std::tan(e - kRingTolerance)));
+    c.slope_high.push_back(static_cast<float>(std::tan(e + kRingTolerance)));
+  }
+  for (int k = 0; k < c.rings; ++k) {
+    const float reach = r.get<float>("contract.ring_reach");
+    if (!std::isfinite(reach) || !(reach > 0)) r.fail("contract.ring_reach", "not > 0");
+    c.reach.push_back(reach);
+  }
+  for (float& s : c.scale) {
+    s = r.get<float>("contract.scale");
+    if (!std::isfinite(s) || !(s > 0)) r.fail("contract.scale", "not > 0");
+  }
+}
+
+}  // namespace
+
+Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name) {
+  Image image;
+  // a copy in 4-byte words: every float of the format is 4-byte aligned from the file start
+  image.words.assign((size + 3) / 4, 0u);
+  if (size > 0) std::memcpy(image.words.data(), bytes, size);
+  const auto* data = reinterpret_cast<const unsigned char*>(image.words.data());
+  const auto* floats = reinterpret_cast<const float*>(image.words.data());
+  Reader r(data, size, name);
+  if (size > 0 && data[0] == '{') {
+    r.fail("magic", "a JSON policy; libusvpolicy reads the binary form (save it as .usvpol)");
+  }
+  if (size < sizeof kMagic || std::memcmp(data, kMagic, sizeof kMagic) != 0) {
+    r.fail("magic", "not a policy file (expected \"USVPOL1\\0\")");
+  }
+  r.get<std::uint64_t>("magic");
+  const auto version = r.get<std::uint32_t>("version");
+  if (version != 1 && version != 2) {
+    r.fail("version", std::to_string(version) + " unsupported (this build reads 1 and 2)");
+  }
+  const int obs_dim = static_cast<int>(r.bounded("obs_dim", 1, kMaxSize));
+  const int action_dim = static_cast<int>(r.bounded("action_dim", 2, 2));
+  const int layers = static_cast<int>(r.bounded("num_layers", 1, kernel::kMaxLayers));
+  std::vector<int> sizes;
+  for (int l = 0; l <= layers; ++l) {
+    sizes.push_back(static_cast<int>(r.bounded("sizes[" + std::to_string(l) + "]", 1, kMaxSize)));
+  }
+  if (sizes.front() != obs_dim || sizes.back() != action_dim) {
+    r.fail("sizes", "the first must be obs_dim and the last action_dim");
+  }
+  kernel::Network& net = image.net;
+  for (int l = 0; l < layers; ++l) {
+    const std::string field = "activations[" + std::to_string(l) + "]";
+    const auto code = r.get<std::uint32_t>(field);
+    if (l + 1 < layers && code != kRelu) r.fail(field, "hidden layers must be ReLU (1)");
+    if (l + 1 == layers && code != kTanh && code != kLinear) {
+      r.fail(field, "the output must be tanh (2) or linear (0)");
+    }
+    net.tanh_output = code == kTanh;
+  }
+  net.normalize = r.bounded("normalizer.enabled", 0, 1) == 1;
+  net.clip = r.get<float>("normalizer.clip");
+  if (!std::isfinite(net.clip) || !(net.clip > 0)) r.fail("normalizer.clip", "must be > 0");
+  net.mean = floats + r.floats(obs_dim, "normalizer.mean") / 4;
+  net.inv_std = floats + r.floats(obs_dim, "normalizer.inv_std") / 4;
+  for (int i = 0; i < obs_dim; ++i) {
+    if (!(net.inv_std[i] > 0)) r.fail("normalizer.inv_std", "value " + std::to_string(i) + " <= 0");
+  }
+  image.log_std = floats + r.floats(action_dim, "log_std") / 4;
+  image.action_scale = floats + r.floats(action_dim, "action_scale") / 4;
+  image.action_offset = floats + r.floats(action_dim, "action_offset") / 4;
+  image.scenario = r.text("scenario");
+  image.layout = r.text("observation_layout");
+  net.num_layers = layers;
+  net.obs_dim = obs_dim;
+  net.action_dim = action_dim;
+  for (int l = 0; l < layers; ++l) {
+    const std::string field = "layers[" + std::to_string(l) + "]";
+    kernel::Layer& layer = net.layers[l];
+    layer.in = sizes[l];
+    layer.out = sizes[l + 1];
+    const std::size_t weights = static_cast<std::size_t>(layer.out) * layer.in;
+    layer.weight = floats + r.floats(weights, field + ".weight") / 4;
+    layer.bias = floats + r.floats(layer.out, field + ".bias") / 4;
+    image.parameters += static_cast<std::int64_t>(weights) + layer.out;
+  }
+  if (version >= 2) read_contract(r, obs_dim, image.contract);
+  image.transposed.resize(static_cast<std::size_t>(image.parameters));
+  float* t = image.transposed.data();
+  for (int l = 0; l < layers; ++l) {
+    kernel::Layer& layer = net.layers[l];
+    for (int o = 0; o < layer.out; ++o) {
+      for (int i = 0; i < layer.in; ++i) {
+        t[static_cast<std::size_t>(i) * layer.out + o] =
+            layer.weight[static_cast<std::size_t>(o) * layer.in + i];
+      }
+    }
+    layer.weight_t = t;
+    t += static_cast<std::size_t>(layer.in) * layer.out;
+  }
+  const std::size_t body = r.offset();
+  const auto stored = r.get<std::uint64_t>("checksum");
+  if (r.remaining() != 0) {
+    r.fail("checksum", std::to_string(r.remaining()) + " trailing bytes after the checksum");
+  }
+  if (stored != fnv1a(data, body)) r.fail("checksum", "mismatch (the file is corrupted)");
+  return image;
+}
+
+}  // namespace usv::deploy

@@ -1,0 +1,47 @@
+#pragma once
+// libusvpolicy's view of a policy file (docs/policy-format.md): the file's words kept as they
+// are, the actor as kernel pointers into them, and the observation contract. Everything is
+// allocated and validated by load_image; acting and observing only read it.
+
+#include "policy_kernel.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace usv::deploy {
+
+/// The observation contract (format version 2) with what observing derives from it.
+struct Contract {
+  bool present = false;
+  int rings = 0, sectors = 0, beams = 0;
+  int beams_per_sector = 0;                  // beams / sectors, as the engine pools them
+  float fan_edge = 0;                        // [rad] -fan / 2, the starboard edge of beam 0
+  float spacing = 0;                         // [rad] beam spacing
+  float max_range = 0, mount_height = 0;     // [m]
+  double action_period = 0;                  // [s]
+  std::vector<double> elevation;             // [rad] per ring
+  std::vector<float> reach;                  // [m] per ring
+  std::vector<float> slope_low, slope_high;  // tan(elevation -+ tolerance) per ring
+  float scale[5] = {1, 1, 1, 1, 1};          // goal distance, bearing, surge, yaw rate, range
+};
+
+struct Image {
+  std::vector<std::uint32_t> words;  // the file, 4-byte aligned
+  std::vector<float> transposed;     // every layer's weight_t, for kernel::forward_one
+  kernel::Network net;
+  const float* log_std = nullptr;  // [action_dim]
+  const float* action_scale = nullptr;
+  const float* action_offset = nullptr;
+  std::int64_t parameters = 0;
+  std::string scenario, layout;
+  Contract contract;
+};
+
+/// Elevation tolerance of ring selection: half the VLP-16's 2-degree ring spacing, less margin.
+inline constexpr double kRingTolerance = 0.5 * 3.14159265358979323846 / 180;
+
+/// Parses and validates `size` bytes; throws std::runtime_error "<name>: <field>: <why>".
+Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name);
+
+}  // namespace usv::deploy
