@@ -192,5 +192,41 @@ TEST(PointCloudObservation, EqualsTheEnginesInRandomScenes) {
               check.worlds_checked, check.returns, static_cast<double>(check.worst));
 }
 
+// One point straight ahead on the upper ring: sector 15 of ring 0 (the bow is the fan's middle)
+// at its range, every other feature at max range; bad layouts are refused with a reason.
+TEST(PointCloudObservation, OnePointAndBadLayouts) {
+  const ScenarioSpec scene = open_water();
+  const fs::path dir = deploy_scratch("cloud_one");
+  const std::string path = (dir / "p.usvpol").string();
+  rl::save_policy(spread_policy(scene, 2), path);
+  char error[512];
+  usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
+  ASSERT_NE(p, nullptr) << error;
+  const EnvSpec spec = describe(scene);
+  const float e = static_cast<float>(scene.lidar.ring_elevations[0]);
+  const float xyz[3] = {4.0f, 0.01f, 4.0f * std::tan(e)};
+  const usv_policy_point_cloud cloud{xyz, 1, 12, 0, -1, nullptr, 0};
+  const usv_policy_navigation nav{2, 3, kPi / 2, 0.5, -0.2, 2, 13};  // goal 10 m dead ahead
+  std::vector<float> obs(spec.obs_dim);
+  ASSERT_EQ(usv_policy_observe(p, &cloud, &nav, obs.data()), 0) << usv_policy_last_error(p);
+  EXPECT_NEAR(obs[kObsGoalDistance], 10.0f * spec.scale.goal_distance, 1e-6f);
+  EXPECT_NEAR(obs[kObsGoalBearing], 0.0f, 1e-5f);
+  EXPECT_FLOAT_EQ(obs[kObsSurge], 0.5f * spec.scale.surge);
+  EXPECT_FLOAT_EQ(obs[kObsYawRate], -0.2f * spec.scale.yaw_rate);
+  for (int f = 0; f < spec.num_rings * spec.sectors; ++f) {
+    const float expected = f == spec.sectors / 2 ? std::hypot(4.0f, 0.01f) : spec.max_range;
+    EXPECT_FLOAT_EQ(obs[kObsLidar + f], expected * spec.scale.range) << "feature " << f;
+  }
+  const usv_policy_point_cloud short_step{xyz, 1, 8, 0, -1, nullptr, 0};
+  EXPECT_EQ(usv_policy_observe(p, &short_step, &nav, obs.data()), -1);
+  EXPECT_NE(std::string(usv_policy_last_error(p)).find("point_step"), std::string::npos);
+  const usv_policy_point_cloud no_table{xyz, 1, 16, 0, 12, nullptr, 0};
+  EXPECT_EQ(usv_policy_observe(p, &no_table, &nav, obs.data()), -1);
+  EXPECT_NE(std::string(usv_policy_last_error(p)).find("ring_elevations"), std::string::npos);
+  EXPECT_EQ(usv_policy_observe(p, nullptr, &nav, obs.data()), -1);
+  usv_policy_free(p);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace usv::test

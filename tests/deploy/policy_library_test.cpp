@@ -68,7 +68,7 @@ TEST(PolicyLibrary, ActionsAreBitwisePolicyActs) {
   f.policy.act(obs.data(), n, expected.data());
   ASSERT_EQ(usv_policy_act_batch(p, obs.data(), n, batch.data()), 0);
   EXPECT_TRUE(bitwise_equal(batch.data(), expected.data(), batch.size()));
-  // a short batch goes one observation at a time (forward_one): the same bits
+  // a batch at an offset: the same bits
   ASSERT_EQ(usv_policy_act_batch(p, obs.data() + d, 3, batch.data()), 0);
   EXPECT_TRUE(bitwise_equal(batch.data(), expected.data() + 2, 6));
   float spread = 0;

@@ -49,10 +49,16 @@ extern "C" int usv_policy_observe(usv_policy* p, const usv_policy_point_cloud* c
         "file: save it again with this build's usv)");
   }
   if (cloud == nullptr || nav == nullptr || observation == nullptr ||
-      (cloud->data == nullptr && cloud->count > 0) || cloud->point_step < 12) {
-    return p->fail("usv_policy_observe: NULL argument or point_step < 12");
+      (cloud->data == nullptr && cloud->count > 0)) {
+    return p->fail("usv_policy_observe: NULL argument");
   }
   const bool by_number = cloud->ring_offset >= 0;
+  if (cloud->x_offset + 12 > cloud->point_step ||
+      (by_number && static_cast<std::size_t>(cloud->ring_offset) + 2 > cloud->point_step)) {
+    return p->fail(
+        "usv_policy_observe: x, y, z (12 bytes) or the ring (2 bytes) do not fit in "
+        "point_step");
+  }
   signed char map[kMaxRingNumbers];
   if (by_number && !ring_map(c, *cloud, map)) {
     return p->fail("usv_policy_observe: ring_offset given without ring_elevations (at most 256)");

@@ -50,17 +50,11 @@ usv_policy* make_handle(const unsigned char* bytes, std::size_t size, const std:
   return nullptr;
 }
 
-// Below this many observations, one at a time (forward_one) costs less than a block.
-constexpr int kSingles = 4;
-
-// The actor's outputs of `count` <= kBlock observations into p->raw, bitwise the same either way.
+// The actor's outputs of `count` <= kBlock observations into p->raw. One observation at a time
+// (forward_one, vectorised over outputs): bitwise forward_block's result, and measured 4.5 times
+// faster per observation than forward_block here (docs/benchmarks.md#deployment).
 void forward(usv_policy* p, const float* observations, int count) {
   const usv::kernel::Network& net = p->image.net;
-  if (count >= kSingles) {
-    usv::kernel::forward_block(net, observations, count, p->raw.data(), p->scratch_a.data(),
-                               p->scratch_b.data());
-    return;
-  }
   for (int s = 0; s < count; ++s) {
     usv::kernel::forward_one(net, observations + static_cast<std::size_t>(s) * net.obs_dim,
                              p->raw.data() + s * net.action_dim, p->scratch_a.data(),
