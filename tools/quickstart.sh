@@ -13,6 +13,7 @@ readonly packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
   libcairo2-dev fonts-dejavu-core
   libsdl2-dev xvfb
+  libonnx-dev libprotobuf-dev  # usv export --onnx (docs/deployment.md)
 )
 
 install_missing() {

@@ -19,5 +19,7 @@ void add_sweep_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_teleop_command(CLI::App& app);
 void add_view_command(CLI::App& app);
+// issue 15: usv export --onnx (built with ONNX only: USV_HAVE_ONNX)
+void add_export_command(CLI::App& app);
 
 }  // namespace usv::cli

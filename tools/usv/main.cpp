@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   usv::cli::add_report_command(app);
   usv::cli::add_teleop_command(app);
   usv::cli::add_view_command(app);
+#ifdef USV_HAVE_ONNX
+  usv::cli::add_export_command(app);  // issue 15
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
