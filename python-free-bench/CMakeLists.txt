@@ -21,3 +21,12 @@ if(USV_BUILD_BENCH)
   target_link_libraries(bench_learner PRIVATE usv_bench_support usv::build_flags CLI11::CLI11)
   set_target_properties(bench_learner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# Deployment latency of libusvpolicy (`usv bench policy`, bench_policy; docs/benchmarks.md).
+target_sources(usv_bench_support PRIVATE support/policy_latency.cpp)
+target_link_libraries(usv_bench_support PUBLIC usv::usvpolicy)
+if(USV_BUILD_BENCH)
+  add_executable(bench_policy bench_policy.cpp)
+  target_link_libraries(bench_policy PRIVATE usv_bench_support usv::build_flags CLI11::CLI11)
+  set_target_properties(bench_policy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
