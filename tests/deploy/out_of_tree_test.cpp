@@ -40,6 +40,10 @@ TEST(OutOfTree, InstalledLibraryActsAsUsvEval) {
   const std::string policy_path = (dir / "run" / "policy.usvpol").string();
   const rl::Policy policy = rl::load_policy(policy_path);
   ASSERT_TRUE(policy.contract.present);
+  const CommandResult info = usv("policy info --policy " + policy_path);
+  EXPECT_NE(info.output.find("contract     rings 1, -7, -15 deg, 30 sectors of 180 beams"),
+            std::string::npos)
+      << info.output;
 
   run(std::string("bash ") + USV_DEPLOY_SCRIPT + " " + std::getenv("USV_BINARY_DIR") + " " +
       USV_DEPLOY_EXAMPLE + " " + (dir / "work").string());

@@ -40,7 +40,8 @@ void add_policy_command(CLI::App& app) {
            {"normalizer", p.normalizer.enabled},
            {"log_std", std::vector<float>(p.log_std.data(), p.log_std.data() + p.log_std.size())},
            {"scenario", p.scenario},
-           {"observation_layout", p.observation_layout}});
+           {"observation_layout", p.observation_layout},
+           {"observation_contract", p.contract.present}});
       return;
     }
     std::string shape;
@@ -55,6 +56,19 @@ void add_policy_command(CLI::App& app) {
     std::printf("  std          %.4f %.4f\n", std::exp(p.log_std[0]), std::exp(p.log_std[1]));
     std::printf("  scenario     %s\n", p.scenario.c_str());
     std::printf("  observation  %s\n", p.observation_layout.c_str());
+    if (p.contract.present) {
+      // docs/policy-format.md#observation-contract: what libusvpolicy builds observations from
+      std::string rings;
+      for (const double e : p.contract.ring_elevations) {
+        rings += (rings.empty() ? "" : ", ") + std::to_string(std::lround(e * 180 / kPi));
+      }
+      std::printf(
+          "  contract     rings %s deg, %d sectors of %d beams, max range %g m, period %g s\n",
+          rings.c_str(), p.contract.sectors, p.contract.beams, p.contract.max_range,
+          p.contract.action_period);
+    } else {
+      std::printf("  contract     none (version 1: libusvpolicy can act but not observe)\n");
+    }
   });
 }
 

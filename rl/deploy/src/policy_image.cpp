@@ -134,10 +134,10 @@ void read_contract(Reader& r, int obs_dim, Contract& c) {
 Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name) {
   Image image;
   // a copy in 4-byte words: every float of the format is 4-byte aligned from the file start
-  image.words.assign((size + 3) / 4, 0u);
+  image.words.assign((size + 3) / 4, 0.0f);
   if (size > 0) std::memcpy(image.words.data(), bytes, size);
   const auto* data = reinterpret_cast<const unsigned char*>(image.words.data());
-  const auto* floats = reinterpret_cast<const float*>(image.words.data());
+  const float* floats = image.words.data();
   Reader r(data, size, name);
   if (size > 0 && data[0] == '{') {
     r.fail("magic", "a JSON policy; libusvpolicy reads the binary form (save it as .usvpol)");

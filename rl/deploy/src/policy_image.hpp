@@ -27,8 +27,10 @@ struct Contract {
 };
 
 struct Image {
-  std::vector<std::uint32_t> words;  // the file, 4-byte aligned
-  std::vector<float> transposed;     // every layer's weight_t, for kernel::forward_one
+  // the file, copied into floats (the format keeps every float 4-byte aligned from its start),
+  // so the weights are read as the float objects they are; other fields go through memcpy
+  std::vector<float> words;
+  std::vector<float> transposed;  // every layer's weight_t, for kernel::forward_one
   kernel::Network net;
   const float* log_std = nullptr;  // [action_dim]
   const float* action_scale = nullptr;
