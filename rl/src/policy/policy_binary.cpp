@@ -27,6 +27,53 @@ Eigen::VectorXf floats(Reader& r, std::size_t count, const std::string& field) {
   return v;
 }
 
+void put_contract(std::string& out, const ObservationContract& c) {
+  put(out, static_cast<std::uint32_t>(c.present ? 1 : 0));
+  if (!c.present) return;
+  put(out, static_cast<std::uint32_t>(c.ring_elevations.size()));
+  put(out, static_cast<std::uint32_t>(c.sectors));
+  put(out, static_cast<std::uint32_t>(c.beams));
+  for (const double v : {c.fan, c.beam_spacing, c.max_range, c.mount_height, c.action_period}) {
+    put(out, v);
+  }
+  put_array(out, c.ring_elevations.data(), c.ring_elevations.size());
+  put_array(out, c.ring_reach.data(), c.ring_reach.size());
+  for (const float v : {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                        c.scale.yaw_rate, c.scale.range}) {
+    put(out, v);
+  }
+}
+
+ObservationContract get_contract(Reader& r, const std::string& source) {
+  ObservationContract c;
+  const auto present = r.get<std::uint32_t>("contract.present");
+  if (present > 1) {
+    throw InputError(source + ": contract.present: " + std::to_string(present) +
+                     " (must be 0 or 1)");
+  }
+  if (present == 0) return c;
+  c.present = true;
+  const auto rings = r.get<std::uint32_t>("contract.num_rings");
+  if (rings < 1 || rings > kMaxLayers) {
+    throw InputError(source + ": contract.num_rings: " + std::to_string(rings) + " out of [1, 64]");
+  }
+  c.sectors = static_cast<int>(r.get<std::uint32_t>("contract.sectors"));
+  c.beams = static_cast<int>(r.get<std::uint32_t>("contract.beams"));
+  c.fan = r.get<double>("contract.fan");
+  c.beam_spacing = r.get<double>("contract.beam_spacing");
+  c.max_range = r.get<double>("contract.max_range");
+  c.mount_height = r.get<double>("contract.mount_height");
+  c.action_period = r.get<double>("contract.action_period");
+  r.get_array(c.ring_elevations, rings, "contract.ring_elevations");
+  r.get_array(c.ring_reach, rings, "contract.ring_reach");
+  c.scale.goal_distance = r.get<float>("contract.scale");
+  c.scale.goal_bearing = r.get<float>("contract.scale");
+  c.scale.surge = r.get<float>("contract.scale");
+  c.scale.yaw_rate = r.get<float>("contract.scale");
+  c.scale.range = r.get<float>("contract.scale");
+  return c;
+}
+
 }  // namespace
 
 std::string to_binary(const Policy& p) {
@@ -52,6 +99,7 @@ std::string to_binary(const Policy& p) {
               static_cast<std::size_t>(layer.weight.size()));  // row-major storage
     put_array(out, layer.bias.data(), static_cast<std::size_t>(layer.bias.size()));
   }
+  put_contract(out, p.contract);
   put(out, fnv1a(out, out.size()));
   return out;
 }
@@ -60,10 +108,7 @@ Policy from_binary(const std::string& bytes, const std::string& source) {
   Reader r(bytes, bytes.size(), source);
   r.get<std::uint64_t>("magic");  // checked by the caller
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kVersion) {
-    throw InputError(source + ": version: " + std::to_string(version) +
-                     " unsupported (this build reads version " + std::to_string(kVersion) + ")");
-  }
+  if (version != 1 && version != kVersion) throw InputError(unsupported_version(source, version));
   const auto obs_dim = r.get<std::uint32_t>("obs_dim");
   const auto action_dim = r.get<std::uint32_t>("action_dim");
   const auto layers = r.get<std::uint32_t>("num_layers");
@@ -129,6 +174,7 @@ Policy from_binary(const std::string& bytes, const std::string& source) {
     layer.bias = floats(r, static_cast<std::size_t>(out), field + ".bias");
     p.layers.push_back(std::move(layer));
   }
+  if (version >= 2) p.contract = get_contract(r, source);
   const std::size_t body = r.offset();
   r.get<std::uint64_t>("checksum");
   if (r.remaining() != 0) {

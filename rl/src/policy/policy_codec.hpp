@@ -11,11 +11,17 @@
 namespace usv::rl::policy_codec {
 
 inline constexpr char kMagic[8] = {'U', 'S', 'V', 'P', 'O', 'L', '1', '\0'};
-inline constexpr std::uint32_t kVersion = 1;
+// Version 2 appends the observation contract after the last bias; version 1 files still load.
+inline constexpr std::uint32_t kVersion = 2;
 // Activation codes of the file (docs/policy-format.md).
 inline constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
 // Bounds that keep a corrupted header from asking for absurd allocations.
 inline constexpr std::uint32_t kMaxSize = 100000, kMaxLayers = 64, kMaxText = 65536;
+
+inline std::string unsupported_version(const std::string& source, std::uint32_t version) {
+  return source + ": version: " + std::to_string(version) +
+         " unsupported (this build reads versions 1 and " + std::to_string(kVersion) + ")";
+}
 
 inline std::string activation_name(std::uint32_t code) {
   return code == kRelu ? "relu" : code == kTanh ? "tanh" : code == kLinear ? "linear" : "unknown";

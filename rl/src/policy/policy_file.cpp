@@ -31,6 +31,42 @@ void require_size(Eigen::Index actual, int expected, const std::string& where) {
   }
 }
 
+void validate_contract(const ObservationContract& c, int obs_dim, const std::string& source) {
+  const std::string where = source + ": contract.";
+  const int rings = static_cast<int>(c.ring_elevations.size());
+  if (rings < 1 || rings > static_cast<int>(kMaxLayers)) {
+    throw InputError(where + "num_rings: " + std::to_string(rings) + " out of [1, 64]");
+  }
+  if (c.sectors < 1 || c.beams < c.sectors || c.beams > static_cast<int>(kMaxSize)) {
+    throw InputError(where + "sectors/beams: " + std::to_string(c.sectors) + " sectors of " +
+                     std::to_string(c.beams) + " beams (needs 1 <= sectors <= beams <= 100000)");
+  }
+  if (kObsLidar + rings * c.sectors != obs_dim) {
+    throw InputError(where + "sectors: " + std::to_string(rings) + " x " +
+                     std::to_string(c.sectors) + " lidar features do not make obs_dim " +
+                     std::to_string(obs_dim));
+  }
+  for (const auto& [v, name] :
+       {std::pair{c.fan, "fan"}, std::pair{c.beam_spacing, "beam_spacing"},
+        std::pair{c.max_range, "max_range"}, std::pair{c.mount_height, "mount_height"},
+        std::pair{c.action_period, "action_period"}}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + name + ": must be positive");
+  }
+  for (const double e : c.ring_elevations) {
+    if (!std::isfinite(e) || std::fabs(e) >= 0.5 * kPi) {
+      throw InputError(where + "ring_elevations: must be finite and within (-pi/2, pi/2)");
+    }
+  }
+  require_size(static_cast<Eigen::Index>(c.ring_reach.size()), rings, where + "ring_reach");
+  for (const float r : c.ring_reach) {
+    if (!std::isfinite(r) || !(r > 0)) throw InputError(where + "ring_reach: must be positive");
+  }
+  for (const float v : {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                        c.scale.yaw_rate, c.scale.range}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + "scale: must be positive");
+  }
+}
+
 }  // namespace
 
 void validate_policy(const Policy& p, const std::string& source) {
@@ -86,6 +122,7 @@ void validate_policy(const Policy& p, const std::string& source) {
   if (p.scenario.size() > kMaxText || p.observation_layout.size() > kMaxText) {
     throw InputError(source + ": scenario/observation_layout: longer than 65536 bytes");
   }
+  if (p.contract.present) validate_contract(p.contract, p.obs_dim(), source);
 }
 
 void save_policy(const Policy& policy, const std::string& path) {

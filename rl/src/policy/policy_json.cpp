@@ -33,21 +33,36 @@ std::string to_json(const Policy& p) {
                       {"weight", rows},
                       {"bias", floats_json(layer.bias)}});
   }
-  const nlohmann::json root = {{"format", "usv-policy"},
-                               {"version", kVersion},
-                               {"obs_dim", p.obs_dim()},
-                               {"action_dim", p.action_dim()},
-                               {"scenario", p.scenario},
-                               {"observation_layout", p.observation_layout},
-                               {"normalizer",
-                                {{"enabled", p.normalizer.enabled},
-                                 {"clip", p.normalizer.clip},
-                                 {"mean", floats_json(p.normalizer.mean)},
-                                 {"inv_std", floats_json(p.normalizer.inv_std)}}},
-                               {"log_std", floats_json(p.log_std)},
-                               {"action_scale", floats_json(p.action_scale)},
-                               {"action_offset", floats_json(p.action_offset)},
-                               {"layers", layers}};
+  nlohmann::json root = {{"format", "usv-policy"},
+                         {"version", kVersion},
+                         {"obs_dim", p.obs_dim()},
+                         {"action_dim", p.action_dim()},
+                         {"scenario", p.scenario},
+                         {"observation_layout", p.observation_layout},
+                         {"normalizer",
+                          {{"enabled", p.normalizer.enabled},
+                           {"clip", p.normalizer.clip},
+                           {"mean", floats_json(p.normalizer.mean)},
+                           {"inv_std", floats_json(p.normalizer.inv_std)}}},
+                         {"log_std", floats_json(p.log_std)},
+                         {"action_scale", floats_json(p.action_scale)},
+                         {"action_offset", floats_json(p.action_offset)},
+                         {"layers", layers}};
+  const ObservationContract& c = p.contract;
+  if (c.present) {
+    root["observation_contract"] = {{"ring_elevations", c.ring_elevations},
+                                    {"sectors", c.sectors},
+                                    {"beams", c.beams},
+                                    {"fan", c.fan},
+                                    {"beam_spacing", c.beam_spacing},
+                                    {"max_range", c.max_range},
+                                    {"mount_height", c.mount_height},
+                                    {"action_period", c.action_period},
+                                    {"ring_reach", c.ring_reach},
+                                    {"scale",
+                                     {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
+                                      c.scale.yaw_rate, c.scale.range}}};
+  }
   // doubles print with round-trip precision, and every float is exactly a double: bitwise
   return root.dump();
 }
@@ -73,11 +88,26 @@ Policy from_json(const std::string& text, const std::string& source) {
       throw InputError(source + ": format: expected \"usv-policy\"");
     }
     const auto version = field(root, "version", "").get<std::uint32_t>();
-    if (version != kVersion) {
-      throw InputError(source + ": version: " + std::to_string(version) +
-                       " unsupported (this build reads version " + std::to_string(kVersion) + ")");
-    }
+    if (version != 1 && version != kVersion) throw InputError(unsupported_version(source, version));
     Policy p;
+    if (root.contains("observation_contract")) {
+      const nlohmann::json& jc = field(root, "observation_contract", "");
+      const std::string prefix = "observation_contract.";
+      ObservationContract& c = p.contract;
+      c.present = true;
+      c.ring_elevations = field(jc, "ring_elevations", prefix).get<std::vector<double>>();
+      c.sectors = field(jc, "sectors", prefix).get<int>();
+      c.beams = field(jc, "beams", prefix).get<int>();
+      c.fan = field(jc, "fan", prefix).get<double>();
+      c.beam_spacing = field(jc, "beam_spacing", prefix).get<double>();
+      c.max_range = field(jc, "max_range", prefix).get<double>();
+      c.mount_height = field(jc, "mount_height", prefix).get<double>();
+      c.action_period = field(jc, "action_period", prefix).get<double>();
+      c.ring_reach = field(jc, "ring_reach", prefix).get<std::vector<float>>();
+      const auto scale = field(jc, "scale", prefix).get<std::vector<float>>();
+      if (scale.size() != 5) throw InputError(source + ": " + path + ": needs 5 values");
+      c.scale = ObservationScale{scale[0], scale[1], scale[2], scale[3], scale[4]};
+    }
     p.scenario = field(root, "scenario", "").get<std::string>();
     p.observation_layout = field(root, "observation_layout", "").get<std::string>();
     const nlohmann::json& norm = field(root, "normalizer", "");
