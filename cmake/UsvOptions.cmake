@@ -2,6 +2,7 @@
 option(USV_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(USV_BUILD_TOOLS "Build the usv command-line program" ON)
 option(USV_BUILD_BENCH "Build python-free-bench" ON)
+option(USV_BUILD_PYTHON "Build the Python module when pybind11 and NumPy are found" ON)
 option(USV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(USV_NATIVE_ISA "Compile for the build machine's instruction set (-march=native)" ON)
 option(USV_DOUBLE "Use double instead of float for the engine's Real type" OFF)
