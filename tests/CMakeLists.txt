@@ -103,3 +103,17 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp support/counting_allocator.cpp
              LIBS usv::rl)
+
+# The Python module's pytest suite (docs/python.md), when the module is built: one CTest test per
+# file. pytest exits non-zero, a failure here, for failed tests and for none collected (5).
+if(USV_PYTHON_FOUND)
+  add_executable(env_trajectory tools/python/env_trajectory.cpp)
+  target_link_libraries(env_trajectory PRIVATE usv::engine usv::build_flags)
+  foreach(suite vector_env trajectory errors policy examples)
+    add_test(NAME python_${suite}
+             COMMAND ${USV_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/python/test_${suite}.py)
+    set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;USV_BINARY_DIR=${PROJECT_BINARY_DIR};USV_ENV_TRAJECTORY=$<TARGET_FILE:env_trajectory>")
+  endforeach()
+endif()

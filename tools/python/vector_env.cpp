@@ -80,7 +80,7 @@ void VectorEnv::start_engine(std::uint64_t seed) {
   }
   engine_ = std::move(engine);
   config_ = config;
-  pending_start_ = true;
+  pristine_ = true;
   // one owner for every view of this engine: the views keep it alive, whatever happens to us
   py::capsule owner(new std::shared_ptr<Engine>(engine_),
                     [](void* p) { delete static_cast<std::shared_ptr<Engine>*>(p); });
@@ -103,14 +103,13 @@ void VectorEnv::check_open() const {
 py::tuple VectorEnv::reset(std::optional<std::uint64_t> seed) {
   check_open();
   BusyGuard guard(busy_);
-  if (seed && !(pending_start_ && *seed == config_.seed)) {
-    start_engine(*seed);
-  } else if (!pending_start_) {
+  if (seed && !(pristine_ && *seed == config_.seed)) start_engine(*seed);
+  {
     py::gil_scoped_release release;
     engine_->env.reset();
     std::fill(engine_->ended.begin(), engine_->ended.end(), 0);
   }
-  pending_start_ = false;
+  pristine_ = false;
   return py::make_tuple(obs_, py::dict());
 }
 
@@ -148,7 +147,7 @@ py::tuple VectorEnv::step(const py::object& actions) {
     engine_->env.step(a.data());
     mark_ended(*engine_);
   }
-  pending_start_ = false;
+  pristine_ = false;
   return py::make_tuple(obs_, reward_, terminated_, truncated_, step_info());
 }
 
@@ -178,7 +177,7 @@ std::pair<double, long long> VectorEnv::step_loop(const py::object& action_sets,
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     mark_ended(*engine_);
   }
-  pending_start_ = false;
+  pristine_ = false;
   return {seconds, episodes};
 }
 

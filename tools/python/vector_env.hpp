@@ -29,10 +29,10 @@ class VectorEnv {
   VectorEnv(const std::string& scenario, int num_worlds, std::uint64_t seed, int threads,
             const std::vector<std::string>& set);
 
-  /// (obs, info). A seed rebuilds the engine with that seed (new buffers, new views) unless it
-  /// is the engine's own and nothing has happened since it started. Without one, new episodes
-  /// begin in every world, except on the first reset, which returns the episodes the
-  /// constructor began (so VectorEnv + reset equals a C++ BatchEnv of that seed).
+  /// (obs, info): new episodes in every world (BatchEnv::reset). A seed first rebuilds the
+  /// engine with that seed (new buffers, new views) unless the engine has that seed and has not
+  /// been reset or stepped, so reset(seed=s) always shows what a C++ BatchEnv of seed s shows
+  /// after its first reset(), as `usv eval` runs it.
   py::tuple reset(std::optional<std::uint64_t> seed);
   /// (obs, reward, terminated, truncated, info); the GIL is released while the engine steps.
   py::tuple step(const py::object& actions);
@@ -61,7 +61,7 @@ class VectorEnv {
   ScenarioSpec scenario_;
   EnvConfig config_;
   std::shared_ptr<Engine> engine_;
-  bool pending_start_ = true;  // the engine's first episodes not yet handed out by reset()
+  bool pristine_ = true;  // the engine not reset or stepped since it was built
   bool closed_ = false;
   std::atomic<bool> busy_{false};  // a step in progress (the GIL is released during it)
   // views of engine_'s buffers, built once per engine

@@ -29,8 +29,8 @@ void bind_vector_env(py::module_& m) {
           },
           py::kw_only(), py::arg("seed") = py::none(),
            py::arg("options") = py::none(),
-           "-> (obs, info). seed rebuilds the engine with that seed (new arrays); without one, "
-           "every world begins a new episode (the first reset returns the constructor's)")
+           "-> (obs, info): every world begins a new episode; a seed first rebuilds the engine "
+           "with that seed (new arrays), so reset(seed=s) is reproducible")
       .def("step", &VectorEnv::step, py::arg("actions"),
            "actions (num_worlds, 2) of (push in [0, 1], turn in [-1, 1]), clipped; a world whose "
            "action holds NaN/inf keeps its last command. -> (obs, reward, terminated, truncated, "
