@@ -1,7 +1,7 @@
 // Tests engine/src/env/env_spec.cpp: the contract every consumer reads is the one the env writes.
-#include "support/scenes.hpp"
-
 #include "usv/env_spec.hpp"
+
+#include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
