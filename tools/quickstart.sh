@@ -13,6 +13,7 @@ readonly packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
   libcairo2-dev fonts-dejavu-core
   libsdl2-dev xvfb
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 install_missing() {

@@ -2,10 +2,10 @@
 // NumPy views of engine buffers (docs/python.md#buffers-and-their-lifetime): arrays that point
 // into memory the engine owns, kept alive by `owner` (the array's base), never copied.
 
+#include <cstddef>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
-
-#include <cstddef>
+#include <string>
 #include <vector>
 
 namespace usv::python {

@@ -2,8 +2,9 @@
 """Throughput of usv.VectorEnv stepped from Python against the same env stepped from C++.
 
 Both loops step one env object through the same eight seeded action sets (as `usv bench env`
-does) and count ended episodes, as a learner reads them; repeats alternate between the two so
-that load from other processes on a shared machine falls on both. docs/benchmarks.md#python.
+does) and count ended episodes, as a learner reads them. Each repeat alternates between the two
+in chunks of a few steps, so that load from other processes on a shared machine falls on both
+alike. docs/benchmarks.md#python-module-throughput.
 
   PYTHONPATH=build/python python3 tools/python/bench_vector_env.py [--worlds 4096 --threads 2]
 """
@@ -63,6 +64,7 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--steps", type=int, default=200, help="steps per repeat and loop")
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--chunk", type=int, default=10, help="steps per turn of each loop")
     parser.add_argument("--usv", help="also run `USV bench env --json` (another process) for reference")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
@@ -74,8 +76,11 @@ def main():
     python_loop(env, sets, 5)
     cpp, py, ratios = [], [], []
     for _ in range(args.repeats):
-        c_seconds, _ = env._cpp_step_loop(sets, args.steps)
-        p_seconds, _ = python_loop(env, sets, args.steps)
+        c_seconds = p_seconds = 0.0
+        for first in range(0, args.steps, args.chunk):
+            n = min(args.chunk, args.steps - first)
+            c_seconds += env._cpp_step_loop(sets, n)[0]
+            p_seconds += python_loop(env, sets, n)[0]
         cpp.append(args.worlds * args.steps / c_seconds)
         py.append(args.worlds * args.steps / p_seconds)
         ratios.append(c_seconds / p_seconds)
@@ -87,6 +92,7 @@ def main():
         "threads": args.threads,
         "steps": args.steps,
         "repeats": args.repeats,
+        "chunk": args.chunk,
         "cpp_steps_per_s": statistics.median(cpp),
         "python_steps_per_s": statistics.median(py),
         "python_over_cpp": statistics.median(ratios),
@@ -105,7 +111,7 @@ def main():
         return
     print(result["machine"])
     print(f"{result['scenario']}: {args.worlds} worlds, {args.threads} threads, "
-          f"{args.steps} steps x {args.repeats} alternating repeats (medians)")
+          f"{args.steps} steps x {args.repeats} repeats, alternating every {args.chunk} steps (medians)")
     print(f"C++ loop:    {result['cpp_steps_per_s']:.4g} env-steps/s")
     print(f"Python loop: {result['python_steps_per_s']:.4g} env-steps/s "
           f"({100 * result['python_over_cpp']:.1f} % of C++)")

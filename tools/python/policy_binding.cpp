@@ -1,17 +1,15 @@
 // usv.Policy: a policy file's actor (docs/policy-format.md) acting on NumPy observations.
-#include "bindings.hpp"
-
 #include "arrays.hpp"
+#include "bindings.hpp"
+#include "usvrl/policy_file.hpp"
 
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
-#include "usvrl/policy_file.hpp"
-
-#include <pybind11/stl.h>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <pybind11/stl.h>
 
 namespace usv::python {
 
@@ -41,8 +39,8 @@ class PyPolicy {
   /// Deterministic: Policy::act, bitwise `usv eval`'s action. Sampled: the Gaussian's
   /// a + exp(log_std) * N(0, 1), the noise keyed by (seed, row, 0, call, kPolicy) as the trainer
   /// keys its exploration, mapped like act() and clipped to the action bounds.
-  py::array act(const py::object& observations, bool deterministic, std::optional<std::uint64_t> seed,
-                const py::object& out) {
+  py::array act(const py::object& observations, bool deterministic,
+                std::optional<std::uint64_t> seed, const py::object& out) {
     const FloatArray obs = FloatArray::ensure(observations);
     const int d = policy_.obs_dim(), m = policy_.action_dim();
     if (!obs || obs.ndim() < 1 || obs.ndim() > 2 || obs.shape(obs.ndim() - 1) != d) {
@@ -60,9 +58,10 @@ class PyPolicy {
       actions = py::array_t<float>::ensure(out);
       if (!actions || !out.is(actions) || !(actions.flags() & py::array::c_style) ||
           !actions.writeable() || actions.size() != static_cast<py::ssize_t>(n) * m) {
-        throw py::value_error("usv.Policy.act: out must be a writable C-contiguous float32 "
-                              "array of " +
-                              std::to_string(n * m) + " values");
+        throw py::value_error(
+            "usv.Policy.act: out must be a writable C-contiguous float32 "
+            "array of " +
+            std::to_string(n * m) + " values");
       }
     }
     if (seed) seed_ = *seed, calls_ = 0;
@@ -115,12 +114,12 @@ void bind_policy(py::module_& m) {
                        "A policy file (.usvpol or .json, docs/policy-format.md): the trained "
                        "actor with its normaliser and action mapping")
       .def(py::init<const std::string&, const std::optional<std::string>&, int, std::uint64_t>(),
-           py::arg("path"), py::kw_only(), py::arg("scenario") = py::none(),
-           py::arg("threads") = 1, py::arg("seed") = 0,
+           py::arg("path"), py::kw_only(), py::arg("scenario") = py::none(), py::arg("threads") = 1,
+           py::arg("seed") = 0,
            "scenario: the env it will act in (default: the one it was trained on), whose "
            "EnvSpec is env_spec; InputError for a bad file or another observation size")
-      .def("act", &PyPolicy::act, py::arg("obs"), py::arg("deterministic") = true,
-           py::kw_only(), py::arg("seed") = py::none(), py::arg("out") = py::none(),
+      .def("act", &PyPolicy::act, py::arg("obs"), py::arg("deterministic") = true, py::kw_only(),
+           py::arg("seed") = py::none(), py::arg("out") = py::none(),
            "obs (n, obs_dim) or (obs_dim,) as the env writes them -> env actions (push, turn). "
            "Deterministic: the Gaussian's mean, bitwise `usv eval`'s. Sampled: mean + "
            "exp(log_std) N(0, 1); seed restarts the noise sequence. out: a float32 array to "
@@ -134,7 +133,8 @@ void bind_policy(py::module_& m) {
       .def_property_readonly("scenario", [](const PyPolicy& p) { return p.policy().scenario; })
       .def_property_readonly("observation_layout",
                              [](const PyPolicy& p) { return p.policy().observation_layout; })
-      .def_property_readonly("log_std", [](const PyPolicy& p) { return to_array(p.policy().log_std); })
+      .def_property_readonly("log_std",
+                             [](const PyPolicy& p) { return to_array(p.policy().log_std); })
       .def_property_readonly("action_scale",
                              [](const PyPolicy& p) { return to_array(p.policy().action_scale); })
       .def_property_readonly("action_offset",

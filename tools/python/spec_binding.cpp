@@ -1,12 +1,10 @@
 // The env spec (usv/env_spec.hpp) and the spaces it implies, for Python.
-#include "bindings.hpp"
-
 #include "arrays.hpp"
-
-#include <pybind11/stl.h>
+#include "bindings.hpp"
 
 #include <cmath>
 #include <limits>
+#include <pybind11/stl.h>
 
 namespace usv::python {
 
@@ -116,15 +114,16 @@ void bind_spec(py::module_& m) {
       .def_readonly("observation", &EnvSpec::observation, "the ObservationFields, in order")
       .def_property_readonly("observation_names", &observation_names,
                              "one name per observation index")
-      .def_property_readonly("observation_scale",
-                             [](const EnvSpec& e) {
-                               std::vector<float> s;
-                               for (const ObservationField& f : e.observation) {
-                                 s.insert(s.end(), f.count, f.scale);
-                               }
-                               return py::array_t<float>(py::cast(s));
-                             },
-                             "per index: observed = physical * scale")
+      .def_property_readonly(
+          "observation_scale",
+          [](const EnvSpec& e) {
+            std::vector<float> s;
+            for (const ObservationField& f : e.observation) {
+              s.insert(s.end(), f.count, f.scale);
+            }
+            return py::array_t<float>(py::cast(s));
+          },
+          "per index: observed = physical * scale")
       .def_readonly("action_period", &EnvSpec::action_period, "[s] one action per period")
       .def_readonly("top_speed", &EnvSpec::top_speed, "[m/s] at full push in calm water")
       .def_readonly("max_range", &EnvSpec::max_range, "[m] lidar range of no return")

@@ -27,10 +27,9 @@ void bind_vector_env(py::module_& m) {
             }
             return e.reset(seed);
           },
-          py::kw_only(), py::arg("seed") = py::none(),
-           py::arg("options") = py::none(),
-           "-> (obs, info): every world begins a new episode; a seed first rebuilds the engine "
-           "with that seed (new arrays), so reset(seed=s) is reproducible")
+          py::kw_only(), py::arg("seed") = py::none(), py::arg("options") = py::none(),
+          "-> (obs, info): every world begins a new episode; a seed first rebuilds the engine "
+          "with that seed (new arrays), so reset(seed=s) is reproducible")
       .def("step", &VectorEnv::step, py::arg("actions"),
            "actions (num_worlds, 2) of (push in [0, 1], turn in [-1, 1]), clipped; a world whose "
            "action holds NaN/inf keeps its last command. -> (obs, reward, terminated, truncated, "
@@ -67,9 +66,10 @@ void bind_vector_env(py::module_& m) {
           "metadata",
           [](const py::object&) { return py::dict(py::arg("autoreset_mode") = "same-step"); })
       .def("__repr__", [](const VectorEnv& e) {
-        return "usv.VectorEnv(" + e.scenario_path() + ", num_worlds=" +
-               std::to_string(e.num_worlds()) + ", seed=" + std::to_string(e.seed()) +
-               ", threads=" + std::to_string(e.threads()) + ")";
+        return "usv.VectorEnv(" + e.scenario_path() +
+               ", num_worlds=" + std::to_string(e.num_worlds()) +
+               ", seed=" + std::to_string(e.seed()) + ", threads=" + std::to_string(e.threads()) +
+               ")";
       });
   py::tuple terms(static_cast<py::ssize_t>(kNumRewardTerms));
   for (int k = 0; k < kNumRewardTerms; ++k) terms[k] = kRewardTermNames[k];

@@ -35,7 +35,7 @@ def main():
     parser.add_argument("--worlds", type=int, default=64)
     parser.add_argument("--steps", type=int, default=128, help="rollout length per update")
     parser.add_argument("--updates", type=int, default=100)
-    parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--threads", type=int, default=1, help="torch and env threads")
     parser.add_argument("--seed", type=int, default=1)
     args = parser.parse_args()
     gamma, lam, clip, epochs, minibatches = 0.99, 0.95, 0.2, 4, 4
