@@ -22,6 +22,7 @@ set_target_properties(usv_engine usv_rl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 pybind11_add_module(usv_python MODULE NO_EXTRAS module.cpp arrays.cpp spec_binding.cpp vector_env.cpp
                     vector_env_binding.cpp policy_binding.cpp)
 target_link_libraries(usv_python PRIVATE usv::engine usv::rl usv::build_flags)
+target_compile_definitions(usv_python PRIVATE USV_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")
 # the static libraries' symbols stay inside the module: calls among them bind directly
 target_link_options(usv_python PRIVATE -Wl,--exclude-libs,ALL)
 # build/python/usv.cpython-*.so: `PYTHONPATH=build/python python3 -c "import usv"`

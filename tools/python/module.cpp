@@ -4,6 +4,9 @@
 
 #include "usv/error.hpp"
 
+#include <stdexcept>
+#include <string>
+
 PYBIND11_MODULE(usv, m) {
   namespace py = pybind11;
   m.doc() =
@@ -13,6 +16,16 @@ PYBIND11_MODULE(usv, m) {
   // the engine's input errors keep their message (file, line, key); a ValueError to callers
   // that catch those
   py::register_exception<usv::InputError>(m, "InputError", PyExc_ValueError);
+  try {
+    py::module_::import("numpy");
+  } catch (py::error_already_set& e) {
+    // Python's own message ("initialization failed") would not say which interpreter lacks it
+    throw std::runtime_error("usv needs NumPy, which " +
+                             py::module_::import("sys").attr("executable").cast<std::string>() +
+                             " cannot import (" + e.what() +
+                             "); the module was built for " USV_PYTHON_EXECUTABLE
+                             " with Debian's python3-numpy (docs/python.md#set-up)");
+  }
   usv::python::bind_spec(m);
   usv::python::bind_vector_env(m);
   usv::python::bind_policy(m);
