@@ -65,13 +65,16 @@ class PyPolicy {
       }
     }
     if (seed) seed_ = *seed, calls_ = 0;
+    // the noise key is taken while the GIL is held, so threads sharing a policy draw apart
+    const std::uint64_t seed_now = seed_;
+    const std::uint32_t call = deterministic ? calls_ : calls_++;
     float* a = actions.mutable_data();
     {
       py::gil_scoped_release release;
       if (deterministic) {
         policy_.act(obs.data(), n, a, threads_);
       } else {
-        sample(obs.data(), n, a);
+        sample(obs.data(), n, seed_now, call, a);
       }
     }
     return actions;
@@ -81,11 +84,11 @@ class PyPolicy {
   const std::optional<EnvSpec>& spec() const { return spec_; }
 
  private:
-  void sample(const float* obs, int n, float* a) {
+  void sample(const float* obs, int n, std::uint64_t seed, std::uint32_t call, float* a) const {
     policy_.mean_action(obs, n, a, threads_);
     const int m = policy_.action_dim();
     for (int s = 0; s < n; ++s) {
-      Rng rng(seed_, static_cast<std::uint32_t>(s), 0, calls_, RngStream::kPolicy);
+      Rng rng(seed, static_cast<std::uint32_t>(s), 0, call, RngStream::kPolicy);
       for (int k = 0; k < m; ++k) {
         float& v = a[static_cast<std::size_t>(s) * m + k];
         v += std::exp(policy_.log_std[k]) * static_cast<float>(rng.normal());
@@ -93,7 +96,6 @@ class PyPolicy {
         if (m == kActionDim) v = std::clamp(v, kActionLow[k], kActionHigh[k]);
       }
     }
-    ++calls_;
   }
 
   rl::Policy policy_;
