@@ -14,6 +14,7 @@ readonly packages=(
   libcairo2-dev fonts-dejavu-core
   libsdl2-dev xvfb
   libonnx-dev libprotobuf-dev  # usv export --onnx (docs/deployment.md)
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the optional Python module (docs/python.md)
 )
 
 install_missing() {
