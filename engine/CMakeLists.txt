@@ -8,6 +8,9 @@ add_library(usv_engine
   src/trials/braking.cpp
   src/trials/turning.cpp
   src/trials/calibration.cpp
+  src/trials/calibration_problem.cpp
+  src/trials/cross_validation.cpp
+  src/trials/identifiability.cpp
   src/trials/trial_data.cpp
   src/util/toml_fields.cpp
   src/scenario/scenario_file.cpp

@@ -29,7 +29,9 @@ usv_add_test(trials_test SOURCES
   engine/trials/braking_test.cpp
   engine/trials/turning_test.cpp
   engine/trials/trial_data_test.cpp
-  engine/trials/calibration_test.cpp)
+  engine/trials/calibration_test.cpp
+  engine/trials/cross_validation_test.cpp
+  engine/trials/spin_down_test.cpp)
 usv_add_test(determinism_test SOURCES determinism/step_determinism_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -56,6 +56,8 @@ struct Model {
   Real jet_max_nozzle_angle;   // [rad]
   Real jet_differential_gain;  // [-]
   Real actuator_blend;         // [-] 1 - exp(-dt / tau): exact first-order lag per substep
+  Real thrust_fall_blend;      // [-] the same for a falling thrust (spin-down); = actuator_blend
+                               //     when spin_down_time_constant is 0
 
   // environment (world frame)
   Real current_x, current_y;      // [m/s]

@@ -48,6 +48,9 @@ struct JetSpec {
   double max_nozzle_angle = 0.50;  // [rad] nozzle deflection at |turn| = 1
   double differential_gain = 0.5;  // [-] thrust split: T = push (1 +/- gain turn)
   double time_constant = 0.023;    // [s] first-order inertial link (Sec. 4.4.1: 23 ms)
+  /// [s] lag of a falling thrust (the impeller spinning down after a cut): T decays as
+  /// exp(-t / tau_down) toward a lower command. 0: off, falling thrust uses time_constant.
+  double spin_down_time_constant = 0.0;
 };
 
 /// Above-water area for wind loads (VRX USVWind form, usv_physics.md 3.8).
@@ -68,6 +71,9 @@ struct VesselSpec {
   /// [m/s] approach speeds of the reference turning trials, identified by `usv calibrate`
   /// (the paper does not state them); optional [trials] table of the file.
   std::vector<double> trial_approach_speeds;
+  /// [m/s] surge speed below which a braking trial counts as stopped, when the calibration
+  /// identified it (the trial's stop criterion); 0: TrialProtocol::stop_speed.
+  double trial_stop_speed = 0.0;
 };
 
 /// Loads and validates a vessel parameter file (TOML). Every key is required; an unknown key,

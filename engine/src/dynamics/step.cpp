@@ -13,11 +13,15 @@ namespace usv {
 namespace detail {
 
 void substep_block(const Model& m, LaneBlock& b) {
-  // first-order lag of the jets toward the held command (exact over dt)
+  // first-order lag of the jets toward the held command (exact over dt); a falling thrust
+  // follows the impeller's spin-down lag (the same blend when that term is off)
   const JetCommand<Lanes> target = jet_command<Lanes>(m, b.push, b.turn);
   const Real blend = m.actuator_blend;
-  b.thrust_port += blend * (target.thrust_port - b.thrust_port);
-  b.thrust_starboard += blend * (target.thrust_starboard - b.thrust_starboard);
+  const Lanes rise = Lanes{} + blend, fall = Lanes{} + m.thrust_fall_blend;
+  const Lanes blend_port = target.thrust_port < b.thrust_port ? fall : rise;
+  const Lanes blend_starboard = target.thrust_starboard < b.thrust_starboard ? fall : rise;
+  b.thrust_port += blend_port * (target.thrust_port - b.thrust_port);
+  b.thrust_starboard += blend_starboard * (target.thrust_starboard - b.thrust_starboard);
   b.nozzle += blend * (target.nozzle_angle - b.nozzle);
 
   Lanes sin_psi, cos_psi;

@@ -71,6 +71,11 @@ void compile_jets(const VesselSpec& vessel, const StepSpec& step, Model& m) {
   m.actuator_blend = j.time_constant > 0.0
                          ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.time_constant))
                          : Real(1);
+  // The impeller spins down more slowly than the 23 ms command lag (off: the same lag).
+  m.thrust_fall_blend =
+      j.spin_down_time_constant > 0.0
+          ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.spin_down_time_constant))
+          : m.actuator_blend;
 }
 
 void compile_environment(const VesselSpec& vessel, const WaterSpec& water, Model& m) {

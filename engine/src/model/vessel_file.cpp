@@ -53,6 +53,7 @@ void read_jets(TomlFields t, JetSpec& j) {
   j.max_nozzle_angle = t.number("max_nozzle_angle_deg", 0.0, 60.0) * kDegree;
   j.differential_gain = t.number("differential_gain", 0.0, 1.0);
   j.time_constant = t.number("time_constant_s", 0.0, 10.0);
+  j.spin_down_time_constant = t.number_or("spin_down_time_constant_s", 0.0, 0.0, 10.0);
   t.finish();
 }
 
@@ -81,7 +82,10 @@ VesselSpec parse_vessel(const std::string& text, const std::string& source_name)
   read_windage(top.table("windage"), spec.windage);
   if (top.has("trials")) {
     TomlFields trials = top.table("trials");
-    spec.trial_approach_speeds = trials.number_list("turning_approach_speeds_mps", 0.01, 20.0);
+    if (trials.has("turning_approach_speeds_mps")) {
+      spec.trial_approach_speeds = trials.number_list("turning_approach_speeds_mps", 0.01, 20.0);
+    }
+    spec.trial_stop_speed = trials.number_or("braking_stop_speed_mps", 0.0, 0.0, 1.0);
     trials.finish();
   }
   top.finish();
@@ -141,17 +145,23 @@ std::string format_vessel(const VesselSpec& spec) {
   out << "max_nozzle_angle_deg = " << j.max_nozzle_angle / kDegree << "\n";
   out << "differential_gain = " << j.differential_gain << "\n";
   out << "time_constant_s = " << j.time_constant << "\n";
+  if (j.spin_down_time_constant > 0.0) {
+    out << "spin_down_time_constant_s = " << j.spin_down_time_constant << "\n";
+  }
   out << "\n[windage]\n";
   out << "frontal_area_m2 = " << w.frontal_area << "\n";
   out << "lateral_area_m2 = " << w.lateral_area << "\n";
   out << "drag_coefficient = " << w.drag_coefficient << "\n";
+  if (!spec.trial_approach_speeds.empty() || spec.trial_stop_speed > 0.0) out << "\n[trials]\n";
   if (!spec.trial_approach_speeds.empty()) {
-    out << "\n[trials]\n";
     out << "turning_approach_speeds_mps = [";
     for (std::size_t i = 0; i < spec.trial_approach_speeds.size(); ++i) {
       out << (i == 0 ? "" : ", ") << spec.trial_approach_speeds[i];
     }
     out << "]\n";
+  }
+  if (spec.trial_stop_speed > 0.0) {
+    out << "braking_stop_speed_mps = " << spec.trial_stop_speed << "\n";
   }
   return out.str();
 }

@@ -28,6 +28,8 @@ BrakingResult run_braking(const Model& model, double speed, const TrialProtocol&
   result.speed = speed;
   detail::TrialWorld world(model, speed, push_for_speed(model, speed), 0.0);
   world.command(0.0, 0.0);
+  const double stop_speed =
+      model.vessel.trial_stop_speed > 0.0 ? model.vessel.trial_stop_speed : protocol.stop_speed;
   const int steps = static_cast<int>(protocol.max_time / world.dt());
   const int sample_every = std::max(1, static_cast<int>(std::lround(0.1 / world.dt())));
   for (int i = 0; i < steps; ++i) {
@@ -38,9 +40,9 @@ BrakingResult run_braking(const Model& model, double speed, const TrialProtocol&
     const double x0 = world.x(), u0 = world.u();
     world.substep();
     const double x1 = world.x(), u1 = world.u();
-    if (u1 < protocol.stop_speed) {
+    if (u1 < stop_speed) {
       // linear interpolation to the instant u crosses the stop speed
-      const double f = (u0 - protocol.stop_speed) / (u0 - u1);
+      const double f = (u0 - stop_speed) / (u0 - u1);
       result.glide = x0 + f * (x1 - x0);
       result.time = (i + f) * world.dt();
       return result;

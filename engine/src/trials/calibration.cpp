@@ -1,9 +1,11 @@
 // Identification of the vessel's damping and actuator parameters from the trials by
-// Levenberg-Marquardt (Eigen's MINPACK port) on relative errors (docs/maneuvering.md).
+// Levenberg-Marquardt (Eigen's MINPACK port) on relative errors and prior rows
+// (docs/maneuvering.md#calibration).
+#include "trials/calibration_problem.hpp"
+
 #include "usv/trials.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -14,74 +16,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180.0;
 
-double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
-double logit(double p) { return std::log(p / (1.0 - p)); }
-
-// Parameters live in an unconstrained space: each physical value is lo + (hi - lo) *
-// logistic(p) inside a generous physical range, so no step of the solver leaves it.
-struct Range {
-  double lo, hi;
-  double decode(double p) const { return lo + (hi - lo) * logistic(p); }
-  double encode(double value) const {
-    const double f = std::clamp((value - lo) / (hi - lo), 1e-6, 1.0 - 1e-6);
-    return logit(f);
-  }
-};
-
-struct Parameterisation {
-  static constexpr int kVessel = 11;
-  // Physically plausible ranges for a 1 m, 15 kg monohull. Wider ranges fit the trials a little
-  // better with unphysical values (C_D = 5, 60 degree nozzles): the ranges are part of the model.
-  static constexpr Range kRanges[kVessel] = {
-      {0.5, 20.0},                      // surge_linear [N s/m]
-      {0.0, 10.0},                      // surge_quadratic [N s^2/m^2]
-      {0.02, 0.5},                      // surge_tail_speed [m/s]
-      {5.0, 300.0},                     // sway_linear Y_v [N s/m]
-      {-30.0, 30.0},                    // sway_yaw Y_r [N s]
-      {-30.0, 30.0},                    // yaw_sway N_v [N s]
-      {0.05, 10.0},                     // yaw_linear N_r [N m s]
-      {0.3, 2.0},                       // crossflow_drag [-], Hoerner's range for flat sections
-      {0.5, 50.0},                      // max_thrust [N]
-      {5.0 * kDegree, 35.0 * kDegree},  // max_nozzle_angle [rad]: jet nozzles deflect <= ~30 deg
-      {0.0, 1.0},                       // differential_gain [-]
-  };
-  static constexpr Range kSpeed = {0.2, 3.0};  // approach speed [m/s]
-  int num_turning = 0;
-
-  int size() const { return kVessel + num_turning; }
-
-  static std::array<double*, kVessel> fields(VesselSpec& v) {
-    DampingSpec& d = v.damping;
-    return {&d.surge_linear,
-            &d.surge_quadratic,
-            &d.surge_tail_speed,
-            &d.sway_linear,
-            &d.sway_yaw,
-            &d.yaw_sway,
-            &d.yaw_linear,
-            &d.crossflow_drag,
-            &v.jets.max_thrust,
-            &v.jets.max_nozzle_angle,
-            &v.jets.differential_gain};
-  }
-
-  Eigen::VectorXd encode(VesselSpec v, const std::vector<double>& speeds) const {
-    Eigen::VectorXd p(size());
-    const auto f = fields(v);
-    for (int i = 0; i < kVessel; ++i) p[i] = kRanges[i].encode(*f[i]);
-    for (int t = 0; t < num_turning; ++t) p[kVessel + t] = kSpeed.encode(speeds[t]);
-    return p;
-  }
-
-  VesselSpec decode(const Eigen::VectorXd& p, VesselSpec v, std::vector<double>& speeds) const {
-    const auto f = fields(v);
-    for (int i = 0; i < kVessel; ++i) *f[i] = kRanges[i].decode(p[i]);
-    speeds.assign(num_turning, 0.0);
-    for (int t = 0; t < num_turning; ++t) speeds[t] = kSpeed.decode(p[kVessel + t]);
-    return v;
-  }
-};
-
 struct TrialResiduals {
   using Scalar = double;
   using InputType = Eigen::VectorXd;
@@ -89,35 +23,15 @@ struct TrialResiduals {
   using JacobianType = Eigen::MatrixXd;
   enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
 
-  const VesselSpec& initial;
-  const WaterSpec& water;
-  const TrialData& data;
-  const TrialProtocol& protocol;
-  Parameterisation parameterisation;
+  const detail::CalibrationProblem& problem;
   mutable int evaluations = 0;
 
-  int inputs() const { return parameterisation.size(); }
-  int values() const { return static_cast<int>(data.braking.size() + 5 * data.turning.size()) + 1; }
+  int inputs() const { return problem.size(); }
+  int values() const { return problem.num_residuals(); }
 
   int operator()(const Eigen::VectorXd& p, Eigen::VectorXd& residual) const {
     ++evaluations;
-    std::vector<double> speeds;
-    const VesselSpec vessel = parameterisation.decode(p, initial, speeds);
-    const Model model = compile_model(vessel, water);
-    int row = 0;
-    for (const BrakingReference& b : data.braking) {
-      residual[row++] = run_braking(model, b.speed, protocol).glide / b.actual - 1.0;
-    }
-    for (std::size_t t = 0; t < data.turning.size(); ++t) {
-      const TurningReference& ref = data.turning[t];
-      const TurningResult r = run_turning(model, speeds[t], ref.yaw_rate, protocol);
-      for (int m = 0; m < 4; ++m) {
-        // an unfinished circle counts as a 100 % miss, keeping the cost finite
-        residual[row++] = std::isfinite(r.metric[m]) ? r.metric[m] / ref.actual[m] - 1.0 : 1.0;
-      }
-      residual[row++] = r.yaw_rate / ref.yaw_rate - 1.0;
-    }
-    residual[row++] = top_speed(model) / data.top_speed - 1.0;
+    problem.residuals(problem.decode(p), residual);
     return 0;
   }
 
@@ -140,7 +54,7 @@ struct TrialResiduals {
 // Starting points of the multi-start search: the residuals have several local minima (e.g. one
 // where the tightest turn saturates the nozzle), so LM starts from the caller's values and from
 // spreads of the sway/yaw coupling and nozzle authority around them.
-std::vector<VesselSpec> starting_points(const VesselSpec& initial) {
+std::vector<VesselSpec> starting_points(const VesselSpec& initial, int count) {
   std::vector<VesselSpec> starts;
   for (const double sway : {1.0, 2.0}) {
     for (const double nozzle : {1.0, 0.6, 1.6}) {
@@ -151,19 +65,22 @@ std::vector<VesselSpec> starting_points(const VesselSpec& initial) {
       starts.push_back(v);
     }
   }
+  starts.resize(std::clamp(count, 1, static_cast<int>(starts.size())));
   return starts;
 }
 
 }  // namespace
 
+double turning_push(const CalibrationResult& result, double yaw_rate) {
+  return std::clamp(result.push_intercept + result.push_per_yaw_rate * std::fabs(yaw_rate), 0.0,
+                    1.0);
+}
+
 CalibrationResult calibrate_vessel(const VesselSpec& initial, const WaterSpec& water,
-                                   const TrialData& data, const TrialProtocol& protocol) {
-  std::vector<double> speeds = initial.trial_approach_speeds;
-  // Without a prior, start each turn from the steady speed its diameter and yaw rate imply.
-  for (std::size_t t = speeds.size(); t < data.turning.size(); ++t) {
-    speeds.push_back(0.5 * data.turning[t].yaw_rate * data.turning[t].actual[3]);
-  }
-  const std::vector<VesselSpec> starts = starting_points(initial);
+                                   const TrialData& data, const CalibrationOptions& options,
+                                   const TrialProtocol& protocol) {
+  const detail::CalibrationProblem problem(initial, water, data, options, protocol);
+  const std::vector<VesselSpec> starts = starting_points(initial, options.starts);
   const int num_starts = static_cast<int>(starts.size());
   std::vector<Eigen::VectorXd> solutions(num_starts);
   std::vector<double> costs(num_starts);
@@ -172,9 +89,8 @@ CalibrationResult calibrate_vessel(const VesselSpec& initial, const WaterSpec& w
   // does not depend on the thread count.
 #pragma omp parallel for schedule(dynamic)
   for (int s = 0; s < num_starts; ++s) {
-    TrialResiduals residuals{starts[s], water, data, protocol, {}, 0};
-    residuals.parameterisation.num_turning = static_cast<int>(data.turning.size());
-    Eigen::VectorXd p = residuals.parameterisation.encode(starts[s], speeds);
+    TrialResiduals residuals{problem, 0};
+    Eigen::VectorXd p = problem.encode(problem.values_of(starts[s]));
     Eigen::LevenbergMarquardt<TrialResiduals> solver(residuals);
     solver.parameters.maxfev = 400;
     solver.parameters.xtol = 1e-6;
@@ -187,26 +103,38 @@ CalibrationResult calibrate_vessel(const VesselSpec& initial, const WaterSpec& w
     evaluations[s] = residuals.evaluations;
   }
   const int best = static_cast<int>(std::min_element(costs.begin(), costs.end()) - costs.begin());
+  const Eigen::VectorXd theta = problem.decode(solutions[best]);
 
-  TrialResiduals residuals{initial, water, data, protocol, {}, 0};
-  residuals.parameterisation.num_turning = static_cast<int>(data.turning.size());
   CalibrationResult result;
-  result.vessel =
-      residuals.parameterisation.decode(solutions[best], initial, result.approach_speeds);
-  // A requested approach above the top speed runs at full push, i.e. at the top speed: store
-  // the speed the trial actually uses.
-  const double fastest = top_speed(compile_model(result.vessel, water));
-  for (double& speed : result.approach_speeds) speed = std::min(speed, fastest);
+  result.law = options.law;
+  result.vessel = problem.vessel(theta);
+  for (int i = 0; i < problem.size(); ++i) {
+    const int k = problem.parameters()[i].push_law;
+    if (k == 0) result.push_intercept = theta[i];
+    if (k == 1) result.push_per_yaw_rate = theta[i];
+  }
+  // The approach speed each turning trial runs at (the vessel file stores speeds, so that
+  // `usv maneuver turning` reruns the same trials).
+  const Model model = compile_model(result.vessel, water);
+  for (const TurningReference& ref : data.turning) {
+    result.approach_speeds.push_back(speed_for_push(model, turning_push(result, ref.yaw_rate)));
+  }
   result.vessel.trial_approach_speeds = result.approach_speeds;
-  Eigen::VectorXd final_residual(residuals.values());
-  residuals(solutions[best], final_residual);
-  result.cost = costs[best];
+  Eigen::VectorXd residual(problem.num_residuals());
+  problem.residuals(theta, residual);
+  result.num_residuals = problem.num_trial_residuals();
+  result.cost = residual.head(problem.num_trial_residuals()).squaredNorm();
+  result.prior_cost = residual.tail(problem.num_prior_residuals()).squaredNorm();
   for (const int e : evaluations) result.evaluations += e;
+  detail::estimate_uncertainty(problem, theta, result);
+  result.evaluations += problem.size() + 1;
   std::ostringstream report;
-  report << std::setprecision(4) << "Levenberg-Marquardt from " << num_starts
-         << " starting points: " << result.evaluations << " trial evaluations; best start " << best
-         << ", sum of squared relative errors " << result.cost << ", largest |relative error| "
-         << final_residual.cwiseAbs().maxCoeff();
+  report << std::setprecision(4) << "law " << braking_law_name(options.law)
+         << ": Levenberg-Marquardt from " << num_starts << " starting points, "
+         << result.evaluations << " trial evaluations; best start " << best
+         << ", sum of squared relative errors " << result.cost << " (priors " << result.prior_cost
+         << "), largest |relative error| "
+         << residual.head(problem.num_trial_residuals()).cwiseAbs().maxCoeff();
   result.report = report.str();
   return result;
 }

@@ -15,15 +15,6 @@ namespace {
 
 constexpr double kHalfPi = 0.5 * kPi;
 
-double speed_for_push(const Model& model, double push) {
-  double lo = 0.0, hi = 50.0;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (push_for_speed(model, mid) < push ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // Heading change since the last call, unwrapped.
 struct HeadingTracker {
   double previous = 0, total = 0;
@@ -35,6 +26,15 @@ struct HeadingTracker {
 };
 
 }  // namespace
+
+double speed_for_push(const Model& model, double push) {
+  double lo = 0.0, hi = 50.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (push_for_speed(model, mid) < push ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 double steady_yaw_rate(const Model& model, double push, double turn) {
   constexpr double kSettle = 24.0, kAverage = 6.0;  // [s] several surge time constants
@@ -109,7 +109,12 @@ TurningResult run_turning_with_commands(const Model& model, double push, double 
 
 TurningResult run_turning(const Model& model, double approach_speed, double yaw_rate,
                           const TrialProtocol& protocol) {
-  const double push = std::min(1.0, push_for_speed(model, approach_speed));
+  return run_turning_at_push(model, std::min(1.0, push_for_speed(model, approach_speed)), yaw_rate,
+                             protocol);
+}
+
+TurningResult run_turning_at_push(const Model& model, double push, double yaw_rate,
+                                  const TrialProtocol& protocol) {
   const double target = std::fabs(yaw_rate);
   const double side = yaw_rate >= 0.0 ? 1.0 : -1.0;
   // Illinois regula falsi on r(turn) - target over turn in [0, 1]; r is monotone in turn.

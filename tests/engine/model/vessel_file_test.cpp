@@ -121,5 +121,38 @@ TEST(VesselFile, WriteIsAtomicAndLeavesNoTemporary) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(VesselFile, OptionalTermsDefaultToOffAndAreWrittenOnlyWhenOn) {
+  // A file without the spin-down and stop-speed keys loads with both terms off, and a spec with
+  // them off formats without the keys (files written before the terms existed stay valid).
+  std::string text = shipped_text();
+  for (const char* key : {"spin_down_time_constant_s", "braking_stop_speed_mps"}) {
+    if (text.find(std::string("\n") + key) != std::string::npos) text = with_line(text, key, "");
+  }
+  VesselSpec v = parse_vessel(text, "boat.toml");
+  EXPECT_EQ(v.jets.spin_down_time_constant, 0.0);
+  EXPECT_EQ(v.trial_stop_speed, 0.0);
+  EXPECT_EQ(format_vessel(v).find("spin_down_time_constant_s"), std::string::npos);
+  EXPECT_EQ(format_vessel(v).find("braking_stop_speed_mps"), std::string::npos);
+  v.jets.spin_down_time_constant = 0.4;
+  v.trial_stop_speed = 0.05;
+  const VesselSpec again = parse_vessel(format_vessel(v), "round trip");
+  EXPECT_DOUBLE_EQ(again.jets.spin_down_time_constant, 0.4);
+  EXPECT_DOUBLE_EQ(again.trial_stop_speed, 0.05);
+}
+
+TEST(VesselFile, OptionalTermsOutOfRangeAreRejected) {
+  std::string text = shipped_text();
+  for (const char* key : {"spin_down_time_constant_s", "braking_stop_speed_mps"}) {
+    if (text.find(std::string("\n") + key) != std::string::npos) text = with_line(text, key, "");
+  }
+  std::string message = error_of(with_line(
+      text, "time_constant_s", "time_constant_s = 0.023\nspin_down_time_constant_s = -1"));
+  EXPECT_NE(message.find("jets.spin_down_time_constant_s: value -1 out of"), std::string::npos)
+      << message;
+  message = error_of(text + "braking_stop_speed_mps = 2\n");
+  EXPECT_NE(message.find("trials.braking_stop_speed_mps: value 2 out of"), std::string::npos)
+      << message;
+}
+
 }  // namespace
 }  // namespace usv
