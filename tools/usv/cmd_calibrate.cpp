@@ -212,10 +212,11 @@ void add_calibrate_command(CLI::App& app) {
                         "(default: the built-in USV100 priors, docs/vessel-format.md)");
   calibrate->add_option("--out", options->out,
                         "vessel parameter file to write (required unless --cross-validate)");
-  calibrate->add_option("--law", options->law,
-                        "braking law: lin-quad-tail, linear-tail, linear-tail-spin-down or "
-                        "lin-quad-stop (default linear-tail; with --cross-validate: all four, "
-                        "the lowest mean held-out braking error is selected)");
+  calibrate->add_option(
+      "--law", options->law,
+      "braking law: lin-quad-tail, linear-tail, linear-tail-spin-down or "
+      "lin-quad-stop (default linear-tail-spin-down; with --cross-validate: all four, "
+      "the lowest mean held-out braking error is selected)");
   calibrate->add_flag("--cross-validate", options->cross_validate,
                       "leave-one-trial-out identification: held-out errors, parameter spread "
                       "across folds, identifiability (docs/maneuvering.md#cross-validation)");

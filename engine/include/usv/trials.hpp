@@ -123,7 +123,7 @@ BrakingLaw parse_braking_law(const std::string& name);
 
 struct CalibrationOptions {
   /// The law `usv calibrate --cross-validate` selects on the paper's data (docs/maneuvering.md).
-  BrakingLaw law = BrakingLaw::LinearTail;
+  BrakingLaw law = BrakingLaw::LinearTailSpinDown;
   bool priors = true;  // literature priors on every parameter that has one (MAP, not plain LS)
   int starts = 6;      // multi-start points, 1..6
 };

@@ -1,6 +1,6 @@
-// Tests engine/src/trials/calibration.cpp: calibrating from the priors meets the paper's bounds,
-// the shipped USV100 file is calibrate's output, and the identification recovers a known vessel
-// from its own trial data.
+// Tests engine/src/trials/calibration.cpp: calibrating from the priors meets the paper's bounds
+// and reports the parameters' uncertainty, the shipped USV100 file is calibrate's output, and the
+// identification recovers a known vessel from its own trial data.
 #include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -32,6 +32,15 @@ TEST(Calibration, FromThePriorsMeetsTheValidationBounds) {
   EXPECT_LT(braking_sum / 4, 0.0556);
   EXPECT_LT(turning_sum / 12, 0.0477);
   EXPECT_LT(r.cost, 0.02);
+  // identifiability: every free parameter is reported; a prior can only narrow a parameter, and
+  // it makes the Hessian better conditioned
+  ASSERT_EQ(r.parameters.size(), 13u);
+  for (const ParameterEstimate& e : r.parameters) {
+    EXPECT_GT(e.posterior_sigma, 0.0) << e.name;
+    EXPECT_LE(e.posterior_sigma, e.data_sigma * (1 + 1e-9)) << e.name;
+  }
+  EXPECT_LT(r.condition_posterior, r.condition_data);
+  EXPECT_GT(r.vessel.jets.spin_down_time_constant, 0.0);  // the default law has the term
 }
 
 TEST(Calibration, ShippedFileIsCalibratesOutput) {
@@ -51,6 +60,9 @@ TEST(Calibration, ShippedFileIsCalibratesOutput) {
   close(r.vessel.damping.yaw_linear, shipped.damping.yaw_linear, "yaw_linear");
   close(r.vessel.jets.max_thrust, shipped.jets.max_thrust, "max_thrust");
   close(r.vessel.jets.max_nozzle_angle, shipped.jets.max_nozzle_angle, "max_nozzle_angle");
+  close(r.vessel.jets.spin_down_time_constant, shipped.jets.spin_down_time_constant,
+        "spin_down_time_constant");
+  close(r.vessel.damping.surge_tail_speed, shipped.damping.surge_tail_speed, "surge_tail_speed");
   ASSERT_EQ(r.approach_speeds.size(), 3u);
   for (int t = 0; t < 3; ++t)
     close(r.approach_speeds[t], shipped.trial_approach_speeds[t], "speed");

@@ -42,8 +42,11 @@ TEST(CrossValidation, HeldOutTrialsOfAKnownVesselArePredicted) {
   const CrossValidationResult cv = cross_validate(VesselSpec{}, WaterSpec{}, data, options);
   ASSERT_EQ(cv.folds.size(), data.braking.size() + data.turning.size());
   ASSERT_EQ(cv.predictions.size(), data.braking.size() + 4 * data.turning.size());
+  // Braking is predicted almost exactly; a turn inside the yaw-rate range of the other two
+  // within 5 %; the tightest turn, extrapolated from the two gentler ones, only within 25 %:
+  // two turns do not pin the seven turning parameters (docs/maneuvering.md#cross-validation).
   for (const HeldOutPrediction& p : cv.predictions) {
-    const double bound = p.kind == "braking" ? 0.01 : 0.05;
+    const double bound = p.kind == "braking" ? 0.01 : p.scenario == 3 ? 0.25 : 0.05;
     EXPECT_LT(std::fabs(p.error()), bound)
         << p.kind << " " << p.speed << " " << p.scenario << " " << p.metric;
     EXPECT_LT(std::fabs(p.in_sample_error()), 0.02) << p.metric;
