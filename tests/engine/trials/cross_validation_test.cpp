@@ -30,9 +30,16 @@ TrialData synthetic_trials(const VesselSpec& truth, double a, double b) {
 }
 
 TEST(CrossValidation, HeldOutTrialsOfAKnownVesselArePredicted) {
+  // A vessel inside the linear-tail law, independent of the shipped file (the USV100 of an
+  // earlier calibration with d1 raised by 20 % and no quadratic term).
   VesselSpec truth = test::usv100();
-  truth.damping.surge_linear *= 1.2;
-  truth.damping.surge_quadratic = 0;
+  DampingSpec& d = truth.damping;
+  d.surge_linear = 1.2 * 3.73473962, d.surge_quadratic = 0, d.surge_tail_speed = 0.17894852;
+  d.sway_linear = 90.5929329, d.sway_yaw = -18.7572179, d.yaw_sway = -1.2663145;
+  d.crossflow_drag = 1.99902314, d.yaw_linear = 1.31919539;
+  truth.jets.max_thrust = 4.43962394;
+  truth.jets.max_nozzle_angle = 19.3352629 * kPi / 180;
+  truth.jets.differential_gain = 0.151628791;
   truth.jets.spin_down_time_constant = 0;
   truth.trial_stop_speed = 0;
   const TrialData data = synthetic_trials(truth, 0.3, 0.9);
