@@ -48,6 +48,7 @@ TEST(SpinDown, GlideGrowsBySpeedTimesTimeConstantUnderLinearDrag) {
   v.damping.surge_quadratic = 0;
   v.damping.surge_tail_speed = 0;
   v.windage.frontal_area = 0;
+  v.jets.spin_down_time_constant = 0;
   TrialProtocol protocol;
   protocol.stop_speed = 1e-3;
   const double base = run_braking(compile_model(v, WaterSpec{}), 1.0, protocol).glide;
