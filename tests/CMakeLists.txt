@@ -108,7 +108,6 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp support/counting_allocator.cpp
              LIBS usv::rl)
 
-<<<<<<< HEAD
 # ---- issue 15: libusvpolicy (docs/deployment.md) ----
 usv_add_test(deploy_test SOURCES deploy/policy_library_test.cpp deploy/point_cloud_test.cpp
              support/counting_allocator.cpp LIBS usv::rl usv::usvpolicy)
@@ -126,7 +125,7 @@ if(USV_BUILD_TOOLS)
   endif()
 endif()
 # ---- end issue 15 ----
-=======
+
 # The Python module's pytest suite (docs/python.md), when the module is built: one CTest test per
 # file. pytest exits non-zero, a failure here, for failed tests and for none collected (5).
 if(USV_PYTHON_FOUND)
@@ -140,4 +139,3 @@ if(USV_PYTHON_FOUND)
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;USV_BINARY_DIR=${PROJECT_BINARY_DIR};USV_ENV_TRAJECTORY=$<TARGET_FILE:env_trajectory>")
   endforeach()
 endif()
->>>>>>> issue18-python
