@@ -52,7 +52,7 @@ if(ONNX_FOUND)
   add_library(usv::onnx ALIAS usv_onnx)
   target_include_directories(usv_onnx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/onnx)
   target_link_libraries(usv_onnx PUBLIC usv::rl onnx onnx_proto protobuf::libprotobuf
-                                 PRIVATE usv::build_flags)
+                                 PRIVATE usv::build_flags usv::io)
   message(STATUS "ONNX ${ONNX_VERSION}: usv export --onnx is built")
 else()
   message(STATUS "ONNX not found (libonnx-dev): usv export --onnx is not built")
