@@ -6,6 +6,7 @@ option(USV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(USV_NATIVE_ISA "Compile for the build machine's instruction set (-march=native)" ON)
 option(USV_DOUBLE "Use double instead of float for the engine's Real type" OFF)
 option(USV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(USV_FUZZ "Also build the libFuzzer harnesses (clang, with USV_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,12 +37,35 @@ if(USV_SANITIZE)
   target_compile_options(usv_build_flags INTERFACE -fsanitize=address,undefined
                                                    -fno-omit-frame-pointer)
   target_link_options(usv_build_flags INTERFACE -fsanitize=address,undefined)
+  # any undefined behaviour fails the test that hits it, as an ASan report does
+  target_compile_options(usv_build_flags INTERFACE -fno-sanitize-recover=undefined)
+  # ASan's instrumentation keeps clang from vectorising the `omp simd` loops, which it reports
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(usv_build_flags INTERFACE -Wno-pass-failed)
+  endif()
+endif()
+# USV_ASSERT (usv/assert.hpp): on in Debug and sanitizer builds, compiled out otherwise.
+if(USV_SANITIZE)
+  target_compile_definitions(usv_build_flags INTERFACE USV_ASSERTIONS=1)
+else()
+  target_compile_definitions(usv_build_flags INTERFACE $<$<CONFIG:Debug>:USV_ASSERTIONS=1>)
+endif()
+if(USV_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT USV_SANITIZE)
+    message(FATAL_ERROR "USV_FUZZ needs clang and USV_SANITIZE (the asan preset)")
+  endif()
+  # coverage feedback for libFuzzer in every library; the harnesses link -fsanitize=fuzzer
+  target_compile_options(usv_build_flags INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 # GCC 12 reports a false -Wmaybe-uninitialized inside avx512fintrin.h for Eigen code
-# (GCC PR 105593, fixed in GCC 13); silence that one warning only where it fires.
+# (GCC PR 105593, fixed in GCC 13); silence that one warning only where it fires. Under the
+# sanitizers the same false positive comes as -Wuninitialized (Eigen's ptranspose on AVX-512).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
    AND USV_NATIVE_ISA)
   target_compile_options(usv_build_flags INTERFACE -Wno-maybe-uninitialized)
+  if(USV_SANITIZE)
+    target_compile_options(usv_build_flags INTERFACE -Wno-uninitialized)
+  endif()
 endif()
 
 # Default data paths compiled into the tools, so `build/usv` works from any directory.

@@ -1,15 +1,24 @@
 # GoogleTest suites via CTest. Sources mirror the tree they test (style.md 8.7).
 include(GoogleTest)
 
-# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>])
+# LEARNING names the suite's learning tests (e.g. "Trainer.Learns*:Sac.*Beats*"): they get the
+# CTest label `learning`, which the asan test preset leaves out (docs/reliability.md).
 function(usv_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LEARNING" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE usv_engine_private usv::build_flags GTest::gtest_main
                                         ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  set(environment "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  if(ARG_LEARNING)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_LEARNING}"
+                         PROPERTIES ENVIRONMENT ${environment})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_LEARNING}"
+                         PROPERTIES ENVIRONMENT ${environment} LABELS learning)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${environment})
+  endif()
 endfunction()
 
 usv_add_test(model_test SOURCES
@@ -81,8 +90,8 @@ if(USV_BUILD_TOOLS)
 endif()
 
 if(USV_BUILD_TOOLS)
-  # The teleop and viewer (docs/teleop.md). teleop_cli_test opens real X windows: under
-  # tools/quickstart.sh test, which starts Xvfb when DISPLAY is unset.
+  # The teleop and viewer (docs/teleop.md). teleop_cli_test opens real X windows: on DISPLAY, or
+  # on an Xvfb it starts itself (support/virtual_display.hpp).
   usv_add_test(viewer_test SOURCES tools/viewer/key_ramp_test.cpp tools/viewer/key_script_test.cpp
     tools/viewer/demo_recorder_test.cpp tools/viewer/teleop_cli_test.cpp LIBS usv::viewer)
   add_dependencies(viewer_test usv)
@@ -102,3 +111,11 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp support/counting_allocator.cpp
              LIBS usv::rl)
+
+# Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.
+usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
+if(USV_BUILD_TOOLS)
+  usv_add_test(crash_safety_test SOURCES tools/crash_safety_test.cpp LIBS usv::rl)
+  add_dependencies(crash_safety_test usv)
+endif()
+add_subdirectory(fuzz)

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # One-command set-up on a fresh Debian 12 machine (README: quick start).
 #   tools/quickstart.sh run    install what is missing, build, run the main job
-#   tools/quickstart.sh test   install what is missing, build, run every test
-# .ci/run calls `tools/quickstart.sh test`: CI and a developer take the same path (Xvfb included).
+#   tools/quickstart.sh test   install what is missing, build, run every test, then the fast
+#                              tests again in the sanitizer build (docs/reliability.md)
+# .ci/run calls `tools/quickstart.sh test`: CI and a developer take the same path. The teleop
+# tests start their own Xvfb when DISPLAY is unset (tests/support/virtual_display.hpp).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -13,6 +15,7 @@ readonly packages=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev
   libcairo2-dev fonts-dejavu-core
   libsdl2-dev xvfb
+  clang libclang-rt-14-dev libomp-14-dev  # the asan preset and the fuzzers (docs/reliability.md)
 )
 
 install_missing() {
@@ -30,30 +33,16 @@ install_missing() {
     "${missing[@]}"
 }
 
-# The teleop tests open real X windows (tests/tools/viewer/teleop_cli_test.cpp). Without a
-# display, start a virtual one (Xvfb picks a free display number) for the tests, stopped on exit.
-start_display() {
-  [ -n "${DISPLAY:-}" ] && return 0
-  xvfb_number_file=$(mktemp)
-  Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$xvfb_number_file" >/dev/null 2>&1 &
-  xvfb_pid=$!
-  trap 'kill "$xvfb_pid" 2>/dev/null || true; rm -f "$xvfb_number_file"' EXIT
-  for _ in $(seq 100); do
-    [ -s "$xvfb_number_file" ] && break
-    kill -0 "$xvfb_pid" 2>/dev/null || break
-    sleep 0.1
-  done
-  if [ ! -s "$xvfb_number_file" ]; then
-    echo "quickstart: Xvfb did not start" >&2
-    return 1
-  fi
-  export DISPLAY=":$(head -n 1 "$xvfb_number_file")"
-  echo "quickstart: the tests use Xvfb on $DISPLAY"
-}
-
 build() {
   cmake --preset release >/dev/null
   cmake --build --preset release -j "$(nproc)"
+}
+
+# ASan + UBSan with assertions, built with clang so the libFuzzer harnesses share it; its test
+# preset leaves out the learning tests, which the release build runs.
+build_sanitized() {
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan -j "$(nproc)"
 }
 
 case "${1:-}" in
@@ -68,8 +57,9 @@ case "${1:-}" in
   test)
     install_missing
     build
-    start_display
     ctest --preset release -j "$(nproc)"
+    build_sanitized
+    ctest --preset asan -j "$(nproc)"
     ;;
   *)
     echo "usage: tools/quickstart.sh run|test" >&2

@@ -35,7 +35,7 @@ class GoalField {
   double at(double x, double y) const;
 
  private:
-  double cell_ = 0.25, origin_x_ = 0, origin_y_ = 0;
+  double origin_x_ = 0, origin_y_ = 0;
   int nx_ = 0, ny_ = 0;
   std::vector<float> cost_;   // (ny x nx) [m], infinity where blocked or unreachable
   std::vector<float> scale_;  // (ny x nx) [-] step cost multiplier, 0 where blocked

@@ -2,6 +2,8 @@
 // fixed-order forward pass.
 #include "usvrl/policy_file.hpp"
 
+#include "usv/assert.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -93,6 +95,11 @@ Vector Policy::mlp_parameters() const {
 }
 
 void Policy::mean_action(const float* observations, int n, float* raw_actions, int threads) const {
+  USV_ASSERT(n >= 0 && (n == 0 || (observations != nullptr && raw_actions != nullptr)),
+             "Policy::mean_action: negative count or null buffer");
+  USV_ASSERT(std::all_of(observations, observations + static_cast<std::size_t>(n) * obs_dim(),
+                         [](float x) { return std::isfinite(x); }),
+             "Policy::mean_action: non-finite observation");
   int widest = obs_dim();
   for (const int size : spec.sizes) widest = std::max(widest, size);
   const int blocks = (n + kBlock - 1) / kBlock;

@@ -1,11 +1,17 @@
 // Returns and advantages (learner.md 1.4 items 5-6; Eq. 9).
 #include "usvrl/ppo.hpp"
 
+#include "usv/assert.hpp"
+
 namespace usv::rl {
 
 void compute_returns(const PpoSpec& spec, const Rollout& r, RowVector& returns,
                      RowVector& advantages) {
   const int T = r.steps, W = r.worlds;
+  USV_ASSERT(T >= 0 && W >= 0, "compute_returns: negative rollout shape");
+  USV_ASSERT(r.terminated.size() == static_cast<std::size_t>(T) * W &&
+                 r.truncated.size() == static_cast<std::size_t>(T) * W,
+             "compute_returns: episode flags differ from steps x worlds");
   returns.resize(T * W);
   advantages.resize(T * W);
   const float gamma = static_cast<float>(spec.gamma), lambda = static_cast<float>(spec.gae_lambda);

@@ -2,10 +2,12 @@
 // columns, and uniform minibatches drawn by the counter-based Rng.
 #include "usvrl/sac.hpp"
 
+#include "usv/assert.hpp"
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace usv::rl {
 
@@ -21,7 +23,15 @@ ReplayBuffer::ReplayBuffer(int obs_dim, int action_dim, long long slots)
 
 void ReplayBuffer::add(const float* observation, const float* action, float reward,
                        const float* next_observation, bool terminated) {
+  USV_ASSERT(observation != nullptr && action != nullptr && next_observation != nullptr,
+             "ReplayBuffer::add: null transition");
+  USV_ASSERT(next >= 0 && next < capacity, "ReplayBuffer::add: ring index out of range");
+  const auto finite = [](float x) { return std::isfinite(x); };
   const Eigen::Index d = observations.rows(), m = actions.rows();
+  USV_ASSERT(std::isfinite(reward) && std::all_of(observation, observation + d, finite) &&
+                 std::all_of(action, action + m, finite) &&
+                 std::all_of(next_observation, next_observation + d, finite),
+             "ReplayBuffer::add: non-finite transition");
   const Eigen::Index i = static_cast<Eigen::Index>(next);
   std::copy_n(observation, d, observations.col(i).data());
   std::copy_n(action, m, actions.col(i).data());
@@ -45,6 +55,12 @@ void sample_replay(const ReplayBuffer& buffer, std::uint64_t seed, long long gra
   Rng rng(seed, kSacLearnerKey + static_cast<std::uint32_t>(SacDraw::kIndices),
           static_cast<std::uint32_t>(static_cast<unsigned long long>(gradient_step) >> 32),
           static_cast<std::uint32_t>(gradient_step), RngStream::kPolicy);
+  USV_ASSERT(buffer.size > 0 && buffer.size <= buffer.capacity,
+             "sample_replay: empty buffer or size beyond capacity");
+  USV_ASSERT(sample.observations.rows() == buffer.observations.rows() &&
+                 sample.actions.rows() == buffer.actions.rows() &&
+                 sample.observations.cols() == static_cast<Eigen::Index>(sample.indices.size()),
+             "sample_replay: sample shapes differ from the buffer's");
   const auto size = static_cast<std::uint64_t>(buffer.size);
   for (std::size_t b = 0; b < sample.indices.size(); ++b) {
     // the top bits of a 64-bit product: uniform over [0, size) for any size below 2^32

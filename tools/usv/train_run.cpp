@@ -8,6 +8,7 @@
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -74,27 +75,40 @@ std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
 }
 
 // Keeps the rows of metrics.csv up to the checkpoint's step count (later rows belong to updates
-// the checkpoint does not hold), rewritten atomically.
+// the checkpoint does not hold), rewritten atomically. A kill can leave a last row without its
+// newline, or a row cut short: such rows, and any row whose env_steps does not increase, are
+// dropped, so the kept file has whole rows only, each once (docs/reliability.md).
 void truncate_metrics(const std::string& path, long long steps) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the metrics of the run to resume");
-  std::string line, kept;
-  std::getline(in, line);
-  if (line != rl::metrics_header()) {
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  const std::string header = rl::metrics_header();
+  if (text.compare(0, header.size() + 1, header + "\n") != 0) {
     throw InputError(path + ":1: header differs from this version's metrics columns");
   }
-  kept = line + "\n";
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty()) continue;
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  std::string kept = header + "\n";
+  long long last_steps = -1;
+  std::size_t begin = header.size() + 1;
+  // a line without its newline is a row whose write was cut: never kept
+  for (std::size_t end = text.find('\n', begin); end != std::string::npos;
+       begin = end + 1, end = text.find('\n', begin)) {
+    const std::string line = text.substr(begin, end - begin);
+    if (line.empty() || std::count(line.begin(), line.end(), ',') != columns) continue;
     long long row_steps = 0;
     try {
-      row_steps = std::stoll(line.substr(0, line.find(',')));
+      std::size_t used = 0;
+      row_steps = std::stoll(line.substr(0, line.find(',')), &used);
+      if (used != line.find(',')) continue;
     } catch (const std::exception&) {
-      throw InputError(path + ":" + std::to_string(number) + ": env_steps: not a number");
+      continue;
     }
-    if (row_steps <= steps) kept += line + "\n";
+    if (row_steps <= steps && row_steps > last_steps) {
+      kept += line + "\n";
+      last_steps = row_steps;
+    }
   }
   write_file_atomic(path, kept);
 }
@@ -121,7 +135,12 @@ void run_training(const TrainRunOptions& o) {
   for (const TrainPhase& p : o.phases) spec.schedule_steps += p.steps;
   spec.demos = demos[0].get();
   rl::Trainer trainer(scenarios[0], spec);
-  if (o.resume) {
+  // a run killed before its first checkpoint has nothing to resume: it starts over
+  const bool resume = o.resume && fs::exists(checkpoint_path);
+  if (o.resume && !resume) {
+    std::printf("no checkpoint in %s yet: starting from the beginning\n", o.out.c_str());
+  }
+  if (resume) {
     trainer.load_checkpoint(checkpoint_path, config);
     truncate_metrics(metrics_path, trainer.steps());
   } else {

@@ -3,6 +3,7 @@
 
 #include "dynamics/actuators.hpp"
 
+#include "usv/assert.hpp"
 #include "usv/rng.hpp"
 
 #include <cmath>
@@ -11,6 +12,7 @@
 namespace usv {
 
 State make_state(int num_worlds, std::uint64_t seed) {
+  USV_ASSERT(num_worlds >= 0, "make_state: negative world count");
   State s;
   s.num_worlds = num_worlds;
   s.seed = seed;
@@ -79,6 +81,11 @@ void sample_waves(const Model& model, State& state, int w) {
 }  // namespace
 
 void reset_world(const Model& model, State& state, int w, const WorldStart& start) {
+  USV_ASSERT(w >= 0 && w < state.num_worlds, "reset_world: world index out of range");
+  USV_ASSERT(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.psi) &&
+                 std::isfinite(start.u) && std::isfinite(start.v) && std::isfinite(start.r) &&
+                 std::isfinite(start.push) && std::isfinite(start.turn),
+             "reset_world: non-finite start");
   state.world_episode[w] += 1;
   state.world_time[w] = 0;
   state.hull_x[w] = start.x;
@@ -122,6 +129,7 @@ std::uint64_t hash_state(const State& state) {
 }
 
 std::uint64_t hash_world(const State& state, int w) {
+  USV_ASSERT(w >= 0 && w < state.num_worlds, "hash_world: world index out of range");
   std::uint64_t h = kFnvOffset;
 #define USV_HASH_WORLD_FIELD(name, type, width) \
   fnv1a(h, state.name.data() + static_cast<std::size_t>(w) * (width), (width) * sizeof(type));

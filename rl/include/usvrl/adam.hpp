@@ -3,6 +3,8 @@
 /// Adam (Kingma & Ba 2015) over a flat parameter vector, with optional global gradient-norm
 /// clipping (the modern PPO profile, learner.md 1.4).
 
+#include "usv/assert.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -28,6 +30,8 @@ class Adam {
   /// One update of `parameters` from `gradients` (which clipping may rescale in place).
   /// Returns the gradient norm before clipping.
   double step(Vector& parameters, Vector& gradients) {
+    USV_ASSERT(parameters.size() == m_.size() && gradients.size() == m_.size(),
+               "Adam::step: parameter or gradient size differs from the optimiser's");
     const double norm = gradients.template cast<double>().norm();
     if (spec_.max_grad_norm > 0 && norm > spec_.max_grad_norm) {
       gradients *= static_cast<Scalar>(spec_.max_grad_norm / (norm + 1e-12));

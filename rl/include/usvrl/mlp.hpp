@@ -5,6 +5,8 @@
 /// flat vector each, viewed per layer through Eigen::Map, so an optimiser updates all of them in
 /// one vectorised pass.
 
+#include "usv/assert.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -87,6 +89,8 @@ class Mlp {
   /// must stay alive and unchanged until then (it is referenced, not copied).
   const Matrix& forward(Matrix&& input) = delete;  // a temporary would dangle in backward()
   const Matrix& forward(const Matrix& input) {
+    USV_ASSERT(input.rows() == spec_.sizes.front(), "Mlp::forward: input rows != input size");
+    USV_ASSERT(input.allFinite(), "Mlp::forward: non-finite input");
     input_ = &input;
     const Matrix* previous = input_;
     for (int l = 0; l < layers(); ++l) {
@@ -110,6 +114,10 @@ class Mlp {
   /// Accumulates into gradients() the gradient of a loss whose derivative with respect to the
   /// last forward() output is `output_gradient` [outputs x batch]; returns nothing about the input.
   void backward(const Matrix& output_gradient) {
+    USV_ASSERT(input_ != nullptr, "Mlp::backward before forward");
+    USV_ASSERT(
+        output_gradient.rows() == spec_.sizes.back() && output_gradient.cols() == input_->cols(),
+        "Mlp::backward: gradient shape differs from the last forward output");
     // one buffer per layer, so no step reallocates once the batch size is fixed
     Matrix& top = delta_[layers() - 1];
     top = output_gradient;
@@ -135,6 +143,10 @@ class Mlp {
   /// derivative with respect to that forward's output is `output_gradient`; gradients() is left
   /// untouched (SAC's actor loss differentiates the critics with respect to the action only).
   void backward_to_input(const Matrix& output_gradient, Matrix& input_gradient) {
+    USV_ASSERT(input_ != nullptr, "Mlp::backward_to_input before forward");
+    USV_ASSERT(
+        output_gradient.rows() == spec_.sizes.back() && output_gradient.cols() == input_->cols(),
+        "Mlp::backward_to_input: gradient shape differs from the last forward output");
     Matrix& top = delta_[layers() - 1];
     top = output_gradient;
     if (spec_.output == OutputActivation::kTanh) {

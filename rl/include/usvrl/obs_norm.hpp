@@ -5,6 +5,8 @@
 /// variance over every observation collected so far (Chan et al.'s parallel merge of batches).
 /// Disabled, it is the identity and touches nothing, so the paper profile stays bitwise as is.
 
+#include "usv/assert.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -30,6 +32,8 @@ struct ObservationNormalizer {
   /// Merges a batch [obs_dim x n] of raw observations into the statistics.
   void update(const Eigen::MatrixXf& raw) {
     if (!enabled || raw.cols() == 0) return;
+    USV_ASSERT(raw.rows() == mean.size(), "ObservationNormalizer::update: rows != obs_dim");
+    USV_ASSERT(raw.allFinite(), "ObservationNormalizer::update: non-finite observation");
     const double n = static_cast<double>(raw.cols());
     const Eigen::MatrixXd batch = raw.cast<double>();
     const Eigen::VectorXd batch_mean = batch.rowwise().mean();
@@ -47,6 +51,7 @@ struct ObservationNormalizer {
   /// Normalises `obs` [obs_dim x n] in place with the current statistics.
   void apply(Eigen::MatrixXf& obs) const {
     if (!enabled) return;
+    USV_ASSERT(obs.rows() == mean.size(), "ObservationNormalizer::apply: rows != obs_dim");
     const Eigen::VectorXf m = mean.cast<float>();
     const Eigen::VectorXf inv = (variance.cast<float>().array() + epsilon).rsqrt().matrix();
     for (Eigen::Index j = 0; j < obs.cols(); ++j) {

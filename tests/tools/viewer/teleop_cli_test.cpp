@@ -1,9 +1,10 @@
-// Tests `usv teleop` and `usv view` end to end in a real X window (Xvfb under
-// tools/quickstart.sh test): a key script drives an episode into the goal, the saved file loads
-// with the learner's loader with the actions the keys ramp to, a second session appends, the
-// file trains `usv train --algo ppo-demo`, and the viewer replays it exactly.
+// Tests `usv teleop` and `usv view` end to end in a real X window (the test's own Xvfb when
+// DISPLAY is unset, support/virtual_display.hpp): a key script drives an episode into the goal, the
+// saved file loads with the learner's loader with the actions the keys ramp to, a second session
+// appends, the file trains `usv train --algo ppo-demo`, and the viewer replays it exactly.
 #include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
+#include "support/virtual_display.hpp"
 #include "usvrl/demos.hpp"
 
 #include <gtest/gtest.h>
@@ -28,16 +29,6 @@ bool is_png(const std::string& path) {
   return in && std::string(magic + 1, 3) == "PNG";
 }
 
-// CI must have a display (tools/quickstart.sh test starts Xvfb): there the test fails without
-// one; a developer's bare `ctest` without X skips it.
-#define REQUIRE_DISPLAY()                                                            \
-  do {                                                                               \
-    if (std::getenv("DISPLAY") == nullptr || *std::getenv("DISPLAY") == '\0') {      \
-      if (std::getenv("CI") != nullptr) FAIL() << "no DISPLAY: CI must start Xvfb";  \
-      GTEST_SKIP() << "no DISPLAY: run tools/quickstart.sh test, which starts Xvfb"; \
-    }                                                                                \
-  } while (0)
-
 // Phase 1, seed 1: full push from the start, a 0.3 s touch of starboard helm at 2 s to clear
 // the buoy, into the goal (65 steps); then the next episode runs until q at 25 s, incomplete.
 constexpr const char* kDriveToGoal =
@@ -48,7 +39,7 @@ constexpr const char* kDriveToGoal =
     "25 q down\n";
 
 TEST(TeleopCli, ScriptedEpisodeIsSavedAppendedTrainedAndReplayed) {
-  REQUIRE_DISPLAY();
+  USV_REQUIRE_DISPLAY();
   const usv::test::ScratchDir dir;
   const std::string demos = dir.file("demos.json"), script = dir.file("keys.txt");
   write(script, kDriveToGoal);

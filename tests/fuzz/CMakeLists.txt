@@ -1,0 +1,45 @@
+# Fuzz harnesses of every file the tools read (docs/reliability.md#fuzzing). Each harness is
+# built as a replay program (replay_main.cpp feeds it its committed corpus once, in any build:
+# CTest fuzz_replay_<name>) and, with USV_FUZZ (clang, the asan preset), as a libFuzzer program
+# that CTest runs for USV_FUZZ_SECONDS from that corpus (fuzz_run_<name>).
+set(USV_FUZZ_HARNESSES scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos
+                       checkpoint policy)
+set(USV_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz_run_<name> test fuzzes")
+# A whole checkpoint is 4.3 MB (the 512-256 networks and their Adam states), too large to commit:
+# the fixture fuzz_seed_checkpoint has the harness write one into the build tree
+# (USV_FUZZ_WRITE_SEEDS), and the checkpoint tests read that folder too.
+set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/checkpoint)
+file(MAKE_DIRECTORY ${generated})
+
+foreach(name IN LISTS USV_FUZZ_HARNESSES)
+  set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  add_executable(fuzz_${name}_replay ${name}_fuzz.cpp replay_main.cpp)
+  target_link_libraries(fuzz_${name}_replay PRIVATE usv::rl usv::build_flags)
+  set(corpora ${corpus})
+  if(name STREQUAL "checkpoint")
+    add_test(NAME fuzz_seed_checkpoint COMMAND fuzz_checkpoint_replay ${corpus})
+    set_tests_properties(fuzz_seed_checkpoint PROPERTIES LABELS fuzz FIXTURES_SETUP
+                         checkpoint_seed ENVIRONMENT "USV_FUZZ_WRITE_SEEDS=${generated}")
+    list(APPEND corpora ${generated})
+  endif()
+  add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name}_replay ${corpora})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
+  if(USV_FUZZ)
+    add_executable(fuzz_${name} ${name}_fuzz.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE usv::rl usv::build_flags)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    # new inputs go to a scratch folder in the build tree, never into the committed corpus
+    set(scratch ${CMAKE_CURRENT_BINARY_DIR}/new_inputs/${name})
+    file(MAKE_DIRECTORY ${scratch})
+    add_test(NAME fuzz_run_${name}
+             COMMAND fuzz_${name} -max_total_time=${USV_FUZZ_SECONDS} -timeout=20
+                     -rss_limit_mb=4096 -print_final_stats=1 ${scratch} ${corpora})
+    set_tests_properties(fuzz_run_${name} PROPERTIES LABELS fuzz)
+  endif()
+  if(name STREQUAL "checkpoint")
+    set_tests_properties(fuzz_replay_checkpoint PROPERTIES FIXTURES_REQUIRED checkpoint_seed)
+    if(USV_FUZZ)
+      set_tests_properties(fuzz_run_checkpoint PROPERTIES FIXTURES_REQUIRED checkpoint_seed)
+    endif()
+  endif()
+endforeach()

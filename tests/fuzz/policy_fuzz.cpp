@@ -1,0 +1,49 @@
+// Fuzz harness: policy files (docs/policy-format.md), binary and JSON, through load_policy, as
+// given and resealed (fuzz_input.hpp); an accepted policy must then act on a zero observation
+// (its shapes are consistent) with finite actions.
+#include "fuzz_input.hpp"
+#include "usvrl/policy_file.hpp"
+
+#include <cmath>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const bool seeds_written = [] {
+    const std::string dir = usv::fuzz::seed_folder();
+    if (dir.empty()) return false;
+    // a small policy of the format's every part (a hidden layer, the normaliser), in each form
+    usv::rl::Policy p;
+    p.spec = usv::rl::MlpSpec{{6, 3, 2}, usv::rl::OutputActivation::kTanh};
+    for (int l = 0; l < 2; ++l) {
+      usv::rl::PolicyLayer layer;
+      layer.weight.setConstant(p.spec.sizes[l + 1], p.spec.sizes[l], 0.25f * (l + 1));
+      layer.bias.setConstant(p.spec.sizes[l + 1], -0.125f);
+      p.layers.push_back(layer);
+    }
+    p.normalizer.enabled = true;
+    p.normalizer.mean.setConstant(6, 0.5f);
+    p.normalizer.inv_std.setConstant(6, 2.0f);
+    p.log_std.setConstant(2, -1.0f);
+    p.action_scale = Eigen::Vector2f(0.5f, 1.0f);
+    p.action_offset = Eigen::Vector2f(0.5f, 0.0f);
+    p.scenario = "phase1";
+    p.observation_layout = "fuzz seed";
+    usv::rl::save_policy(p, dir + "/small.usvpol");
+    usv::rl::save_policy(p, dir + "/small.json");
+    return true;
+  }();
+  static_cast<void>(seeds_written);
+  const std::string text = usv::fuzz::bytes(data, size);
+  for (const std::string& variant : {text, usv::fuzz::resealed(text)}) {
+    const std::string path = usv::fuzz::write_scratch(variant, ".usvpol");
+    usv::rl::Policy policy;
+    if (!usv::fuzz::accepts([&] { policy = usv::rl::load_policy(path); })) continue;
+    const std::vector<float> observation(static_cast<std::size_t>(policy.obs_dim()), 0.0f);
+    std::vector<float> action(static_cast<std::size_t>(policy.action_dim()), 0.0f);
+    policy.act(observation.data(), 1, action.data());
+    for (const float a : action) {
+      if (!std::isfinite(a)) std::abort();
+    }
+  }
+  return 0;
+}
