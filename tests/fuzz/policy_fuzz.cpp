@@ -24,8 +24,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     p.normalizer.mean.setConstant(6, 0.5f);
     p.normalizer.inv_std.setConstant(6, 2.0f);
     p.log_std.setConstant(2, -1.0f);
-    p.action_scale = Eigen::Vector2f(0.5f, 1.0f);
-    p.action_offset = Eigen::Vector2f(0.5f, 0.0f);
+    p.action_scale = Eigen::VectorXf::Constant(2, 1.0f);  // push = (a0 + 1) / 2, turn = a1
+    p.action_scale[0] = 0.5f;
+    p.action_offset = Eigen::VectorXf::Zero(2);
+    p.action_offset[0] = 0.5f;
     p.scenario = "phase1";
     p.observation_layout = "fuzz seed";
     usv::rl::save_policy(p, dir + "/small.usvpol");

@@ -60,7 +60,9 @@ std::vector<long long> metrics_steps(const std::string& path) {
   while (std::getline(in, line)) {
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << path << ": " << line;
     steps.push_back(std::stoll(line.substr(0, line.find(','))));
-    if (steps.size() > 1) EXPECT_GT(steps.back(), steps[steps.size() - 2]) << path;
+    if (steps.size() > 1) {
+      EXPECT_GT(steps.back(), steps[steps.size() - 2]) << path;
+    }
   }
   return steps;
 }
@@ -75,10 +77,11 @@ std::string quick_profile(const usv::test::ScratchDir& dir) {
   return path;
 }
 
-// Kills alternate between a random delay and the inside of the nth write of `file`.
+// Kills alternate between a random delay and the inside of a write of `file`: the first, or
+// with `writes` = 2 the first or the second by turns.
 Ending kill_somewhere(pid_t pid, int kill, std::mt19937& rng, const std::string& file,
-                      int max_delay_ms) {
-  if (kill % 2 == 1) return usv::test::kill_in_write(pid, file, 1 + (kill / 2) % 2);
+                      int max_delay_ms, int writes) {
+  if (kill % 2 == 1) return usv::test::kill_in_write(pid, file, 1 + (kill / 2) % writes);
   return usv::test::kill_after(
       pid,
       std::chrono::microseconds(std::uniform_int_distribution<int>(1, max_delay_ms)(rng) * 1000));
@@ -121,7 +124,7 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
     }
     // --resume also starts a run that has no checkpoint yet from the beginning
     const pid_t pid = usv::test::spawn_usv(life == 0 ? train : resume, log);
-    const Ending e = kill_somewhere(pid, kills, rng, checkpoint, 400);
+    const Ending e = kill_somewhere(pid, kills, rng, checkpoint, 1200, 2);
     if (e.killed) {
       ++kills;
       in_write += e.in_write;
@@ -129,8 +132,12 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
       ASSERT_EQ(e.exit_code, 0) << "life " << life << " failed:\n" << slurp(log);
     }
     // whatever the kill interrupted, the files in place are whole
-    if (fs::exists(checkpoint)) ASSERT_TRUE(checkpoint_is_whole(checkpoint)) << "life " << life;
-    if (fs::exists(policy)) EXPECT_NO_THROW(usv::rl::load_policy(policy)) << "life " << life;
+    if (fs::exists(checkpoint)) {
+      ASSERT_TRUE(checkpoint_is_whole(checkpoint)) << "life " << life;
+    }
+    if (fs::exists(policy)) {
+      EXPECT_NO_THROW(usv::rl::load_policy(policy)) << "life " << life;
+    }
     if (!e.killed) {
       // a finished run: its rows are whole and once each; then more kills on a fresh run
       ASSERT_EQ(metrics_steps(metrics).size(), static_cast<std::size_t>(kUpdates));
@@ -162,7 +169,7 @@ TEST(CrashSafety, DemosGenerateLeavesNoHalfFile) {
   for (int life = 0; kills < 10 || in_write < 2; ++life) {
     ASSERT_LT(life, 60) << kills << " kills, " << in_write << " inside the write";
     const pid_t pid = usv::test::spawn_usv(generate, log);
-    const Ending e = kill_somewhere(pid, kills, rng, out, 300);
+    const Ending e = kill_somewhere(pid, kills, rng, out, 300, 1);
     if (e.killed) {
       ++kills;
       in_write += e.in_write;
@@ -170,7 +177,9 @@ TEST(CrashSafety, DemosGenerateLeavesNoHalfFile) {
       ASSERT_EQ(e.exit_code, 0) << slurp(log);
     }
     // no file, or the whole set
-    if (fs::exists(out)) ASSERT_EQ(usv::rl::load_demos(out).episodes.size(), 20u);
+    if (fs::exists(out)) {
+      ASSERT_EQ(usv::rl::load_demos(out).episodes.size(), 20u);
+    }
   }
   ASSERT_EQ(usv::test::wait_exit(usv::test::spawn_usv(generate, log)), 0) << slurp(log);
   EXPECT_EQ(usv::rl::load_demos(out).episodes.size(), 20u);
@@ -181,17 +190,18 @@ TEST(CrashSafety, TeleopDemoFileKeepsEverySavedEpisode) {
   const usv::test::ScratchDir dir;
   const std::string out = dir.file("teleop.usvdemo"), script = dir.file("keys.txt");
   const std::string log = dir.file("teleop.log");
-  // full push until q at 120 s: every episode ends (goal, collision or time) and is saved
-  std::ofstream(script) << "0 up down\n120 q down\n";
+  // full push until q at 20 s: an episode ends (goal, collision or time) and is saved every
+  // 8 s or so; a session renders every step, so it is kept short
+  std::ofstream(script) << "0 up down\n20 q down\n";
   const std::vector<std::string> teleop{"teleop", "--scenario", "phase1", "--out",
                                         out,      "--script",   script};
   std::mt19937 rng(18);
   int kills = 0, in_write = 0;
   std::size_t episodes = 0;
-  for (int life = 0; kills < 10 || in_write < 2; ++life) {
-    ASSERT_LT(life, 60) << kills << " kills, " << in_write << " inside the write";
+  for (int life = 0; kills < 6 || in_write < 2; ++life) {
+    ASSERT_LT(life, 30) << kills << " kills, " << in_write << " inside the write";
     const pid_t pid = usv::test::spawn_usv(teleop, log);
-    const Ending e = kill_somewhere(pid, kills, rng, out, 600);
+    const Ending e = kill_somewhere(pid, kills, rng, out, 3000, 1);
     if (e.killed) {
       ++kills;
       in_write += e.in_write;

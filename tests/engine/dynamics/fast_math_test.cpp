@@ -28,10 +28,12 @@ TEST(FastMath, LanesEqualScalarBitForBit) {
   for (int l = 0; l < kLanes; ++l) {
     Real ss, cc;
     math::sincos<Real>(x[l], ss, cc);
-    EXPECT_EQ(std::memcmp(&ss, &s[l], sizeof(Real)), 0);
-    EXPECT_EQ(std::memcmp(&cc, &c[l], sizeof(Real)), 0);
+    // lane values copied out: clang takes no address of a vector element
+    const Real sl = s[l], cl = c[l], wl = wrapped[l];
+    EXPECT_EQ(std::memcmp(&ss, &sl, sizeof(Real)), 0);
+    EXPECT_EQ(std::memcmp(&cc, &cl, sizeof(Real)), 0);
     const Real w = math::wrap_angle<Real>(x[l]);
-    EXPECT_EQ(std::memcmp(&w, &wrapped[l], sizeof(Real)), 0);
+    EXPECT_EQ(std::memcmp(&w, &wl, sizeof(Real)), 0);
   }
 }
 
