@@ -2,8 +2,9 @@
 include(GoogleTest)
 
 # usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>])
-# LEARNING names the suite's learning tests (e.g. "Trainer.Learns*:Sac.*Beats*"): they get the
-# CTest label `learning`, which the asan test preset leaves out (docs/reliability.md).
+# LEARNING names the suite's learning tests and other long optimisation runs (a gtest filter, e.g.
+# "Trainer.*Learns*:Calibration.*"): they get the CTest label `learning`, which the asan test
+# preset leaves out (docs/reliability.md#sanitizers).
 function(usv_add_test name)
   cmake_parse_arguments(ARG "" "LEARNING" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -38,7 +39,9 @@ usv_add_test(trials_test SOURCES
   engine/trials/braking_test.cpp
   engine/trials/turning_test.cpp
   engine/trials/trial_data_test.cpp
-  engine/trials/calibration_test.cpp)
+  engine/trials/calibration_test.cpp
+  # the calibration fits are optimisation runs as long as the learning tests (minutes under ASan)
+  LEARNING "Calibration.*")
 usv_add_test(determinism_test SOURCES determinism/step_determinism_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
@@ -68,7 +71,8 @@ target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   rl/demos_test.cpp rl/checkpoint_test.cpp
-  rl/profile_file_test.cpp rl/statistics_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus)
+  rl/profile_file_test.cpp rl/statistics_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus
+  LEARNING "Trainer.*Learns*:Trainer.*Beat*")
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
 usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)
@@ -100,7 +104,7 @@ endif()
 # SAC (docs/learner.md#sac): its pieces, the trainer, the exported policy and the CLI.
 usv_add_test(sac_test SOURCES rl/sac_squash_test.cpp rl/sac_update_test.cpp
   rl/sac_replay_test.cpp rl/sac_profile_test.cpp rl/sac_policy_test.cpp rl/sac_trainer_test.cpp
-  LIBS usv::rl tomlplusplus::tomlplusplus)
+  LIBS usv::rl tomlplusplus::tomlplusplus LEARNING "SacTrainer.Learns*")
 if(USV_BUILD_TOOLS)
   usv_add_test(sac_cli_test SOURCES tools/usv_sac_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(sac_cli_test usv)

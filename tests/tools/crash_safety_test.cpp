@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -122,8 +123,9 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
       // a kill in the middle of a row's write leaves it cut; the resume must drop it
       std::ofstream(metrics, std::ios::app) << "12345,0.5,3";
     }
-    // --resume also starts a run that has no checkpoint yet from the beginning
-    const pid_t pid = usv::test::spawn_usv(life == 0 ? train : resume, log);
+    // --resume also starts a run that has no checkpoint yet from the beginning; a run killed
+    // before it wrote anything (no metrics.csv) is started again without it
+    const pid_t pid = usv::test::spawn_usv(fs::exists(metrics) ? resume : train, log);
     const Ending e = kill_somewhere(pid, kills, rng, checkpoint, 1200, 2);
     if (e.killed) {
       ++kills;
@@ -183,6 +185,7 @@ TEST(CrashSafety, DemosGenerateLeavesNoHalfFile) {
   }
   ASSERT_EQ(usv::test::wait_exit(usv::test::spawn_usv(generate, log)), 0) << slurp(log);
   EXPECT_EQ(usv::rl::load_demos(out).episodes.size(), 20u);
+  std::printf("usv demos generate: %d kills (%d inside the write)\n", kills, in_write);
 }
 
 TEST(CrashSafety, TeleopDemoFileKeepsEverySavedEpisode) {
@@ -216,6 +219,7 @@ TEST(CrashSafety, TeleopDemoFileKeepsEverySavedEpisode) {
   }
   ASSERT_EQ(usv::test::wait_exit(usv::test::spawn_usv(teleop, log)), 0) << slurp(log);
   EXPECT_GT(usv::rl::load_demos(out).episodes.size(), episodes);
+  std::printf("usv teleop: %d kills (%d inside a write)\n", kills, in_write);
 }
 
 }  // namespace

@@ -135,8 +135,9 @@ void run_training(const TrainRunOptions& o) {
   for (const TrainPhase& p : o.phases) spec.schedule_steps += p.steps;
   spec.demos = demos[0].get();
   rl::Trainer trainer(scenarios[0], spec);
-  // a run killed before its first checkpoint has nothing to resume: it starts over
-  const bool resume = o.resume && fs::exists(checkpoint_path);
+  // a run killed before its first checkpoint (its metrics.csv is there, no checkpoint yet) has
+  // nothing to resume: it starts over; a folder where no run began is refused (cannot open)
+  const bool resume = o.resume && (fs::exists(checkpoint_path) || !fs::exists(metrics_path));
   if (o.resume && !resume) {
     std::printf("no checkpoint in %s yet: starting from the beginning\n", o.out.c_str());
   }
