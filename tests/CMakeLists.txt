@@ -78,7 +78,9 @@ usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   LEARNING ${rl_long_tests})
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
-usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)
+# (EvaluatePolicy.CountsAddUp... evaluates a grid three times over: minutes under ASan)
+usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl
+             LEARNING "EvaluatePolicy.CountsAddUp*")
 target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
                                         engine/env/world_variants_test.cpp)
 if(USV_BUILD_TOOLS)
@@ -107,7 +109,7 @@ endif()
 # SAC (docs/learner.md#sac): its pieces, the trainer, the exported policy and the CLI.
 usv_add_test(sac_test SOURCES rl/sac_squash_test.cpp rl/sac_update_test.cpp
   rl/sac_replay_test.cpp rl/sac_profile_test.cpp rl/sac_policy_test.cpp rl/sac_trainer_test.cpp
-  LIBS usv::rl tomlplusplus::tomlplusplus LEARNING "SacTrainer.Learns*")
+  LIBS usv::rl tomlplusplus::tomlplusplus LEARNING "SacTrainer.Learns*:SacTrainer.Bitwise*")
 if(USV_BUILD_TOOLS)
   usv_add_test(sac_cli_test SOURCES tools/usv_sac_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(sac_cli_test usv)
