@@ -105,6 +105,9 @@ class Reader {
     }
   }
   void take(void* data, std::size_t size, const std::string& field) {
+    // an empty field (a zero-length string or array) may come with a null `data`, which memcpy
+    // must not be given even for 0 bytes (found by the checkpoint fuzz harness)
+    if (size == 0) return;
     if (size > end_ - at_) {
       throw InputError(source_ + ": " + field + ": file truncated at offset " +
                        std::to_string(at_));
