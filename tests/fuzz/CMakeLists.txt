@@ -16,7 +16,9 @@ foreach(name IN LISTS USV_FUZZ_HARNESSES)
   add_executable(fuzz_${name}_replay ${name}_fuzz.cpp replay_main.cpp)
   target_link_libraries(fuzz_${name}_replay PRIVATE usv::rl usv::build_flags)
   set(corpora ${corpus})
+  set(max_len "")
   if(name STREQUAL "checkpoint")
+    set(max_len -max_len=4400000)  # libFuzzer caps inputs at 1 MB unless told
     add_test(NAME fuzz_seed_checkpoint COMMAND fuzz_checkpoint_replay ${corpus})
     set_tests_properties(fuzz_seed_checkpoint PROPERTIES LABELS fuzz FIXTURES_SETUP
                          checkpoint_seed ENVIRONMENT "USV_FUZZ_WRITE_SEEDS=${generated}")
@@ -33,7 +35,7 @@ foreach(name IN LISTS USV_FUZZ_HARNESSES)
     file(MAKE_DIRECTORY ${scratch})
     add_test(NAME fuzz_run_${name}
              COMMAND fuzz_${name} -max_total_time=${USV_FUZZ_SECONDS} -timeout=20
-                     -rss_limit_mb=4096 -print_final_stats=1 ${scratch} ${corpora})
+                     -rss_limit_mb=4096 -print_final_stats=1 ${max_len} ${scratch} ${corpora})
     set_tests_properties(fuzz_run_${name} PROPERTIES LABELS fuzz)
   endif()
   if(name STREQUAL "checkpoint")

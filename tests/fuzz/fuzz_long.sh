@@ -21,8 +21,11 @@ for name in "${harnesses[@]}"; do
   corpora=("$build/new_inputs/$name" "tests/fuzz/corpus/$name")
   # seeds too large to commit, made by the build (the checkpoint's, tests/fuzz/CMakeLists.txt)
   [ -d "$build/generated/$name" ] && corpora+=("$build/generated/$name")
+  # libFuzzer caps inputs at 1 MB unless told: a whole checkpoint is 4.3 MB
+  max_len=()
+  [ "$name" = checkpoint ] && max_len=(-max_len=4400000)
   nice -n 19 "$build/fuzz_$name" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 \
-    -print_final_stats=1 -artifact_prefix="$build/findings/$name/" "${corpora[@]}" \
+    -print_final_stats=1 -artifact_prefix="$build/findings/$name/" "${max_len[@]}" "${corpora[@]}" \
     >"$out" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$out" | tail -1 | awk '{print $2}')
   cov=$(grep -o 'cov: [0-9]*' "$out" | tail -1 | awk '{print $2}')
