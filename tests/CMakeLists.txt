@@ -1,15 +1,25 @@
 # GoogleTest suites via CTest. Sources mirror the tree they test (style.md 8.7).
 include(GoogleTest)
 
-# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>])
+# LEARNING names the suite's learning tests and other long optimisation runs (a gtest filter, e.g.
+# "Trainer.*Learns*:Calibration.*"): they get the CTest label `learning`, which the asan test
+# preset leaves out (docs/reliability.md#sanitizers).
 function(usv_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LEARNING" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE usv_engine_private usv::build_flags GTest::gtest_main
                                         ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  set(environment "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  if(ARG_LEARNING)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_LEARNING}"
+                         PROPERTIES ENVIRONMENT ${environment})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_LEARNING}"
+                         PROPERTIES ENVIRONMENT ${environment} LABELS learning)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${environment})
+  endif()
 endfunction()
 
 usv_add_test(model_test SOURCES
@@ -31,7 +41,10 @@ usv_add_test(trials_test SOURCES
   engine/trials/trial_data_test.cpp
   engine/trials/calibration_test.cpp
   engine/trials/cross_validation_test.cpp
-  engine/trials/spin_down_test.cpp)
+  engine/trials/spin_down_test.cpp
+  # the calibration and cross-validation fits are optimisation runs as long as the learning tests
+  # (minutes under ASan)
+  LEARNING "Calibration.*:CrossValidation.HeldOut*:CrossValidation.Paper*")
 usv_add_test(determinism_test SOURCES
   determinism/step_determinism_test.cpp
   determinism/env_determinism_test.cpp)
@@ -62,12 +75,18 @@ usv_add_test(environment_test SOURCES
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 
+# the learning tests, and the bitwise checks of whole multi-update runs (10 min under ASan)
+set(rl_long_tests "Trainer.*Learns*:Trainer.*Beat*:Trainer.Bitwise*:Trainer.ZeroDemoFraction*")
+string(APPEND rl_long_tests ":Checkpoint.HoldsTheLearnerStateBitwise:Checkpoint.ResumedRuns*")
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   rl/demos_test.cpp rl/checkpoint_test.cpp
-  rl/profile_file_test.cpp rl/statistics_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus)
+  rl/profile_file_test.cpp rl/statistics_test.cpp LIBS usv::rl tomlplusplus::tomlplusplus
+  LEARNING ${rl_long_tests})
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
-usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl)
+# (EvaluatePolicy.CountsAddUp... evaluates a grid three times over: minutes under ASan)
+usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl
+             LEARNING "EvaluatePolicy.CountsAddUp*")
 target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
                                         engine/env/world_variants_test.cpp)
 if(USV_BUILD_TOOLS)
@@ -86,8 +105,8 @@ if(USV_BUILD_TOOLS)
 endif()
 
 if(USV_BUILD_TOOLS)
-  # The teleop and viewer (docs/teleop.md). teleop_cli_test opens real X windows: under
-  # tools/quickstart.sh test, which starts Xvfb when DISPLAY is unset.
+  # The teleop and viewer (docs/teleop.md). teleop_cli_test opens real X windows: on DISPLAY, or
+  # on an Xvfb it starts itself (support/virtual_display.hpp).
   usv_add_test(viewer_test SOURCES tools/viewer/key_ramp_test.cpp tools/viewer/key_script_test.cpp
     tools/viewer/demo_recorder_test.cpp tools/viewer/teleop_cli_test.cpp LIBS usv::viewer)
   add_dependencies(viewer_test usv)
@@ -96,7 +115,7 @@ endif()
 # SAC (docs/learner.md#sac): its pieces, the trainer, the exported policy and the CLI.
 usv_add_test(sac_test SOURCES rl/sac_squash_test.cpp rl/sac_update_test.cpp
   rl/sac_replay_test.cpp rl/sac_profile_test.cpp rl/sac_policy_test.cpp rl/sac_trainer_test.cpp
-  LIBS usv::rl tomlplusplus::tomlplusplus)
+  LIBS usv::rl tomlplusplus::tomlplusplus LEARNING "SacTrainer.Learns*:SacTrainer.Bitwise*")
 if(USV_BUILD_TOOLS)
   usv_add_test(sac_cli_test SOURCES tools/usv_sac_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(sac_cli_test usv)
@@ -139,3 +158,11 @@ if(USV_PYTHON_FOUND)
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;USV_BINARY_DIR=${PROJECT_BINARY_DIR};USV_ENV_TRAJECTORY=$<TARGET_FILE:env_trajectory>")
   endforeach()
 endif()
+
+# Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.
+usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
+if(USV_BUILD_TOOLS)
+  usv_add_test(crash_safety_test SOURCES tools/crash_safety_test.cpp LIBS usv::rl)
+  add_dependencies(crash_safety_test usv)
+endif()
+add_subdirectory(fuzz)

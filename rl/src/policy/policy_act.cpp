@@ -3,6 +3,8 @@
 #include "policy_kernel.hpp"
 #include "usvrl/policy/policy_file.hpp"
 
+#include "usv/assert.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -43,6 +45,11 @@ Vector Policy::mlp_parameters() const {
 }
 
 void Policy::mean_action(const float* observations, int n, float* raw_actions, int threads) const {
+  USV_ASSERT(n >= 0 && (n == 0 || (observations != nullptr && raw_actions != nullptr)),
+             "Policy::mean_action: negative count or null buffer");
+  USV_ASSERT(std::all_of(observations, observations + static_cast<std::size_t>(n) * obs_dim(),
+                         [](float x) { return std::isfinite(x); }),
+             "Policy::mean_action: non-finite observation");
   const kernel::Network net = network_of(*this);
   const int widest = net.widest();
   constexpr int kBlock = kernel::kBlock;
