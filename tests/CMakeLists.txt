@@ -56,6 +56,7 @@ usv_add_test(environment_test SOURCES
   engine/tasks/reward_test.cpp
   engine/env/batch_env_test.cpp
   engine/env/env_spec_test.cpp
+  engine/env/divergence_test.cpp
   engine/scenario/scenario_file_test.cpp
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)

@@ -65,6 +65,24 @@ TEST(Trainer, MetricsRowsMatchTheHeader) {
   const std::string header = metrics_header(), row = metrics_row(m);
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
   EXPECT_EQ(header.rfind("env_steps,wall_s,", 0), 0u);
+  // appended last, so readers of the older columns by position or name keep working
+  const std::string last = ",demo_loss,demo_weight,diverged_rate";
+  EXPECT_EQ(header.substr(header.size() - last.size()), last);
+}
+
+TEST(Trainer, DivergedEpisodesHaveTheirOwnRate) {
+  UpdateMetrics m;
+  EpisodeRecord e;
+  for (const Outcome o :
+       {Outcome::kDiverged, Outcome::kLost, Outcome::kDiverged, Outcome::kSuccess}) {
+    e.outcome = o;
+    m.add_episode(e);
+  }
+  m.average_episodes();
+  EXPECT_EQ(m.diverged_rate, 0.5);
+  EXPECT_EQ(m.lost_rate, 0.25);  // lost no longer counts them
+  const std::string row = metrics_row(m);
+  EXPECT_EQ(row.substr(row.rfind(',') + 1), "0.5");
 }
 
 }  // namespace

@@ -43,26 +43,28 @@ TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto json = nlohmann::json::parse(r.output);
   EXPECT_EQ(json["episodes"].get<int>(), 24);
-  EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(),
+  EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>() +
+                json["diverged"].get<int>(),
             24);
+  EXPECT_EQ(json["diverged"].get<int>(), 0);  // an ordinary scenario never diverges
   EXPECT_TRUE(json["success"].is_number_integer());
   EXPECT_EQ(json["policy_parameters"].get<int>(), 180482);
   EXPECT_EQ(json["scenario"].get<std::string>(), "phase1");
   EXPECT_GT(json["mean_steps"].get<double>(), 0.0);
   EXPECT_TRUE(json["mean_return"].is_number());
   EXPECT_EQ(json["method"].get<std::string>(), "policy");
-  EXPECT_EQ(json.size(), 17u);
+  EXPECT_EQ(json.size(), 19u);
   const auto& kinds = json["collision_by_kind"];
   EXPECT_EQ(kinds["buoy"].get<int>() + kinds["drum"].get<int>() + kinds["reef"].get<int>(),
             json["collision"].get<int>());
-  for (const char* key :
-       {"success_ci", "collision_ci", "lost_ci", "mean_time_s_ci", "mean_path_m_ci"}) {
+  for (const char* key : {"success_ci", "collision_ci", "lost_ci", "diverged_ci", "mean_time_s_ci",
+                          "mean_path_m_ci"}) {
     EXPECT_EQ(json[key].size(), 2u) << key;
   }
   // the table names the outcomes
   const CommandResult table = usv("eval --policy " + policy.string() + " --episodes 8 --threads 1");
   ASSERT_EQ(table.exit_code, 0) << table.output;
-  for (const char* word : {"success", "collision", "lost", "180482"}) {
+  for (const char* word : {"success", "collision", "lost", "diverged", "180482"}) {
     EXPECT_NE(table.output.find(word), std::string::npos) << table.output;
   }
   fs::remove_all(dir);
@@ -79,7 +81,7 @@ TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto json = nlohmann::json::parse(r.output);
   EXPECT_EQ(json["method"].get<std::string>(), "dwa");
-  EXPECT_EQ(json.size(), 17u);
+  EXPECT_EQ(json.size(), 19u);
   EXPECT_EQ(json["episodes"].get<int>(), 4);
   EXPECT_EQ(json["success"].get<int>() + json["collision"].get<int>() + json["lost"].get<int>(), 4);
   EXPECT_EQ(json["policy_parameters"].get<int>(), 0);

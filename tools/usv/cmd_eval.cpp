@@ -49,6 +49,7 @@ void print_json(const std::string& method, const rl::EvalResult& r) {
                                       {"success", r.success},
                                       {"collision", r.collision},
                                       {"lost", r.lost},
+                                      {"diverged", r.diverged},
                                       {"collision_by_kind",
                                        {{"buoy", r.collisions_by_kind[0]},
                                         {"drum", r.collisions_by_kind[1]},
@@ -58,6 +59,7 @@ void print_json(const std::string& method, const rl::EvalResult& r) {
                                       {"success_ci", interval_json(r.success_ci)},
                                       {"collision_ci", interval_json(r.collision_ci)},
                                       {"lost_ci", interval_json(r.lost_ci)},
+                                      {"diverged_ci", interval_json(r.diverged_ci)},
                                       {"mean_time_s", number_json(r.time_to_goal_s.mean)},
                                       {"mean_time_s_ci", interval_json(r.time_to_goal_s.ci)},
                                       {"mean_path_m", number_json(r.path_length_m.mean)},
@@ -77,6 +79,7 @@ void print_table(const rl::EvalResult& r, double seconds) {
   row("success", r.success, r.success_ci);
   row("collision", r.collision, r.collision_ci);
   row("lost", r.lost, r.lost_ci);
+  row("diverged", r.diverged, r.diverged_ci);
   std::printf("collisions by obstacle: %d buoy, %d drum, %d reef\n", r.collisions_by_kind[0],
               r.collisions_by_kind[1], r.collisions_by_kind[2]);
   std::printf("%-10s %9d\n", "total", r.episodes);

@@ -61,12 +61,12 @@ void add_sweep_command(CLI::App& app) {
     write_sweep(o->out, grid, results, label);
     std::printf("%s on %s, %d episodes per cell, seed %llu\n", method.description.c_str(),
                 scenario.name.c_str(), o->episodes, static_cast<unsigned long long>(o->seed));
-    std::printf("%-6s %9s %9s %10s %6s   %s\n", "level", "noise m2", "success", "collision", "lost",
-                "success 95 % CI");
+    std::printf("%-6s %9s %9s %10s %6s %8s   %s\n", "level", "noise m2", "success", "collision",
+                "lost", "diverged", "success 95 % CI");
     for (const rl::EvalResult& r : results) {
-      std::printf("%-6s %9g %9d %10d %6d   [%.1f, %.1f] %%\n",
+      std::printf("%-6s %9g %9d %10d %6d %8d   [%.1f, %.1f] %%\n",
                   wave_level_name(r.cell.wave_level).c_str(), r.cell.noise_variance, r.success,
-                  r.collision, r.lost, 100 * r.success_ci.low, 100 * r.success_ci.high);
+                  r.collision, r.lost, r.diverged, 100 * r.success_ci.low, 100 * r.success_ci.high);
     }
     std::printf("wrote %s/sweep.csv, outcomes_by_noise.svg, success_heatmap.svg\n", o->out.c_str());
   });

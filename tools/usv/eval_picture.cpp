@@ -10,6 +10,7 @@ const char* outcome_name(Outcome o) {
   return o == Outcome::kSuccess     ? "success"
          : o == Outcome::kCollision ? "collision"
          : o == Outcome::kLost      ? "lost"
+         : o == Outcome::kDiverged  ? "diverged"
                                     : "running";
 }
 

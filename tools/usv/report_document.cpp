@@ -11,6 +11,8 @@ namespace usv::cli {
 namespace {
 
 int count(const nlohmann::json& j, const char* key) { return j.at(key).get<int>(); }
+// an evaluation written before the diverged outcome existed has none
+int diverged(const nlohmann::json& j) { return j.value("diverged", 0); }
 std::string percent(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", 100 * x);
@@ -43,6 +45,7 @@ Pooled pool(const std::vector<Evaluation>& evaluations, const std::string& metho
     p.success += count(e.result, "success");
     p.collision += count(e.result, "collision");
     p.lost += count(e.result, "lost");
+    p.diverged += diverged(e.result);
     p.reef += e.result.at("collision_by_kind").at("reef").get<int>();
   }
   return p;
@@ -86,8 +89,8 @@ std::string report_markdown(const ReportSummary& r) {
   md << "\n\n## The test scenario: all four methods (Fig. 15, Table 5)\n\n"
      << "Ranked by success over all seeds' episodes; the best seed's mean time and path to the "
         "goal, with 95 % intervals.\n\n"
-     << "| rank | method | success, all seeds (95 % CI) | collision | lost | best seed: success "
-        "| mean time (s) | mean path (m) |\n|---|---|---|---|---|---|---|---|\n";
+     << "| rank | method | success, all seeds (95 % CI) | collision | lost | diverged | best seed: "
+        "success | mean time (s) | mean path (m) |\n|---|---|---|---|---|---|---|---|---|\n";
   std::vector<std::string> ranked = r.methods;
   std::stable_sort(ranked.begin(), ranked.end(), [&](const std::string& a, const std::string& b) {
     const Pooled pa = pool(r.evaluations, a), pb = pool(r.evaluations, b);
@@ -105,8 +108,8 @@ std::string report_markdown(const ReportSummary& r) {
     }
     md << "| " << i + 1 << " | " << ranked[i] << " | " << p.success << " / " << p.episodes << " = "
        << percent(static_cast<double>(p.success) / p.episodes) << " % [" << percent(ci.low) << ", "
-       << percent(ci.high) << "] | " << p.collision << " | " << p.lost << " | "
-       << count(best->result, "success") << " / " << count(best->result, "episodes") << " "
+       << percent(ci.high) << "] | " << p.collision << " | " << p.lost << " | " << p.diverged
+       << " | " << count(best->result, "success") << " / " << count(best->result, "episodes") << " "
        << interval(best->result.at("success_ci"), "%.1f", 100) << " % | "
        << number(best->result.at("mean_time_s"), "%.2f") << " "
        << interval(best->result.at("mean_time_s_ci"), "%.2f") << " | "
@@ -141,14 +144,15 @@ std::string report_markdown(const ReportSummary& r) {
 
 std::string evaluation_csv(const std::vector<Evaluation>& evaluations) {
   std::ostringstream csv;
-  csv << "method,seed,episodes,success,collision,lost,collision_reef,mean_time_s,mean_path_m\n";
+  csv << "method,seed,episodes,success,collision,lost,collision_reef,mean_time_s,mean_path_m,"
+         "diverged\n";
   for (const Evaluation& e : evaluations) {
     const nlohmann::json& r = e.result;
     csv << e.method << ',' << e.seed << ',' << count(r, "episodes") << ',' << count(r, "success")
         << ',' << count(r, "collision") << ',' << count(r, "lost") << ','
         << r.at("collision_by_kind").at("reef").get<int>() << ','
-        << number(r.at("mean_time_s"), "%.3f") << ',' << number(r.at("mean_path_m"), "%.3f")
-        << '\n';
+        << number(r.at("mean_time_s"), "%.3f") << ',' << number(r.at("mean_path_m"), "%.3f") << ','
+        << diverged(r) << '\n';
   }
   return csv.str();
 }

@@ -20,7 +20,7 @@ struct Evaluation {
 
 /// All seeds of a method as one sample of episodes.
 struct Pooled {
-  int episodes = 0, success = 0, collision = 0, lost = 0, reef = 0;
+  int episodes = 0, success = 0, collision = 0, lost = 0, reef = 0, diverged = 0;
 };
 Pooled pool(const std::vector<Evaluation>& evaluations, const std::string& method);
 

@@ -90,7 +90,8 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
   csv << "wave_level,noise_variance,episodes,success,collision,lost,"
          "success_rate,success_ci_low,success_ci_high,collision_rate,collision_ci_low,"
          "collision_ci_high,lost_rate,lost_ci_low,lost_ci_high,"
-         "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return\n";
+         "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return,"
+         "diverged,diverged_rate,diverged_ci_low,diverged_ci_high\n";  // appended: read by name
   for (const rl::EvalResult& r : results) {
     const double n = r.episodes;
     csv << wave_level_name(r.cell.wave_level) << ',' << r.cell.noise_variance << ',' << r.episodes
@@ -99,7 +100,8 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
         << r.collision_ci.low << ',' << r.collision_ci.high << ',' << r.lost / n << ','
         << r.lost_ci.low << ',' << r.lost_ci.high << ',' << r.collisions_by_kind[0] << ','
         << r.collisions_by_kind[1] << ',' << r.collisions_by_kind[2] << ',' << r.time_to_goal_s.mean
-        << ',' << r.path_length_m.mean << ',' << r.mean_return << '\n';
+        << ',' << r.path_length_m.mean << ',' << r.mean_return << ',' << r.diverged << ','
+        << r.diverged / n << ',' << r.diverged_ci.low << ',' << r.diverged_ci.high << '\n';
   }
   return csv.str();
 }

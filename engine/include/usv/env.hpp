@@ -42,7 +42,15 @@ struct EnvConfig {
   std::vector<double> world_noise_variance;
 };
 
-enum class Outcome : std::uint8_t { kNone = 0, kSuccess = 1, kCollision = 2, kLost = 3 };
+/// kDiverged: the world's state went non-finite or physically absurd, or its action was NaN/inf
+/// (docs/environment.md#divergence); the world was reset, the other worlds are unaffected.
+enum class Outcome : std::uint8_t {
+  kNone = 0,
+  kSuccess = 1,
+  kCollision = 2,
+  kLost = 3,
+  kDiverged = 4
+};
 
 /// Reward terms of Eqs. 13-18, in this order everywhere (records, metrics).
 enum RewardTerm {
@@ -81,7 +89,9 @@ class BatchEnv {
   void reset();
   /// Applies `actions` [num_worlds x 2] of (push, turn), advances one action period, writes
   /// observations, rewards and flags, and resets the worlds whose episode ended. A NaN or
-  /// infinite action is refused for its world only (it keeps its last command). No allocation.
+  /// infinite action, or a state that diverged, ends its world's episode only, as
+  /// Outcome::kDiverged: reward 0, terminated, final observation the last finite one (the
+  /// previous step's), then the world is reset. No allocation.
   void step(const float* actions);
 
   int num_worlds() const;
@@ -96,7 +106,7 @@ class BatchEnv {
   /// [num_worlds x obs_dim]: where an episode ended this step, its last observation.
   const float* final_observations() const;
   const float* rewards() const;            // [num_worlds]
-  const std::uint8_t* terminated() const;  // [num_worlds] goal or collision this step
+  const std::uint8_t* terminated() const;  // [num_worlds] goal, collision or divergence
   const std::uint8_t* truncated() const;   // [num_worlds] step limit this step
   /// [num_worlds]: the episode that ended this step where terminated or truncated is set.
   const EpisodeRecord* episode_records() const;

@@ -7,6 +7,8 @@
 
 #include <omp.h>
 
+#include <cmath>
+
 namespace usv {
 
 void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
@@ -29,11 +31,13 @@ void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
 void BatchEnv::step(const float* actions) {
   Impl& m = *impl_;
   detail::step_lane_blocks(m.env.model, m.state, actions, m.config.num_threads,
-                           [&m](const detail::LaneBlock& block) {
+                           [&m, actions](const detail::LaneBlock& block) {
                              m.drift_block(block);
                              Impl::Scratch& scratch = m.scratch[omp_get_thread_num()];
                              for (int w = block.first; w < block.first + block.count; ++w) {
-                               m.step_world(w, scratch);
+                               const bool valid = std::isfinite(actions[2 * w]) &&
+                                                  std::isfinite(actions[2 * w + 1]);
+                               m.step_world(w, valid, scratch);
                              }
                            });
 }

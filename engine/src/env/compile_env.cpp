@@ -10,6 +10,23 @@
 
 namespace usv {
 
+namespace {
+
+// docs/environment.md#divergence gives the reason for each number. A sane run stays far inside
+// them; a world past one has blown up, and its numbers are no longer a boat's.
+DivergenceLimits divergence_limits(const Model& model, const ScenarioSpec& scenario) {
+  DivergenceLimits l;
+  l.max_speed = static_cast<Real>(std::max(10.0 * model.top_speed, 10.0));
+  l.max_yaw_rate = static_cast<Real>(20.0);
+  const double w = scenario.arena_width, h = scenario.arena_height;
+  const double pad = std::hypot(w, h) + scenario.lidar.max_range;
+  l.min_x = static_cast<Real>(-pad), l.max_x = static_cast<Real>(w + pad);
+  l.min_y = static_cast<Real>(-pad), l.max_y = static_cast<Real>(h + pad);
+  return l;
+}
+
+}  // namespace
+
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   EnvModel m;
   m.model = compile_model(scenario.vessel, scenario.water, scenario.step);
@@ -43,6 +60,7 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   m.collision_rule = scenario.episode.collision;
   m.max_steps = scenario.episode.max_steps;
   m.seed = config.seed;
+  m.limits = divergence_limits(m.model, scenario);
   m.dims.num_obstacles = num_obstacles;
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.dims.obs_dim = m.spec.obs_dim;

@@ -26,6 +26,13 @@ struct EnvDims {
   int num_obstacles = 0;  // of the scenario
 };
 
+/// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
+struct DivergenceLimits {
+  Real max_speed = 0;     // [m/s] on |u| and |v|: max(10 x top speed, 10 m/s)
+  Real max_yaw_rate = 0;  // [rad/s] on |r|
+  Real min_x = 0, max_x = 0, min_y = 0, max_y = 0;  // [m] arena grown by diagonal + lidar range
+};
+
 /// Everything a step reads besides the mutable state, compiled from the scenario and the
 /// per-world overrides of EnvConfig; immutable once the env is built.
 struct EnvModel {
@@ -44,6 +51,7 @@ struct EnvModel {
   CollisionRule collision_rule = CollisionRule::kHullOrLidar;  // Eq. 14 or hull contact only
   int max_steps = 0;                                           // then `truncated`
   std::uint64_t seed = 0;                                      // of every RNG key
+  DivergenceLimits limits;
   EnvSpec spec;  // the contract: observation scaling, action period, ring reach
   EnvDims dims;
 };
@@ -67,7 +75,7 @@ struct EnvModel {
   X(obstacle_yaw, float, dims.num_obstacles) /* [rad] */                                    \
   X(obstacle_vx, float, dims.num_obstacles) /* [m/s] drift */                               \
   X(obstacle_vy, float, dims.num_obstacles) /* [m/s] */                                     \
-  X(terminated, std::uint8_t, 1)            /* goal or collision this step */               \
+  X(terminated, std::uint8_t, 1)            /* goal, collision or divergence this step */   \
   X(truncated, std::uint8_t, 1)             /* step limit this step */                      \
   X(steps, std::int32_t, 1)                 /* in this episode */                           \
   X(world_sea, std::uint8_t, 1)             /* index into EnvModel::sea_models */           \
@@ -106,14 +114,16 @@ struct BatchEnv::Impl {
                                 obstacle_yaw.data() + o, env.dims.num_obstacles};
   }
 
-  void allocate();                                   // compile_env.cpp
-  void compile_world_variants();                     // compile_env.cpp
-  void observe(int w, Scratch& s);                   // observe.cpp
-  void begin_episode(int w);                         // episode.cpp
-  void step_world(int w, Scratch& s);                // episode.cpp
-  int obstacle_in_contact(int w, Scratch& s);        // episode.cpp; its index, or -1
-  int nearest_obstacle(int w) const;                 // episode.cpp
-  void drift_block(const detail::LaneBlock& block);  // batch_env.cpp
+  void allocate();                                        // compile_env.cpp
+  void compile_world_variants();                          // compile_env.cpp
+  void observe(int w, Scratch& s);                        // observe.cpp
+  void begin_episode(int w);                              // episode.cpp
+  void step_world(int w, bool valid_action, Scratch& s);  // episode.cpp
+  bool diverged(int w) const;                             // episode.cpp
+  void end_diverged(int w, Scratch& s);                   // episode.cpp
+  int obstacle_in_contact(int w, Scratch& s);             // episode.cpp; its index, or -1
+  int nearest_obstacle(int w) const;                      // episode.cpp
+  void drift_block(const detail::LaneBlock& block);       // batch_env.cpp
 };
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).

@@ -65,8 +65,52 @@ int BatchEnv::Impl::nearest_obstacle(int w) const {
   return nearest;
 }
 
-void BatchEnv::Impl::step_world(int w, Scratch& s) {
+// Written so that a NaN fails every bound: !(|a| <= max) holds for NaN.
+bool BatchEnv::Impl::diverged(int w) const {
+  const DivergenceLimits& l = env.limits;
+  const bool sane =
+      std::abs(state.hull_u[w]) <= l.max_speed && std::abs(state.hull_v[w]) <= l.max_speed &&
+      std::abs(state.hull_r[w]) <= l.max_yaw_rate && state.hull_x[w] >= l.min_x &&
+      state.hull_x[w] <= l.max_x && state.hull_y[w] >= l.min_y && state.hull_y[w] <= l.max_y &&
+      std::isfinite(state.hull_psi[w]) && std::isfinite(state.jet_thrust_port[w]) &&
+      std::isfinite(state.jet_thrust_starboard[w]) && std::isfinite(state.jet_nozzle_angle[w]);
+  if (!sane) return true;
+  const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+  for (const int i : env.drums) {
+    if (!std::isfinite(obstacle_x[o + i]) || !std::isfinite(obstacle_y[o + i]) ||
+        !std::isfinite(obstacle_vx[o + i]) || !std::isfinite(obstacle_vy[o + i])) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Nothing of the diverged state reaches the outputs: reward 0, terminated (a learner must not
+// bootstrap from it), the final observation the last finite one, i.e. the previous step's, which
+// obs still holds; then the same-step reset of every other outcome.
+void BatchEnv::Impl::end_diverged(int w, Scratch& s) {
+  const int obs_dim = env.dims.obs_dim;
+  EpisodeRecord& episode = running[w];
+  episode.length = steps[w];
+  episode.outcome = Outcome::kDiverged;
+  episode.collision_obstacle = -1;
+  reward[w] = 0;
+  std::fill_n(terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms, kNumRewardTerms, 0.0f);
+  terminated[w] = 1;
+  truncated[w] = 0;
+  records[w] = episode;
+  std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
+              obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
+  begin_episode(w);
+  observe(w, s);
+}
+
+void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
   steps[w] += 1;
+  if (!valid_action || diverged(w)) {
+    end_diverged(w, s);
+    return;
+  }
   observe(w, s);
 
   // Eqs. 13-18 on the noise-free ranges and the true geometry

@@ -129,8 +129,10 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
     if (w[e].outcome == Outcome::kCollision && w[e].collision_kind >= 0) {
       r.collisions_by_kind[w[e].collision_kind] += 1;
     }
+    r.diverged += w[e].outcome == Outcome::kDiverged;
     // the step limit, and anything the env did not classify, is lost
-    r.lost += w[e].outcome != Outcome::kSuccess && w[e].outcome != Outcome::kCollision;
+    r.lost += w[e].outcome != Outcome::kSuccess && w[e].outcome != Outcome::kCollision &&
+              w[e].outcome != Outcome::kDiverged;
     return_sum += w[e].episode_return;
     step_sum += w[e].steps;
     if (w[e].outcome == Outcome::kSuccess) {
@@ -143,6 +145,7 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
   r.success_ci = wilson_interval(r.success, episodes);
   r.collision_ci = wilson_interval(r.collision, episodes);
   r.lost_ci = wilson_interval(r.lost, episodes);
+  r.diverged_ci = wilson_interval(r.diverged, episodes);
   r.time_to_goal_s = mean_interval(times);
   r.path_length_m = mean_interval(paths);
   return r;

@@ -11,7 +11,7 @@ std::string metrics_header() {
   for (const char* name : kRewardTermNames) h += std::string(",term_") + name;
   return h +
          ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s,phase,demo_loss,"
-         "demo_weight";
+         "demo_weight,diverged_rate";  // columns are only ever appended: readers go by name
 }
 
 std::string metrics_row(const EpisodeMetrics& m, const LearnerColumns& learner) {
@@ -21,7 +21,8 @@ std::string metrics_row(const EpisodeMetrics& m, const LearnerColumns& learner) 
   for (const double term : m.terms) out << "," << term;
   out << "," << learner.policy_loss << "," << learner.value_loss << "," << learner.approx_kl << ","
       << learner.clip_fraction << "," << learner.entropy << "," << m.steps_per_second << ","
-      << m.phase << "," << learner.demo_loss << "," << learner.demo_weight;
+      << m.phase << "," << learner.demo_loss << "," << learner.demo_weight << ","
+      << m.diverged_rate;
   return out.str();
 }
 

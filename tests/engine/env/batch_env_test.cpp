@@ -191,14 +191,22 @@ TEST(BatchEnv, NaNActionIsContainedToItsWorld) {
   for (int t = 0; t < 30; ++t) {
     clean.step(good.data());
     dirty.step(bad.data());
+    // refused and ended as diverged: reward 0, terminated, reset to the start of a new episode
+    ASSERT_TRUE(dirty.terminated()[5]);
+    ASSERT_EQ(dirty.episode_records()[5].outcome, Outcome::kDiverged);
+    ASSERT_EQ(dirty.rewards()[5], 0.0f);
+    ASSERT_EQ(dirty.episode_steps()[5], 0);
   }
   for (int w = 0; w < 32; ++w) {
     if (w == 5) continue;
-    ASSERT_EQ(hash_world(clean.state(), w), hash_world(dirty.state(), w)) << w;
+    ASSERT_EQ(clean.world_hash(w), dirty.world_hash(w)) << w;
   }
   EXPECT_EQ(dirty.state().world_invalid_actions[5], 30u);
-  for (int i = 0; i < 32 * dirty.obs_dim(); ++i)
+  EXPECT_EQ(dirty.state().world_episode[5], 31u);  // the first episode and 30 resets
+  for (int i = 0; i < 32 * dirty.obs_dim(); ++i) {
     ASSERT_TRUE(std::isfinite(dirty.observations()[i]));
+    ASSERT_TRUE(std::isfinite(dirty.final_observations()[i]));
+  }
 }
 
 TEST(BatchEnv, BitwiseIdenticalForAnyThreadCount) {

@@ -12,7 +12,10 @@ namespace usv::viewer {
 namespace {
 
 const char* outcome_name(Outcome o) {
-  return o == Outcome::kSuccess ? "success" : o == Outcome::kCollision ? "collision" : "lost";
+  return o == Outcome::kSuccess     ? "success"
+         : o == Outcome::kCollision ? "collision"
+         : o == Outcome::kDiverged  ? "diverged"
+                                    : "lost";
 }
 
 constexpr const char* kHelp =

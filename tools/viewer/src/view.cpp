@@ -21,7 +21,10 @@ constexpr const char* kHelp =
     "r: restart the episode   n: next episode   q / esc: quit";
 
 const char* outcome_name(Outcome o) {
-  return o == Outcome::kSuccess ? "success" : o == Outcome::kCollision ? "collision" : "lost";
+  return o == Outcome::kSuccess     ? "success"
+         : o == Outcome::kCollision ? "collision"
+         : o == Outcome::kDiverged  ? "diverged"
+                                    : "lost";
 }
 
 // Where the actions come from: the policy's deterministic action, or a demo episode's record.

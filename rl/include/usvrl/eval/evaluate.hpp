@@ -38,12 +38,13 @@ struct EvalResult {
   std::string scenario;  // the evaluated scenario's name
   EvalCell cell;         // the setting, resolved: the scenario's where the cell kept it
   int episodes = 0;
-  int success = 0, collision = 0, lost = 0;  // success + collision + lost == episodes
+  int success = 0, collision = 0, lost = 0;  // success + collision + lost + diverged == episodes
+  int diverged = 0;                          // Outcome::kDiverged (docs/environment.md)
   /// collisions by the kind of obstacle hit, indexed by ObstacleKind (buoy, drum, reef)
   int collisions_by_kind[3] = {0, 0, 0};
   double mean_return = 0;  // over the episodes
   double mean_steps = 0;
-  Interval success_ci, collision_ci, lost_ci;  // 95 % Wilson intervals of the three rates
+  Interval success_ci, collision_ci, lost_ci, diverged_ci;  // 95 % Wilson intervals of the rates
   MeanInterval time_to_goal_s;  // [s] over the successful episodes, with its 95 % t interval
   MeanInterval path_length_m;   // [m] over the successful episodes: the hull's travelled path
   std::int64_t policy_parameters = 0;

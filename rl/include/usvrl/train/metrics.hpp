@@ -19,6 +19,7 @@ struct EpisodeMetrics {
   int episodes = 0;  // episodes that ended since the last row
   double mean_return = 0;
   double success_rate = 0, collision_rate = 0, lost_rate = 0;
+  double diverged_rate = 0;            // Outcome::kDiverged; the last column of a row
   double terms[kNumRewardTerms] = {};  // mean per episode
   double steps_per_second = 0;
 
@@ -29,6 +30,7 @@ struct EpisodeMetrics {
     success_rate += e.outcome == Outcome::kSuccess;
     collision_rate += e.outcome == Outcome::kCollision;
     lost_rate += e.outcome == Outcome::kLost;
+    diverged_rate += e.outcome == Outcome::kDiverged;
     for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
   }
   /// Turns the sums of add_episode into means per episode (nothing when none ended).
@@ -38,6 +40,7 @@ struct EpisodeMetrics {
     success_rate /= episodes;
     collision_rate /= episodes;
     lost_rate /= episodes;
+    diverged_rate /= episodes;
     for (double& term : terms) term /= episodes;
   }
 };
