@@ -45,6 +45,8 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   const auto rows = read_csv(dir.file("sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 1u + 6u);  // header, then level-major cells
   EXPECT_EQ(rows[0][0], "wave_level");
+  ASSERT_EQ(rows[0].size(), 25u);
+  EXPECT_EQ(rows[0][21], "diverged");
   const std::vector<std::pair<std::string, std::string>> cells = {
       {"calm", "0"}, {"calm", "1"}, {"I", "0"}, {"I", "1"}, {"III", "0"}, {"III", "1"}};
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -52,7 +54,10 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
     EXPECT_EQ(row[0], cells[c].first);
     EXPECT_EQ(row[1], cells[c].second);
     EXPECT_EQ(row[2], "6");
-    EXPECT_EQ(std::stoi(row[3]) + std::stoi(row[4]) + std::stoi(row[5]), 6) << "cell " << c;
+    // diverged is appended after the older columns, and an ordinary scenario never diverges
+    EXPECT_EQ(std::stoi(row[3]) + std::stoi(row[4]) + std::stoi(row[5]) + std::stoi(row[21]), 6)
+        << "cell " << c;
+    EXPECT_EQ(row[21], "0") << "cell " << c;
   }
   for (const char* picture : {"outcomes_by_noise.svg", "success_heatmap.svg"}) {
     EXPECT_NE(read_text(dir.file(std::string("sweep/") + picture)).find("<svg"), std::string::npos)
@@ -102,11 +107,15 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
     EXPECT_NE(md.find(method), std::string::npos) << method;
   }
   // every trained method and seed, and the planner, evaluated on 10 test episodes
+  EXPECT_NE(md.find("| lost | diverged |"), std::string::npos);
   const auto rows = read_csv(out + "/evaluation.csv");
+  EXPECT_EQ(rows[0].back(), "diverged");
   ASSERT_EQ(rows.size(), 1u + 4u * 2u + 1u);
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][2], "10");
-    EXPECT_EQ(std::stoi(rows[i][3]) + std::stoi(rows[i][4]) + std::stoi(rows[i][5]), 10);
+    EXPECT_EQ(std::stoi(rows[i][3]) + std::stoi(rows[i][4]) + std::stoi(rows[i][5]) +
+                  std::stoi(rows[i][9]),
+              10);
   }
   EXPECT_EQ(read_csv(out + "/noise/sweep.csv").size(), 1u + 3u * 4u);  // levels I-III x 4 noises
   for (const char* picture : {"curves_mean_return.svg", "curves_success_rate.svg",
