@@ -86,7 +86,7 @@ usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
 # (EvaluatePolicy.CountsAddUp... evaluates a grid three times over: minutes under ASan)
-usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/evaluate_test.cpp LIBS usv::rl
+usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/policy_act_test.cpp rl/evaluate_test.cpp LIBS usv::rl
              LEARNING "EvaluatePolicy.CountsAddUp*")
 target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
                                         engine/env/world_variants_test.cpp)

@@ -1,7 +1,8 @@
-// Tests rl/src/policy/policy_file.cpp and policy_act.cpp: the deployable actor, its file, its
+// Tests rl/src/policy/policy_file.cpp and its codecs: the deployable actor's file, its
 // errors.
 #include "usvrl/policy/policy_file.hpp"
 
+#include "policy_fixtures.hpp"
 #include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
@@ -22,74 +23,7 @@
 namespace usv::rl {
 namespace {
 
-namespace fs = std::filesystem;
-
-// One folder per test, so parallel CTest processes never share a file.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("usv_policy_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_bytes(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-// A model whose actor gives actions spread over [-1, 1] (the initialiser's small output scale
-// would keep them near 0) and, when `normalise`, non-trivial observation statistics.
-ActorCritic trained_like_model(int obs_dim, bool normalise, std::uint64_t seed) {
-  PpoSpec spec = modern_profile();
-  spec.normalize_observations = normalise;
-  ActorCritic model(obs_dim, 2, spec, 0.4, seed);
-  std::mt19937 rng(static_cast<unsigned>(seed));
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  for (Eigen::Index i = 0; i < model.actor.parameters().size(); ++i) {
-    model.actor.parameters()[i] = 0.15f * normal(rng);
-  }
-  model.log_std << -0.7f, -1.2f;
-  if (normalise) {
-    Eigen::MatrixXf batch(obs_dim, 64);
-    for (Eigen::Index i = 0; i < batch.size(); ++i) batch.data()[i] = 2.0f + 3.0f * normal(rng);
-    model.obs_norm.update(batch);
-  }
-  return model;
-}
-
-std::vector<float> random_observations(int n, int obs_dim, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1.5f, 8.0f);
-  std::vector<float> obs(static_cast<std::size_t>(n) * obs_dim);
-  for (float& v : obs) v = u(rng);
-  return obs;
-}
-
-std::vector<float> act(const Policy& p, const std::vector<float>& obs, int threads = 1) {
-  const int n = static_cast<int>(obs.size()) / p.obs_dim();
-  std::vector<float> actions(static_cast<std::size_t>(n) * 2);
-  p.act(obs.data(), n, actions.data(), threads);
-  return actions;
-}
-
-bool bitwise_equal(const float* a, const float* b, std::size_t n) {
-  return std::memcmp(a, b, n * sizeof(float)) == 0;
-}
+using namespace test_policy;
 
 // What `load_policy` must throw for `bytes`: an InputError naming the file and `field`.
 void expect_refused(const fs::path& path, const std::string& bytes, const std::string& field,
@@ -196,49 +130,6 @@ TEST(PolicyFile, ObservationContractRoundTripsAndIsValidated) {
   EXPECT_THROW(save_policy(bad, (dir / "bad.usvpol").string()), InputError);
   EXPECT_FALSE(fs::exists(dir / "bad.usvpol"));
   fs::remove_all(dir);
-}
-
-// act() is the training-time actor: normaliser, Mlp forward (Eigen, tanh), policy_to_env_action.
-// The summation order differs from Eigen's product, so agreement is to float rounding.
-void expect_act_matches_the_model(bool normalise) {
-  const int d = 94, n = 45;
-  const ActorCritic model = trained_like_model(d, normalise, normalise ? 7 : 8);
-  ActorCritic reference = model;  // forward() keeps activations; use a copy
-  const Policy p = policy_from_model(model, "phase1");
-  const std::vector<float> obs = random_observations(n, d, 9);
-  Matrix x = Eigen::Map<const Matrix>(obs.data(), d, n);
-  const Matrix raw_input = x;
-  reference.obs_norm.apply(x);
-  if (normalise) {
-    EXPECT_GT((x - raw_input).cwiseAbs().maxCoeff(), 0.5f);
-  }
-  const Matrix mean = reference.actor.forward(x);
-  const std::vector<float> actions = act(p, obs);
-  float spread = 0;
-  for (int w = 0; w < n; ++w) {
-    float expected[2];
-    policy_to_env_action(&mean(0, w), expected);
-    EXPECT_NEAR(actions[2 * w], expected[0], 1e-5f) << "world " << w;
-    EXPECT_NEAR(actions[2 * w + 1], expected[1], 1e-5f) << "world " << w;
-    spread = std::max(spread, std::abs(mean(1, w)));
-  }
-  EXPECT_GT(spread, 0.3f);  // the check is not vacuous: actions are far from 0
-}
-
-TEST(PolicyAct, MatchesTheModelWithTheNormaliser) { expect_act_matches_the_model(true); }
-TEST(PolicyAct, MatchesTheModelWithoutTheNormaliser) { expect_act_matches_the_model(false); }
-
-TEST(PolicyAct, EachActionDependsOnlyOnItsObservation) {
-  const ActorCritic model = trained_like_model(94, true, 10);
-  const Policy p = policy_from_model(model, "phase1");
-  const std::vector<float> obs = random_observations(53, 94, 11);
-  const std::vector<float> batch = act(p, obs, 1), threaded = act(p, obs, 2);
-  EXPECT_TRUE(bitwise_equal(batch.data(), threaded.data(), batch.size()));
-  for (int w : {0, 15, 16, 17, 52}) {
-    const std::vector<float> one(obs.begin() + w * 94, obs.begin() + (w + 1) * 94);
-    const std::vector<float> single = act(p, one);
-    EXPECT_TRUE(bitwise_equal(single.data(), &batch[2 * w], 2)) << "world " << w;
-  }
 }
 
 // The loader of docs/policy-format.md, written as a C programmer would from the document alone:
