@@ -210,7 +210,9 @@ TEST(PolicyLibrary, BadFilesGiveAnErrorStringAndNoHandle) {
   EXPECT_EQ(usv_policy_load((f.dir / "missing.usvpol").c_str(), error, sizeof error), nullptr);
   EXPECT_NE(std::string(error).find("cannot open"), std::string::npos) << error;
   EXPECT_EQ(usv_policy_load(nullptr, error, sizeof error), nullptr);
-  EXPECT_EQ(usv_policy_load_memory(bytes.data(), bytes.size(), "ok", nullptr, 0) != nullptr, true);
+  usv_policy* good = usv_policy_load_memory(bytes.data(), bytes.size(), "ok", nullptr, 0);
+  EXPECT_NE(good, nullptr);  // a null error buffer is allowed
+  usv_policy_free(good);
   char tiny[8];  // a short buffer gets a cut, terminated message
   EXPECT_EQ(usv_policy_load_memory("", 0, "bad.usvpol", tiny, sizeof tiny), nullptr);
   EXPECT_EQ(std::strlen(tiny), 7u);
