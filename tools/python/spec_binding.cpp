@@ -162,7 +162,7 @@ void bind_spec(py::module_& m) {
       py::arg("a"),
       "(push, turn) = ((a0 + 1) / 2, a1) for policy outputs a in [-1, 1], float32, last axis 2 "
       "(usv/env_spec.hpp)");
-  m.attr("OUTCOMES") = py::make_tuple("none", "success", "collision", "lost");
+  m.attr("OUTCOMES") = py::make_tuple("none", "success", "collision", "lost", "diverged");
 }
 
 }  // namespace usv::python

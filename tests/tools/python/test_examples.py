@@ -31,7 +31,8 @@ def test_random_policy_example_counts_episodes():
     out = run(EXAMPLES / "random_policy.py", "--worlds", "64", "--steps", "250", "--threads", "1")
     assert "env-steps/s" in out
     counts = dict(part.rsplit(" ", 1) for part in out.strip().split("episodes: ")[1].split(", "))
-    assert set(counts) == {"success", "collision", "lost"}
+    assert set(counts) == {"success", "collision", "lost", "diverged"}
+    assert counts["diverged"] == "0"  # the shipped scenarios never diverge
     assert sum(int(n) for n in counts.values()) >= 64  # every world ended an episode in 250 steps
 
 

@@ -128,7 +128,7 @@ def test_same_step_autoreset_with_final_obs_and_episode_records():
     assert episode["terms"].shape == (16, len(usv.REWARD_TERMS))
 
 
-def test_nan_action_is_refused_for_its_world_only():
+def test_nan_action_ends_its_world_as_diverged_and_leaves_the_others():
     env = usv.VectorEnv("phase2", 4, seed=2, threads=1)
     ref = usv.VectorEnv("phase2", 4, seed=2, threads=1)
     env.reset(), ref.reset()
@@ -136,10 +136,15 @@ def test_nan_action_is_refused_for_its_world_only():
     env.step(actions), ref.step(actions)
     bad = actions.copy()
     bad[1, 0] = np.nan
-    obs = env.step(bad)[0]
-    ref_obs = ref.step(actions)[0]  # world 1 keeps its last command: the same action
+    obs, reward, terminated, truncated, info = env.step(bad)
+    ref_obs = ref.step(actions)[0]
     np.testing.assert_array_equal(env.invalid_actions, [0, 1, 0, 0])
-    np.testing.assert_array_equal(obs, ref_obs)
+    # world 1's episode ends as diverged (docs/environment.md#divergence) and restarts
+    assert terminated[1] and reward[1] == 0.0
+    assert info["episode"]["outcome"][1] == usv.OUTCOMES.index("diverged")
+    assert np.isfinite(obs).all() and np.isfinite(info["final_obs"][1]).all()
+    others = [0, 2, 3]
+    np.testing.assert_array_equal(obs[others], ref_obs[others])
 
 
 def test_actions_are_converted_and_their_shape_checked():
