@@ -32,12 +32,18 @@ TEST(OutOfTree, InstalledLibraryActsAsUsvEval) {
   const fs::path dir = fs::temp_directory_path() / "usv_deploy_out_of_tree";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const CommandResult train =
-      usv("train --curriculum paper --algo ppo --phase-steps 3000,3000 --worlds 30 --seed 4 "
-          "--quiet --out " +
-          (dir / "run").string());
-  ASSERT_EQ(train.exit_code, 0) << train.output;
-  const std::string policy_path = (dir / "run" / "policy.usvpol").string();
+  // USV_DEPLOY_POLICY names a policy to check instead, e.g. the full `usv train --curriculum
+  // paper` run's (docs/deployment.md); CI trains a short curriculum
+  std::string policy_path = (dir / "run" / "policy.usvpol").string();
+  if (const char* given = std::getenv("USV_DEPLOY_POLICY")) {
+    policy_path = given;
+  } else {
+    const CommandResult train =
+        usv("train --curriculum paper --algo ppo --phase-steps 3000,3000 --worlds 30 --seed 4 "
+            "--quiet --out " +
+            (dir / "run").string());
+    ASSERT_EQ(train.exit_code, 0) << train.output;
+  }
   const rl::Policy policy = rl::load_policy(policy_path);
   ASSERT_TRUE(policy.contract.present);
   const CommandResult info = usv("policy info --policy " + policy_path);
