@@ -17,7 +17,7 @@ TEST(SacPolicy, DeterministicActionIsTheSquashedMean) {
   // a non-trivial head: scale the output layer up so tanh is not in its linear range
   model.actor.weight(model.actor.layers() - 1) *= 300.0f;
   const Policy policy = sac_policy_from_model(model, spec, "phase1");
-  EXPECT_EQ(policy.spec.sizes, (std::vector<int>{94, 256, 256, 2}));
+  EXPECT_EQ(policy.spec.sizes, (std::vector<int>{94, 128, 128, 2}));
   EXPECT_EQ(policy.spec.output, OutputActivation::kTanh);
   validate_policy(policy, "sac");
   const int n = 37;
@@ -43,7 +43,7 @@ TEST(SacPolicy, DeterministicActionIsTheSquashedMean) {
   std::vector<float> again(2 * n);
   loaded.act(obs.data(), n, again.data());
   EXPECT_EQ(again, actions);
-  EXPECT_EQ(loaded.parameter_count(), 94 * 256 + 256 + 256 * 256 + 256 + 256 * 2 + 2);
+  EXPECT_EQ(loaded.parameter_count(), 94 * 128 + 128 + 128 * 128 + 128 + 128 * 2 + 2);
 }
 
 }  // namespace

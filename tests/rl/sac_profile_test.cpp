@@ -57,7 +57,7 @@ TEST(SacProfile, RefusesUnknownMissingAndOutOfRangeKeys) {
   negative.replace(negative.find("batch_size = 256"), 16, "batch_size = 0");
   refused(negative, ":7: sac.batch_size");
   std::string fraction = good;
-  fraction.replace(fraction.find("hidden = [256, 256]"), 19, "hidden = [256.5]");
+  fraction.replace(fraction.find("hidden = [128, 128]"), 19, "hidden = [128.5]");
   refused(fraction, "network.hidden");
 }
 

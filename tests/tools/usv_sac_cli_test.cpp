@@ -20,7 +20,7 @@ std::string small_profile(const usv::test::ScratchDir& dir) {
   std::ifstream in(std::string(USV_SCENARIO_DIR) + "/sac/default.toml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text.replace(text.find("learning_starts = 5000"), 22, "learning_starts = 1000");
-  text.replace(text.find("hidden = [256, 256]"), 19, "hidden = [64, 64]");
+  text.replace(text.find("hidden = [128, 128]"), 19, "hidden = [64, 64]");
   const std::string path = dir.file("small.toml");
   std::ofstream(path) << text;
   return path;

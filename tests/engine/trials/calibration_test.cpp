@@ -50,10 +50,8 @@ TEST(Calibration, ShippedFileIsCalibratesOutput) {
   GTEST_SKIP() << "the shipped file comes from the float build";
 #endif
   const CalibrationResult r = calibrate_vessel(VesselSpec{}, WaterSpec{}, paper_trial_data());
-  // the cross-validated candidate; usv100.toml stays the earlier fit until the learning figures
-  // are rerun on this one (docs/maneuvering.md#the-shipped-vessel)
   const VesselSpec shipped =
-      load_vessel_file(std::string(USV_SCENARIO_DIR) + "/vessels/usv100_cv.toml");
+      load_vessel_file(std::string(USV_SCENARIO_DIR) + "/vessels/usv100.toml");
   const auto close = [](double ours, double shipped_value, const char* name) {
     EXPECT_NEAR(ours, shipped_value, 0.02 * std::fabs(shipped_value) + 1e-3) << name;
   };

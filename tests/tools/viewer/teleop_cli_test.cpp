@@ -30,12 +30,14 @@ bool is_png(const std::string& path) {
 }
 
 // Phase 1, seed 1: full push from the start, a 0.3 s touch of starboard helm at 2 s to clear
-// the buoy, into the goal (65 steps); then the next episode runs until q at 25 s, incomplete.
+// the buoy, into the goal (64 steps); the push is released at 7 s, so the next episode idles
+// until q at 25 s, incomplete.
 constexpr const char* kDriveToGoal =
     "# usv teleop key script: <sim_time_s> <key> down|up\n"
     "0.0 up down\n"
     "2.0 right down\n"
     "2.3 right up\n"
+    "7.0 up up\n"
     "25 q down\n";
 
 TEST(TeleopCli, ScriptedEpisodeIsSavedAppendedTrainedAndReplayed) {

@@ -25,13 +25,13 @@ namespace usv::rl {
 /// Hyperparameters; sac_default_profile() is scenarios/sac/default.toml.
 struct SacSpec {
   std::string profile = "default";
-  std::vector<int> hidden = {256, 256};  // of the actor and of each critic
+  std::vector<int> hidden = {128, 128};  // of the actor and of each critic
   double gamma = 0.99;
   double tau = 0.005;  // Polyak factor of the target critics, every gradient step
   int batch_size = 256;
   long long buffer_size = 300000;    // transitions; the oldest is overwritten when full
   long long learning_starts = 5000;  // env steps of uniform random actions before any update
-  int updates_per_step = 4;          // gradient steps after each step of all the worlds
+  int updates_per_step = 12;         // gradient steps after each step of all the worlds
   double actor_learning_rate = 3e-4;
   double critic_learning_rate = 1e-3;
   double alpha_learning_rate = 1e-3;
