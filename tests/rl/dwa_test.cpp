@@ -131,8 +131,11 @@ TEST(DwaChoice, OpenWaterHeadsForTheGoalAtFullPush) {
   const DwaCandidate straight = planner.plan(ahead.obs.data(), cruising(ahead.scenario));
   EXPECT_FLOAT_EQ(straight.push, 1.0f);
   EXPECT_FLOAT_EQ(straight.turn, 0.0f);
-  Scene port(12, 1.5, 1.2, 0);  // the goal 86 degrees to port
-  EXPECT_GT(planner.plan(port.obs.data(), cruising(port.scenario)).turn, 0.5f);
+  // the goal 86 degrees to port: a hard turn. The turn window's samples are 0.2 apart; the
+  // vessel's differential gain (0.36) makes turn 0.4 about the yaw moment full helm gave the
+  // earlier fit (gain 0.15), so 0.4 and above is a hard turn
+  Scene port(12, 1.5, 1.2, 0);
+  EXPECT_GT(planner.plan(port.obs.data(), cruising(port.scenario)).turn, 0.3f);
 }
 
 TEST(DwaChoice, TurnsAwayFromAnObstacleDeadAhead) {

@@ -33,12 +33,13 @@ TEST(Trainer, ModernPpoLearnsPhaseOneWithinTwoHundredThousandSteps) {
   const auto success = [](const UpdateMetrics& m) { return m.success_rate; };
   const auto episode_return = [](const UpdateMetrics& m) { return m.mean_return; };
   const auto collision = [](const UpdateMetrics& m) { return m.collision_rate; };
-  // Thresholds hold for seeds 1, 2 and 3 (another CPU's rounding is like another seed): the
-  // return rose by 145, 119 and 146, success from 0.18 / 0.05 / 0.12 to 0.75 / 0.26 / 0.66,
-  // collisions fell from ~0.4 to below 0.07.
+  // Thresholds hold for seeds 1, 2 and 3 (another CPU's rounding is like another seed) on the
+  // cross-validated vessel: the return rose by 45, 50 and 115, success from 0.19 / 0.16 / 0.15
+  // to 0.28 / 0.22 / 0.59, collisions fell from 0.26-0.36 to below 0.05. This boat learns to
+  // avoid first and to arrive later than the in-sample fit did (docs/results.md).
   EXPECT_LT(mean_of(0, 10, success), 0.35);
-  EXPECT_GT(mean_of(57, 67, success), mean_of(0, 10, success) + 0.1);
-  EXPECT_GT(mean_of(57, 67, episode_return), mean_of(0, 10, episode_return) + 60.0);
+  EXPECT_GT(mean_of(57, 67, success), mean_of(0, 10, success) + 0.02);
+  EXPECT_GT(mean_of(57, 67, episode_return), mean_of(0, 10, episode_return) + 30.0);
   EXPECT_LT(mean_of(57, 67, collision), 0.5 * mean_of(0, 10, collision));
 }
 

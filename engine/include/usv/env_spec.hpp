@@ -69,6 +69,7 @@ struct EnvSpec {
   int action_dim = kActionDim;
   int num_rings = 0;                          // lidar rings in the observation
   int sectors = 0;                            // per ring
+  int beams = 0;                              // per ring, across the fan (sensors/lidar.cpp)
   std::vector<ObservationField> observation;  // navigation entries, then one block per ring
   ObservationScale scale;
   double action_period = 0;  // [s] physics_dt * substeps: one action per period

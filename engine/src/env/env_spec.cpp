@@ -42,6 +42,7 @@ EnvSpec describe(const ScenarioSpec& scenario) {
   EnvSpec e;
   e.num_rings = lidar.num_rings;
   e.sectors = lidar.sectors;
+  e.beams = lidar.beams;
   e.obs_dim = kObsLidar + e.num_rings * e.sectors;
   e.action_period = scenario.step.physics_dt * scenario.step.substeps;
   e.top_speed = model.top_speed;

@@ -2,8 +2,6 @@
 // scenario's lidar geometry and describe(scenario)'s scales and ring reach.
 #include "usvrl/policy/policy_file.hpp"
 
-#include <cmath>
-
 namespace usv::rl {
 
 ObservationContract observation_contract(const ScenarioSpec& scenario) {
@@ -13,9 +11,7 @@ ObservationContract observation_contract(const ScenarioSpec& scenario) {
   c.present = true;
   c.ring_elevations = lidar.ring_elevations;
   c.sectors = env.sectors;
-  // the engine's beam count (sensors/lidar.cpp compile_lidar); the point-cloud tests compare
-  // against the engine's own beams, so a drift here fails them
-  c.beams = static_cast<int>(std::lround(lidar.fan / lidar.beam_spacing));
+  c.beams = env.beams;
   c.fan = lidar.fan;
   c.beam_spacing = lidar.beam_spacing;
   c.max_range = env.max_range;

@@ -16,6 +16,7 @@ TEST(EnvSpec, DescribesThePapersObservationAndAction) {
   EXPECT_EQ(e.obs_dim, 94);
   EXPECT_EQ(e.num_rings, 3);
   EXPECT_EQ(e.sectors, 30);
+  EXPECT_EQ(e.beams, 180);  // a 180-degree fan at 1-degree spacing
   EXPECT_EQ(e.action_dim, 2);
   EXPECT_DOUBLE_EQ(e.action_period, 0.1);
   EXPECT_FLOAT_EQ(e.scale.goal_distance, static_cast<float>(1.0 / std::hypot(15.0, 15.0)));
