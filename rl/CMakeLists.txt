@@ -3,6 +3,7 @@ add_library(usv_rl
   src/ppo/returns.cpp
   src/ppo/ppo_update.cpp
   src/ppo/trainer.cpp
+  src/ppo/trace_csv.cpp
   src/ppo/checkpoint.cpp
   src/ppo/profile_file.cpp
   src/eval/statistics.cpp

@@ -55,6 +55,7 @@ void add_train_command(CLI::App& app) {
     int checkpoint_every = 5;
     bool resume = false;
     bool quiet = false;
+    bool trace = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* train = app.add_subcommand(
@@ -123,6 +124,9 @@ void add_train_command(CLI::App& app) {
   add_out_option(train, o->out);
   train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
   train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
+  train->add_flag("--trace", o->trace,
+                  "also write DIR/trace.csv: per-update diagnostics of the PPO update, on-policy "
+                  "samples and demonstrations apart (docs/learner.md#traces)");
   add_scenario_overrides(train, o->overrides);
   train->callback([o, train] {
     TrainRunOptions run;
@@ -178,6 +182,7 @@ void add_train_command(CLI::App& app) {
     run.checkpoint_every = o->checkpoint_every;
     run.resume = o->resume;
     run.quiet = o->quiet;
+    run.trace = o->trace;
     run_training(run);
   });
 }

@@ -74,17 +74,17 @@ std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
   return sets;
 }
 
-// Keeps the rows of metrics.csv up to the checkpoint's step count (later rows belong to updates
-// the checkpoint does not hold), rewritten atomically. A kill can leave a last row without its
-// newline, or a row cut short: such rows, and any row whose env_steps does not increase, are
-// dropped, so the kept file has whole rows only, each once (docs/reliability.md).
-void truncate_metrics(const std::string& path, long long steps) {
+// Keeps the rows of metrics.csv (or trace.csv, headed by `header`) up to the checkpoint's step
+// count (later rows belong to updates the checkpoint does not hold), rewritten atomically. A kill
+// can leave a last row without its newline, or a row cut short: such rows, and any row whose
+// env_steps does not increase, are dropped, so the kept file has whole rows only, each once
+// (docs/reliability.md).
+void truncate_metrics(const std::string& path, const std::string& header, long long steps) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the metrics of the run to resume");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  const std::string header = rl::metrics_header();
   if (text.compare(0, header.size() + 1, header + "\n") != 0) {
     throw InputError(path + ":1: header differs from this version's metrics columns");
   }
@@ -156,12 +156,24 @@ void run_training(const TrainRunOptions& o) {
   }
   if (resume) {
     trainer.load_checkpoint(checkpoint_path, config);
-    truncate_metrics(metrics_path, trainer.steps());
+    truncate_metrics(metrics_path, rl::metrics_header(), trainer.steps());
   } else {
     write_file_atomic(metrics_path, rl::metrics_header() + "\n");
   }
   std::ofstream csv(metrics_path, std::ios::app);
   if (!csv) throw InputError(metrics_path + ": cannot open for writing");
+  const std::string trace_path = (fs::path(o.out) / "trace.csv").string();
+  std::ofstream trace;
+  if (o.trace) {
+    // a resumed run continues its trace when it has one
+    if (resume && fs::exists(trace_path)) {
+      truncate_metrics(trace_path, rl::trace_header(), trainer.steps());
+    } else {
+      write_file_atomic(trace_path, rl::trace_header() + "\n");
+    }
+    trace.open(trace_path, std::ios::app);
+    if (!trace) throw InputError(trace_path + ": cannot open for writing");
+  }
 
   long long total = 0;
   std::vector<long long> phase_end;
@@ -173,6 +185,7 @@ void run_training(const TrainRunOptions& o) {
       // metrics.csv is appended row by row (a kill loses at most the row being written; a
       // resume cuts it back to the checkpoint); the checkpoint itself is atomic
       csv << rl::metrics_row(m) << "\n" << std::flush;
+      if (o.trace) trace << rl::trace_row(m) << "\n" << std::flush;
       if (trainer.updates() % o.checkpoint_every == 0) {
         trainer.save_checkpoint(checkpoint_path, config);
       }

@@ -40,6 +40,7 @@ struct TrainRunOptions {
   int checkpoint_every = 5;
   bool resume = false;
   bool quiet = false;
+  bool trace = false;  // also DIR/trace.csv (PPO; docs/learner.md#traces)
 };
 
 /// The paper's curriculum (Sec. 4.2, Table 3): phase 1 for 100,000 steps, then phase 2 for

@@ -1,5 +1,6 @@
 // The PPO-Clip update (Eqs. 10-11), with the paper's and the modern profile's details
 // (../shared/reference/learner.md §1.1, §1.4).
+#include "ppo_trace.hpp"
 #include "usvrl/nn/gaussian.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -85,11 +86,19 @@ struct Minibatch {
   int size = 0;        // on-policy samples
   int index = 0;       // b within the epoch
   bool first = false;  // epoch 0, minibatch 0: the ratio must be exactly 1
+  // for the trace: the batch columns of the samples (null: 0, 1, ...), from which on demos
+  const std::vector<int>* columns = nullptr;
+  int first_demo = 0;
+  trace::Kind kind(int i) const {
+    return (columns ? (*columns)[i] : i) >= first_demo ? trace::kDemo : trace::kPolicy;
+  }
 };
 
 // Sums of one minibatch's terms, before the division by its size.
 struct TermSums {
   double policy_loss = 0, kl = 0, clipped = 0, value_error = 0, demo_nll = 0;
+  trace::EpochSums* epoch = nullptr;     // the trace's ratio sums of this epoch
+  trace::Moments* advantages = nullptr;  // by kind, the first epoch only (else null)
 };
 
 // The clipped surrogate (Eq. 10): d(-min(r A, clip(r) A))/d log_prob = -r A where the
@@ -105,6 +114,10 @@ void surrogate_term(const Minibatch& mb, const RowVector& lp, float clip, RowVec
     dlp[i] = unclipped <= limited ? -r * a / batch : 0.0f;
     sums.kl += (r - 1) - std::log(r);
     sums.clipped += std::fabs(r - 1) > clip;
+    const trace::Kind kind = mb.kind(i);
+    sums.epoch->add(kind, r, clip);
+    trace::add_ratio_extremes(stats.trace, kind, r);
+    if (sums.advantages) sums.advantages[kind].add(a);
     if (mb.first) {
       stats.first_epoch_max_ratio_error =
           std::max(stats.first_epoch_max_ratio_error, static_cast<double>(std::fabs(r - 1)));
@@ -212,12 +225,15 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
   // up to two threads, one per network, within the caller's budget (Eigen::setNbThreads)
   const int team = std::min(2, Eigen::nbThreads());
   RowVector behaviour_lp;
+  PpoStats stats;
 #pragma omp parallel sections num_threads(team)
   {
 #pragma omp section
     {
       const Matrix mean0 = m.actor.forward(rollout.observations);
       behaviour_lp = gaussian_log_prob(rollout.actions, mean0, m.log_std);
+      trace::write_batch_scales(returns_in, rollout.values, mean0, m.log_std, rollout.demo_samples,
+                                stats.trace);
     }
   }
   const int batch = n / spec.minibatches;
@@ -229,8 +245,9 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
   std::vector<int> demo_order(demo_n);
   const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
   RowVector old_lp_mb, adv_mb, ret_mb;
-  PpoStats stats;
+  trace::Moments advantage_moments[2];
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
+    trace::EpochSums epoch_sums;
     if (spec.minibatches > 1) shuffle(order, seed, epoch);
     if (demo) shuffle(demo_order, demo_seed, epoch);
     double kl_sum = 0, clip_sum = 0, policy_sum = 0, value_sum = 0, demo_sum = 0;
@@ -253,11 +270,15 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
                          full ? returns : ret_mb,
                          batch,
                          b,
-                         epoch == 0 && b == 0};
+                         epoch == 0 && b == 0,
+                         full ? nullptr : &index,
+                         n - rollout.demo_samples};
       TermSums sums;
-      // Actor and critic are independent within a minibatch and cost the same: one thread each
-      // (Eigen runs single-threaded inside a parallel region) scales better than splitting
-      // every GEMM, whose thin shapes and elementwise passes do not parallelise well.
+      sums.epoch = &epoch_sums;
+      if (epoch == 0) sums.advantages = advantage_moments;
+        // Actor and critic are independent within a minibatch and cost the same: one thread each
+        // (Eigen runs single-threaded inside a parallel region) scales better than splitting
+        // every GEMM, whose thin shapes and elementwise passes do not parallelise well.
 #pragma omp parallel sections num_threads(team)
       {
 #pragma omp section
@@ -278,9 +299,16 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
     stats.clip_fraction = clip_sum / spec.minibatches;
     stats.demo_loss = demo_sum / spec.minibatches;
     stats.epochs_run = epoch + 1;
+    epoch_sums.write(stats.trace);
+    if (epoch == 0) stats.trace.value_loss_first = stats.value_loss;
     if (spec.target_kl > 0 && stats.approx_kl > spec.target_kl) break;
   }
   stats.entropy = gaussian_entropy(m.log_std);
+  PpoTrace& t = stats.trace;
+  t.advantage_mean_policy = advantage_moments[trace::kPolicy].mean();
+  t.advantage_std_policy = advantage_moments[trace::kPolicy].std();
+  t.advantage_mean_demo = advantage_moments[trace::kDemo].mean();
+  t.advantage_std_demo = advantage_moments[trace::kDemo].std();
   return stats;
 }
 

@@ -94,8 +94,15 @@ void Trainer::collect(UpdateMetrics& metrics) {
   const BatchEnv& env = collector_.env();
   const int W = spec_.worlds, D = env.obs_dim();
   Matrix obs(D, W), final_obs(D, W), noise;
+  ObservationTrace& seen = metrics.observations;
   for (int t = 0; t < spec_.rollout_steps; ++t) {
     obs = Eigen::Map<const Matrix>(env.observations(), D, W);
+    for (int w = 0; w < W; ++w) {
+      seen.goal_distance_mean += obs(kObsGoalDistance, w);
+      seen.goal_distance_max = std::max<double>(seen.goal_distance_max, obs(kObsGoalDistance, w));
+      seen.surge_mean += obs(kObsSurge, w);
+      seen.nearest_range_mean += obs.col(w).tail(D - kObsLidar).minCoeff();
+    }
     model_.obs_norm.update(obs);
     model_.obs_norm.apply(obs);
     rollout_.observations.middleCols(t * W, W) = obs;
@@ -128,6 +135,10 @@ void Trainer::collect(UpdateMetrics& metrics) {
   model_.obs_norm.apply(obs);
   rollout_.last_values = model_.critic.forward(obs).row(0);
   rollout_.values = model_.critic.forward(rollout_.observations).row(0);
+  const double samples = static_cast<double>(W) * spec_.rollout_steps;
+  seen.goal_distance_mean /= samples;
+  seen.surge_mean /= samples;
+  seen.nearest_range_mean /= samples;
   metrics.average_episodes();
 }
 
@@ -183,6 +194,7 @@ void Trainer::mix_demos(Rollout& batch, RowVector& returns, RowVector& advantage
   join(batch.truncation_values, demo.truncation_values);
   batch.steps = static_cast<int>(batch.observations.cols());
   batch.worlds = 1;
+  batch.demo_samples = n;
 }
 
 void Trainer::anneal_learning_rates() {

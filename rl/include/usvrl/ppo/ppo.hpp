@@ -57,6 +57,9 @@ struct Rollout {
   std::vector<std::uint8_t> terminated, truncated;  // (T*W)
   RowVector truncation_values;                      // (T*W) V(final_obs) where truncated
   RowVector last_values;  // (W) V(obs) after the last step: bootstrap at the cut
+  /// The last demo_samples columns are demonstrations (the paper's demo mode, Trainer::mix_demos):
+  /// the update's trace reports them apart from the on-policy samples.
+  int demo_samples = 0;
 };
 
 /// Discounted returns and advantages A = R - V. With lambda = 1 and no bootstraps these are the
@@ -67,6 +70,25 @@ struct Rollout {
 void compute_returns(const PpoSpec& spec, const Rollout& rollout, RowVector& returns,
                      RowVector& advantages);
 
+/// Diagnostics of one update, on-policy samples and demonstrations apart (docs/learner.md#traces):
+/// what `usv train --trace` writes to trace.csv. Demonstrations are the paper mode's surrogate
+/// samples (Rollout::demo_samples); in bc mode they are not surrogate samples and count as none.
+struct PpoTrace {
+  // over the last epoch run: mean of (r - 1) - log r and the share with |r - 1| > clip
+  double kl_policy = 0, kl_demo = 0, clip_policy = 0, clip_demo = 0;
+  // over every epoch: the extreme ratios
+  double ratio_min_policy = 1, ratio_max_policy = 1, ratio_min_demo = 1, ratio_max_demo = 1;
+  // the advantages the surrogate sees (after any normalisation), first epoch
+  double advantage_mean_policy = 0, advantage_std_policy = 0;
+  double advantage_mean_demo = 0, advantage_std_demo = 0;
+  // the value targets, and the critic before the update
+  double return_mean_policy = 0, return_std_policy = 0, return_mean_demo = 0, return_std_demo = 0;
+  double value_mean_policy = 0, value_mean_demo = 0;
+  double value_loss_first = 0;  // first epoch (PpoStats::value_loss is the last)
+  // the actor before the update, on-policy samples: mean action (policy space) and spread
+  double action_mean[2] = {}, action_abs_mean[2] = {}, action_std[2] = {};
+};
+
 /// What one update did.
 struct PpoStats {
   double policy_loss = 0, value_loss = 0, entropy = 0;
@@ -74,6 +96,7 @@ struct PpoStats {
   double approx_kl = 0, clip_fraction = 0;
   double first_epoch_max_ratio_error = 0;  // |ratio - 1| on the first minibatch: must be 0
   int epochs_run = 0;
+  PpoTrace trace;
 };
 
 /// The learner's networks and optimisers.

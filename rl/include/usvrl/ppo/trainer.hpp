@@ -46,10 +46,19 @@ struct TrainSpec {
   long long schedule_steps = 0;
 };
 
+/// The raw observations of one rollout (before any normaliser), for the trace: how the water
+/// looks to the policy in this phase (docs/learner.md#traces).
+struct ObservationTrace {
+  double goal_distance_mean = 0, goal_distance_max = 0;  // observation entry 0
+  double surge_mean = 0;                                 // entry 2
+  double nearest_range_mean = 0;  // the smallest lidar entry of each sample, averaged
+};
+
 /// One row of metrics.csv: the episodes since the last update and this update's statistics.
 struct UpdateMetrics : EpisodeMetrics {
   PpoStats ppo;
   double demo_weight = 0;  // lambda_k of the bc term (0 when none)
+  ObservationTrace observations;
 };
 
 class Trainer {
@@ -105,5 +114,10 @@ class Trainer {
 
 /// A metrics.csv row of a PPO update (metrics_header() heads the file).
 std::string metrics_row(const UpdateMetrics& m);
+
+/// trace.csv (`usv train --trace`): its header, and the row of an update (PpoTrace and
+/// ObservationTrace; docs/learner.md#traces). The first column is env_steps, as in metrics.csv.
+std::string trace_header();
+std::string trace_row(const UpdateMetrics& m);
 
 }  // namespace usv::rl
