@@ -96,21 +96,23 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string md = read_text(out + "/report.md");
   for (const char* section :
-       {"## Tables 1 and 2", "## Reward curves", "## The test scenario: all four methods",
-        "## Lidar noise", "## Single-line against 3-ring lidar", "## Commands",
-        "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
-        "usv sweep --scenario test"}) {
+       {"## Tables 1 and 2", "## Reward curves", "## The test scenario: every method",
+        "## The paper's recipe", "## Lidar noise", "## Single-line against 3-ring lidar",
+        "## Commands", "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
+        "--algo ppo-demo --profile paper --demo-mode paper --demo-episodes 10 --seed 2",
+        "--scenario phase2 --policy", "--episodes 30 --seed 77", "usv sweep --scenario test"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
-  // the four methods are ranked, each once
-  for (const char* method : {"| ppo-demo |", "| ppo |", "| sac |", "| dwa |"}) {
+  // the compared methods are ranked, each once
+  for (const char* method :
+       {"| ppo-demo |", "| ppo-demo paper recipe |", "| ppo |", "| sac |", "| dwa |"}) {
     EXPECT_NE(md.find(method), std::string::npos) << method;
   }
   // every trained method and seed, and the planner, evaluated on 10 test episodes
   EXPECT_NE(md.find("| lost | diverged |"), std::string::npos);
   const auto rows = read_csv(out + "/evaluation.csv");
   EXPECT_EQ(rows[0].back(), "diverged");
-  ASSERT_EQ(rows.size(), 1u + 4u * 2u + 1u);
+  ASSERT_EQ(rows.size(), 1u + 5u * 2u + 1u);
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][2], "10");
     EXPECT_EQ(std::stoi(rows[i][3]) + std::stoi(rows[i][4]) + std::stoi(rows[i][5]) +
@@ -123,6 +125,22 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
                               "noise/outcomes_by_noise.svg", "noise/success_heatmap.svg"}) {
     EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
   }
+  // the paper recipe's table: both scenarios, both seeds, 30 episodes each
+  for (const char* row : {"| phase2 | 1 | ", "| phase2 | 2 | ", "| test | 1 | ", "| test | 2 | "}) {
+    const std::size_t at = md.find(row);
+    ASSERT_NE(at, std::string::npos) << row;
+    EXPECT_NE(md.find(" / 30 ", at), std::string::npos) << row;
+  }
+
+  // --resume keeps every finished training: only evaluations run again
+  const CommandResult again = usv("report --quick --seeds 2 --jobs 2 --threads 2 --resume --out " +
+                                  out + " --runs " + runs);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const std::string resumed = read_text(out + "/report.md");
+  EXPECT_EQ(resumed.find("\nusv train "), std::string::npos);
+  EXPECT_NE(resumed.find("# kept (--resume): usv train --curriculum paper"), std::string::npos);
+  EXPECT_NE(resumed.find("usv eval --scenario test --policy"), std::string::npos);
+  EXPECT_EQ(read_csv(out + "/evaluation.csv"), rows);  // the same policies, the same episodes
 }
 
 }  // namespace

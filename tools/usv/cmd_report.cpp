@@ -1,6 +1,6 @@
 // usv report: regenerates the reproduction of the paper (docs/results.md) by running the
 // documented commands: Tables 1 and 2, the curriculum's reward curves of ppo, ppo-demo and sac
-// over seeds (Fig. 12, 14), the 100-episode test of all four methods (Fig. 15, Table 5), noise
+// over seeds (Fig. 12, 14), the 100-episode test of every method (Fig. 15, Table 5), noise
 // robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), and trajectories
 // (Fig. 16). `--quick` runs the same steps at a CI-sized budget.
 #include "cli_options.hpp"
@@ -26,6 +26,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace usv::cli {
@@ -40,6 +41,7 @@ struct ReportOptions {
   int seeds = 3;
   int threads = 2;
   int jobs = 2;
+  bool resume = false;
 };
 
 // The budget of one report: the paper's in full, a few thousand steps with --quick.
@@ -61,6 +63,8 @@ const std::vector<TrainedMethod>& trained_methods() {
   static const std::vector<TrainedMethod> methods = {
       {"ppo", "--algo ppo", ""},
       {"ppo-demo", "--algo ppo-demo", ""},
+      // Table 3's recipe with the paper's demo mode (docs/learner.md#the-papers-recipe)
+      {"ppo-demo paper recipe", "--algo ppo-demo --profile paper --demo-mode paper", ""},
       {"sac", "--algo sac", ""},
       {"ppo-demo single-line", "--algo ppo-demo", "--set 'lidar.rings_deg = [1]'"},
   };
@@ -102,6 +106,37 @@ void save_method_bars(const std::vector<std::string>& methods,
   plot::save_chart(chart, path);
 }
 
+// A progress line with an ETA on a terminal (stderr), nothing in CI or into a file.
+class Progress {
+ public:
+  Progress() : shown_(isatty(fileno(stderr)) != 0 && std::getenv("CI") == nullptr) {}
+  void stage(const std::string& what, std::size_t done, std::size_t total) {
+    if (!shown_) return;
+    const double spent = std::chrono::duration<double>(clock::now() - stage_start_).count();
+    const double eta = done > 0 ? spent / done * (total - done) : 0;
+    std::fprintf(stderr, "\rusv report: %s %zu/%zu, %3.0f min elapsed, ETA %3.0f min   ",
+                 what.c_str(), done, total, elapsed() / 60, eta / 60);
+    if (done == total) std::fprintf(stderr, "\n");
+  }
+  void begin_stage() { stage_start_ = clock::now(); }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
+  bool shown_;
+  clock::time_point start_ = clock::now(), stage_start_ = clock::now();
+};
+
+// A training the report ran before with this very command: its folder holds the command and
+// the run's policy (--resume keeps it instead of training again).
+bool finished_before(const std::string& dir, const std::string& command) {
+  std::ifstream in(dir + "/report_command.txt");
+  std::string recorded;
+  std::getline(in, recorded);
+  return in && recorded == command && fs::exists(dir + "/policy.usvpol") &&
+         fs::exists(dir + "/metrics.csv");
+}
+
 std::string machine_line(int threads) {
   std::ifstream cpu("/proc/cpuinfo");
   std::string line, model = "unknown CPU";
@@ -129,6 +164,7 @@ void run_report(const ReportOptions& o) {
   fs::create_directories(o.runs, error);
   if (error) throw InputError(o.runs + ": cannot create the folder: " + error.message());
   CommandRunner usv;
+  Progress progress;
   const std::string threads = " --threads " + std::to_string(o.threads);
   const std::string eval_common = " --episodes " + std::to_string(budget.episodes) + " --seed " +
                                   std::to_string(budget.eval_seed) + threads;
@@ -142,7 +178,7 @@ void run_report(const ReportOptions& o) {
       "train --curriculum paper" +
       (budget.phase_steps.empty() ? "" : " --phase-steps " + budget.phase_steps);
   std::map<std::string, std::vector<std::string>> runs;  // method -> run folders
-  std::vector<std::string> trainings;
+  std::vector<std::string> trainings, training_dirs, kept;
   // trainings run `jobs` at a time with their share of the threads. A PPO run is reproducible
   // at a given thread count, not across counts (Eigen's threaded products sum in another order),
   // so the logged command names its --threads.
@@ -151,17 +187,29 @@ void run_report(const ReportOptions& o) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
       const std::string dir =
           (fs::path(o.runs) / (folder_name(m.name) + "-" + std::to_string(seed))).string();
-      fs::remove_all(dir, error);
       std::string demo = m.train.find("ppo-demo") != std::string::npos
                              ? " --demo-episodes " + std::to_string(budget.demo_episodes)
                              : "";
-      trainings.push_back(curriculum + " " + m.train + demo +
-                          (m.overrides.empty() ? "" : " " + m.overrides) + " --seed " +
-                          std::to_string(seed) + train_threads + " --out " + dir + " --quiet");
+      const std::string command =
+          curriculum + " " + m.train + demo + (m.overrides.empty() ? "" : " " + m.overrides) +
+          " --seed " + std::to_string(seed) + train_threads + " --out " + dir + " --quiet";
       runs[m.name].push_back(dir);
+      if (o.resume && finished_before(dir, command)) {
+        kept.push_back("# kept (--resume): usv " + command);
+        continue;
+      }
+      fs::remove_all(dir, error);
+      trainings.push_back(command);
+      training_dirs.push_back(dir);
     }
   }
-  usv.run_all(trainings, o.jobs);
+  usv.run_all(trainings, o.jobs, [&](std::size_t done, std::size_t total) {
+    progress.stage("trainings", done, total);
+  });
+  for (std::size_t i = 0; i < trainings.size(); ++i) {
+    write_file_atomic(training_dirs[i] + "/report_command.txt", trainings[i] + "\n");
+  }
+  progress.begin_stage();
   std::map<std::string, double> train_seconds;  // method -> summed wall time of its seeds
   for (const TrainedMethod& m : trained_methods()) {
     for (const std::string& dir : runs[m.name]) {
@@ -176,8 +224,8 @@ void run_report(const ReportOptions& o) {
   };
   for (const char* column : {"mean_return", "success_rate"}) {
     std::string series;
-    for (const char* m : {"ppo", "ppo-demo", "sac"}) {
-      series += " --runs " + runs_of(m) + " --label " + m;
+    for (const char* m : {"ppo", "ppo-demo", "ppo-demo paper recipe", "sac"}) {
+      series += " --runs " + runs_of(m) + " --label '" + std::string(m) + "'";
     }
     usv.run("plot curves" + series + " --column " + column + " --title 'Curriculum, " +
             std::to_string(o.seeds) + " seeds: mean and min-max' --out " +
@@ -191,8 +239,10 @@ void run_report(const ReportOptions& o) {
 
   // the test of every policy and of the planner on the test scenario
   std::vector<Evaluation> evaluations;
+  const std::size_t evaluation_count = trained_methods().size() * o.seeds + 1;
   for (const TrainedMethod& m : trained_methods()) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
+      progress.stage("evaluations", evaluations.size(), evaluation_count);
       const std::string policy = runs[m.name][seed - 1] + "/policy.usvpol";
       evaluations.push_back(
           {m.name, seed,
@@ -204,6 +254,20 @@ void run_report(const ReportOptions& o) {
   evaluations.push_back({"dwa", 0,
                          nlohmann::json::parse(usv.run("eval --scenario test --algo dwa" +
                                                        eval_common + " --json"))});
+  progress.stage("evaluations", evaluations.size(), evaluation_count);
+  // the paper recipe's own test (issue 12): 300 episodes of phase 2 and of the test scenario
+  std::vector<Evaluation> recipe;
+  for (const char* scenario : {"phase2", "test"}) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      const std::string policy = runs["ppo-demo paper recipe"][seed - 1] + "/policy.usvpol";
+      recipe.push_back(
+          {"ppo-demo paper recipe", seed,
+           nlohmann::json::parse(usv.run(
+               "eval --scenario " + std::string(scenario) + " --policy " + policy + " --episodes " +
+               std::to_string(3 * budget.episodes) + " --seed 77" + threads + " --json")),
+           scenario});
+    }
+  }
   int best_seed = 1, best_success = -1;
   for (const Evaluation& e : evaluations) {
     if (e.method == "ppo-demo" && e.result.at("success").get<int>() > best_success) {
@@ -218,8 +282,9 @@ void run_report(const ReportOptions& o) {
           " --levels I,II,III --noise 0,0.05,0.5,1.0 --episodes " +
           std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
           threads + " --out " + (fs::path(o.out) / "noise").string());
-  const std::vector<std::string> four = {"ppo-demo", "ppo", "sac", "dwa"};
-  save_method_bars(four, evaluations, (fs::path(o.out) / "test_outcomes.svg").string(),
+  const std::vector<std::string> compared = {"ppo-demo", "ppo-demo paper recipe", "ppo", "sac",
+                                             "dwa"};
+  save_method_bars(compared, evaluations, (fs::path(o.out) / "test_outcomes.svg").string(),
                    "Test scenario: " + std::to_string(budget.episodes) +
                        " episodes per policy, all seeds pooled (95 % intervals)");
 
@@ -237,10 +302,12 @@ void run_report(const ReportOptions& o) {
   summary.turning = turning;
   for (const TrainedMethod& m : trained_methods()) summary.trained.push_back(m.name);
   summary.train_seconds = train_seconds;
-  summary.methods = four;
+  summary.methods = compared;
   summary.evaluations = evaluations;
+  summary.recipe = recipe;
   summary.best_seed = best_seed;
-  summary.commands = usv.log();
+  summary.commands = kept;
+  summary.commands.insert(summary.commands.end(), usv.log().begin(), usv.log().end());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.seconds = seconds;
@@ -255,7 +322,7 @@ void add_report_command(CLI::App& app) {
   CLI::App* report = app.add_subcommand(
       "report",
       "regenerate the reproduction of the paper: Tables 1-2, curriculum curves of ppo, ppo-demo "
-      "and sac over seeds, the test of all four methods, noise sweeps, single-line vs 3-ring "
+      "and sac over seeds, the test of every method, noise sweeps, single-line vs 3-ring "
       "lidar; writes OUT/report.md with its pictures (docs/results.md)");
   report->add_option("--out", o->out, "folder of report.md and its pictures")
       ->capture_default_str();
@@ -270,6 +337,9 @@ void add_report_command(CLI::App& app) {
   report->add_option("--jobs", o->jobs, "training runs at a time (each with threads / jobs)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
+  report->add_flag("--resume", o->resume,
+                   "keep the trainings in --runs that an earlier report finished with the same "
+                   "command (after a change of the code, run without it)");
   report->callback([o] { run_report(*o); });
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <mutex>
 #include <thread>
 
 namespace usv::cli {
@@ -19,12 +20,15 @@ std::string CommandRunner::run(const std::string& arguments) {
   return execute(arguments);
 }
 
-std::vector<std::string> CommandRunner::run_all(const std::vector<std::string>& arguments,
-                                                int jobs) {
+std::vector<std::string> CommandRunner::run_all(
+    const std::vector<std::string>& arguments, int jobs,
+    const std::function<void(std::size_t, std::size_t)>& on_done) {
   for (const std::string& a : arguments) log_.push_back("usv " + a);
   std::vector<std::string> outputs(arguments.size());
   std::vector<std::exception_ptr> failures(arguments.size());
   std::atomic<std::size_t> next{0};
+  std::size_t finished = 0;
+  std::mutex progress;
   std::vector<std::thread> workers;
   for (int j = 0; j < std::max(1, jobs); ++j) {
     workers.emplace_back([&] {
@@ -34,6 +38,9 @@ std::vector<std::string> CommandRunner::run_all(const std::vector<std::string>& 
         } catch (...) {
           failures[i] = std::current_exception();
         }
+        const std::lock_guard<std::mutex> lock(progress);
+        ++finished;
+        if (on_done) on_done(finished, arguments.size());
       }
     });
   }

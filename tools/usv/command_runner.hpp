@@ -2,6 +2,8 @@
 // Runs `usv` subcommands as child processes of the running binary, for `usv report`: each step
 // of the reproduction is the documented command a user would type, and the report lists them.
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,8 +17,11 @@ class CommandRunner {
   /// and the tail of its output when it exits non-zero. Standard error passes through.
   std::string run(const std::string& arguments);
   /// Runs every command, at most `jobs` at a time, and returns their outputs in order; the first
-  /// failure (in order) is thrown once all have finished.
-  std::vector<std::string> run_all(const std::vector<std::string>& arguments, int jobs);
+  /// failure (in order) is thrown once all have finished. `on_done(finished, total)`, when
+  /// given, is called (from one thread at a time) after each command ends.
+  std::vector<std::string> run_all(
+      const std::vector<std::string>& arguments, int jobs,
+      const std::function<void(std::size_t, std::size_t)>& on_done = {});
   /// Every command run so far, as `usv ...`, in order.
   const std::vector<std::string>& log() const { return log_; }
 

@@ -86,7 +86,7 @@ std::string report_markdown(const ReportSummary& r) {
   for (const std::string& name : r.trained) {
     md << " " << name << " " << static_cast<int>(r.train_seconds.at(name)) << " s;";
   }
-  md << "\n\n## The test scenario: all four methods (Fig. 15, Table 5)\n\n"
+  md << "\n\n## The test scenario: every method (Fig. 15, Table 5)\n\n"
      << "Ranked by success over all seeds' episodes; the best seed's mean time and path to the "
         "goal, with 95 % intervals.\n\n"
      << "| rank | method | success, all seeds (95 % CI) | collision | lost | diverged | best seed: "
@@ -115,10 +115,22 @@ std::string report_markdown(const ReportSummary& r) {
        << interval(best->result.at("mean_time_s_ci"), "%.2f") << " | "
        << number(best->result.at("mean_path_m"), "%.2f") << " |\n";
   }
-  md << "\n![outcomes of the four methods](test_outcomes.svg)\n\n"
+  md << "\n![outcomes of every method](test_outcomes.svg)\n\n"
      << "Every policy: [evaluation.csv](evaluation.csv). Trajectories of the best ppo-demo seed "
         "(seed "
      << r.best_seed << "), like Fig. 16:\n\n![trajectories](trajectories_test.svg)\n\n";
+
+  md << "## The paper's recipe\n\nTable 3's profile with the paper's demo mode, each seed's "
+        "final policy on "
+     << (r.recipe.empty() ? 0 : count(r.recipe.front().result, "episodes"))
+     << " episodes at evaluation seed 77 (docs/learner.md#the-papers-recipe).\n\n"
+     << "| scenario | seed | success (95 % CI) | collision | lost |\n|---|---|---|---|---|\n";
+  for (const Evaluation& e : r.recipe) {
+    md << "| " << e.scenario << " | " << e.seed << " | " << count(e.result, "success") << " / "
+       << count(e.result, "episodes") << " " << interval(e.result.at("success_ci"), "%.1f", 100)
+       << " % | " << count(e.result, "collision") << " | " << count(e.result, "lost") << " |\n";
+  }
+  md << "\n";
 
   md << "## Lidar noise (Fig. 17, 18)\n\nThe best ppo-demo policy over wave levels I-III and "
         "noise variances 0-1.0 m^2, all cells as one batch with common random numbers "

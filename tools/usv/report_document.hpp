@@ -11,11 +11,12 @@
 
 namespace usv::cli {
 
-/// One `usv eval --json` of the test scenario.
+/// One `usv eval --json`.
 struct Evaluation {
   std::string method;
   int seed = 0;  // 0: a planner
   nlohmann::json result;
+  std::string scenario = "test";
 };
 
 /// All seeds of a method as one sample of episodes.
@@ -33,9 +34,10 @@ struct ReportSummary {
   nlohmann::json braking, turning;              // usv maneuver ... --json
   std::vector<std::string> trained;             // trained methods, in report order
   std::map<std::string, double> train_seconds;  // per trained method, summed over its seeds
-  std::vector<std::string> methods;             // the four compared methods
-  std::vector<Evaluation> evaluations;
-  int best_seed = 1;  // of ppo-demo, whose policy the sweep and the trajectories use
+  std::vector<std::string> methods;             // the compared methods
+  std::vector<Evaluation> evaluations;          // of the test scenario
+  std::vector<Evaluation> recipe;  // the paper recipe's seeds on phase 2 and test, seed 77
+  int best_seed = 1;               // of ppo-demo, whose policy the sweep and the trajectories use
   std::vector<std::string> commands;
 };
 
