@@ -82,6 +82,7 @@ struct DrumSpec {
 /// Observation scaling (docs/scenario-format.md#observation).
 struct ObservationSpec {
   bool normalize = true;  // d / arena diagonal, theta / pi, u / 1.5 m/s, r / 1 rad/s, range / max
+  double goal_distance_scale = 0;  // [m] d is divided by this when > 0, else by the diagonal
 };
 
 /// A whole scenario as written in its file.

@@ -13,9 +13,13 @@ namespace {
 ObservationScale observation_scale(const ScenarioSpec& scenario, double top_speed) {
   ObservationScale s;
   if (!scenario.observation.normalize) return s;
-  // docs/environment.md#observation: each entry about unit size at its typical extreme
-  s.goal_distance =
-      static_cast<float>(1.0 / std::hypot(scenario.arena_width, scenario.arena_height));
+  // docs/environment.md#observation: each entry about unit size at its typical extreme; the
+  // goal distance by the arena's diagonal unless the scenario fixes the scale (a policy that
+  // moves between arenas then reads one distance alike in all of them)
+  const double distance_scale = scenario.observation.goal_distance_scale > 0
+                                    ? scenario.observation.goal_distance_scale
+                                    : std::hypot(scenario.arena_width, scenario.arena_height);
+  s.goal_distance = static_cast<float>(1.0 / distance_scale);
   s.goal_bearing = static_cast<float>(1.0 / kPi);
   s.surge = static_cast<float>(1.0 / top_speed);
   s.yaw_rate = 1.0f;

@@ -208,6 +208,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   if (top.has_table("observation")) {
     TomlFields t = top.table("observation");
     s.observation.normalize = t.boolean_or("normalize", true);
+    s.observation.goal_distance_scale = t.number_or("goal_distance_scale_m", 0.0, 1.0, 1e6);
     t.finish();
   }
   top.finish();

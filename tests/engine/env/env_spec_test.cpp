@@ -49,6 +49,17 @@ TEST(EnvSpec, UnnormalizedObservationsHaveUnitScales) {
   EXPECT_EQ(e.scale.range, 1.0f);
 }
 
+TEST(EnvSpec, AFixedGoalDistanceScaleReadsAlikeInEveryArena) {
+  ScenarioSpec small = test::scenario("phase1"), large = test::scenario("phase2");
+  ASSERT_NE(small.arena_width, large.arena_width);
+  small.observation.goal_distance_scale = large.observation.goal_distance_scale = 20.0;
+  EXPECT_FLOAT_EQ(describe(small).scale.goal_distance, 0.05f);
+  EXPECT_FLOAT_EQ(describe(large).scale.goal_distance, 0.05f);
+  large.observation.goal_distance_scale = 0;  // the default: the arena's diagonal
+  EXPECT_FLOAT_EQ(describe(large).scale.goal_distance,
+                  static_cast<float>(1 / std::hypot(large.arena_width, large.arena_height)));
+}
+
 TEST(EnvSpec, IsWhatTheEnvWrites) {
   const ScenarioSpec s = test::scenario("phase2");
   EnvConfig c;

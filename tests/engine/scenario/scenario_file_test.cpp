@@ -170,6 +170,10 @@ TEST(ScenarioOverrides, ABadOverrideIsNamedInTheError) {
             "--set 'lidar.sectors = -3':1: lidar.sectors: value -3 out of range [1, 360]");
   EXPECT_NE(message("lidar.bogus = 1").find("--set 'lidar.bogus = 1':1: lidar.bogus: unknown key"),
             std::string::npos);
+  EXPECT_EQ(message("observation.goal_distance_scale_m = 0.5"),
+            "--set 'observation.goal_distance_scale_m = 0.5':1: "
+            "observation.goal_distance_scale_m: value 0.5 out of range [1, 1e+06]");
+  EXPECT_EQ(message("observation.goal_distance_scale_m = 21.2"), "accepted");
   EXPECT_NE(message("lidar.sectors =").find("--set 'lidar.sectors ='"), std::string::npos);
   // a check across fields still names the file
   EXPECT_EQ(message("arena.width_m = 1.5").rfind(path + ": episode.margin_m", 0), 0u)
