@@ -13,3 +13,12 @@ endif()
 # Geometry: FCL (with libccd as its narrowphase) for hull contact, Box2D for the reference lidar.
 find_package(fcl 0.7 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
+# Open MPI (Debian 12: openmpi-bin libopenmpi-dev), optional: without it every run is one process.
+if(USV_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    message(STATUS "MPI: ${MPI_CXX_LIBRARY_VERSION_STRING}")
+  else()
+    message(STATUS "MPI: not found, runs are one process (docs/distributed.md)")
+  endif()
+endif()

@@ -6,6 +6,7 @@ option(USV_BUILD_PYTHON "Build the Python module when pybind11 and NumPy are fou
 option(USV_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 option(USV_NATIVE_ISA "Compile for the build machine's instruction set (-march=native)" ON)
 option(USV_DOUBLE "Use double instead of float for the engine's Real type" OFF)
+option(USV_MPI "Train, evaluate and sweep over MPI ranks when MPI is found (docs/distributed.md)" ON)
 option(USV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(USV_FUZZ "Also build the libFuzzer harnesses (clang, with USV_SANITIZE)" OFF)
 

@@ -1,8 +1,12 @@
 # The learner. It sees the engine only through engine/include/usv (../shared/reference/style.md §8.1).
 add_library(usv_rl
   src/ppo/returns.cpp
+  src/ppo/ppo_model.cpp
+  src/ppo/ppo_terms.cpp
   src/ppo/ppo_update.cpp
   src/ppo/trainer.cpp
+  src/ppo/trainer_collect.cpp
+  src/ppo/trainer_demos.cpp
   src/ppo/checkpoint.cpp
   src/ppo/profile_file.cpp
   src/eval/statistics.cpp
@@ -17,6 +21,7 @@ add_library(usv_rl
   src/sac/sac_policy.cpp
   src/train/metrics.cpp
   src/train/collector.cpp
+  src/dist/communicator.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -31,4 +36,10 @@ target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.c
 target_sources(usv_rl PRIVATE src/planners/dwa.cpp src/planners/dwa_file.cpp)
 # The deployable actor as a C library (docs/deployment.md); its forward pass is also Policy::act's.
 target_include_directories(usv_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/deploy/src)
+# MPI (docs/distributed.md): only the communicator sees it; without it a run is one process.
+if(USV_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(usv_rl PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(src/dist/communicator.cpp PROPERTIES COMPILE_DEFINITIONS
+                                                                   USV_HAVE_MPI=1)
+endif()
 add_subdirectory(deploy)

@@ -93,7 +93,7 @@ LearnerThroughput measure_learner(const std::string& profile, int threads, int s
   for (int i = 0; i < repeats; ++i) {
     rl::ActorCritic fresh = model;
     const auto t0 = std::chrono::steady_clock::now();
-    rl::ppo_update(spec, fresh, rollout, returns, advantages, 7);
+    rl::ppo_update(spec, fresh, rollout, returns, advantages, 7, nullptr, threads);
     times.push_back(seconds_since(t0));
   }
   std::sort(times.begin(), times.end());
@@ -104,6 +104,7 @@ LearnerThroughput measure_learner(const std::string& profile, int threads, int s
   r.epochs = spec.epochs;
   r.update_s = times[times.size() / 2];
   r.gflops = rl::ppo_update_flops(model, r.samples, spec.epochs) / r.update_s / 1e9;
+  Eigen::setNbThreads(threads);  // the update leaves Eigen single-threaded
   r.gemm_ceiling_gflops = gemm_ceiling();
   r.samples_per_s = static_cast<double>(r.samples) * spec.epochs / r.update_s;
   return r;

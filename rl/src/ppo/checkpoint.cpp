@@ -124,8 +124,8 @@ void Trainer::load_checkpoint(const std::string& path, const std::string& config
   ObservationNormalizer norm = model_.obs_norm;
   norm.enabled = r.get<std::uint8_t>("obs_norm.enabled") != 0;
   norm.count = r.get<double>("obs_norm.count");
-  get_vector(r, norm.mean, rollout_.obs_dim, "obs_norm.mean");
-  get_vector(r, norm.variance, rollout_.obs_dim, "obs_norm.variance");
+  get_vector(r, norm.mean, obs_dim_, "obs_norm.mean");
+  get_vector(r, norm.variance, obs_dim_, "obs_norm.variance");
   if (r.offset() != body) throw InputError(path + ": trailing bytes after the last field");
 
   phase_ = phase;

@@ -1,59 +1,31 @@
-// The PPO-Clip update (Eqs. 10-11), with the paper's and the modern profile's details
-// (../shared/reference/learner.md §1.1, §1.4).
+// The PPO-Clip update (Eqs. 10-11) over sharded batches (usvrl/ppo/ppo.hpp, docs/distributed.md):
+// every shard draws its share of each minibatch, the shards' gradients and loss sums add in the
+// fixed tree order, and every rank applies the same optimiser steps.
+#include "ppo_terms.hpp"
+#include "usvrl/dist/tree_sum.hpp"
 #include "usvrl/nn/gaussian.hpp"
-#include "usvrl/ppo/ppo.hpp"
 
 #include "usv/rng.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 namespace usv::rl {
-
-PpoSpec paper_profile() { return PpoSpec{}; }
-
-PpoSpec modern_profile() {
-  PpoSpec s;
-  s.profile = "modern";
-  s.epochs = 10;
-  s.minibatches = 32;
-  s.gae_lambda = 0.95;
-  s.actor_learning_rate = 3e-4;
-  s.critic_learning_rate = 3e-4;
-  s.normalize_returns = false;
-  s.normalize_advantages = true;
-  s.max_grad_norm = 0.5;
-  s.target_kl = 0.0;
-  s.bootstrap_truncation = true;
-  s.bootstrap_cut = true;
-  s.normalize_observations = true;
-  s.entropy_coefficient = 0.0;
-  return s;
-}
-
-ActorCritic::ActorCritic(int obs_dim, int action_dim, const PpoSpec& spec, double initial_std,
-                         std::uint64_t seed)
-    : actor(MlpSpec{{obs_dim, 512, 256, action_dim}, OutputActivation::kTanh}),
-      critic(MlpSpec{{obs_dim, 512, 256, 1}, OutputActivation::kLinear}),
-      log_std(Vector::Constant(action_dim, static_cast<float>(std::log(initial_std)))),
-      actor_optimiser(actor.parameters().size(),
-                      AdamSpec{spec.actor_learning_rate, 0.9, 0.999, 1e-8, spec.max_grad_norm}),
-      critic_optimiser(critic.parameters().size(),
-                       AdamSpec{spec.critic_learning_rate, 0.9, 0.999, 1e-8, spec.max_grad_norm}),
-      log_std_optimiser(action_dim, AdamSpec{spec.actor_learning_rate, 0.9, 0.999, 1e-8, 0.0}) {
-  obs_norm.reset(obs_dim, spec.normalize_observations);
-  Rng rng(seed, 0, 0, 0, RngStream::kPolicy);
-  actor.initialise([&rng] { return rng.uniform(); }, 0.01f);
-  critic.initialise([&rng] { return rng.uniform(); }, 1.0f);
-}
-
 namespace {
 
-// A permutation of [0, n) keyed by (seed, epoch): Fisher-Yates on Philox draws.
-void shuffle(std::vector<int>& order, std::uint64_t seed, int epoch) {
+using ppo_terms::ShardMinibatch;
+using ppo_terms::ShardWorker;
+
+// A permutation of [0, n) keyed by (seed, shard, epoch): Fisher-Yates on Philox draws; shard 0's
+// is the one the single-shard learner always drew.
+void shuffle(std::vector<int>& order, std::uint64_t seed, int shard, int epoch) {
   std::iota(order.begin(), order.end(), 0);
-  Rng rng(seed, 0, static_cast<std::uint32_t>(epoch), 0, RngStream::kPolicy);
+  if (order.size() < 2) return;
+  Rng rng(seed, static_cast<std::uint32_t>(shard), static_cast<std::uint32_t>(epoch), 0,
+          RngStream::kPolicy);
   for (std::size_t i = order.size() - 1; i > 0; --i) {
     const std::size_t j = rng.next_u32() % (i + 1);
     std::swap(order[i], order[j]);
@@ -61,11 +33,11 @@ void shuffle(std::vector<int>& order, std::uint64_t seed, int epoch) {
 }
 
 // PPO-PyTorch: normalised Monte-Carlo returns are the value targets and A = R_norm - V.
-void normalize_returns(const Rollout& rollout, RowVector& returns, RowVector& advantages) {
+void normalize_returns(const RowVector& values, RowVector& returns, RowVector& advantages) {
   const float mean = returns.mean();
   const float std = std::sqrt((returns.array() - mean).square().mean());
   returns = (returns.array() - mean) / (std + 1e-7f);
-  advantages = returns - rollout.values;
+  advantages = returns - values;
 }
 
 // Per-minibatch advantage normalisation (the modern profile), with the unbiased variance.
@@ -75,202 +47,240 @@ void normalize_advantages(RowVector& adv, int batch) {
   adv = (adv.array() - mean) / (std + 1e-8f);
 }
 
-// One minibatch as the terms see it; the demo samples (bc mode) are not part of it.
-struct Minibatch {
-  const Matrix& obs;
-  const Matrix& act;
-  const RowVector& old_lp;
-  const RowVector& adv;
-  const RowVector& ret;
-  int size = 0;        // on-policy samples
-  int index = 0;       // b within the epoch
-  bool first = false;  // epoch 0, minibatch 0: the ratio must be exactly 1
-};
-
-// Sums of one minibatch's terms, before the division by its size.
-struct TermSums {
-  double policy_loss = 0, kl = 0, clipped = 0, value_error = 0, demo_nll = 0;
-};
-
-// The clipped surrogate (Eq. 10): d(-min(r A, clip(r) A))/d log_prob = -r A where the
-// unclipped term is the min; writes dlp[0, size).
-void surrogate_term(const Minibatch& mb, const RowVector& lp, float clip, RowVector& dlp,
-                    TermSums& sums, PpoStats& stats) {
-  const int batch = mb.size;
-  const RowVector ratio = (lp.leftCols(batch) - mb.old_lp).array().exp();
-  for (int i = 0; i < batch; ++i) {
-    const float r = ratio[i], a = mb.adv[i];
-    const float unclipped = r * a, limited = std::clamp(r, 1 - clip, 1 + clip) * a;
-    sums.policy_loss -= std::min(unclipped, limited);
-    dlp[i] = unclipped <= limited ? -r * a / batch : 0.0f;
-    sums.kl += (r - 1) - std::log(r);
-    sums.clipped += std::fabs(r - 1) > clip;
-    if (mb.first) {
-      stats.first_epoch_max_ratio_error =
-          std::max(stats.first_epoch_max_ratio_error, static_cast<double>(std::fabs(r - 1)));
-    }
+// The rows of every shard, shard after shard, from each rank's local shards in order.
+RowVector gather_rows(const ShardPlacement& p, const std::vector<const RowVector*>& local) {
+  std::string bytes;
+  for (const RowVector* r : local) {
+    bytes.append(reinterpret_cast<const char*>(r->data()), r->size() * sizeof(float));
   }
+  std::string joined;
+  if (p.comm == nullptr) {
+    joined = std::move(bytes);
+  } else {
+    for (const std::string& part : p.comm->allgather_variable(bytes)) joined += part;
+  }
+  RowVector all(static_cast<Eigen::Index>(joined.size() / sizeof(float)));
+  std::memcpy(all.data(), joined.data(), joined.size());
+  return all;
 }
 
-// The bc term: -lambda_k * mean(max(log pi, -max_nlogp)) over the nd demo samples after the
-// minibatch; no gradient where the clamp holds. Writes dlp[size, size + nd).
-void bc_term(const DemoTerm& demo, const RowVector& lp, int batch, int nd, RowVector& dlp,
-             TermSums& sums) {
-  const float floor = static_cast<float>(-demo.max_nlogp);
-  const float w = static_cast<float>(demo.weight) / nd;
-  for (int j = 0; j < nd; ++j) {
-    const float l = lp[batch + j];
-    sums.demo_nll -= std::max(l, floor);
-    dlp[batch + j] = l > floor ? -w : 0.0f;
-  }
-}
-
-// The log_std step with the entropy bonus: d(-c H)/d log_std = -c per dimension. The bc term
-// trains the mean only: the spread stays PPO's, so cloning does not collapse exploration.
-void log_std_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, const Matrix& mean,
-                  const RowVector& dlp) {
-  Vector grad = (gaussian_log_prob_grad_log_std(mb.act, Matrix(mean.leftCols(mb.size)), m.log_std)
-                     .array()
-                     .rowwise() *
-                 dlp.leftCols(mb.size).array())
-                    .rowwise()
-                    .sum();
-  grad.array() -= static_cast<float>(spec.entropy_coefficient);
-  m.log_std_optimiser.step(m.log_std, grad);
-}
-
-// The actor's scratch: the minibatch followed by its demo samples (bc mode), and gradients.
-struct ActorScratch {
-  Matrix obs, act, dmean;
+// A node's share of one minibatch: gradients [actor | critic | log_std] and the term sums.
+struct Partial {
+  Vector gradients;
+  std::array<double, 5> sums{};  // policy_loss, kl, clipped, value_error, demo_nll
+  double max_ratio_error = 0;
 };
 
-// The actor's step: surrogate and bc term in one forward and backward pass (the demo samples
-// ride along), then log_std.
-void policy_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, const DemoTerm* demo,
-                 const std::vector<int>& demo_order, ActorScratch& scratch, TermSums& sums,
-                 PpoStats& stats) {
-  const Matrix* actor_in = &mb.obs;
-  const Matrix* actor_target = &mb.act;
-  const int batch = mb.size;
-  int nd = 0;
-  if (demo) {
-    nd = demo->per_minibatch;
-    const int demo_n = static_cast<int>(demo_order.size());
-    scratch.obs.resize(mb.obs.rows(), batch + nd);
-    scratch.act.resize(mb.act.rows(), batch + nd);
-    scratch.obs.leftCols(batch) = mb.obs;
-    scratch.act.leftCols(batch) = mb.act;
-    for (int j = 0; j < nd; ++j) {
-      const int k = demo_order[(static_cast<long long>(mb.index) * nd + j) % demo_n];
-      scratch.obs.col(batch + j) = demo->observations->col(k);
-      scratch.act.col(batch + j) = demo->actions->col(k);
-    }
-    actor_in = &scratch.obs;
-    actor_target = &scratch.act;
+void add(Partial& a, const Partial& b) {
+  a.gradients += b.gradients;
+  for (std::size_t i = 0; i < a.sums.size(); ++i) a.sums[i] += b.sums[i];
+  a.max_ratio_error = std::max(a.max_ratio_error, b.max_ratio_error);
+}
+
+Partial leaf(const ShardWorker& w) {
+  const Eigen::Index na = w.actor->gradients().size(), nc = w.critic->gradients().size();
+  Partial p;
+  p.gradients.resize(na + nc + w.log_std_gradient.size());
+  p.gradients << w.actor->gradients(), w.critic->gradients(), w.log_std_gradient;
+  p.sums = {w.sums.policy_loss, w.sums.kl, w.sums.clipped, w.sums.value_error, w.sums.demo_nll};
+  p.max_ratio_error = w.sums.max_ratio_error;
+  return p;
+}
+
+// The minibatch's partial over all shards: this rank's subtree, then (several ranks) every
+// rank's subtree gathered and added in the same tree.
+Partial minibatch_sum(const ShardPlacement& p, const std::vector<Partial>& leaves) {
+  const int local = static_cast<int>(leaves.size());
+  const auto own = [&](int lo, int hi) -> const Partial* {
+    return hi == lo + 1 && lo >= p.first && lo < p.first + local ? &leaves[lo - p.first] : nullptr;
+  };
+  Partial mine = dist::tree_sum<Partial>(p.first, p.first + local, own, add);
+  if (p.comm == nullptr || p.comm->size() == 1) return mine;
+  const std::size_t floats = static_cast<std::size_t>(mine.gradients.size());
+  const std::size_t bytes = floats * sizeof(float) + 6 * sizeof(double);
+  std::string send(bytes, '\0'), received(bytes * p.comm->size(), '\0');
+  std::memcpy(send.data(), mine.gradients.data(), floats * sizeof(float));
+  std::memcpy(send.data() + floats * sizeof(float), mine.sums.data(), 5 * sizeof(double));
+  std::memcpy(send.data() + floats * sizeof(float) + 5 * sizeof(double), &mine.max_ratio_error,
+              sizeof(double));
+  p.comm->allgather_bytes(send.data(), bytes, received.data());
+  std::vector<Partial> ranks(static_cast<std::size_t>(p.comm->size()));
+  for (std::size_t r = 0; r < ranks.size(); ++r) {
+    const char* at = received.data() + r * bytes;
+    ranks[r].gradients.resize(static_cast<Eigen::Index>(floats));
+    std::memcpy(ranks[r].gradients.data(), at, floats * sizeof(float));
+    std::memcpy(ranks[r].sums.data(), at + floats * sizeof(float), 5 * sizeof(double));
+    std::memcpy(&ranks[r].max_ratio_error, at + floats * sizeof(float) + 5 * sizeof(double),
+                sizeof(double));
   }
-  const Matrix mean = m.actor.forward(*actor_in);
-  const RowVector lp = gaussian_log_prob(*actor_target, mean, m.log_std);
-  RowVector dlp(batch + nd);
-  surrogate_term(mb, lp, static_cast<float>(spec.clip), dlp, sums, stats);
-  if (demo) bc_term(*demo, lp, batch, nd, dlp, sums);
-  scratch.dmean =
-      gaussian_log_prob_grad_mean(*actor_target, mean, m.log_std).array().rowwise() * dlp.array();
-  m.actor.zero_gradients();
-  m.actor.backward(scratch.dmean);
+  const auto block = [&](int lo, int hi) -> const Partial* {
+    return hi - lo == local && lo % local == 0 ? &ranks[lo / local] : nullptr;
+  };
+  return dist::tree_sum<Partial>(0, p.total, block, add);
+}
+
+// The optimiser steps of the summed gradient: the same on every rank.
+void apply(const PpoSpec& spec, ActorCritic& m, const Partial& total) {
+  const Eigen::Index na = m.actor.gradients().size(), nc = m.critic.gradients().size();
+  m.actor.gradients() = total.gradients.head(na);
   m.actor_optimiser.step(m.actor.parameters(), m.actor.gradients());
-  if (m.learn_log_std) log_std_step(spec, m, mb, mean, dlp);
-}
-
-// The value term: c_v * mean((V - R)^2); its step, and the sum of squared errors.
-void value_step(const PpoSpec& spec, ActorCritic& m, const Minibatch& mb, Matrix& dvalue,
-                TermSums& sums) {
-  const Matrix value = m.critic.forward(mb.obs);
-  const RowVector error = value.row(0) - mb.ret;
-  dvalue = (2.0f * static_cast<float>(spec.value_coefficient) / mb.size) * error;
-  m.critic.zero_gradients();
-  m.critic.backward(dvalue);
+  if (m.learn_log_std) {
+    // the entropy bonus: d(-c H)/d log_std = -c per dimension
+    Vector grad = total.gradients.tail(m.log_std.size());
+    grad.array() -= static_cast<float>(spec.entropy_coefficient);
+    m.log_std_optimiser.step(m.log_std, grad);
+  }
+  m.critic.gradients() = total.gradients.segment(na, nc);
   m.critic_optimiser.step(m.critic.parameters(), m.critic.gradients());
-  sums.value_error = error.squaredNorm();
 }
 
 }  // namespace
 
-PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
-                    const RowVector& returns_in, const RowVector& advantages_in, std::uint64_t seed,
-                    const DemoTerm* demo_term) {
+PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<ShardBatch>& local,
+                    const ShardPlacement& place, std::uint64_t seed, const DemoTerm* demo_term) {
+  // Every product runs single-threaded on a shape fixed by the sample counts: Eigen's blocking
+  // changes with its thread count, and so would the bits.
+  Eigen::setNbThreads(1);
   const DemoTerm* demo = demo_term != nullptr && demo_term->weight > 0 &&
                                  demo_term->per_minibatch > 0 && demo_term->observations->cols() > 0
                              ? demo_term
                              : nullptr;  // a zero-weight term is skipped: bitwise plain PPO
-  const int n = rollout.steps * rollout.worlds;
-  RowVector returns = returns_in, advantages = advantages_in;
-  if (spec.normalize_returns) normalize_returns(rollout, returns, advantages);
+  const int L = static_cast<int>(local.size()), S = place.total;
+  // sample counts, returns and advantages of every shard, shard after shard
+  std::vector<int> counts(S), offsets(S + 1, 0);
+  std::vector<int> local_counts(L);
+  std::vector<const RowVector*> local_returns, local_advantages, local_values;
+  for (int j = 0; j < L; ++j) {
+    local_counts[j] = static_cast<int>(local[j].rollout->observations.cols());
+    local_returns.push_back(local[j].returns);
+    local_advantages.push_back(local[j].advantages);
+    local_values.push_back(&local[j].rollout->values);
+  }
+  if (place.comm != nullptr) {
+    place.comm->allgather(local_counts.data(), L, counts.data());
+  } else {
+    counts = local_counts;
+  }
+  for (int s = 0; s < S; ++s) offsets[s + 1] = offsets[s] + counts[s];
+  RowVector returns = gather_rows(place, local_returns);
+  RowVector advantages = gather_rows(place, local_advantages);
+  if (spec.normalize_returns) normalize_returns(gather_rows(place, local_values), returns, advantages);
+
+  std::vector<ShardWorker> workers(L);
+  for (int j = 0; j < L; ++j) {
+    ShardWorker& w = workers[j];
+    if (j == 0) {
+      w.actor = &m.actor;
+      w.critic = &m.critic;
+    } else {
+      w.actor_copy = m.actor;
+      w.critic_copy = m.critic;
+      w.actor = &w.actor_copy;
+      w.critic = &w.critic_copy;
+    }
+    w.returns = returns.segment(offsets[place.first + j], local_counts[j]);
+  }
+  const int team = std::max(1, std::min(place.threads, 2 * L));
   // Old log-probabilities: every sample is re-scored under the parameters the update starts
   // from. For on-policy samples this equals the recorded behaviour log-prob; it is how the paper
-  // scores demonstrations (Sec. 3.2); and it runs in the same single-threaded Eigen context as
-  // the epochs, so the first epoch's ratio is exactly 1.
-  // up to two threads, one per network, within the caller's budget (Eigen::setNbThreads)
-  const int team = std::min(2, Eigen::nbThreads());
-  RowVector behaviour_lp;
-#pragma omp parallel sections num_threads(team)
-  {
-#pragma omp section
-    {
-      const Matrix mean0 = m.actor.forward(rollout.observations);
-      behaviour_lp = gaussian_log_prob(rollout.actions, mean0, m.log_std);
-    }
+  // scores demonstrations (Sec. 3.2); and it runs on the first epoch's shapes, so the first
+  // epoch's ratio is exactly 1.
+#pragma omp parallel for num_threads(std::min(team, L)) schedule(static)
+  for (int j = 0; j < L; ++j) {
+    const Matrix mean0 = workers[j].actor->forward(local[j].rollout->observations);
+    workers[j].behaviour_lp = gaussian_log_prob(local[j].rollout->actions, mean0, m.log_std);
   }
-  const int batch = n / spec.minibatches;
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  Matrix obs_mb, act_mb, dvalue;
-  ActorScratch scratch;
+  const bool full = spec.minibatches == 1;
+  std::vector<int> batch(S);
+  int batch_total = 0;
+  for (int s = 0; s < S; ++s) batch_total += batch[s] = counts[s] / spec.minibatches;
+  std::vector<std::vector<int>> order(S);
+  for (int s = 0; s < S; ++s) {
+    order[s].resize(counts[s]);
+    std::iota(order[s].begin(), order[s].end(), 0);
+  }
   const int demo_n = demo ? static_cast<int>(demo->observations->cols()) : 0;
+  const int nd = demo ? demo->per_minibatch : 0;
   std::vector<int> demo_order(demo_n);
   const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
-  RowVector old_lp_mb, adv_mb, ret_mb;
+  RowVector adv_mb(batch_total);
+  std::vector<Partial> leaves(L);
   PpoStats stats;
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
-    if (spec.minibatches > 1) shuffle(order, seed, epoch);
-    if (demo) shuffle(demo_order, demo_seed, epoch);
+    if (!full) {
+      for (int s = 0; s < S; ++s) shuffle(order[s], seed, s, epoch);
+    }
+    if (demo) shuffle(demo_order, demo_seed, 0, epoch);
     double kl_sum = 0, clip_sum = 0, policy_sum = 0, value_sum = 0, demo_sum = 0;
     for (int b = 0; b < spec.minibatches; ++b) {
-      const std::vector<int> index(order.begin() + b * batch, order.begin() + (b + 1) * batch);
-      const bool full = spec.minibatches == 1;
-      if (!full) {
-        obs_mb = rollout.observations(Eigen::all, index);
-        act_mb = rollout.actions(Eigen::all, index);
-        old_lp_mb = behaviour_lp(Eigen::all, index);
-        adv_mb = advantages(Eigen::all, index);
-        ret_mb = returns(Eigen::all, index);
+      // the minibatch's advantages, shard after shard, normalised together
+      for (int s = 0, at = 0; s < S; ++s) {
+        for (int i = 0; i < batch[s]; ++i) {
+          adv_mb[at++] = advantages[offsets[s] + order[s][b * batch[s] + i]];
+        }
       }
-      RowVector adv = full ? advantages : adv_mb;
-      if (spec.normalize_advantages) normalize_advantages(adv, batch);
-      const Minibatch mb{full ? rollout.observations : obs_mb,
-                         full ? rollout.actions : act_mb,
-                         full ? behaviour_lp : old_lp_mb,
-                         adv,
-                         full ? returns : ret_mb,
-                         batch,
-                         b,
-                         epoch == 0 && b == 0};
-      TermSums sums;
-      // Actor and critic are independent within a minibatch and cost the same: one thread each
-      // (Eigen runs single-threaded inside a parallel region) scales better than splitting
-      // every GEMM, whose thin shapes and elementwise passes do not parallelise well.
-#pragma omp parallel sections num_threads(team)
-      {
-#pragma omp section
-        policy_step(spec, m, mb, demo, demo_order, scratch, sums, stats);
-#pragma omp section
-        value_step(spec, m, mb, dvalue, sums);
+      if (spec.normalize_advantages) normalize_advantages(adv_mb, batch_total);
+      for (int j = 0; j < L; ++j) {
+        ShardWorker& w = workers[j];
+        const int s = place.first + j, bs = batch[s];
+        const Rollout& r = *local[j].rollout;
+        ShardMinibatch& mb = w.mb;
+        if (j > 0) {
+          w.actor_copy.parameters() = m.actor.parameters();
+          w.critic_copy.parameters() = m.critic.parameters();
+        }
+        int at = 0;
+        for (int t = 0; t < s; ++t) at += batch[t];
+        w.adv_mb = adv_mb.segment(at, bs);
+        if (full) {
+          mb.obs = &r.observations;
+          mb.act = &r.actions;
+          mb.old_lp = &w.behaviour_lp;
+          mb.ret = &w.returns;
+        } else {
+          const std::vector<int> index(order[s].begin() + b * bs, order[s].begin() + (b + 1) * bs);
+          w.obs_mb = r.observations(Eigen::all, index);
+          w.act_mb = r.actions(Eigen::all, index);
+          w.old_lp_mb = w.behaviour_lp(Eigen::all, index);
+          w.ret_mb = w.returns(Eigen::all, index);
+          mb.obs = &w.obs_mb;
+          mb.act = &w.act_mb;
+          mb.old_lp = &w.old_lp_mb;
+          mb.ret = &w.ret_mb;
+        }
+        mb.adv = &w.adv_mb;
+        mb.size = bs;
+        mb.total = batch_total;
+        mb.first = epoch == 0 && b == 0;
+        mb.demo_columns.clear();
+        mb.demo_total = nd;
+        // shard s takes its share of the minibatch's demo samples
+        for (long long k = static_cast<long long>(s) * nd / S;
+             k < static_cast<long long>(s + 1) * nd / S; ++k) {
+          mb.demo_columns.push_back(demo_order[(static_cast<long long>(b) * nd + k) % demo_n]);
+        }
+        w.sums = {};
       }
-
-      policy_sum += sums.policy_loss / batch;
-      value_sum += sums.value_error / batch;
-      kl_sum += sums.kl / batch;
-      clip_sum += sums.clipped / batch;
-      if (demo) demo_sum += sums.demo_nll / demo->per_minibatch;
+      // Actor and critic of every local shard are independent tasks, each on one thread (Eigen
+      // single-threaded): their bits do not depend on which thread runs them.
+#pragma omp parallel for num_threads(team) schedule(static)
+      for (int task = 0; task < 2 * L; ++task) {
+        ShardWorker& w = workers[task / 2];
+        if (task % 2 == 0) {
+          ppo_terms::policy_gradient(spec, demo, m.log_std, w);
+        } else {
+          ppo_terms::value_gradient(spec, w);
+        }
+      }
+      for (int j = 0; j < L; ++j) leaves[j] = leaf(workers[j]);
+      const Partial total = minibatch_sum(place, leaves);
+      apply(spec, m, total);
+      policy_sum += total.sums[0] / batch_total;
+      value_sum += total.sums[3] / batch_total;
+      kl_sum += total.sums[1] / batch_total;
+      clip_sum += total.sums[2] / batch_total;
+      if (demo) demo_sum += total.sums[4] / nd;
+      if (epoch == 0 && b == 0) stats.first_epoch_max_ratio_error = total.max_ratio_error;
     }
     stats.policy_loss = policy_sum / spec.minibatches;
     stats.value_loss = value_sum / spec.minibatches;
@@ -284,17 +294,11 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const Rollout& rollout,
   return stats;
 }
 
-double ppo_update_flops(const ActorCritic& m, int samples, int epochs) {
-  const auto macs = [](const MlpSpec& spec) {
-    double forward = 0, input_gradients = 0;
-    for (std::size_t l = 1; l < spec.sizes.size(); ++l) {
-      const double layer = static_cast<double>(spec.sizes[l]) * spec.sizes[l - 1];
-      forward += layer;
-      if (l > 1) input_gradients += layer;
-    }
-    return 2 * forward + input_gradients;  // forward, weight gradients, input gradients
-  };
-  return 2.0 * (macs(m.actor.spec()) + macs(m.critic.spec())) * samples * epochs;
+PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const Rollout& rollout,
+                    const RowVector& returns, const RowVector& advantages, std::uint64_t seed,
+                    const DemoTerm* demo, int threads) {
+  const ShardPlacement one{1, 0, nullptr, threads};
+  return ppo_update(spec, model, {ShardBatch{&rollout, &returns, &advantages}}, one, seed, demo);
 }
 
 }  // namespace usv::rl

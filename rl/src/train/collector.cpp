@@ -10,8 +10,9 @@
 namespace usv::rl {
 namespace {
 
-EnvConfig env_config(int worlds, int threads, std::uint64_t seed) {
+EnvConfig env_config(int worlds, int threads, std::uint64_t seed, std::uint32_t first_world) {
   EnvConfig config;
+  config.first_world = first_world;
   config.num_worlds = worlds;
   config.num_threads = threads;
   config.seed = seed;
@@ -25,14 +26,16 @@ std::uint64_t phase_world_seed(std::uint64_t seed, int phase, int update) {
          (static_cast<std::uint64_t>(update) << 20);
 }
 
-Collector::Collector(const ScenarioSpec& scenario, int worlds, int threads, std::uint64_t env_seed)
+Collector::Collector(const ScenarioSpec& scenario, int worlds, int threads, std::uint64_t env_seed,
+                     std::uint32_t first_world)
     : worlds_(worlds),
       threads_(threads),
-      env_(scenario, env_config(worlds, threads, env_seed)),
+      first_world_(first_world),
+      env_(scenario, env_config(worlds, threads, env_seed, first_world)),
       env_actions_(static_cast<std::size_t>(kActionDim) * worlds) {}
 
 void Collector::restart(const ScenarioSpec& scenario, std::uint64_t env_seed) {
-  BatchEnv env(scenario, env_config(worlds_, threads_, env_seed));
+  BatchEnv env(scenario, env_config(worlds_, threads_, env_seed, first_world_));
   if (env.obs_dim() != env_.obs_dim()) {
     throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
                      " differs from the policy's " + std::to_string(env_.obs_dim()));
@@ -44,7 +47,7 @@ void Collector::normals(std::uint64_t seed, std::uint32_t a, std::uint32_t b,
                         Eigen::MatrixXf& out) const {
   out.resize(kActionDim, worlds_);
   for (int w = 0; w < worlds_; ++w) {
-    Rng rng(seed, static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
+    Rng rng(seed, first_world_ + static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
     for (int k = 0; k < kActionDim; ++k) out(k, w) = static_cast<float>(rng.normal());
   }
 }
@@ -53,19 +56,25 @@ void Collector::uniforms(std::uint64_t seed, std::uint32_t a, std::uint32_t b,
                          Eigen::MatrixXf& out) const {
   out.resize(kActionDim, worlds_);
   for (int w = 0; w < worlds_; ++w) {
-    Rng rng(seed, static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
+    Rng rng(seed, first_world_ + static_cast<std::uint32_t>(w), a, b, RngStream::kPolicy);
     for (int k = 0; k < kActionDim; ++k) out(k, w) = static_cast<float>(rng.uniform(-1.0, 1.0));
   }
 }
 
 void Collector::step(const float* policy_actions, EpisodeMetrics& metrics) {
+  step(policy_actions, &metrics, worlds_);
+}
+
+void Collector::step(const float* policy_actions, EpisodeMetrics* metrics, int block_worlds) {
   for (int w = 0; w < worlds_; ++w) {
     policy_to_env_action(policy_actions + static_cast<std::size_t>(kActionDim) * w,
                          &env_actions_[static_cast<std::size_t>(kActionDim) * w]);
   }
   env_.step(env_actions_.data());
   for (int w = 0; w < worlds_; ++w) {
-    if (env_.terminated()[w] || env_.truncated()[w]) metrics.add_episode(env_.episode_records()[w]);
+    if (env_.terminated()[w] || env_.truncated()[w]) {
+      metrics[w / block_worlds].add_episode(env_.episode_records()[w]);
+    }
   }
 }
 

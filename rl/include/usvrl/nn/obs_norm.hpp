@@ -29,23 +29,40 @@ struct ObservationNormalizer {
     count = 0;
   }
 
+  /// Mean and population variance of one batch of raw observations, what merge() adds.
+  struct Moments {
+    Eigen::VectorXd mean, variance;  // (obs_dim)
+    double count = 0;
+  };
+  static Moments moments(const Eigen::MatrixXf& raw) {
+    Moments m;
+    m.count = static_cast<double>(raw.cols());
+    const Eigen::MatrixXd batch = raw.cast<double>();
+    m.mean = batch.rowwise().mean();
+    m.variance = (batch.colwise() - m.mean).array().square().rowwise().sum() / m.count;
+    return m;
+  }
+
+  /// Merges a batch's moments into the statistics; shards' batches merged one after another in a
+  /// fixed order give the same statistics on every rank (docs/distributed.md).
+  void merge(const Moments& b) {
+    if (!enabled || b.count == 0) return;
+    const double n = b.count;
+    const double total = count + n;
+    const Eigen::VectorXd delta = b.mean - mean;
+    const Eigen::VectorXd m2 =
+        variance * count + b.variance * n + delta.array().square().matrix() * (count * n / total);
+    mean += delta * (n / total);
+    variance = m2 / total;
+    count = total;
+  }
+
   /// Merges a batch [obs_dim x n] of raw observations into the statistics.
   void update(const Eigen::MatrixXf& raw) {
     if (!enabled || raw.cols() == 0) return;
     USV_ASSERT(raw.rows() == mean.size(), "ObservationNormalizer::update: rows != obs_dim");
     USV_ASSERT(raw.allFinite(), "ObservationNormalizer::update: non-finite observation");
-    const double n = static_cast<double>(raw.cols());
-    const Eigen::MatrixXd batch = raw.cast<double>();
-    const Eigen::VectorXd batch_mean = batch.rowwise().mean();
-    const Eigen::VectorXd batch_var =
-        (batch.colwise() - batch_mean).array().square().rowwise().sum() / n;
-    const double total = count + n;
-    const Eigen::VectorXd delta = batch_mean - mean;
-    const Eigen::VectorXd m2 =
-        variance * count + batch_var * n + delta.array().square().matrix() * (count * n / total);
-    mean += delta * (n / total);
-    variance = m2 / total;
-    count = total;
+    merge(moments(raw));
   }
 
   /// Normalises `obs` [obs_dim x n] in place with the current statistics.

@@ -3,6 +3,7 @@
 /// PPO-Clip (Schulman et al. 2017; the paper's Eqs. 9-11): hyperparameter profiles, the batch an
 /// update consumes, return and advantage estimators, and the update itself.
 
+#include "usvrl/dist/communicator.hpp"
 #include "usvrl/nn/adam.hpp"
 #include "usvrl/nn/mlp.hpp"
 #include "usvrl/nn/obs_norm.hpp"
@@ -41,6 +42,11 @@ struct PpoSpec {
   bool bootstrap_cut = false;           // paper-faithful default: no bootstrap at the buffer end
   bool normalize_observations = false;  // running mean/variance (obs_norm.hpp), the modern profile
   bool anneal_learning_rate = false;    // linearly to 0 over the run (the 37 details, no. 4)
+  /// The worlds split into this many contiguous shards; a minibatch takes its share of every
+  /// shard's samples and its gradient is the sum of the shards' in a fixed tree order, so R ranks
+  /// each holding shards / R shards train bitwise the same policy (docs/distributed.md). 1: the
+  /// single-process learner as it always was.
+  int shards = 1;
 };
 
 /// The paper profile (Table 3) and the modern profile.
@@ -102,12 +108,38 @@ struct DemoTerm {
   int per_minibatch = 0;
 };
 
-/// The clipped-surrogate update (Eqs. 10-11) over `rollout` with its returns and advantages,
-/// plus the demo term when `demo` is given with a positive weight. Minibatches are drawn by a
-/// permutation keyed by `seed`.
+/// One shard's samples as an update reads them: its batch (a rollout, or a rollout joined with
+/// demo samples, worlds = 1) with their returns and advantages, sample after sample.
+struct ShardBatch {
+  const Rollout* rollout = nullptr;
+  const RowVector* returns = nullptr;
+  const RowVector* advantages = nullptr;
+};
+
+/// Where an update's shards are: this process holds shards [first, first + local count) of
+/// `total`, the other ranks of `comm` the rest (each the same count, in rank order); `threads`
+/// compute the local shards, actor and critic of each as separate tasks.
+struct ShardPlacement {
+  int total = 1;
+  int first = 0;
+  const dist::Communicator* comm = nullptr;  // null: one process
+  int threads = 1;
+};
+
+/// The clipped-surrogate update (Eqs. 10-11) over the shards' samples with their returns and
+/// advantages, plus the demo term when `demo` is given with a positive weight (its samples are
+/// shared out among the shards). Shard s draws its minibatches by a permutation keyed by
+/// (`seed`, s, epoch); return and advantage normalisation see the whole batch, shard after shard;
+/// gradients and loss sums add over shards in the tree of dist/tree_sum.hpp. Every rank applies
+/// the same optimiser steps, so every rank ends with the same model, bitwise, for any threads.
+PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const std::vector<ShardBatch>& local,
+                    const ShardPlacement& placement, std::uint64_t seed,
+                    const DemoTerm* demo = nullptr);
+
+/// The update of a single shard in this process: the batch `rollout`.
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const Rollout& rollout,
                     const RowVector& returns, const RowVector& advantages, std::uint64_t seed,
-                    const DemoTerm* demo = nullptr);
+                    const DemoTerm* demo = nullptr, int threads = 1);
 
 /// Multiply-adds of one update of `epochs` over `samples`, for GFLOP/s reporting: forward and
 /// backward of actor and critic (2 flops per multiply-add, backward twice the forward).

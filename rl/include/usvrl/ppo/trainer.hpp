@@ -44,6 +44,9 @@ struct TrainSpec {
   /// Steps of the whole run, over which the learning rate anneals (0: total_steps); a
   /// curriculum sets it to the sum of its phases.
   long long schedule_steps = 0;
+  /// The ranks that share the worlds (docs/distributed.md): rank r steps worlds
+  /// [r W / R, (r + 1) W / R) and holds PPO shards [r S / R, (r + 1) S / R). Null: one process.
+  const dist::Communicator* comm = nullptr;
 };
 
 /// One row of metrics.csv: the episodes since the last update and this update's statistics.
@@ -54,7 +57,8 @@ struct UpdateMetrics : EpisodeMetrics {
 
 class Trainer {
  public:
-  /// Starts phase 0 on `scenario` with spec.demos.
+  /// Starts phase 0 on `scenario` with spec.demos. Refuses (InputError) worlds that do not split
+  /// into spec.ppo.shards shards, or shards that the ranks cannot share (dist/tree_sum.hpp).
   Trainer(const ScenarioSpec& scenario, const TrainSpec& spec);
   /// Moves training to curriculum phase `phase` on `scenario` (same observation size): networks,
   /// optimisers and the normaliser carry over, the worlds start fresh episodes, `demos` (may be
@@ -79,19 +83,37 @@ class Trainer {
   int phase() const { return phase_; }
 
  private:
+  /// One shard's worlds in this update: their rollout (time-major over the shard's worlds), its
+  /// returns and advantages, the batch the update sees (the rollout, joined with the shard's share
+  /// of the demo samples in paper mode) and the episodes that ended in them.
+  struct Shard {
+    Rollout rollout, batch;
+    RowVector returns, advantages;
+    EpisodeMetrics episodes;
+  };
   void restart_worlds(const ScenarioSpec& scenario);
   void attach_demos(const DemoSet* demos);
   void collect(UpdateMetrics& metrics);
-  /// Appends the next demo transitions (whole episodes, cycling through the set) to the batch.
-  void mix_demos(Rollout& batch, RowVector& returns, RowVector& advantages);
+  /// Merges this step's raw observations [obs_dim x local worlds] into the normaliser: each
+  /// shard's moments, gathered from every rank and merged shard after shard.
+  void update_normalizer(const Matrix& raw);
+  /// The episodes of every shard, added shard after shard into `metrics`.
+  void gather_episodes(UpdateMetrics& metrics);
+  /// Joins the next demo transitions (whole episodes, cycling through the set) to the shards'
+  /// batches, shard s taking the s-th of S equal slices.
+  void mix_demos();
   /// The bc term of this update: the demo set normalised with the current statistics.
   DemoTerm bc_term();
   /// Sets the optimisers' rates for the coming update (anneal_learning_rate).
   void anneal_learning_rates();
+  int ranks() const { return spec_.comm != nullptr ? spec_.comm->size() : 1; }
   TrainSpec spec_;
+  int shard_worlds_;  // W / S
+  int first_shard_;   // this rank's first shard
   Collector collector_;
   ActorCritic model_;
-  Rollout rollout_;
+  int obs_dim_;
+  std::vector<Shard> shards_;  // this rank's
   const DemoSet* demos_ = nullptr;
   Matrix demo_observations_raw_, demo_observations_, demo_actions_;  // (dim x transitions)
   long long steps_ = 0;

@@ -23,13 +23,16 @@ std::uint64_t phase_world_seed(std::uint64_t seed, int phase, int update = 0);
 
 class Collector {
  public:
-  Collector(const ScenarioSpec& scenario, int worlds, int threads, std::uint64_t env_seed);
+  /// `worlds` worlds, the global worlds [first_world, first_world + worlds) of a run whose worlds
+  /// are spread over ranks: every RNG key (episodes, exploration) names the global world.
+  Collector(const ScenarioSpec& scenario, int worlds, int threads, std::uint64_t env_seed,
+            std::uint32_t first_world = 0);
   /// Fresh worlds of `scenario` (a new phase or a resume) from `env_seed`; refuses a scenario
   /// whose observation size differs from the policy's.
   void restart(const ScenarioSpec& scenario, std::uint64_t env_seed);
 
   /// out(k, w) = a standard normal (uniform in [-1, 1]) draw of world w's Rng keyed by
-  /// (seed, w, a, b) in the policy stream, k = 0, 1 in that order; out is (kActionDim x worlds).
+  /// (seed, first_world + w, a, b) in the policy stream, k = 0, 1 in that order; out is (kActionDim x worlds).
   void normals(std::uint64_t seed, std::uint32_t a, std::uint32_t b, Eigen::MatrixXf& out) const;
   void uniforms(std::uint64_t seed, std::uint32_t a, std::uint32_t b, Eigen::MatrixXf& out) const;
 
@@ -37,6 +40,8 @@ class Collector {
   /// (policy_to_env_action), steps every world, and counts the episodes that ended into
   /// `metrics`. The env's rewards, flags and final observations then describe this step.
   void step(const float* policy_actions, EpisodeMetrics& metrics);
+  /// The same, counting world w's episodes into metrics[w / block_worlds] (one row per shard).
+  void step(const float* policy_actions, EpisodeMetrics* metrics, int block_worlds);
 
   const BatchEnv& env() const { return env_; }
   int obs_dim() const { return env_.obs_dim(); }
@@ -44,6 +49,7 @@ class Collector {
 
  private:
   int worlds_, threads_;
+  std::uint32_t first_world_;
   BatchEnv env_;
   std::vector<float> env_actions_;  // (worlds x kActionDim) push, turn
 };

@@ -33,6 +33,17 @@ struct EpisodeMetrics {
     diverged_rate += e.outcome == Outcome::kDiverged;
     for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += e.terms[k];
   }
+  /// Adds another batch of worlds' sums of add_episode (a shard's): shards merged one after
+  /// another in a fixed order give the same row on every rank.
+  void merge(const EpisodeMetrics& o) {
+    episodes += o.episodes;
+    mean_return += o.mean_return;
+    success_rate += o.success_rate;
+    collision_rate += o.collision_rate;
+    lost_rate += o.lost_rate;
+    diverged_rate += o.diverged_rate;
+    for (int k = 0; k < kNumRewardTerms; ++k) terms[k] += o.terms[k];
+  }
   /// Turns the sums of add_episode into means per episode (nothing when none ended).
   void average_episodes() {
     if (episodes == 0) return;

@@ -1,0 +1,118 @@
+// The rollout of an update (usvrl/ppo/trainer.hpp): this rank's worlds stepped under the current
+// policy, one rollout per shard, normaliser statistics and episode rows combined over all shards
+// in shard order (docs/distributed.md).
+#include "usvrl/ppo/trainer.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace usv::rl {
+
+void Trainer::update_normalizer(const Matrix& raw) {
+  ObservationNormalizer& norm = model_.obs_norm;
+  if (!norm.enabled) return;
+  const int L = static_cast<int>(shards_.size()), D = obs_dim_;
+  // a shard's moments as count, mean, variance: 2 D + 1 doubles
+  const std::size_t row = 2 * static_cast<std::size_t>(D) + 1;
+  std::vector<double> local(row * L), all(row * spec_.ppo.shards);
+  for (int j = 0; j < L; ++j) {
+    const ObservationNormalizer::Moments m =
+        ObservationNormalizer::moments(raw.middleCols(j * shard_worlds_, shard_worlds_));
+    double* at = local.data() + row * j;
+    at[0] = m.count;
+    std::memcpy(at + 1, m.mean.data(), D * sizeof(double));
+    std::memcpy(at + 1 + D, m.variance.data(), D * sizeof(double));
+  }
+  if (ranks() > 1) {
+    spec_.comm->allgather(local.data(), local.size(), all.data());
+  } else {
+    all = local;
+  }
+  for (int s = 0; s < spec_.ppo.shards; ++s) {
+    const double* at = all.data() + row * s;
+    ObservationNormalizer::Moments m;
+    m.count = at[0];
+    m.mean = Eigen::Map<const Eigen::VectorXd>(at + 1, D);
+    m.variance = Eigen::Map<const Eigen::VectorXd>(at + 1 + D, D);
+    norm.merge(m);
+  }
+}
+
+void Trainer::gather_episodes(UpdateMetrics& metrics) {
+  std::vector<EpisodeMetrics> local, all(static_cast<std::size_t>(spec_.ppo.shards));
+  for (const Shard& s : shards_) local.push_back(s.episodes);
+  if (ranks() > 1) {
+    spec_.comm->allgather(local.data(), local.size(), all.data());
+  } else {
+    all = local;
+  }
+  EpisodeMetrics combined = all[0];
+  for (std::size_t s = 1; s < all.size(); ++s) combined.merge(all[s]);
+  static_cast<EpisodeMetrics&>(metrics) = combined;
+}
+
+void Trainer::collect(UpdateMetrics& metrics) {
+  const BatchEnv& env = collector_.env();
+  const int W = collector_.worlds(), D = obs_dim_, Ws = shard_worlds_;
+  const int L = static_cast<int>(shards_.size());
+  Matrix obs(D, W), final_obs(D, W), noise, block, actions(kActionDim, W);
+  std::vector<EpisodeMetrics> episodes(static_cast<std::size_t>(L));
+  for (int t = 0; t < spec_.rollout_steps; ++t) {
+    obs = Eigen::Map<const Matrix>(env.observations(), D, W);
+    update_normalizer(obs);
+    model_.obs_norm.apply(obs);
+    // exploration noise keyed by (seed, global world, update, step): the same for any threads
+    // and ranks
+    collector_.normals(spec_.seed, static_cast<std::uint32_t>(updates_),
+                       static_cast<std::uint32_t>(t), noise);
+    for (int j = 0; j < L; ++j) {
+      Rollout& r = shards_[j].rollout;
+      block = obs.middleCols(j * Ws, Ws);
+      r.observations.middleCols(t * Ws, Ws) = block;
+      const Matrix mean = model_.actor.forward(block);
+      for (int w = 0; w < Ws; ++w) {
+        for (int k = 0; k < kActionDim; ++k) {
+          const float a = mean(k, w) + std::exp(model_.log_std[k]) * noise(k, j * Ws + w);
+          r.actions(k, t * Ws + w) = a;
+          actions(k, j * Ws + w) = a;
+        }
+      }
+    }
+    collector_.step(actions.data(), episodes.data(), Ws);
+    bool truncated = false;
+    for (int w = 0; w < W; ++w) truncated |= env.truncated()[w] != 0;
+    if (truncated && spec_.ppo.bootstrap_truncation) {
+      final_obs = Eigen::Map<const Matrix>(env.final_observations(), D, W);
+      model_.obs_norm.apply(final_obs);
+    }
+    for (int j = 0; j < L; ++j) {
+      Rollout& r = shards_[j].rollout;
+      bool any_truncated = false;
+      for (int w = 0; w < Ws; ++w) {
+        const int i = t * Ws + w, e = j * Ws + w;
+        r.rewards[i] = env.rewards()[e];
+        r.terminated[i] = env.terminated()[e];
+        r.truncated[i] = env.truncated()[e];
+        any_truncated |= env.truncated()[e] != 0;
+      }
+      if (any_truncated && spec_.ppo.bootstrap_truncation) {
+        block = final_obs.middleCols(j * Ws, Ws);
+        const Matrix v = model_.critic.forward(block);
+        for (int w = 0; w < Ws; ++w) r.truncation_values[t * Ws + w] = v(0, w);
+      }
+    }
+  }
+  obs = Eigen::Map<const Matrix>(env.observations(), D, W);
+  model_.obs_norm.apply(obs);
+  for (int j = 0; j < L; ++j) {
+    Rollout& r = shards_[j].rollout;
+    block = obs.middleCols(j * Ws, Ws);
+    r.last_values = model_.critic.forward(block).row(0);
+    r.values = model_.critic.forward(r.observations).row(0);
+    shards_[j].episodes = episodes[j];
+  }
+  gather_episodes(metrics);
+  metrics.average_episodes();
+}
+
+}  // namespace usv::rl
