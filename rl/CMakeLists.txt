@@ -4,6 +4,7 @@ add_library(usv_rl
   src/ppo/ppo_model.cpp
   src/ppo/ppo_terms.cpp
   src/ppo/ppo_update.cpp
+  src/ppo/shard_sum.cpp
   src/ppo/trainer.cpp
   src/ppo/trainer_collect.cpp
   src/ppo/trainer_demos.cpp

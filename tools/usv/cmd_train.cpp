@@ -46,6 +46,7 @@ void add_train_command(CLI::App& app) {
     std::uint64_t seed = 1;
     int worlds = 30;
     int threads = 2;
+    int shards = 0;  // 0: the profile's
     std::string out;
     std::vector<std::string> demos;
     double demo_fraction = 0.25;
@@ -99,7 +100,13 @@ void add_train_command(CLI::App& app) {
   train->add_option("--worlds", o->worlds, "lockstep worlds (samples per update = 3000)")
       ->check(CLI::Range(1, 3000))
       ->capture_default_str();
-  add_threads_option(train, o->threads);
+  add_threads_option(train, o->threads, "threads of each rank");
+  train
+      ->add_option("--shards", o->shards,
+                   "PPO: split the worlds into this many shards whose gradients add in a fixed "
+                   "order, so mpirun -np R (R dividing it) trains the same policy "
+                   "(default: the profile's, 1; docs/distributed.md)")
+      ->check(CLI::Range(1, 4096));
   train->add_option("--demos", o->demos,
                     "demonstration file, one per phase (ppo-demo; default: the scripted "
                     "expert's episodes, generated into DIR)");
@@ -157,6 +164,9 @@ void add_train_command(CLI::App& app) {
       spec.ppo = profile.ppo;
       spec.initial_std = profile.initial_std;
       spec.learn_std = profile.learn_std;
+      if (o->shards > 0) spec.ppo.shards = o->shards;
+    } else if (o->shards > 0) {
+      throw InputError("train: --shards is a PPO setting (not with --algo sac)");
     }
     spec.worlds = o->worlds;
     spec.rollout_steps = std::max(1, 3000 / o->worlds);

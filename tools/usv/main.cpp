@@ -1,6 +1,8 @@
 // usv: the command-line program of the engine (docs/cli.md).
 #include "commands.hpp"
 
+#include "usvrl/dist/communicator.hpp"
+
 #include "usv/error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,13 +29,19 @@ int main(int argc, char** argv) {
 #ifdef USV_HAVE_ONNX
   usv::cli::add_export_command(app);  // issue 15
 #endif
+  // under mpirun or srun every rank runs the same command (docs/distributed.md)
+  usv::rl::dist::Communicator& comm = usv::rl::dist::Communicator::world();
+  int code = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    code = comm.root() ? app.exit(error) : (error.get_exit_code() != 0 ? 1 : 0);
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "usv: error: %s\n", error.what());
-    return 2;
+    // the other ranks may wait in a collective for this one: end them all
+    if (comm.size() > 1) comm.abort(2);
+    code = 2;
   }
-  return 0;
+  comm.finalize();
+  return code;
 }

@@ -2,6 +2,7 @@
 #include "train_run.hpp"
 
 #include "usvplot/curves.hpp"
+#include "usvrl/dist/communicator.hpp"
 #include "usvrl/policy/policy_file.hpp"
 
 #include "usv/env.hpp"
@@ -40,6 +41,8 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
   std::ostringstream c;
   c << "algo=" << to_string(o.algo) << ";profile=" << o.profile << ";seed=" << o.spec.seed
     << ";worlds=" << o.spec.worlds << ";rollout=" << o.spec.rollout_steps;
+  // the rank count is left out: a run resumes on any number of ranks (docs/distributed.md)
+  if (o.spec.ppo.shards != 1) c << ";shards=" << o.spec.ppo.shards;
   if (o.algo == TrainAlgo::kPpoDemo) {
     c << ";demo_mode=" << (o.spec.demo_mode == rl::DemoMode::kBc ? "bc" : "paper")
       << ";rho=" << o.spec.demo_fraction << ";bc_weight=" << o.spec.bc_weight
@@ -55,8 +58,10 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
 
 // The demonstrations of each phase: the given file, or the scripted expert's episodes, generated
 // by a fresh run into the output folder, where a resume finds the same set.
+// With several ranks rank 0 writes the file and every rank reads it (the output folder is shared).
 std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
                                                       const std::vector<ScenarioSpec>& scenarios) {
+  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
   std::vector<std::unique_ptr<rl::DemoSet>> sets(scenarios.size());
   if (o.algo != TrainAlgo::kPpoDemo) return sets;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
@@ -64,10 +69,11 @@ std::vector<std::unique_ptr<rl::DemoSet>> phase_demos(const TrainRunOptions& o,
     std::string file = o.phases[i].demo_file;
     if (file.empty()) {
       file = (fs::path(o.out) / ("demos_" + scenarios[i].name + ".usvdemo")).string();
-      if (!o.resume || !fs::exists(file)) {
+      if (comm.root() && (!o.resume || !fs::exists(file))) {
         rl::save_demos(
             rl::generate_expert_demos(scenarios[i], o.demo_episodes, o.spec.seed + 7919 * i), file);
       }
+      comm.barrier();
     }
     sets[i] = std::make_unique<rl::DemoSet>(rl::load_demos(file, probe.obs_dim()));
   }
@@ -133,11 +139,19 @@ std::vector<TrainPhase> paper_curriculum() {
 }
 
 void run_training(const TrainRunOptions& o) {
+  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
+  if (o.algo == TrainAlgo::kSac && comm.size() > 1) {
+    throw InputError("train: --algo sac runs on one rank (" + std::to_string(comm.size()) +
+                     " started; docs/distributed.md)");
+  }
   if (o.algo == TrainAlgo::kSac) return run_sac_training(o);
   const std::vector<ScenarioSpec> scenarios = load_phases(o);
+  // every rank steps its share of the worlds; rank 0 alone writes the output folder
+  const bool root = comm.root();
   std::error_code error;
-  fs::create_directories(o.out, error);
+  if (root) fs::create_directories(o.out, error);
   if (error) throw InputError(o.out + ": cannot create the output folder");
+  comm.barrier();
   const std::string metrics_path = (fs::path(o.out) / "metrics.csv").string();
   const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.usvckpt").string();
   const std::string config = run_config(o, scenarios);
@@ -147,31 +161,36 @@ void run_training(const TrainRunOptions& o) {
   spec.schedule_steps = 0;
   for (const TrainPhase& p : o.phases) spec.schedule_steps += p.steps;
   spec.demos = demos[0].get();
+  spec.comm = &comm;
   rl::Trainer trainer(scenarios[0], spec);
   // a run killed before its first checkpoint (its metrics.csv is there, no checkpoint yet) has
   // nothing to resume: it starts over; a folder where no run began is refused (cannot open)
   const bool resume = o.resume && (fs::exists(checkpoint_path) || !fs::exists(metrics_path));
-  if (o.resume && !resume) {
+  if (o.resume && !resume && root) {
     std::printf("no checkpoint in %s yet: starting from the beginning\n", o.out.c_str());
   }
-  if (resume) {
-    trainer.load_checkpoint(checkpoint_path, config);
-    truncate_metrics(metrics_path, trainer.steps());
-  } else {
-    write_file_atomic(metrics_path, rl::metrics_header() + "\n");
+  if (resume) trainer.load_checkpoint(checkpoint_path, config);
+  std::ofstream csv;
+  if (root) {
+    if (resume) {
+      truncate_metrics(metrics_path, trainer.steps());
+    } else {
+      write_file_atomic(metrics_path, rl::metrics_header() + "\n");
+    }
+    csv.open(metrics_path, std::ios::app);
+    if (!csv) throw InputError(metrics_path + ": cannot open for writing");
   }
-  std::ofstream csv(metrics_path, std::ios::app);
-  if (!csv) throw InputError(metrics_path + ": cannot open for writing");
 
   long long total = 0;
   std::vector<long long> phase_end;
   for (const TrainPhase& p : o.phases) phase_end.push_back(total += p.steps);
-  const bool quiet = o.quiet || std::getenv("CI") != nullptr;
+  const bool quiet = o.quiet || std::getenv("CI") != nullptr || !root;
   for (int p = trainer.phase(); p < static_cast<int>(scenarios.size()); ++p) {
     trainer.begin_phase(p, scenarios[p], demos[p].get(), phase_end[p]);
     trainer.run([&](const rl::UpdateMetrics& m) {
       // metrics.csv is appended row by row (a kill loses at most the row being written; a
       // resume cuts it back to the checkpoint); the checkpoint itself is atomic
+      if (!root) return;
       csv << rl::metrics_row(m) << "\n" << std::flush;
       if (trainer.updates() % o.checkpoint_every == 0) {
         trainer.save_checkpoint(checkpoint_path, config);
@@ -186,6 +205,7 @@ void run_training(const TrainRunOptions& o) {
     });
   }
   if (!quiet) std::printf("\n");
+  if (!root) return;
   csv.close();
   trainer.save_checkpoint(checkpoint_path, config);
   const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();

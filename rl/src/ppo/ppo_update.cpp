@@ -2,13 +2,12 @@
 // every shard draws its share of each minibatch, the shards' gradients and loss sums add in the
 // fixed tree order, and every rank applies the same optimiser steps.
 #include "ppo_terms.hpp"
-#include "usvrl/dist/tree_sum.hpp"
+#include "shard_sum.hpp"
 #include "usvrl/nn/gaussian.hpp"
 
 #include "usv/rng.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -64,59 +63,13 @@ RowVector gather_rows(const ShardPlacement& p, const std::vector<const RowVector
   return all;
 }
 
-// A node's share of one minibatch: gradients [actor | critic | log_std] and the term sums.
-struct Partial {
-  Vector gradients;
-  std::array<double, 5> sums{};  // policy_loss, kl, clipped, value_error, demo_nll
-  double max_ratio_error = 0;
-};
-
-void add(Partial& a, const Partial& b) {
-  a.gradients += b.gradients;
-  for (std::size_t i = 0; i < a.sums.size(); ++i) a.sums[i] += b.sums[i];
-  a.max_ratio_error = std::max(a.max_ratio_error, b.max_ratio_error);
-}
-
-Partial leaf(const ShardWorker& w) {
+void fill_leaf(const ShardWorker& w, Partial& p) {
   const Eigen::Index na = w.actor->gradients().size(), nc = w.critic->gradients().size();
-  Partial p;
-  p.gradients.resize(na + nc + w.log_std_gradient.size());
-  p.gradients << w.actor->gradients(), w.critic->gradients(), w.log_std_gradient;
+  p.gradients.head(na) = w.actor->gradients();
+  p.gradients.segment(na, nc) = w.critic->gradients();
+  p.gradients.tail(w.log_std_gradient.size()) = w.log_std_gradient;
   p.sums = {w.sums.policy_loss, w.sums.kl, w.sums.clipped, w.sums.value_error, w.sums.demo_nll};
   p.max_ratio_error = w.sums.max_ratio_error;
-  return p;
-}
-
-// The minibatch's partial over all shards: this rank's subtree, then (several ranks) every
-// rank's subtree gathered and added in the same tree.
-Partial minibatch_sum(const ShardPlacement& p, const std::vector<Partial>& leaves) {
-  const int local = static_cast<int>(leaves.size());
-  const auto own = [&](int lo, int hi) -> const Partial* {
-    return hi == lo + 1 && lo >= p.first && lo < p.first + local ? &leaves[lo - p.first] : nullptr;
-  };
-  Partial mine = dist::tree_sum<Partial>(p.first, p.first + local, own, add);
-  if (p.comm == nullptr || p.comm->size() == 1) return mine;
-  const std::size_t floats = static_cast<std::size_t>(mine.gradients.size());
-  const std::size_t bytes = floats * sizeof(float) + 6 * sizeof(double);
-  std::string send(bytes, '\0'), received(bytes * p.comm->size(), '\0');
-  std::memcpy(send.data(), mine.gradients.data(), floats * sizeof(float));
-  std::memcpy(send.data() + floats * sizeof(float), mine.sums.data(), 5 * sizeof(double));
-  std::memcpy(send.data() + floats * sizeof(float) + 5 * sizeof(double), &mine.max_ratio_error,
-              sizeof(double));
-  p.comm->allgather_bytes(send.data(), bytes, received.data());
-  std::vector<Partial> ranks(static_cast<std::size_t>(p.comm->size()));
-  for (std::size_t r = 0; r < ranks.size(); ++r) {
-    const char* at = received.data() + r * bytes;
-    ranks[r].gradients.resize(static_cast<Eigen::Index>(floats));
-    std::memcpy(ranks[r].gradients.data(), at, floats * sizeof(float));
-    std::memcpy(ranks[r].sums.data(), at + floats * sizeof(float), 5 * sizeof(double));
-    std::memcpy(&ranks[r].max_ratio_error, at + floats * sizeof(float) + 5 * sizeof(double),
-                sizeof(double));
-  }
-  const auto block = [&](int lo, int hi) -> const Partial* {
-    return hi - lo == local && lo % local == 0 ? &ranks[lo / local] : nullptr;
-  };
-  return dist::tree_sum<Partial>(0, p.total, block, add);
 }
 
 // The optimiser steps of the summed gradient: the same on every rank.
@@ -204,7 +157,8 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<Shard
   std::vector<int> demo_order(demo_n);
   const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
   RowVector adv_mb(batch_total);
-  std::vector<Partial> leaves(L);
+  ShardSum shard_sum(place, L,
+                     m.actor.gradients().size() + m.critic.gradients().size() + m.log_std.size());
   PpoStats stats;
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
     if (!full) {
@@ -272,8 +226,8 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<Shard
           ppo_terms::value_gradient(spec, w);
         }
       }
-      for (int j = 0; j < L; ++j) leaves[j] = leaf(workers[j]);
-      const Partial total = minibatch_sum(place, leaves);
+      for (int j = 0; j < L; ++j) fill_leaf(workers[j], shard_sum.leaf(j));
+      const Partial& total = shard_sum.sum();
       apply(spec, m, total);
       policy_sum += total.sums[0] / batch_total;
       value_sum += total.sums[3] / batch_total;

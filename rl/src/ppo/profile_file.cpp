@@ -37,6 +37,8 @@ LearnerProfile load_profile_file(const std::string& path) {
     s.target_kl = t.number("target_kl", 0.0, 100.0);
     s.bootstrap_truncation = flag("bootstrap_truncation");
     s.bootstrap_cut = flag("bootstrap_cut");
+    // optional: 1, the single-process learner, unless set (docs/distributed.md)
+    if (t.has("shards")) s.shards = static_cast<int>(t.integer("shards", 1, 4096));
     t.finish();
   }
   {

@@ -7,7 +7,9 @@
 /// same tree: the sum is bitwise the same for R = 1 and for any R whose S / R is a power of two.
 
 #include <stdexcept>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace usv::rl::dist {
 
@@ -18,17 +20,31 @@ inline int tree_split(int lo, int hi) {
   return lo + p;
 }
 
-/// Sum of shards [lo, hi) in the tree. `known(lo, hi)` returns a pointer to node [lo, hi)'s
-/// value when the caller already holds it (a shard's own partial, or a rank's subtree), else
-/// null; `add(a, b)` does a += b. Shards [lo, hi) must be covered by known nodes.
+/// Sum of shards [lo, hi) in the tree into `out`. `known(lo, hi)` returns a pointer to node
+/// [lo, hi)'s value when the caller already holds it (a shard's own partial, or a rank's subtree),
+/// else null; `add(a, b)` does a += b. Shards [lo, hi) must be covered by known nodes. `scratch`
+/// holds one value per tree level below [lo, hi) (tree_depth), reused from call to call so that
+/// large values are not reallocated.
 template <class Value, class Known, class Add>
-Value tree_sum(int lo, int hi, const Known& known, const Add& add) {
-  if (const Value* v = known(lo, hi)) return *v;
+void tree_sum(int lo, int hi, const Known& known, const Add& add, std::vector<Value>& scratch,
+              Value& out, std::size_t level = 0) {
+  if (const Value* v = known(lo, hi)) {
+    out = *v;
+    return;
+  }
   if (hi - lo < 2) throw std::logic_error("tree_sum: shard " + std::to_string(lo) + " missing");
+  if (level >= scratch.size()) throw std::logic_error("tree_sum: scratch shallower than the tree");
   const int mid = tree_split(lo, hi);
-  Value sum = tree_sum<Value>(lo, mid, known, add);
-  add(sum, tree_sum<Value>(mid, hi, known, add));
-  return sum;
+  tree_sum(lo, mid, known, add, scratch, out, level + 1);
+  tree_sum(mid, hi, known, add, scratch, scratch[level], level + 1);
+  add(out, scratch[level]);
+}
+
+/// Levels of the tree over `shards` shards: the scratch size tree_sum needs.
+inline std::size_t tree_depth(int shards) {
+  std::size_t depth = 0;
+  while ((1 << depth) < shards) ++depth;
+  return depth + 1;
 }
 
 /// Empty when `ranks` processes can share `shards` shards with bitwise the same sums as one
