@@ -32,7 +32,7 @@ target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build
 target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp
                               src/policy/policy_binary.cpp src/policy/policy_json.cpp
                               src/policy/observation_contract.cpp src/policy/policy_controller.cpp
-                              src/eval/evaluate.cpp)
+                              src/eval/evaluate.cpp src/eval/evaluate_ranks.cpp)
 # The dynamic window baseline (docs/dwa.md).
 target_sources(usv_rl PRIVATE src/planners/dwa.cpp src/planners/dwa_file.cpp)
 # The deployable actor as a C library (docs/deployment.md); its forward pass is also Policy::act's.

@@ -160,6 +160,16 @@ if(USV_PYTHON_FOUND)
   endforeach()
 endif()
 
+# Distributed and multi-threaded training give the same policy bytes (docs/distributed.md); the
+# MPI cases run when MPI is found.
+if(USV_BUILD_TOOLS)
+  usv_add_test(distributed_test SOURCES tools/usv_distributed_test.cpp)
+  add_dependencies(distributed_test usv)
+  if(USV_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(distributed_test PRIVATE USV_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+endif()
+
 # Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.
 usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
 if(USV_BUILD_TOOLS)

@@ -14,6 +14,17 @@ struct CommandResult {
   std::string output;  // stdout, and stderr unless left out
 };
 
+/// Runs a shell command, stdout and stderr.
+inline CommandResult run(const std::string& shell_command) {
+  const std::string command = shell_command + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = pclose(pipe);
+  return CommandResult{WEXITSTATUS(status), output};
+}
+
 inline CommandResult usv(const std::string& arguments, bool with_stderr = true) {
   const std::string command = std::string(std::getenv("USV_BINARY_DIR")) + "/usv " + arguments +
                               (with_stderr ? " 2>&1" : " 2>/dev/null");

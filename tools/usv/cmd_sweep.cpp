@@ -4,6 +4,7 @@
 #include "commands.hpp"
 #include "method.hpp"
 #include "sweep.hpp"
+#include "usvrl/eval/evaluate_ranks.hpp"
 
 #include "usv/scenario.hpp"
 #include "usv/water.hpp"
@@ -55,7 +56,11 @@ void add_sweep_command(CLI::App& app) {
     spec.episodes = o->episodes;
     spec.seed = o->seed;
     spec.threads = o->threads;
-    const std::vector<rl::EvalResult> results = run_sweep(scenario, *method.controller, grid, spec);
+    // under mpirun each rank evaluates a block of the cells; rank 0 writes (docs/distributed.md)
+    const rl::dist::Communicator& comm = rl::dist::Communicator::world();
+    const std::vector<rl::EvalResult> results =
+        rl::evaluate_cells_over_ranks(scenario, *method.controller, sweep_cells(grid), spec, comm);
+    if (!comm.root()) return;
     const std::string label =
         method.policy ? std::filesystem::path(o->method.policy).filename().string() : method.name;
     write_sweep(o->out, grid, results, label);

@@ -68,6 +68,17 @@ void Communicator::allgather_bytes(const void* send, std::size_t bytes, void* re
   if (bytes > 0) std::memcpy(received, send, bytes);
 }
 
+void Communicator::alltoall_bytes(const void* send, std::size_t bytes, void* received) const {
+#ifdef USV_HAVE_MPI
+  if (mpi_ && size_ > 1) {
+    MPI_Alltoall(send, static_cast<int>(bytes), MPI_BYTE, received, static_cast<int>(bytes),
+                 MPI_BYTE, MPI_COMM_WORLD);
+    return;
+  }
+#endif
+  if (bytes > 0) std::memcpy(received, send, bytes);
+}
+
 std::vector<std::string> Communicator::allgather_variable(const std::string& send) const {
   const std::vector<long long> sizes = allgather(static_cast<long long>(send.size()));
   std::vector<std::string> all(sizes.size());

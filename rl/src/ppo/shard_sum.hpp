@@ -1,7 +1,10 @@
 #pragma once
 // The sum over shards of a minibatch's gradients and loss sums (ppo_update.cpp): this rank's
-// subtree, then every rank's subtree gathered and added in the same tree
-// (usvrl/dist/tree_sum.hpp), in buffers kept from minibatch to minibatch.
+// subtree, then the ranks' subtrees added in the same tree (usvrl/dist/tree_sum.hpp), in buffers
+// kept from minibatch to minibatch. Across ranks it is a reduce-scatter and an allgather done by
+// hand: rank q receives every rank's q-th slice of the gradient (MPI_Alltoall), adds the slices
+// in the tree order and gathers the summed slices back (MPI_Allgather), 2 (R - 1) / R gradient
+// sizes per rank as a ring allreduce moves, but with a summation order that is ours.
 
 #include "usvrl/ppo/ppo.hpp"
 
@@ -29,9 +32,12 @@ class ShardSum {
  private:
   ShardPlacement placement_;
   int local_;
-  std::vector<Partial> leaves_, ranks_, scratch_;
+  std::vector<Partial> leaves_, scratch_;
   Partial mine_, total_;
-  std::vector<char> send_, received_;
+  Eigen::Index slice_ = 0;  // gradient entries per rank's slice (the last one zero-padded)
+  std::vector<Vector> slices_, slice_scratch_;  // every rank's partial of this rank's slice
+  Vector padded_, received_, slice_total_, gathered_;
+  std::vector<std::array<double, 6>> rank_sums_, sums_scratch_;  // sums and max of every rank
 };
 
 }  // namespace usv::rl

@@ -26,6 +26,9 @@ class Communicator {
   /// Every rank's `bytes` bytes (the same count on every rank) into `received`, rank after rank
   /// (size() * bytes).
   void allgather_bytes(const void* send, std::size_t bytes, void* received) const;
+  /// Block q of `send` (blocks of `bytes` bytes, one per rank) to rank q; block r of `received`
+  /// from rank r.
+  void alltoall_bytes(const void* send, std::size_t bytes, void* received) const;
   /// Every rank's `send`, in rank order; the sizes may differ between ranks.
   std::vector<std::string> allgather_variable(const std::string& send) const;
   /// Rank 0's `bytes` on every rank.

@@ -1,0 +1,205 @@
+// Tests the bitwise claims of docs/distributed.md through the `usv` program: a trained policy is
+// the same file for --threads 1 and 2, and (built with MPI) for mpirun -np 1 and 2 at the same
+// global world count, shards and seed, resumed on another rank count too.
+#include "support/usv_cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using usv::test::CommandResult;
+using usv::test::usv;
+
+std::string bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A fresh folder under the temporary directory.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("usv_distributed_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Short profiles on the two code paths: the paper's full-batch update with normalised returns,
+// and the modern one's minibatches, normalised advantages, observations and clipped gradients.
+fs::path write_profiles(const fs::path& dir) {
+  std::ofstream(dir / "short_paper.toml") << R"([ppo]
+epochs = 3
+minibatches = 1
+gamma = 0.99
+gae_lambda = 1.0
+clip = 0.2
+actor_learning_rate = 3e-4
+critic_learning_rate = 1e-3
+value_coefficient = 0.5
+entropy_coefficient = 0.01
+normalize_returns = true
+normalize_advantages = false
+normalize_observations = false
+anneal_learning_rate = false
+max_grad_norm = 0.0
+target_kl = 0.0
+bootstrap_truncation = false
+bootstrap_cut = false
+[policy]
+initial_std = 0.5
+learn_std = true
+)";
+  std::ofstream(dir / "short_modern.toml") << R"([ppo]
+epochs = 2
+minibatches = 8
+gamma = 0.99
+gae_lambda = 0.95
+clip = 0.2
+actor_learning_rate = 3e-4
+critic_learning_rate = 3e-4
+value_coefficient = 0.5
+entropy_coefficient = 0.0
+normalize_returns = false
+normalize_advantages = true
+normalize_observations = true
+anneal_learning_rate = true
+max_grad_norm = 0.5
+target_kl = 0.0
+bootstrap_truncation = true
+bootstrap_cut = true
+[policy]
+initial_std = 0.5
+learn_std = true
+)";
+  std::ofstream(dir / "short_sac.toml") << R"([sac]
+gamma = 0.99
+tau = 0.005
+batch_size = 64
+buffer_size = 3000
+learning_starts = 600
+updates_per_step = 2
+actor_learning_rate = 3e-4
+critic_learning_rate = 1e-3
+alpha_learning_rate = 1e-3
+initial_alpha = 1.0
+autotune = true
+target_entropy = -2.0
+log_std_min = -5.0
+log_std_max = 2.0
+[network]
+hidden = [64, 64]
+)";
+  return dir;
+}
+
+// `usv train` into dir/out with `arguments`; returns the policy file's bytes.
+std::string train(const std::string& launcher, const std::string& arguments, const fs::path& out) {
+  const std::string command = "train --scenario phase1 --seed 3 --worlds 30 --quiet --out " +
+                              out.string() + " " + arguments;
+  CommandResult r;
+  if (launcher.empty()) {
+    r = usv(command);
+  } else {
+    r = usv::test::run(launcher + " " + std::getenv("USV_BINARY_DIR") + "/usv " + command);
+  }
+  EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.output;
+  const std::string policy = bytes_of(out / "policy.usvpol");
+  EXPECT_FALSE(policy.empty()) << out;
+  return policy;
+}
+
+struct Case {
+  const char* name;
+  std::string arguments;
+};
+
+std::vector<Case> ppo_cases(const fs::path& dir) {
+  const std::string paper = " --profile " + (dir / "short_paper.toml").string();
+  const std::string modern = " --profile " + (dir / "short_modern.toml").string();
+  return {{"paper", "--steps 6000" + paper},
+          {"modern", "--steps 6000" + modern},
+          {"demo_paper", "--steps 6000 --algo ppo-demo --demo-mode paper --demo-episodes 3" + paper},
+          {"demo_bc", "--steps 6000 --algo ppo-demo --demo-mode bc --demo-episodes 3" + modern}};
+}
+
+TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
+  const fs::path dir = write_profiles(scratch("threads"));
+  std::vector<Case> cases = ppo_cases(dir);
+  cases.push_back({"shards", cases[1].arguments + " --shards 3"});
+  cases.push_back(
+      {"sac", "--algo sac --steps 6000 --profile " + (dir / "short_sac.toml").string()});
+  for (const Case& c : cases) {
+    const std::string one = train("", c.arguments + " --threads 1", dir / (std::string(c.name) + "1"));
+    const std::string two = train("", c.arguments + " --threads 2", dir / (std::string(c.name) + "2"));
+    EXPECT_TRUE(one == two) << c.name << ": the policy differs between 1 and 2 threads";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Distributed, RefusesShardsTheWorldsOrRanksCannotShare) {
+  const fs::path dir = scratch("refused");
+  CommandResult r = usv("train --scenario phase1 --steps 3000 --worlds 30 --shards 4 --quiet --out " +
+                        (dir / "a").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("do not split into 4 equal shards"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+#ifdef USV_MPIEXEC
+// root in CI: Open MPI refuses to start as root unless told
+const std::string kMpirun = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
+                            USV_MPIEXEC + " --oversubscribe -np ";
+
+TEST(Distributed, MpiRanksTrainTheSamePolicyAsOneProcess) {
+  const fs::path dir = write_profiles(scratch("mpi"));
+  std::vector<Case> cases = ppo_cases(dir);
+  for (const Case& c : {cases[0], cases[1], cases[2], cases[3]}) {
+    const std::string arguments = c.arguments + " --shards 2 --threads 1";
+    const std::string name = c.name;
+    const std::string alone = train("", arguments, dir / (name + "_alone"));
+    const std::string np1 = train(kMpirun + "1", arguments, dir / (name + "_np1"));
+    const std::string np2 = train(kMpirun + "2", arguments, dir / (name + "_np2"));
+    EXPECT_TRUE(alone == np1) << name << ": mpirun -np 1 differs from one process";
+    EXPECT_TRUE(alone == np2) << name << ": mpirun -np 2 differs from one process";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Distributed, MpiResumesOnAnotherRankCount) {
+  const fs::path dir = write_profiles(scratch("mpi_resume"));
+  const std::string arguments =
+      "--shards 2 --threads 1 --checkpoint-every 1 --profile " + (dir / "short_modern.toml").string();
+  train("", "--steps 3000 " + arguments, dir / "one");
+  fs::copy(dir / "one", dir / "two", fs::copy_options::recursive);
+  const std::string one = train("", "--steps 6000 --resume " + arguments, dir / "one");
+  const std::string two = train(kMpirun + "2", "--steps 6000 --resume " + arguments, dir / "two");
+  EXPECT_TRUE(one == two) << "a run resumed on 2 ranks differs from one resumed on 1";
+  EXPECT_EQ(bytes_of(dir / "one" / "checkpoint.usvckpt").size(),
+            bytes_of(dir / "two" / "checkpoint.usvckpt").size());
+  fs::remove_all(dir);
+}
+TEST(Distributed, MpiSweepEqualsTheOneProcessSweep) {
+  const fs::path dir = scratch("mpi_sweep");
+  const std::string arguments =
+      " sweep --scenario phase1 --algo dwa --levels calm,II,III --noise 0,1.0 --episodes 4 "
+      "--threads 1 --out ";
+  const std::string bin = std::string(std::getenv("USV_BINARY_DIR")) + "/usv";
+  CommandResult r = usv::test::run(bin + arguments + (dir / "one").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = usv::test::run(kMpirun + "2 " + bin + arguments + (dir / "two").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"sweep.csv", "outcomes_by_noise.svg", "success_heatmap.svg"}) {
+    EXPECT_EQ(bytes_of(dir / "one" / file), bytes_of(dir / "two" / file)) << file;
+  }
+  fs::remove_all(dir);
+}
+#endif
+
+}  // namespace
