@@ -30,3 +30,10 @@ if(USV_BUILD_BENCH)
   target_link_libraries(bench_policy PRIVATE usv_bench_support usv::build_flags CLI11::CLI11)
   set_target_properties(bench_policy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# The learner's exchange between MPI ranks (docs/distributed.md); with one process it times copies.
+if(USV_BUILD_BENCH)
+  add_executable(bench_exchange bench_exchange.cpp)
+  target_link_libraries(bench_exchange PRIVATE usv::rl usv::build_flags CLI11::CLI11)
+  set_target_properties(bench_exchange PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

@@ -18,6 +18,7 @@ readonly packages=(
   libonnx-dev libprotobuf-dev  # usv export --onnx (docs/deployment.md)
   pybind11-dev python3-dev python3-numpy python3-pytest  # the optional Python module (docs/python.md)
   clang libclang-rt-14-dev libomp-14-dev  # the asan preset and the fuzzers (docs/reliability.md)
+  openmpi-bin libopenmpi-dev  # optional: training and sweeps over MPI ranks (docs/distributed.md)
 )
 
 install_missing() {

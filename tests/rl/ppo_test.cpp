@@ -94,6 +94,9 @@ TEST(Returns, WorldsAreIndependentInTimeMajorLayout) {
 // A rollout drawn from the policy itself, with advantages favouring turning left.
 Rollout synthetic(ActorCritic& m, int n, std::uint64_t seed, RowVector& returns, RowVector& adv,
                   RowVector* behaviour_log_probs = nullptr) {
+  // the learner's products are single-threaded (ppo_update sets it): so are the fixture's, or
+  // the first fixture of a process would differ from the later ones
+  Eigen::setNbThreads(1);
   Rollout r;
   r.steps = n, r.worlds = 1, r.obs_dim = 8;
   Rng rng(seed, 0, 0, 0, RngStream::kPolicy);
