@@ -100,9 +100,11 @@ hidden = [64, 64]
 }
 
 // `usv train` into dir/out with `arguments`; returns the policy file's bytes.
-std::string train(const std::string& launcher, const std::string& arguments, const fs::path& out) {
-  const std::string command = "train --scenario phase1 --seed 3 --worlds 30 --quiet --out " +
-                              out.string() + " " + arguments;
+std::string train(const std::string& launcher, const std::string& arguments, const fs::path& out,
+                  int worlds = 30) {
+  const std::string command = "train --scenario phase1 --seed 3 --worlds " +
+                              std::to_string(worlds) + " --quiet --out " + out.string() + " " +
+                              arguments;
   CommandResult r;
   if (launcher.empty()) {
     r = usv(command);
@@ -123,10 +125,11 @@ struct Case {
 std::vector<Case> ppo_cases(const fs::path& dir) {
   const std::string paper = " --profile " + (dir / "short_paper.toml").string();
   const std::string modern = " --profile " + (dir / "short_modern.toml").string();
-  return {{"paper", "--steps 6000" + paper},
-          {"modern", "--steps 6000" + modern},
-          {"demo_paper", "--steps 6000 --algo ppo-demo --demo-mode paper --demo-episodes 3" + paper},
-          {"demo_bc", "--steps 6000 --algo ppo-demo --demo-mode bc --demo-episodes 3" + modern}};
+  return {
+      {"paper", "--steps 6000" + paper},
+      {"modern", "--steps 6000" + modern},
+      {"demo_paper", "--steps 6000 --algo ppo-demo --demo-mode paper --demo-episodes 3" + paper},
+      {"demo_bc", "--steps 6000 --algo ppo-demo --demo-mode bc --demo-episodes 3" + modern}};
 }
 
 TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
@@ -136,8 +139,10 @@ TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
   cases.push_back(
       {"sac", "--algo sac --steps 6000 --profile " + (dir / "short_sac.toml").string()});
   for (const Case& c : cases) {
-    const std::string one = train("", c.arguments + " --threads 1", dir / (std::string(c.name) + "1"));
-    const std::string two = train("", c.arguments + " --threads 2", dir / (std::string(c.name) + "2"));
+    const std::string one =
+        train("", c.arguments + " --threads 1", dir / (std::string(c.name) + "1"));
+    const std::string two =
+        train("", c.arguments + " --threads 2", dir / (std::string(c.name) + "2"));
     EXPECT_TRUE(one == two) << c.name << ": the policy differs between 1 and 2 threads";
   }
   fs::remove_all(dir);
@@ -145,8 +150,9 @@ TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
 
 TEST(Distributed, RefusesShardsTheWorldsOrRanksCannotShare) {
   const fs::path dir = scratch("refused");
-  CommandResult r = usv("train --scenario phase1 --steps 3000 --worlds 30 --shards 4 --quiet --out " +
-                        (dir / "a").string());
+  CommandResult r =
+      usv("train --scenario phase1 --steps 3000 --worlds 30 --shards 4 --quiet --out " +
+          (dir / "a").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("do not split into 4 equal shards"), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -154,8 +160,9 @@ TEST(Distributed, RefusesShardsTheWorldsOrRanksCannotShare) {
 
 #ifdef USV_MPIEXEC
 // root in CI: Open MPI refuses to start as root unless told
-const std::string kMpirun = std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") +
-                            USV_MPIEXEC + " --oversubscribe -np ";
+const std::string kMpirun =
+    std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + USV_MPIEXEC +
+    " --oversubscribe -np ";
 
 TEST(Distributed, MpiRanksTrainTheSamePolicyAsOneProcess) {
   const fs::path dir = write_profiles(scratch("mpi"));
@@ -169,13 +176,19 @@ TEST(Distributed, MpiRanksTrainTheSamePolicyAsOneProcess) {
     EXPECT_TRUE(alone == np1) << name << ": mpirun -np 1 differs from one process";
     EXPECT_TRUE(alone == np2) << name << ": mpirun -np 2 differs from one process";
   }
+  // four ranks take the reduce-scatter path (two gather whole partials): still the same bits,
+  // also with two shards on each of two ranks
+  const std::string arguments = cases[1].arguments + " --shards 4 --threads 1";
+  const std::string alone = train("", arguments, dir / "four_alone", 32);
+  EXPECT_TRUE(alone == train(kMpirun + "4", arguments, dir / "four_np4", 32)) << "-np 4";
+  EXPECT_TRUE(alone == train(kMpirun + "2", arguments, dir / "four_np2", 32)) << "-np 2";
   fs::remove_all(dir);
 }
 
 TEST(Distributed, MpiResumesOnAnotherRankCount) {
   const fs::path dir = write_profiles(scratch("mpi_resume"));
-  const std::string arguments =
-      "--shards 2 --threads 1 --checkpoint-every 1 --profile " + (dir / "short_modern.toml").string();
+  const std::string arguments = "--shards 2 --threads 1 --checkpoint-every 1 --profile " +
+                                (dir / "short_modern.toml").string();
   train("", "--steps 3000 " + arguments, dir / "one");
   fs::copy(dir / "one", dir / "two", fs::copy_options::recursive);
   const std::string one = train("", "--steps 6000 --resume " + arguments, dir / "one");

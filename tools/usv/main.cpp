@@ -1,6 +1,5 @@
 // usv: the command-line program of the engine (docs/cli.md).
 #include "commands.hpp"
-
 #include "usvrl/dist/communicator.hpp"
 
 #include "usv/error.hpp"

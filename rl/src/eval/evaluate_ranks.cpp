@@ -41,9 +41,9 @@ std::string encode_results(const std::vector<EvalResult>& results) {
     binary::put_string(out, e.scenario);
     binary::put(out, static_cast<std::int32_t>(e.cell.wave_level));
     binary::put(out, e.cell.noise_variance);
-    for (const int count : {e.episodes, e.success, e.collision, e.lost, e.diverged,
-                            e.collisions_by_kind[0], e.collisions_by_kind[1],
-                            e.collisions_by_kind[2]}) {
+    for (const int count :
+         {e.episodes, e.success, e.collision, e.lost, e.diverged, e.collisions_by_kind[0],
+          e.collisions_by_kind[1], e.collisions_by_kind[2]}) {
       binary::put(out, static_cast<std::int32_t>(count));
     }
     binary::put(out, e.mean_return);
@@ -65,9 +65,9 @@ std::vector<EvalResult> decode_results(const std::string& bytes) {
     e.scenario = r.get_string("scenario");
     e.cell.wave_level = r.get<std::int32_t>("wave_level");
     e.cell.noise_variance = r.get<double>("noise_variance");
-    for (int* count : {&e.episodes, &e.success, &e.collision, &e.lost, &e.diverged,
-                       &e.collisions_by_kind[0], &e.collisions_by_kind[1],
-                       &e.collisions_by_kind[2]}) {
+    for (int* count :
+         {&e.episodes, &e.success, &e.collision, &e.lost, &e.diverged, &e.collisions_by_kind[0],
+          &e.collisions_by_kind[1], &e.collisions_by_kind[2]}) {
       *count = r.get<std::int32_t>("count");
     }
     e.mean_return = r.get<double>("mean_return");

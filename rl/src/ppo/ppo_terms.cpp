@@ -24,8 +24,7 @@ void surrogate_term(const ShardMinibatch& mb, const RowVector& lp, float clip, R
     sums.kl += (r - 1) - std::log(r);
     sums.clipped += std::fabs(r - 1) > clip;
     if (mb.first) {
-      sums.max_ratio_error =
-          std::max(sums.max_ratio_error, static_cast<double>(std::fabs(r - 1)));
+      sums.max_ratio_error = std::max(sums.max_ratio_error, static_cast<double>(std::fabs(r - 1)));
     }
   }
 }

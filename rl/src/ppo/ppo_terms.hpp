@@ -37,7 +37,7 @@ struct ShardWorker {
   Mlp<float> actor_copy{MlpSpec{{1, 1}}}, critic_copy{MlpSpec{{1, 1}}};
   Matrix actor_in, actor_target, dmean, dvalue, obs_mb, act_mb;
   RowVector behaviour_lp, old_lp_mb, adv_mb, ret_mb;
-  RowVector returns;  // the shard's (normalised) returns, the value targets
+  RowVector returns;        // the shard's (normalised) returns, the value targets
   Vector log_std_gradient;  // (action_dim) this shard's d loss / d log_std, entropy bonus apart
   TermSums sums;
   ShardMinibatch mb;

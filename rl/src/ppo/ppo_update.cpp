@@ -117,7 +117,8 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<Shard
   for (int s = 0; s < S; ++s) offsets[s + 1] = offsets[s] + counts[s];
   RowVector returns = gather_rows(place, local_returns);
   RowVector advantages = gather_rows(place, local_advantages);
-  if (spec.normalize_returns) normalize_returns(gather_rows(place, local_values), returns, advantages);
+  if (spec.normalize_returns)
+    normalize_returns(gather_rows(place, local_values), returns, advantages);
 
   std::vector<ShardWorker> workers(L);
   for (int j = 0; j < L; ++j) {

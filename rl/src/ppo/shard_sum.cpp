@@ -15,8 +15,6 @@ void add(Partial& a, const Partial& b) {
   a.max_ratio_error = std::max(a.max_ratio_error, b.max_ratio_error);
 }
 
-constexpr std::size_t kDoubles = 6;  // the sums and the max
-
 }  // namespace
 
 ShardSum::ShardSum(const ShardPlacement& placement, int local, Eigen::Index floats)
@@ -32,12 +30,16 @@ ShardSum::ShardSum(const ShardPlacement& placement, int local, Eigen::Index floa
   total_ = sized();
   const int ranks = placement.comm != nullptr ? placement.comm->size() : 1;
   if (ranks > 1) {
-    slice_ = (floats + ranks - 1) / ranks;
+    // two ranks: gathering whole partials moves as many bytes as the reduce-scatter, in one
+    // collective instead of two
+    gather_ = ranks == 2;
+    slice_ = gather_ ? floats : (floats + ranks - 1) / ranks;
+    block_ = slice_ + kSumFloats;
+    send_.assign(static_cast<std::size_t>(gather_ ? block_ : block_ * ranks), 0.0f);
+    received_.assign(static_cast<std::size_t>(block_ * ranks), 0.0f);
+    gathered_ = Vector::Zero(slice_ * ranks);
     slices_.assign(static_cast<std::size_t>(ranks), Vector::Zero(slice_));
     slice_scratch_.assign(dist::tree_depth(placement.total), Vector::Zero(slice_));
-    padded_ = Vector::Zero(slice_ * ranks);
-    gathered_ = Vector::Zero(slice_ * ranks);
-    received_ = Vector::Zero(slice_ * ranks);
     slice_total_ = Vector::Zero(slice_);
     rank_sums_.resize(static_cast<std::size_t>(ranks));
     sums_scratch_.resize(dist::tree_depth(placement.total));
@@ -56,35 +58,61 @@ const Partial& ShardSum::sum() {
   dist::tree_sum(first, first + local_, own, add, scratch_, mine_);
   const dist::Communicator& comm = *placement_.comm;
   const Eigen::Index floats = mine_.gradients.size();
-  // a rank's shards are the aligned block [r local, (r + 1) local): a node of the tree
-  const auto block = [this](int lo, int hi) { return hi - lo == local_ && lo % local_ == 0; };
-  padded_.head(floats) = mine_.gradients;
-  comm.alltoall_bytes(padded_.data(), static_cast<std::size_t>(slice_) * sizeof(float),
-                      received_.data());
-  for (std::size_t r = 0; r < slices_.size(); ++r) {
-    slices_[r] = received_.segment(static_cast<Eigen::Index>(r) * slice_, slice_);
+  const std::size_t ranks = slices_.size();
+  // the loss sums and the ratio's max ride along every block as raw bytes
+  Sums own_sums{};
+  std::copy(mine_.sums.begin(), mine_.sums.end(), own_sums.begin());
+  own_sums[5] = mine_.max_ratio_error;
+  if (gather_) {
+    std::copy(mine_.gradients.data(), mine_.gradients.data() + floats, send_.data());
+    std::memcpy(send_.data() + slice_, own_sums.data(), sizeof(Sums));
+    comm.allgather(send_.data(), send_.size(), received_.data());
+  } else {
+    // block q: this rank's partial of slice q (the last slice zero-padded), then the sums
+    for (std::size_t q = 0; q < ranks; ++q) {
+      float* at = send_.data() + q * block_;
+      const Eigen::Index begin = static_cast<Eigen::Index>(q) * slice_;
+      const Eigen::Index count = std::clamp<Eigen::Index>(floats - begin, 0, slice_);
+      std::fill(at, at + slice_, 0.0f);
+      std::copy(mine_.gradients.data() + begin, mine_.gradients.data() + begin + count, at);
+      std::memcpy(at + slice_, own_sums.data(), sizeof(Sums));
+    }
+    comm.alltoall_bytes(send_.data(), static_cast<std::size_t>(block_) * sizeof(float),
+                        received_.data());
   }
+  for (std::size_t r = 0; r < ranks; ++r) {
+    const float* at = received_.data() + r * block_;
+    slices_[r] = Eigen::Map<const Vector>(at, slice_);
+    std::memcpy(rank_sums_[r].data(), at + slice_, sizeof(Sums));
+  }
+  // a rank's shards are the aligned block [r local, (r + 1) local): a node of the tree
+  const auto rank_of = [this](int lo, int hi) {
+    return hi - lo == local_ && lo % local_ == 0 ? lo / local_ : -1;
+  };
   const auto add_vector = [](Vector& a, const Vector& b) { a += b; };
   dist::tree_sum(
       0, placement_.total,
-      [&](int lo, int hi) -> const Vector* { return block(lo, hi) ? &slices_[lo / local_] : nullptr; },
+      [&](int lo, int hi) -> const Vector* {
+        const int r = rank_of(lo, hi);
+        return r >= 0 ? &slices_[r] : nullptr;
+      },
       add_vector, slice_scratch_, slice_total_);
-  comm.allgather(slice_total_.data(), static_cast<std::size_t>(slice_), gathered_.data());
-  total_.gradients = gathered_.head(floats);
-  // the loss sums (and the ratio's max) of every rank, added in the same tree on every rank
-  std::array<double, kDoubles> own_sums{};
-  std::copy(mine_.sums.begin(), mine_.sums.end(), own_sums.begin());
-  own_sums[5] = mine_.max_ratio_error;
-  comm.allgather(&own_sums, 1, rank_sums_.data());
-  const auto add_sums = [](std::array<double, kDoubles>& a, const std::array<double, kDoubles>& b) {
-    for (std::size_t i = 0; i + 1 < kDoubles; ++i) a[i] += b[i];
+  if (gather_) {
+    total_.gradients = slice_total_;
+  } else {
+    comm.allgather(slice_total_.data(), static_cast<std::size_t>(slice_), gathered_.data());
+    total_.gradients = gathered_.head(floats);
+  }
+  const auto add_sums = [](Sums& a, const Sums& b) {
+    for (std::size_t i = 0; i + 1 < a.size(); ++i) a[i] += b[i];
     a[5] = std::max(a[5], b[5]);
   };
-  std::array<double, kDoubles> sums{};
+  Sums sums{};
   dist::tree_sum(
       0, placement_.total,
-      [&](int lo, int hi) -> const std::array<double, kDoubles>* {
-        return block(lo, hi) ? &rank_sums_[lo / local_] : nullptr;
+      [&](int lo, int hi) -> const Sums* {
+        const int r = rank_of(lo, hi);
+        return r >= 0 ? &rank_sums_[r] : nullptr;
       },
       add_sums, sums_scratch_, sums);
   std::copy(sums.begin(), sums.begin() + 5, total_.sums.begin());

@@ -4,7 +4,9 @@
 // kept from minibatch to minibatch. Across ranks it is a reduce-scatter and an allgather done by
 // hand: rank q receives every rank's q-th slice of the gradient (MPI_Alltoall), adds the slices
 // in the tree order and gathers the summed slices back (MPI_Allgather), 2 (R - 1) / R gradient
-// sizes per rank as a ring allreduce moves, but with a summation order that is ours.
+// sizes per rank as a ring allreduce moves, but with a summation order that is ours. Two ranks
+// gather whole partials instead: the same bytes in one collective. Either way every gradient entry
+// is the same tree sum, so the bits do not depend on R.
 
 #include "usvrl/ppo/ppo.hpp"
 
@@ -34,10 +36,15 @@ class ShardSum {
   int local_;
   std::vector<Partial> leaves_, scratch_;
   Partial mine_, total_;
+  using Sums = std::array<double, 6>;  // Partial's sums and max_ratio_error
+  static constexpr Eigen::Index kSumFloats = sizeof(Sums) / sizeof(float);
+  bool gather_ = false;
   Eigen::Index slice_ = 0;  // gradient entries per rank's slice (the last one zero-padded)
+  Eigen::Index block_ = 0;  // floats per message block: a slice, then the sums' bytes
+  std::vector<float> send_, received_;
   std::vector<Vector> slices_, slice_scratch_;  // every rank's partial of this rank's slice
-  Vector padded_, received_, slice_total_, gathered_;
-  std::vector<std::array<double, 6>> rank_sums_, sums_scratch_;  // sums and max of every rank
+  Vector slice_total_, gathered_;
+  std::vector<Sums> rank_sums_, sums_scratch_;  // of every rank
 };
 
 }  // namespace usv::rl

@@ -23,7 +23,8 @@ int local_worlds(const TrainSpec& spec) {
   if (!layout.empty()) throw InputError("train: " + layout);
   if (spec.worlds % shards != 0) {
     throw InputError("train: " + std::to_string(spec.worlds) + " worlds do not split into " +
-                     std::to_string(shards) + " equal shards (--worlds must be a multiple of the "
+                     std::to_string(shards) +
+                     " equal shards (--worlds must be a multiple of the "
                      "PPO profile's shards)");
   }
   return spec.worlds / ranks;
@@ -100,8 +101,8 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
     return wall_offset_ +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const ShardPlacement placement{spec_.ppo.shards, first_shard_,
-                                 ranks() > 1 ? spec_.comm : nullptr, spec_.threads};
+  const ShardPlacement placement{spec_.ppo.shards, first_shard_, ranks() > 1 ? spec_.comm : nullptr,
+                                 spec_.threads};
   while (steps_ < spec_.total_steps) {
     UpdateMetrics metrics;
     collect(metrics);

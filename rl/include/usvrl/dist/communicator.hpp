@@ -4,7 +4,8 @@
 /// MPI and started by mpirun or srun, else one process. It offers only collectives whose result
 /// does not depend on the order in which messages arrive (gathers, broadcasts, a barrier), never
 /// MPI_Allreduce, whose summation order is the library's: a distributed sum gathers the partial
-/// sums and adds them in a fixed order (tree_sum.hpp), so it is bitwise the same for any rank count.
+/// sums and adds them in a fixed order (tree_sum.hpp), so it is bitwise the same for any rank
+/// count.
 
 #include <cstddef>
 #include <string>

@@ -6,8 +6,8 @@
 /// its own subtree, the ranks exchange one partial each, and every rank adds those partials in the
 /// same tree: the sum is bitwise the same for R = 1 and for any R whose S / R is a power of two.
 
-#include <stdexcept>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

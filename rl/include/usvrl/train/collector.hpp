@@ -32,7 +32,8 @@ class Collector {
   void restart(const ScenarioSpec& scenario, std::uint64_t env_seed);
 
   /// out(k, w) = a standard normal (uniform in [-1, 1]) draw of world w's Rng keyed by
-  /// (seed, first_world + w, a, b) in the policy stream, k = 0, 1 in that order; out is (kActionDim x worlds).
+  /// (seed, first_world + w, a, b) in the policy stream, k = 0, 1 in that order; out is (kActionDim
+  /// x worlds).
   void normals(std::uint64_t seed, std::uint32_t a, std::uint32_t b, Eigen::MatrixXf& out) const;
   void uniforms(std::uint64_t seed, std::uint32_t a, std::uint32_t b, Eigen::MatrixXf& out) const;
 
