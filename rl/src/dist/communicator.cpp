@@ -44,7 +44,7 @@ Communicator::Communicator() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   mpi_ = true;
 #else
-  if (started_by_launcher() && std::getenv("USV_QUIET_NO_MPI") == nullptr) {
+  if (started_by_launcher()) {
     std::fprintf(stderr,
                  "usv: warning: started by an MPI launcher, but built without MPI: every "
                  "process runs alone (docs/distributed.md)\n");
