@@ -51,6 +51,8 @@ usv_add_test(determinism_test SOURCES
 if(USV_BUILD_TOOLS)
   usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(cli_test usv)
+  usv_add_test(train_trace_test SOURCES tools/usv_train_trace_test.cpp)
+  add_dependencies(train_trace_test usv)
 endif()
 
 # Formatting is part of the suite, so CI checks it on the one test path.
@@ -158,6 +160,16 @@ if(USV_PYTHON_FOUND)
     set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT
       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;USV_BINARY_DIR=${PROJECT_BINARY_DIR};USV_ENV_TRAJECTORY=$<TARGET_FILE:env_trajectory>")
   endforeach()
+endif()
+
+# Distributed and multi-threaded training give the same policy bytes (docs/distributed.md); the
+# MPI cases run when MPI is found.
+if(USV_BUILD_TOOLS)
+  usv_add_test(distributed_test SOURCES tools/usv_distributed_test.cpp)
+  add_dependencies(distributed_test usv)
+  if(USV_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(distributed_test PRIVATE USV_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()
 
 # Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.

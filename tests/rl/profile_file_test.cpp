@@ -44,6 +44,16 @@ TEST(ProfileFile, ShippedFilesAreTheProfilesInCode) {
   EXPECT_TRUE(modern.learn_std);
 }
 
+TEST(ProfileFile, PaperKlIsThePaperProfileWithAnEarlyStop) {
+  const LearnerProfile guarded = load_profile_file(resolve_profile_path("paper-kl"));
+  EXPECT_DOUBLE_EQ(guarded.ppo.target_kl, 0.05);
+  PpoSpec expected = paper_profile();
+  expected.profile = guarded.ppo.profile;
+  expected.target_kl = 0.05;
+  expect_same(guarded.ppo, expected);
+  EXPECT_FALSE(guarded.learn_std);
+}
+
 TEST(ProfileFile, RefusesUnknownMissingAndOutOfRangeKeys) {
   const std::string path =
       (std::filesystem::temp_directory_path() / "usv_profile_test_bad.toml").string();

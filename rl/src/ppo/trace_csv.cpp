@@ -11,7 +11,7 @@ std::string trace_header() {
          "ratio_min_policy,ratio_max_policy,ratio_min_demo,ratio_max_demo,"
          "advantage_mean_policy,advantage_std_policy,advantage_mean_demo,advantage_std_demo,"
          "return_mean_policy,return_std_policy,return_mean_demo,return_std_demo,"
-         "value_mean_policy,value_mean_demo,value_loss_first,value_loss_last,"
+         "value_mean_policy,value_mean_demo,value_loss,"
          "action_mean_push,action_mean_turn,action_abs_mean_push,action_abs_mean_turn,"
          "action_std_push,action_std_turn,obs_goal_distance_mean,obs_goal_distance_max,"
          "obs_surge_mean,obs_nearest_range_mean,success_rate";
@@ -40,7 +40,6 @@ std::string trace_row(const UpdateMetrics& m) {
                          t.return_std_demo,
                          t.value_mean_policy,
                          t.value_mean_demo,
-                         t.value_loss_first,
                          m.ppo.value_loss,
                          t.action_mean[0],
                          t.action_mean[1],

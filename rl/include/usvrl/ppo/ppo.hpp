@@ -3,6 +3,7 @@
 /// PPO-Clip (Schulman et al. 2017; the paper's Eqs. 9-11): hyperparameter profiles, the batch an
 /// update consumes, return and advantage estimators, and the update itself.
 
+#include "usvrl/dist/communicator.hpp"
 #include "usvrl/nn/adam.hpp"
 #include "usvrl/nn/mlp.hpp"
 #include "usvrl/nn/obs_norm.hpp"
@@ -41,6 +42,11 @@ struct PpoSpec {
   bool bootstrap_cut = false;           // paper-faithful default: no bootstrap at the buffer end
   bool normalize_observations = false;  // running mean/variance (obs_norm.hpp), the modern profile
   bool anneal_learning_rate = false;    // linearly to 0 over the run (the 37 details, no. 4)
+  /// The worlds split into this many contiguous shards; a minibatch takes its share of every
+  /// shard's samples and its gradient is the sum of the shards' in a fixed tree order, so R ranks
+  /// each holding shards / R shards train bitwise the same policy (docs/distributed.md). 1: the
+  /// single-process learner as it always was.
+  int shards = 1;
 };
 
 /// The paper profile (Table 3) and the modern profile.
@@ -73,18 +79,18 @@ void compute_returns(const PpoSpec& spec, const Rollout& rollout, RowVector& ret
 /// Diagnostics of one update, on-policy samples and demonstrations apart (docs/learner.md#traces):
 /// what `usv train --trace` writes to trace.csv. Demonstrations are the paper mode's surrogate
 /// samples (Rollout::demo_samples); in bc mode they are not surrogate samples and count as none.
+/// With ranks, the trace is rank 0's batches (usv train writes it there).
 struct PpoTrace {
-  // over the last epoch run: mean of (r - 1) - log r and the share with |r - 1| > clip
+  // r = pi_after(a|s) / pi_before(a|s) of the whole update: mean of (r - 1) - log r, the share
+  // with |r - 1| > clip, and the extreme ratios
   double kl_policy = 0, kl_demo = 0, clip_policy = 0, clip_demo = 0;
-  // over every epoch: the extreme ratios
   double ratio_min_policy = 1, ratio_max_policy = 1, ratio_min_demo = 1, ratio_max_demo = 1;
-  // the advantages the surrogate sees (after any normalisation), first epoch
+  // the advantages before any per-minibatch normalisation (the paper profile's A = R_norm - V)
   double advantage_mean_policy = 0, advantage_std_policy = 0;
   double advantage_mean_demo = 0, advantage_std_demo = 0;
-  // the value targets, and the critic before the update
+  // the raw value targets, and the critic before the update
   double return_mean_policy = 0, return_std_policy = 0, return_mean_demo = 0, return_std_demo = 0;
   double value_mean_policy = 0, value_mean_demo = 0;
-  double value_loss_first = 0;  // first epoch (PpoStats::value_loss is the last)
   // the actor before the update, on-policy samples: mean action (policy space) and spread
   double action_mean[2] = {}, action_abs_mean[2] = {}, action_std[2] = {};
 };
@@ -125,12 +131,38 @@ struct DemoTerm {
   int per_minibatch = 0;
 };
 
-/// The clipped-surrogate update (Eqs. 10-11) over `rollout` with its returns and advantages,
-/// plus the demo term when `demo` is given with a positive weight. Minibatches are drawn by a
-/// permutation keyed by `seed`.
+/// One shard's samples as an update reads them: its batch (a rollout, or a rollout joined with
+/// demo samples, worlds = 1) with their returns and advantages, sample after sample.
+struct ShardBatch {
+  const Rollout* rollout = nullptr;
+  const RowVector* returns = nullptr;
+  const RowVector* advantages = nullptr;
+};
+
+/// Where an update's shards are: this process holds shards [first, first + local count) of
+/// `total`, the other ranks of `comm` the rest (each the same count, in rank order); `threads`
+/// compute the local shards, actor and critic of each as separate tasks.
+struct ShardPlacement {
+  int total = 1;
+  int first = 0;
+  const dist::Communicator* comm = nullptr;  // null: one process
+  int threads = 1;
+};
+
+/// The clipped-surrogate update (Eqs. 10-11) over the shards' samples with their returns and
+/// advantages, plus the demo term when `demo` is given with a positive weight (its samples are
+/// shared out among the shards). Shard s draws its minibatches by a permutation keyed by
+/// (`seed`, s, epoch); return and advantage normalisation see the whole batch, shard after shard;
+/// gradients and loss sums add over shards in the tree of dist/tree_sum.hpp. Every rank applies
+/// the same optimiser steps, so every rank ends with the same model, bitwise, for any threads.
+PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const std::vector<ShardBatch>& local,
+                    const ShardPlacement& placement, std::uint64_t seed,
+                    const DemoTerm* demo = nullptr);
+
+/// The update of a single shard in this process: the batch `rollout`.
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& model, const Rollout& rollout,
                     const RowVector& returns, const RowVector& advantages, std::uint64_t seed,
-                    const DemoTerm* demo = nullptr);
+                    const DemoTerm* demo = nullptr, int threads = 1);
 
 /// Multiply-adds of one update of `epochs` over `samples`, for GFLOP/s reporting: forward and
 /// backward of actor and critic (2 flops per multiply-add, backward twice the forward).
