@@ -9,7 +9,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-
 #include <unistd.h>
 
 namespace {
@@ -28,8 +27,8 @@ std::string bytes_of(const fs::path& file) {
 // A fresh folder under the temporary directory.
 fs::path scratch(const std::string& name) {
   // the process id keeps two checkouts' suites, run at once, out of each other's folders
-  const fs::path dir = fs::temp_directory_path() /
-                       ("usv_distributed_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("usv_distributed_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
