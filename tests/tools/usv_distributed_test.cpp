@@ -138,7 +138,9 @@ std::vector<Case> ppo_cases(const fs::path& dir) {
 TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
   const fs::path dir = write_profiles(scratch("threads"));
   std::vector<Case> cases = ppo_cases(dir);
-  cases.push_back({"shards", cases[1].arguments + " --shards 3"});
+  // 9,000 steps: with 6,000 no episode of this run ends, and the reward curve refuses it
+  cases.push_back(
+      {"shards", "--steps 9000 --shards 3 --profile " + (dir / "short_modern.toml").string()});
   cases.push_back(
       {"sac", "--algo sac --steps 6000 --profile " + (dir / "short_sac.toml").string()});
   for (const Case& c : cases) {
