@@ -116,7 +116,7 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
   std::mt19937 rng(16);
   int kills = 0, in_write = 0, finished = 0;
   // A life whose delay outlasts the run (a resume near the end takes well under a second) lands
-  // no kill: 80 lives gave 23 to 26 kills, so the cap leaves room for 24
+  // no kill: one clean-clone CI run landed only 23 in 80 lives, so the cap leaves room
   for (int life = 0; kills < 24 || in_write < 3; ++life) {
     ASSERT_LT(life, 120) << "too few kills landed: " << kills << " kills, " << in_write
                         << " inside a checkpoint write\n"
