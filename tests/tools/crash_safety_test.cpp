@@ -119,8 +119,8 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
   // no kill: one clean-clone CI run landed only 23 in 80 lives, so the cap leaves room
   for (int life = 0; kills < 24 || in_write < 3; ++life) {
     ASSERT_LT(life, 120) << "too few kills landed: " << kills << " kills, " << in_write
-                        << " inside a checkpoint write\n"
-                        << slurp(log);
+                         << " inside a checkpoint write\n"
+                         << slurp(log);
     if (life == 8) {
       // a kill in the middle of a row's write leaves it cut; the resume must drop it
       std::ofstream(metrics, std::ios::app) << "12345,0.5,3";
