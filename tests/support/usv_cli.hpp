@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -34,6 +36,14 @@ inline CommandResult usv(const std::string& arguments, bool with_stderr = true) 
   while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
   const int status = pclose(pipe);
   return CommandResult{WEXITSTATUS(status), output};
+}
+
+/// The whole content of a file (empty when it cannot be read): comparing outputs byte for byte.
+inline std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace usv::test

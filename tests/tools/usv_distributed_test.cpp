@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 using usv::test::CommandResult;
 using usv::test::usv;
 
-std::string bytes_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A fresh folder under the temporary directory.
 fs::path scratch(const std::string& name) {
   // the process id keeps two checkouts' suites, run at once, out of each other's folders
@@ -115,7 +108,7 @@ std::string train(const std::string& launcher, const std::string& arguments, con
     r = usv::test::run(launcher + " " + std::getenv("USV_BINARY_DIR") + "/usv " + command);
   }
   EXPECT_EQ(r.exit_code, 0) << command << "\n" << r.output;
-  const std::string policy = bytes_of(out / "policy.usvpol");
+  const std::string policy = usv::test::file_bytes(out / "policy.usvpol");
   EXPECT_FALSE(policy.empty()) << out;
   return policy;
 }
@@ -199,8 +192,8 @@ TEST(Distributed, MpiResumesOnAnotherRankCount) {
   const std::string one = train("", "--steps 6000 --resume " + arguments, dir / "one");
   const std::string two = train(kMpirun + "2", "--steps 6000 --resume " + arguments, dir / "two");
   EXPECT_TRUE(one == two) << "a run resumed on 2 ranks differs from one resumed on 1";
-  EXPECT_EQ(bytes_of(dir / "one" / "checkpoint.usvckpt").size(),
-            bytes_of(dir / "two" / "checkpoint.usvckpt").size());
+  EXPECT_EQ(usv::test::file_bytes(dir / "one" / "checkpoint.usvckpt").size(),
+            usv::test::file_bytes(dir / "two" / "checkpoint.usvckpt").size());
   fs::remove_all(dir);
 }
 TEST(Distributed, MpiSweepEqualsTheOneProcessSweep) {
@@ -214,7 +207,8 @@ TEST(Distributed, MpiSweepEqualsTheOneProcessSweep) {
   r = usv::test::run(kMpirun + "2 " + bin + arguments + (dir / "two").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file : {"sweep.csv", "outcomes_by_noise.svg", "success_heatmap.svg"}) {
-    EXPECT_EQ(bytes_of(dir / "one" / file), bytes_of(dir / "two" / file)) << file;
+    EXPECT_EQ(usv::test::file_bytes(dir / "one" / file), usv::test::file_bytes(dir / "two" / file))
+        << file;
   }
   fs::remove_all(dir);
 }

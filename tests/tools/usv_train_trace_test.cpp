@@ -16,13 +16,6 @@ namespace fs = std::filesystem;
 using usv::test::CommandResult;
 using usv::test::usv;
 
-std::string bytes_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::vector<std::string>> rows_of(const fs::path& csv) {
   std::ifstream in(csv);
   std::vector<std::vector<std::string>> rows;
@@ -44,7 +37,8 @@ TEST(UsvTrainCli, TraceLeavesThePolicyBitwiseAlone) {
   ASSERT_EQ(usv(run + (dir / "plain").string()).exit_code, 0);
   const CommandResult traced = usv(run + (dir / "traced").string() + " --trace");
   ASSERT_EQ(traced.exit_code, 0) << traced.output;
-  EXPECT_EQ(bytes_of(dir / "plain" / "policy.usvpol"), bytes_of(dir / "traced" / "policy.usvpol"));
+  EXPECT_EQ(usv::test::file_bytes(dir / "plain" / "policy.usvpol"),
+            usv::test::file_bytes(dir / "traced" / "policy.usvpol"));
   EXPECT_FALSE(fs::exists(dir / "plain" / "trace.csv"));
 
   const auto rows = rows_of(dir / "traced" / "trace.csv");
