@@ -212,6 +212,44 @@ TEST(Distributed, MpiSweepEqualsTheOneProcessSweep) {
   }
   fs::remove_all(dir);
 }
+
+TEST(Distributed, MpiEvalEqualsTheOneProcessEval) {
+  // one cell's episodes split over the ranks: the same counts, means and intervals, bit for bit
+  const std::string arguments =
+      " eval --scenario phase1 --algo dwa --episodes 7 --seed 5 --threads 1 --json";
+  const std::string bin = std::string(std::getenv("USV_BINARY_DIR")) + "/usv";
+  const CommandResult one = usv::test::run(bin + arguments);
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  for (const char* ranks : {"2", "3"}) {
+    const CommandResult many = usv::test::run(kMpirun + ranks + " " + bin + arguments);
+    ASSERT_EQ(many.exit_code, 0) << many.output;
+    EXPECT_EQ(one.output, many.output) << ranks << " ranks";
+  }
+  EXPECT_NE(one.output.find("\"episodes\":7"), std::string::npos) << one.output;
+}
+
+TEST(Distributed, MpiReportEqualsTheOneProcessReport) {
+  // the trainings and evaluations dealt out over two ranks: every figure the same
+  const fs::path dir = scratch("mpi_report");
+  const std::string bin = std::string(std::getenv("USV_BINARY_DIR")) + "/usv";
+  for (const char* layout : {"one", "two"}) {
+    const fs::path out = dir / layout;
+    const std::string command = bin + " report --quick --seeds 1 --jobs 1 --threads 1 --out " +
+                                (out / "report").string() + " --runs " + (out / "runs").string();
+    const CommandResult r =
+        usv::test::run(std::string(layout) == "one" ? command : kMpirun + "2 " + command);
+    ASSERT_EQ(r.exit_code, 0) << layout << "\n" << r.output;
+  }
+  for (const char* file : {"report/evaluation.csv", "report/noise/sweep.csv",
+                           "runs/ppo-1/policy.usvpol", "runs/sac-1/policy.usvpol"}) {
+    const std::string one = usv::test::file_bytes(dir / "one" / file);
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_TRUE(one == usv::test::file_bytes(dir / "two" / file)) << file;
+  }
+  const std::string md = usv::test::file_bytes(dir / "two" / "report" / "report.md");
+  EXPECT_NE(md.find("2 MPI ranks"), std::string::npos);
+  fs::remove_all(dir);
+}
 #endif
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "eval_picture.hpp"
 #include "method.hpp"
-#include "usvrl/eval/evaluate.hpp"
+#include "usvrl/eval/evaluate_ranks.hpp"
 
 #include "usv/scenario.hpp"
 
@@ -103,9 +103,14 @@ void run_eval(const Options& o) {
   std::vector<rl::EpisodeTrace> traces;
   const Method method = load_method(o.method, scenario, o.threads);
   const auto start = std::chrono::steady_clock::now();
-  const rl::EvalResult r = rl::evaluate(scenario, *method.controller, spec, &traces);
+  // under mpirun each rank evaluates a block of the episodes; rank 0 writes (docs/distributed.md)
+  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
+  const rl::EvalResult r = rl::evaluate_cells_over_ranks(scenario, *method.controller,
+                                                         {rl::EvalCell{}}, spec, comm, &traces)
+                               .front();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!comm.root()) return;
   if (!o.picture.empty()) save_trajectory_picture(scenario, traces, o.picture);
   if (o.json) {
     print_json(method.name, r);

@@ -7,8 +7,10 @@
 #include "command_runner.hpp"
 #include "commands.hpp"
 #include "report_document.hpp"
+#include "report_progress.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
+#include "usvrl/dist/communicator.hpp"
 #include "usvrl/eval/statistics.hpp"
 
 #include "usv/error.hpp"
@@ -26,7 +28,6 @@
 #include <sstream>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 namespace usv::cli {
@@ -106,27 +107,6 @@ void save_method_bars(const std::vector<std::string>& methods,
   plot::save_chart(chart, path);
 }
 
-// A progress line with an ETA on a terminal (stderr), nothing in CI or into a file.
-class Progress {
- public:
-  Progress() : shown_(isatty(fileno(stderr)) != 0 && std::getenv("CI") == nullptr) {}
-  void stage(const std::string& what, std::size_t done, std::size_t total) {
-    if (!shown_) return;
-    const double spent = std::chrono::duration<double>(clock::now() - stage_start_).count();
-    const double eta = done > 0 ? spent / done * (total - done) : 0;
-    std::fprintf(stderr, "\rusv report: %s %zu/%zu, %3.0f min elapsed, ETA %3.0f min   ",
-                 what.c_str(), done, total, elapsed() / 60, eta / 60);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-  void begin_stage() { stage_start_ = clock::now(); }
-
- private:
-  using clock = std::chrono::steady_clock;
-  double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
-  bool shown_;
-  clock::time_point start_ = clock::now(), stage_start_ = clock::now();
-};
-
 // A training the report ran before with this very command: its folder holds the command and
 // the run's policy (--resume keeps it instead of training again).
 bool finished_before(const std::string& dir, const std::string& command) {
@@ -146,8 +126,10 @@ std::string machine_line(int threads) {
       break;
     }
   }
+  const int ranks = rl::dist::Communicator::world().size();
   return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, " +
-         std::to_string(threads) + " threads";
+         std::to_string(threads) + " threads" +
+         (ranks > 1 ? " per rank, " + std::to_string(ranks) + " MPI ranks" : "");
 }
 
 void run_report(const ReportOptions& o) {
@@ -165,13 +147,11 @@ void run_report(const ReportOptions& o) {
   if (error) throw InputError(o.runs + ": cannot create the folder: " + error.message());
   CommandRunner usv;
   Progress progress;
+  // under mpirun the ranks share the trainings and evaluations; rank 0 writes the report
+  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
   const std::string threads = " --threads " + std::to_string(o.threads);
   const std::string eval_common = " --episodes " + std::to_string(budget.episodes) + " --seed " +
                                   std::to_string(budget.eval_seed) + threads;
-
-  // Tables 1 and 2
-  const nlohmann::json braking = nlohmann::json::parse(usv.run("maneuver braking --json"));
-  const nlohmann::json turning = nlohmann::json::parse(usv.run("maneuver turning --json"));
 
   // the curriculum of every trained method and seed
   const std::string curriculum =
@@ -179,9 +159,8 @@ void run_report(const ReportOptions& o) {
       (budget.phase_steps.empty() ? "" : " --phase-steps " + budget.phase_steps);
   std::map<std::string, std::vector<std::string>> runs;  // method -> run folders
   std::vector<std::string> trainings, training_dirs, kept;
-  // trainings run `jobs` at a time with their share of the threads. A PPO run is reproducible
-  // at a given thread count, not across counts (Eigen's threaded products sum in another order),
-  // so the logged command names its --threads.
+  // trainings run `jobs` at a time with their share of the threads (a training's bits do not
+  // depend on its thread count, docs/distributed.md; --resume compares the whole command)
   const std::string train_threads = " --threads " + std::to_string(std::max(1, o.threads / o.jobs));
   for (const TrainedMethod& m : trained_methods()) {
     for (int seed = 1; seed <= o.seeds; ++seed) {
@@ -198,18 +177,75 @@ void run_report(const ReportOptions& o) {
         kept.push_back("# kept (--resume): usv " + command);
         continue;
       }
-      fs::remove_all(dir, error);
       trainings.push_back(command);
       training_dirs.push_back(dir);
     }
   }
-  usv.run_all(trainings, o.jobs, [&](std::size_t done, std::size_t total) {
+  comm.barrier();  // every rank has seen which folders --resume keeps before any is removed
+  for (std::size_t i = comm.rank(); i < training_dirs.size(); i += comm.size()) {
+    fs::remove_all(training_dirs[i], error);
+  }
+  usv.run_over_ranks(trainings, o.jobs, comm, [&](std::size_t done, std::size_t total) {
     progress.stage("trainings", done, total);
   });
-  for (std::size_t i = 0; i < trainings.size(); ++i) {
-    write_file_atomic(training_dirs[i] + "/report_command.txt", trainings[i] + "\n");
+  if (comm.root()) {
+    for (std::size_t i = 0; i < trainings.size(); ++i) {
+      write_file_atomic(training_dirs[i] + "/report_command.txt", trainings[i] + "\n");
+    }
+  }
+
+  // the test of every policy and of the planner on the test scenario, and the paper recipe's
+  // own test (issue 12): 300 episodes of phase 2 and of the test scenario
+  std::vector<Evaluation> evaluations, recipe;
+  std::vector<std::string> eval_commands;
+  for (const TrainedMethod& m : trained_methods()) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      evaluations.push_back({m.name, seed, {}});
+      eval_commands.push_back("eval --scenario test --policy " + runs[m.name][seed - 1] +
+                              "/policy.usvpol" + (m.overrides.empty() ? "" : " " + m.overrides) +
+                              eval_common + " --json");
+    }
+  }
+  evaluations.push_back({"dwa", 0, {}});
+  eval_commands.push_back("eval --scenario test --algo dwa" + eval_common + " --json");
+  for (const char* scenario : {"phase2", "test"}) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
+      recipe.push_back({"ppo-demo paper recipe", seed, {}, scenario});
+      eval_commands.push_back("eval --scenario " + std::string(scenario) + " --policy " +
+                              runs["ppo-demo paper recipe"][seed - 1] +
+                              "/policy.usvpol --episodes " + std::to_string(3 * budget.episodes) +
+                              " --seed 77" + threads + " --json");
+    }
   }
   progress.begin_stage();
+  const std::vector<std::string> outputs = usv.run_over_ranks(
+      eval_commands, o.jobs, comm,
+      [&](std::size_t done, std::size_t total) { progress.stage("evaluations", done, total); });
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    Evaluation& e = i < evaluations.size() ? evaluations[i] : recipe[i - evaluations.size()];
+    e.result = nlohmann::json::parse(outputs[i]);
+  }
+  int best_seed = 1, best_success = -1;
+  for (const Evaluation& e : evaluations) {
+    if (e.method == "ppo-demo" && e.result.at("success").get<int>() > best_success) {
+      best_success = e.result.at("success").get<int>();
+      best_seed = e.seed;
+    }
+  }
+  const std::string best_policy = runs["ppo-demo"][best_seed - 1] + "/policy.usvpol";
+  usv.run_over_ranks(
+      {"eval --scenario test --policy " + best_policy + eval_common + " --picture " +
+           (fs::path(o.out) / "trajectories_test.svg").string() + " --picture-episodes 4",
+       "sweep --scenario test --policy " + best_policy +
+           " --levels I,II,III --noise 0,0.05,0.5,1.0 --episodes " +
+           std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
+           threads + " --out " + (fs::path(o.out) / "noise").string()},
+      o.jobs, comm);
+  if (!comm.root()) return;
+
+  // Tables 1 and 2
+  const nlohmann::json braking = nlohmann::json::parse(usv.run("maneuver braking --json"));
+  const nlohmann::json turning = nlohmann::json::parse(usv.run("maneuver turning --json"));
   std::map<std::string, double> train_seconds;  // method -> summed wall time of its seeds
   for (const TrainedMethod& m : trained_methods()) {
     for (const std::string& dir : runs[m.name]) {
@@ -236,52 +272,6 @@ void run_report(const ReportOptions& o) {
           " --label 'single-line lidar' --column mean_return --title 'ppo-demo: 3-ring against "
           "single-line lidar' --out " +
           (fs::path(o.out) / "lidar_curves.svg").string());
-
-  // the test of every policy and of the planner on the test scenario
-  std::vector<Evaluation> evaluations;
-  const std::size_t evaluation_count = trained_methods().size() * o.seeds + 1;
-  for (const TrainedMethod& m : trained_methods()) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      progress.stage("evaluations", evaluations.size(), evaluation_count);
-      const std::string policy = runs[m.name][seed - 1] + "/policy.usvpol";
-      evaluations.push_back(
-          {m.name, seed,
-           nlohmann::json::parse(usv.run("eval --scenario test --policy " + policy +
-                                         (m.overrides.empty() ? "" : " " + m.overrides) +
-                                         eval_common + " --json"))});
-    }
-  }
-  evaluations.push_back({"dwa", 0,
-                         nlohmann::json::parse(usv.run("eval --scenario test --algo dwa" +
-                                                       eval_common + " --json"))});
-  progress.stage("evaluations", evaluations.size(), evaluation_count);
-  // the paper recipe's own test (issue 12): 300 episodes of phase 2 and of the test scenario
-  std::vector<Evaluation> recipe;
-  for (const char* scenario : {"phase2", "test"}) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      const std::string policy = runs["ppo-demo paper recipe"][seed - 1] + "/policy.usvpol";
-      recipe.push_back(
-          {"ppo-demo paper recipe", seed,
-           nlohmann::json::parse(usv.run(
-               "eval --scenario " + std::string(scenario) + " --policy " + policy + " --episodes " +
-               std::to_string(3 * budget.episodes) + " --seed 77" + threads + " --json")),
-           scenario});
-    }
-  }
-  int best_seed = 1, best_success = -1;
-  for (const Evaluation& e : evaluations) {
-    if (e.method == "ppo-demo" && e.result.at("success").get<int>() > best_success) {
-      best_success = e.result.at("success").get<int>();
-      best_seed = e.seed;
-    }
-  }
-  const std::string best_policy = runs["ppo-demo"][best_seed - 1] + "/policy.usvpol";
-  usv.run("eval --scenario test --policy " + best_policy + eval_common + " --picture " +
-          (fs::path(o.out) / "trajectories_test.svg").string() + " --picture-episodes 4");
-  usv.run("sweep --scenario test --policy " + best_policy +
-          " --levels I,II,III --noise 0,0.05,0.5,1.0 --episodes " +
-          std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
-          threads + " --out " + (fs::path(o.out) / "noise").string());
   const std::vector<std::string> compared = {"ppo-demo", "ppo-demo paper recipe", "ppo", "sac",
                                              "dwa"};
   save_method_bars(compared, evaluations, (fs::path(o.out) / "test_outcomes.svg").string(),

@@ -12,15 +12,21 @@
 namespace usv::rl::dist {
 namespace {
 
-// Open MPI's mpirun, and Slurm's srun through PMIx or PMI-2, name the rank in the environment.
 bool started_by_launcher() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+  for (const char* name : launcher_variables()) {
     if (std::getenv(name) != nullptr) return true;
   }
   return false;
 }
 
 }  // namespace
+
+const std::vector<const char*>& launcher_variables() {
+  // Open MPI's mpirun, and Slurm's srun through PMIx or PMI-2, name the rank in the environment
+  static const std::vector<const char*> names = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK",
+                                                 "PMI_SIZE"};
+  return names;
+}
 
 bool built_with_mpi() {
 #ifdef USV_HAVE_MPI

@@ -1,6 +1,8 @@
 // Evaluation (usv eval, usv sweep): first episodes of independent worlds, counted by outcome.
 #include "usvrl/eval/evaluate.hpp"
 
+#include "world_outcomes.hpp"
+
 #include "usv/env.hpp"
 #include "usv/env_spec.hpp"
 #include "usv/error.hpp"
@@ -11,15 +13,8 @@
 #include <vector>
 
 namespace usv::rl {
+namespace detail {
 namespace {
-
-// What the first episode of one world did; kept per global world and summed in world order at
-// the end, so that no mean depends on the chunking.
-struct WorldOutcome {
-  Outcome outcome = Outcome::kNone;
-  double episode_return = 0, steps = 0, path_length = 0;
-  int collision_kind = -1;  // ObstacleKind of the obstacle hit
-};
 
 EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
   if (cell.wave_level < -1 || cell.wave_level > 3) {
@@ -153,37 +148,61 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
 
 }  // namespace
 
-std::vector<EvalResult> evaluate_cells(const ScenarioSpec& scenario, Controller& controller,
-                                       const std::vector<EvalCell>& cells, const EvalSpec& spec,
-                                       std::vector<EpisodeTrace>* traces) {
+std::vector<EvalCell> resolve_cells(const ScenarioSpec& scenario,
+                                    const std::vector<EvalCell>& cells, const EvalSpec& spec) {
   if (spec.episodes < 1) throw InputError("evaluate: episodes: must be at least 1");
   if (spec.chunk_worlds < 1) throw InputError("evaluate: chunk_worlds: must be at least 1");
   if (cells.empty()) throw InputError("evaluate: cells: the grid is empty");
-  const std::int64_t total64 = static_cast<std::int64_t>(cells.size()) * spec.episodes;
-  if (total64 > std::numeric_limits<std::int32_t>::max()) {
+  const std::int64_t total = static_cast<std::int64_t>(cells.size()) * spec.episodes;
+  if (total > std::numeric_limits<std::int32_t>::max()) {
     throw InputError("evaluate: cells x episodes: more than 2^31 worlds");
   }
-  const int total = static_cast<int>(total64);
   std::vector<EvalCell> resolved;
   for (const EvalCell& cell : cells) resolved.push_back(resolve(cell, scenario));
+  return resolved;
+}
+
+std::vector<WorldOutcome> run_worlds(const ScenarioSpec& scenario, Controller& controller,
+                                     const std::vector<EvalCell>& resolved, const EvalSpec& spec,
+                                     int first, int count, std::vector<EpisodeTrace>* traces) {
   const int traced = traces != nullptr ? std::clamp(spec.traced_episodes, 0, spec.episodes) : 0;
-  if (traces != nullptr) traces->assign(traced, EpisodeTrace{});
-  std::vector<WorldOutcome> outcomes(total);
-  for (int first = 0; first < total; first += spec.chunk_worlds) {
-    const int n = std::min(spec.chunk_worlds, total - first);
-    BatchEnv env(scenario, chunk_config(resolved, spec, first, n));
+  const int range_traced = std::clamp(traced - first, 0, count);
+  if (traces != nullptr) traces->assign(range_traced, EpisodeTrace{});
+  std::vector<WorldOutcome> outcomes(count);
+  for (int begin = 0; begin < count; begin += spec.chunk_worlds) {
+    const int n = std::min(spec.chunk_worlds, count - begin);
+    BatchEnv env(scenario, chunk_config(resolved, spec, first + begin, n));
     controller.check(env);
-    const int chunk_traced = std::clamp(traced - first, 0, n);
-    run_chunk(env, controller, first, chunk_traced > 0 ? traces->data() + first : nullptr,
-              chunk_traced, outcomes.data() + first);
+    const int chunk_traced = std::clamp(range_traced - begin, 0, n);
+    run_chunk(env, controller, first + begin, chunk_traced > 0 ? traces->data() + begin : nullptr,
+              chunk_traced, outcomes.data() + begin);
   }
+  return outcomes;
+}
+
+std::vector<EvalResult> summarize_cells(const ScenarioSpec& scenario,
+                                        const std::vector<EvalCell>& resolved, const EvalSpec& spec,
+                                        const std::vector<WorldOutcome>& outcomes,
+                                        std::int64_t policy_parameters) {
   std::vector<EvalResult> results;
   for (std::size_t c = 0; c < resolved.size(); ++c) {
     results.push_back(
         summarize(scenario, resolved[c], outcomes.data() + c * spec.episodes, spec.episodes));
-    results.back().policy_parameters = controller.parameter_count();
+    results.back().policy_parameters = policy_parameters;
   }
   return results;
+}
+
+}  // namespace detail
+
+std::vector<EvalResult> evaluate_cells(const ScenarioSpec& scenario, Controller& controller,
+                                       const std::vector<EvalCell>& cells, const EvalSpec& spec,
+                                       std::vector<EpisodeTrace>* traces) {
+  const std::vector<EvalCell> resolved = detail::resolve_cells(scenario, cells, spec);
+  const int total = static_cast<int>(resolved.size()) * spec.episodes;
+  const std::vector<detail::WorldOutcome> outcomes =
+      detail::run_worlds(scenario, controller, resolved, spec, 0, total, traces);
+  return detail::summarize_cells(scenario, resolved, spec, outcomes, controller.parameter_count());
 }
 
 EvalResult evaluate(const ScenarioSpec& scenario, Controller& controller, const EvalSpec& spec,

@@ -63,4 +63,7 @@ class Communicator {
 /// Whether this binary was built with MPI (USV_MPI).
 bool built_with_mpi();
 
+/// The environment variables by which a launcher (mpirun, srun) tells a process it is a rank.
+const std::vector<const char*>& launcher_variables();
+
 }  // namespace usv::rl::dist
