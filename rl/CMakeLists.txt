@@ -25,6 +25,7 @@ add_library(usv_rl
   src/train/metrics.cpp
   src/train/collector.cpp
   src/dist/communicator.cpp
+  src/dist/shared_blocks.cpp
 )
 add_library(usv::rl ALIAS usv_rl)
 target_include_directories(usv_rl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -42,7 +43,7 @@ target_include_directories(usv_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/deploy/src
 # MPI (docs/distributed.md): only the communicator sees it; without it a run is one process.
 if(USV_MPI AND MPI_CXX_FOUND)
   target_link_libraries(usv_rl PRIVATE MPI::MPI_CXX)
-  set_source_files_properties(src/dist/communicator.cpp PROPERTIES COMPILE_DEFINITIONS
-                                                                   USV_HAVE_MPI=1)
+  set_source_files_properties(src/dist/communicator.cpp src/dist/shared_blocks.cpp
+                              PROPERTIES COMPILE_DEFINITIONS USV_HAVE_MPI=1)
 endif()
 add_subdirectory(deploy)

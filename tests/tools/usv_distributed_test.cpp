@@ -174,12 +174,19 @@ TEST(Distributed, MpiRanksTrainTheSamePolicyAsOneProcess) {
     EXPECT_TRUE(alone == np1) << name << ": mpirun -np 1 differs from one process";
     EXPECT_TRUE(alone == np2) << name << ": mpirun -np 2 differs from one process";
   }
-  // four ranks take the reduce-scatter path (two gather whole partials): still the same bits,
-  // also with two shards on each of two ranks
+  // ranks on one machine add each other's partials in shared memory; with it turned off, four
+  // ranks take the reduce-scatter path of separate machines and two gather whole partials:
+  // still the same bits, also with two shards on each of two ranks
   const std::string arguments = cases[1].arguments + " --shards 4 --threads 1";
   const std::string alone = train("", arguments, dir / "four_alone", 32);
   EXPECT_TRUE(alone == train(kMpirun + "4", arguments, dir / "four_np4", 32)) << "-np 4";
   EXPECT_TRUE(alone == train(kMpirun + "2", arguments, dir / "four_np2", 32)) << "-np 2";
+  const std::string collectives = "env USV_MPI_NO_SHARED_MEMORY=1 " + kMpirun;
+  for (const char* ranks : {"2", "4"}) {
+    EXPECT_TRUE(alone == train(collectives + ranks, arguments,
+                               dir / (std::string("four_collectives_np") + ranks), 32))
+        << "-np " << ranks << " without shared memory";
+  }
   fs::remove_all(dir);
 }
 

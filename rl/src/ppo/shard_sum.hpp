@@ -5,12 +5,16 @@
 // hand: rank q receives every rank's q-th slice of the gradient (MPI_Alltoall), adds the slices
 // in the tree order and gathers the summed slices back (MPI_Allgather), 2 (R - 1) / R gradient
 // sizes per rank as a ring allreduce moves, but with a summation order that is ours. Two ranks
-// gather whole partials instead: the same bytes in one collective. Either way every gradient entry
-// is the same tree sum, so the bits do not depend on R.
+// gather whole partials instead: the same bytes in one collective. Ranks that all run on one
+// machine skip the transport: each writes its partial into a shared window and adds every
+// rank's block in place (usvrl/dist/shared_blocks.hpp). Every way, every gradient entry is the
+// same tree sum, so the bits do not depend on R.
 
+#include "usvrl/dist/shared_blocks.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace usv::rl {
@@ -45,6 +49,15 @@ class ShardSum {
   std::vector<Vector> slices_, slice_scratch_;  // every rank's partial of this rank's slice
   Vector slice_total_, gathered_;
   std::vector<Sums> rank_sums_, sums_scratch_;  // of every rank
+  // one machine: the ranks' partials in shared memory, two alternating copies
+  std::unique_ptr<dist::SharedBlocks> shared_;
+  int exchange_ = 0;  // exchanges so far: the copy in use is exchange_ % 2
+  std::vector<Vector> rank_scratch_;
+  const Partial& sum_shared();
+  // total_'s loss sums from rank_sums_, in the tree over ranks
+  void combine_rank_sums();
+  // node [lo, hi) of the tree over ranks' blocks of this exchange into `out`
+  void add_rank_blocks(int lo, int hi, std::size_t level, Vector& out);
 };
 
 }  // namespace usv::rl
