@@ -17,10 +17,13 @@ add_library(usv_engine
   src/trials/identifiability.cpp
   src/trials/trial_data.cpp
   src/scenario/scenario_file.cpp
+  src/scenario/generator_file.cpp
   src/collision/shapes.cpp
   src/sensors/lidar.cpp
   src/sensors/lidar_box2d.cpp
   src/tasks/resets.cpp
+  src/tasks/layout.cpp
+  src/tasks/layout_feasibility.cpp
   src/env/analysis.cpp
   src/env/batch_env.cpp
   src/env/compile_env.cpp

@@ -10,6 +10,7 @@ add_executable(usv
   usv/cmd_bench.cpp
   usv/cmd_waves.cpp
   usv/cmd_scenario.cpp
+  usv/layout_sheet.cpp
   usv/cmd_train.cpp
   usv/train_run.cpp
   usv/train_sac.cpp

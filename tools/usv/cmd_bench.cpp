@@ -8,8 +8,10 @@
 #include "usv/scenario.hpp"
 #include "usv/water.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace usv::cli {
 
@@ -77,6 +79,50 @@ void add_bench_command(CLI::App& app) {
 }  // namespace usv::cli
 
 namespace usv::cli {
+namespace {
+
+// Two scenarios measured in turn, repeat by repeat, so that the load of other processes falls on
+// both alike; the ratio is the median of the per-repeat ratios (docs/benchmarks.md).
+void bench_env_pair(const std::string& base_path, const std::string& other_path, int worlds,
+                    int threads, long long steps, int repeats, bool json) {
+  const ScenarioSpec base = load_scenario_file(base_path);
+  const ScenarioSpec other = load_scenario_file(other_path);
+  EnvConfig config;
+  config.num_worlds = worlds;
+  config.num_threads = threads;
+  config.seed = 2025;
+  std::vector<double> base_rates, other_rates, ratios;
+  for (int r = 0; r < repeats; ++r) {
+    base_rates.push_back(bench::measure_env_steps(base, config, steps).steps_per_s);
+    other_rates.push_back(bench::measure_env_steps(other, config, steps).steps_per_s);
+    ratios.push_back(other_rates.back() / base_rates.back());
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double ratio = median(ratios);
+  if (json) {
+    print_json({{"scenario", base_path},
+                {"compare", other_path},
+                {"worlds", worlds},
+                {"threads", threads},
+                {"steps", steps},
+                {"repeats", repeats},
+                {"steps_per_s", median(base_rates)},
+                {"compare_steps_per_s", median(other_rates)},
+                {"ratio", ratio},
+                {"machine", bench::machine_description()}});
+    return;
+  }
+  std::printf(
+      "%s\n%d worlds, %d threads, %lld steps, %d alternating repeats (medians)\n"
+      "%s: %.4g env-steps/s\n%s: %.4g env-steps/s\nratio: %.3f\n",
+      bench::machine_description().c_str(), worlds, threads, steps, repeats, base_path.c_str(),
+      median(base_rates), other_path.c_str(), median(other_rates), ratio);
+}
+
+}  // namespace
 
 void add_bench_env_command(CLI::App& bench) {
   struct Options {
@@ -86,6 +132,8 @@ void add_bench_env_command(CLI::App& bench) {
     long long steps = 200;
     double beam_spacing_deg = 0;
     bool json = false;
+    std::string compare;
+    int repeats = 5;
   };
   auto options = std::make_shared<Options>();
   CLI::App* env = bench.add_subcommand(
@@ -106,8 +154,19 @@ void add_bench_env_command(CLI::App& bench) {
                   "override the lidar beam spacing (e.g. 0.2, the VLP-16's native)")
       ->check(CLI::Range(0.05, 30.0));
   env->add_flag("--json", options->json, "print JSON");
+  env->add_option("--compare", options->compare,
+                  "a second scenario (e.g. a generator's), measured in turn with --scenario in "
+                  "the same run instead of the Box2D reference; prints the ratio");
+  env->add_option("--repeats", options->repeats, "alternating repeats of each with --compare")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   env->callback([options] {
     const std::string path = resolve_scenario_path(options->scenario);
+    if (!options->compare.empty()) {
+      bench_env_pair(path, resolve_scenario_path(options->compare), options->worlds,
+                     options->threads, options->steps, options->repeats, options->json);
+      return;
+    }
     ScenarioSpec scenario = load_scenario_file(path);
     if (options->beam_spacing_deg > 0) {
       scenario.lidar.beam_spacing = options->beam_spacing_deg * kPi / 180;

@@ -1,6 +1,8 @@
-// usv scenario check: validate a scenario file and report what its episodes look like.
+// usv scenario check: validate a scenario file and report what its episodes look like; with a
+// generator, how often its resets redraw, and a sheet of sample layouts.
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "layout_sheet.hpp"
 
 #include "usv/env.hpp"
 #include "usv/scenario.hpp"
@@ -16,8 +18,11 @@ void add_scenario_command(CLI::App& app) {
   struct Options {
     std::string scenario = "phase2";
     int samples = 500;
+    std::string file;
     double speed = 1.0;
     bool json = false;
+    std::string picture;
+    int panels = 9;
   };
   auto options = std::make_shared<Options>();
   CLI::App* check = scenario->add_subcommand(
@@ -25,7 +30,8 @@ void add_scenario_command(CLI::App& app) {
       "validate a scenario; report its obstacles, lidar and the feasibility of its resets");
   check->add_option("--scenario", options->scenario, "scenario name or file")
       ->capture_default_str();
-  check->add_option("--samples", options->samples, "reset draws to analyse")
+  check->add_option("file", options->file, "scenario name or file (in place of --scenario)");
+  check->add_option("--samples,--draws", options->samples, "reset draws to analyse")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   check
@@ -34,8 +40,14 @@ void add_scenario_command(CLI::App& app) {
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();
   check->add_flag("--json", options->json, "print JSON");
+  check->add_option("--picture", options->picture,
+                    "write a sheet of sample reset layouts (.svg or .png)");
+  check->add_option("--panels", options->panels, "layouts on the --picture sheet")
+      ->check(CLI::Range(1, 36))
+      ->capture_default_str();
   check->callback([options] {
-    const std::string path = resolve_scenario_path(options->scenario);
+    const std::string path =
+        resolve_scenario_path(options->file.empty() ? options->scenario : options->file);
     const ScenarioSpec spec = load_scenario_file(path);
     EnvConfig config;
     config.num_worlds = 1;
@@ -64,9 +76,23 @@ void add_scenario_command(CLI::App& app) {
         {"cruise_speed_mps", options->speed},
         {"feasible_fraction", f.feasible},
         {"mean_detour", f.mean_detour},
-        {"fallback_fraction", f.fallback}};
+        {"fallback_fraction", f.fallback},
+        {"generator", spec.generator.has_value()}};
+    nlohmann::json extended = report;
+    if (spec.generator) {
+      extended["redrawn_fraction"] = f.redrawn;
+      extended["mean_attempts"] = f.mean_attempts;
+      extended["obstacle_capacity"] = env.num_obstacles();
+    }
+    if (!options->picture.empty()) {
+      std::vector<BatchEnv::WorldLayout> layouts;
+      for (int i = 0; i < std::min(options->panels, options->samples); ++i) {
+        layouts.push_back(env.draw_layout(static_cast<std::uint32_t>(i), 1));
+      }
+      save_layout_sheet(spec, layouts, options->picture);
+    }
     if (options->json) {
-      print_json(report);
+      print_json(extended);
       return;
     }
     std::printf("%s (%s): %.0f x %.0f m, %d buoys, %d drums, %d reefs, Hs %.2f m\n",
@@ -78,11 +104,23 @@ void add_scenario_command(CLI::App& app) {
       std::printf(" %+.0f deg reaches %.2f m;", ring["elevation_deg"].get<double>(),
                   ring["reach_m"].get<double>());
     }
-    std::printf(
-        "\nresets: %.1f %% of %d draws reachable within %d steps at %.2f m/s (mean path "
-        "%.2f x the straight line), %.1f %% fell back to the file's layout\n",
-        100 * f.feasible, options->samples, spec.episode.max_steps, options->speed, f.mean_detour,
-        100 * f.fallback);
+    std::printf("\n");
+    if (!spec.generator) {
+      std::printf(
+          "resets: %.1f %% of %d draws reachable within %d steps at %.2f m/s (mean path "
+          "%.2f x the straight line), %.1f %% fell back to the file's layout\n",
+          100 * f.feasible, options->samples, spec.episode.max_steps, options->speed, f.mean_detour,
+          100 * f.fallback);
+    } else {
+      std::printf(
+          "generator: %d obstacle slots per world; over %d resets %.1f %% of the layouts drawn "
+          "were solvable (start and goal within %d steps at 1 m/s), %.1f %% of resets redrew "
+          "their first layout, %.2f layouts per reset, %.1f %% fell back to the file's layout; "
+          "mean path %.2f x the straight line\n",
+          env.num_obstacles(), options->samples, 100 * f.feasible, spec.episode.max_steps,
+          100 * f.redrawn, f.mean_attempts, 100 * f.fallback, f.mean_detour);
+    }
+    if (!options->picture.empty()) std::printf("picture: %s\n", options->picture.c_str());
   });
 }
 

@@ -72,9 +72,13 @@ struct EpisodeRecord {
   Outcome outcome = Outcome::kNone;
   float terms[kNumRewardTerms] = {};  // each term summed over the episode
   float path_length = 0;              // [m] the hull's path, summed per action period
-  /// Collisions: the obstacle hit (index into the scenario's obstacles), the hull's FCL contact or,
+  /// Collisions: the obstacle hit (its slot: the scenario's obstacles first, then a generator's
+  /// layout), the hull's FCL contact or,
   /// by the lidar rule, the obstacle nearest the hull; -1 otherwise.
   std::int32_t collision_obstacle = -1;
+  /// Collisions: the ObstacleKind of that obstacle (a generated one has no entry in the
+  /// scenario's list); -1 otherwise.
+  std::int32_t collision_kind = -1;
 };
 
 class BatchEnv {
@@ -116,11 +120,33 @@ class BatchEnv {
   /// Goal positions [num_worlds] [m].
   const float* goal_x() const;
   const float* goal_y() const;
-  /// Obstacle positions [num_worlds x num_obstacles] [m] and yaws [rad].
+  /// Obstacle positions [num_worlds x num_obstacles] [m] and yaws [rad]. num_obstacles() is the
+  /// slots per world; world w uses the first obstacle_counts()[w] of them (all of them without
+  /// a generator).
   const float* obstacle_x() const;
   const float* obstacle_y() const;
   const float* obstacle_yaw() const;
   int num_obstacles() const;
+  const std::int32_t* obstacle_counts() const;  // [num_worlds]
+
+  /// One world's water and obstacles as a file would write them: its arena, its obstacles
+  /// with their poses now, and for draw_layout the start; for planners, viewers and tools
+  /// (allocates; not for the step loop).
+  struct WorldLayout {
+    double arena_width = 0, arena_height = 0;  // [m]
+    std::vector<ObstacleSpec> obstacles;
+    double start_x = 0, start_y = 0, goal_x = 0, goal_y = 0;  // [m] (start: draw_layout only)
+    int attempts = 0;       // layouts drawn at the reset (0 without a generator)
+    bool fallback = false;  // no draw was solvable: the file's own layout
+    int wave_level = -1;    // a generator's drawn level, -1 for the scenario's sea
+    double current_speed = 0, wind_speed = 0;  // [m/s]
+    double noise_variance = 0;                 // [m^2]
+  };
+  /// The current layout of world w.
+  WorldLayout layout(int w) const;
+  /// The layout a reset of `episode` in the world of RNG key `world_key` draws, without
+  /// stepping anything (usv scenario check).
+  WorldLayout draw_layout(std::uint32_t world_key, std::uint32_t episode) const;
   /// The vessel dynamics state (pose, velocities, actuators, waves).
   const State& state() const;
   /// Steps taken in the current episode of each world.
@@ -142,8 +168,11 @@ class BatchEnv {
   /// at `speed` [m/s] reaches within the step limit along the shortest grid path around the
   /// obstacles; the mean ratio of that path to the straight line; and the share of draws that
   /// fell back to the file's layout after 256 rejections.
+  /// With a generator, `feasible` is the share of all layouts drawn that were solvable, and
+  /// `redrawn` the share of resets whose first layout was not (docs/scenario-format.md#generator).
   struct ResetFeasibility {
     double feasible = 0, mean_detour = 0, fallback = 0;
+    double redrawn = 0, mean_attempts = 1;
   };
   ResetFeasibility reset_feasibility(double speed, int samples) const;
 

@@ -3,10 +3,12 @@
 /// Scenario files (TOML, docs/scenario-format.md): the vessel, the water, the arena and its
 /// obstacles, the lidar, the reward of Eqs. 13-18 and the episode rules of Sec. 4.2.
 
+#include "usv/generator.hpp"
 #include "usv/model.hpp"
 #include "usv/vessel.hpp"
 #include "usv/water.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -99,6 +101,9 @@ struct ScenarioSpec {
   EpisodeSpec episode;
   DrumSpec drums;
   ObservationSpec observation;
+  /// Per-world layouts and water drawn at every episode (usv/generator.hpp), beside the fixed
+  /// obstacles above.
+  std::optional<GeneratorSpec> generator;
 };
 
 /// Loads and validates a scenario file; the vessel file it names is resolved relative to it.

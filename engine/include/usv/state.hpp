@@ -34,30 +34,34 @@ template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 // X(name, type, width, unit/meaning). width is elements per world.
-#define USV_DYNAMICS_FIELDS(X)                                                       \
-  X(hull_x, Real, 1)                         /* [m] world position, east */          \
-  X(hull_y, Real, 1)                         /* [m] world position, north */         \
-  X(hull_psi, Real, 1)                       /* [rad] heading, CCW from +x */        \
-  X(hull_u, Real, 1)                         /* [m/s] surge, over ground */          \
-  X(hull_v, Real, 1)                         /* [m/s] sway (to port), over ground */ \
-  X(hull_r, Real, 1)                         /* [rad/s] yaw rate, CCW */             \
-  X(jet_thrust_port, Real, 1)                /* [N] lagged thrust, port jet */       \
-  X(jet_thrust_starboard, Real, 1)           /* [N] lagged thrust, starboard jet */  \
-  X(jet_nozzle_angle, Real, 1)               /* [rad] lagged nozzle angle */         \
-  X(command_push, Real, 1)                   /* [-] last valid push in [0, 1] */     \
-  X(command_turn, Real, 1)                   /* [-] last valid turn in [-1, 1] */    \
-  X(world_time, Real, 1)                     /* [s] since the episode began */       \
-  X(world_episode, std::uint32_t, 1)         /* [-] episodes begun in this world */  \
-  X(world_invalid_actions, std::uint32_t, 1) /* [-] NaN/inf actions refused */       \
-  X(wave_omega, Real, kMaxWaveComponents)    /* [rad/s] component frequency */       \
-  X(wave_number, Real, kMaxWaveComponents)   /* [rad/m] k = omega^2 / g */           \
-  X(wave_dir_cos, Real, kMaxWaveComponents)  /* [-] cos of travel direction */       \
-  X(wave_dir_sin, Real, kMaxWaveComponents)  /* [-] sin of travel direction */       \
-  X(wave_phase, Real, kMaxWaveComponents)    /* [rad] random phase */                \
-  X(wave_force, Real, kMaxWaveComponents)    /* [N/m^2] rho g a (1 - e^-kT) / k */   \
-  X(wave_orbital, Real, kMaxWaveComponents)  /* [m/s] omega a e^(-kT/2) */           \
-  X(wave_stokes_x, Real, 1)                  /* [m/s] Stokes drift at z = -T/2 */    \
-  X(wave_stokes_y, Real, 1)                  /* [m/s] */
+#define USV_DYNAMICS_FIELDS(X)                                                        \
+  X(hull_x, Real, 1)                         /* [m] world position, east */           \
+  X(hull_y, Real, 1)                         /* [m] world position, north */          \
+  X(hull_psi, Real, 1)                       /* [rad] heading, CCW from +x */         \
+  X(hull_u, Real, 1)                         /* [m/s] surge, over ground */           \
+  X(hull_v, Real, 1)                         /* [m/s] sway (to port), over ground */  \
+  X(hull_r, Real, 1)                         /* [rad/s] yaw rate, CCW */              \
+  X(jet_thrust_port, Real, 1)                /* [N] lagged thrust, port jet */        \
+  X(jet_thrust_starboard, Real, 1)           /* [N] lagged thrust, starboard jet */   \
+  X(jet_nozzle_angle, Real, 1)               /* [rad] lagged nozzle angle */          \
+  X(command_push, Real, 1)                   /* [-] last valid push in [0, 1] */      \
+  X(command_turn, Real, 1)                   /* [-] last valid turn in [-1, 1] */     \
+  X(world_time, Real, 1)                     /* [s] since the episode began */        \
+  X(world_episode, std::uint32_t, 1)         /* [-] episodes begun in this world */   \
+  X(world_invalid_actions, std::uint32_t, 1) /* [-] NaN/inf actions refused */        \
+  X(wave_omega, Real, kMaxWaveComponents)    /* [rad/s] component frequency */        \
+  X(wave_number, Real, kMaxWaveComponents)   /* [rad/m] k = omega^2 / g */            \
+  X(wave_dir_cos, Real, kMaxWaveComponents)  /* [-] cos of travel direction */        \
+  X(wave_dir_sin, Real, kMaxWaveComponents)  /* [-] sin of travel direction */        \
+  X(wave_phase, Real, kMaxWaveComponents)    /* [rad] random phase */                 \
+  X(wave_force, Real, kMaxWaveComponents)    /* [N/m^2] rho g a (1 - e^-kT) / k */    \
+  X(wave_orbital, Real, kMaxWaveComponents)  /* [m/s] omega a e^(-kT/2) */            \
+  X(wave_stokes_x, Real, 1)                  /* [m/s] Stokes drift at z = -T/2 */     \
+  X(wave_stokes_y, Real, 1)                  /* [m/s] */                              \
+  X(water_current_x, Real, 1)                /* [m/s] uniform current, world frame */ \
+  X(water_current_y, Real, 1)                /* [m/s] */                              \
+  X(air_wind_x, Real, 1)                     /* [m/s] mean wind, world frame */       \
+  X(air_wind_y, Real, 1)                     /* [m/s] */
 
 /// The batch state of `num_worlds` vessels. Allocated once by make_state; no step allocates.
 struct State {
@@ -78,11 +82,18 @@ struct WorldStart {
   Real x = 0, y = 0, psi = 0;  // [m], [m], [rad]
   Real u = 0, v = 0, r = 0;    // [m/s], [m/s], [rad/s]
   Real push = 0, turn = 0;     // command held from the start; actuators start settled on it
+  /// The world's own water in place of the model's current, wind and mean wave direction
+  /// (scenario generators draw them per episode).
+  bool own_water = false;
+  Real current_x = 0, current_y = 0;  // [m/s] world frame
+  Real wind_x = 0, wind_y = 0;        // [m/s]
+  double wave_direction = 0;          // [rad] mean direction the waves travel toward
 };
 
 /// Begins a new episode in world w: increments its episode counter, samples its wave field from
-/// the counter-based RNG keyed by (seed, w, episode), and sets the start pose, velocity and
-/// settled actuators.
+/// the counter-based RNG keyed by (seed, w, episode), and sets the start pose, velocity, settled
+/// actuators and the world's current and wind (the model's unless start.own_water). A world
+/// never reset has no current and no wind.
 void reset_world(const Model& model, State& state, int w, const WorldStart& start);
 
 /// FNV-1a hash over every field of every world, in field-table order (determinism tests).

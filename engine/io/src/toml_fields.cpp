@@ -209,3 +209,49 @@ bool TomlFields::has_table(std::string_view key) const {
 }
 
 }  // namespace usv
+
+namespace usv {
+
+std::pair<double, double> TomlFields::range_or(std::string_view key,
+                                               std::pair<double, double> fallback, double lo,
+                                               double hi) {
+  const toml::node* node = get(key);
+  if (node == nullptr) return fallback;
+  if (node->as_array() == nullptr) {
+    const double value = number(key, lo, hi);
+    return {value, value};
+  }
+  const std::vector<double> values = number_list(key, lo, hi);
+  if (values.size() != 2) fail(key, "expected a number or a range [min, max]");
+  if (values[0] > values[1]) {
+    fail(key, "range [" + format_number(values[0]) + ", " + format_number(values[1]) +
+                  "]: min must not exceed max");
+  }
+  return {values[0], values[1]};
+}
+
+std::pair<long long, long long> TomlFields::integer_range_or(
+    std::string_view key, std::pair<long long, long long> fallback, long long lo, long long hi) {
+  const toml::node* node = get(key);
+  if (node == nullptr) return fallback;
+  const auto* array = node->as_array();
+  if (array == nullptr) {
+    const long long value = integer(key, lo, hi);
+    return {value, value};
+  }
+  if (array->size() != 2 || !array->get(0)->is_integer() || !array->get(1)->is_integer()) {
+    fail(key, "expected an integer or a range [min, max] of integers");
+  }
+  const long long a = array->get(0)->as_integer()->get(), b = array->get(1)->as_integer()->get();
+  if (a < lo || b > hi || a > hi || b < lo) {
+    fail(key, "range [" + std::to_string(a) + ", " + std::to_string(b) + "] out of [" +
+                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  if (a > b) {
+    fail(key,
+         "range [" + std::to_string(a) + ", " + std::to_string(b) + "]: min must not exceed max");
+  }
+  return {a, b};
+}
+
+}  // namespace usv

@@ -81,6 +81,13 @@ bool footprints_apart(const CollisionShapes& shapes, const ObstacleShape& obstac
 
 bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, int i, Real x,
                   Real y, Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result) {
+  return hull_contact(shapes, obstacle, *shapes.obstacles[i], shapes.obstacle_center_z[i], x, y,
+                      psi, ox, oy, yaw, result);
+}
+
+bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle,
+                  const fcl::CollisionGeometryd& geometry, double center_z, Real x, Real y,
+                  Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result) {
   const Real dx = ox - x, dy = oy - y;
   const Real reach = shapes.hull_bound_radius + obstacle.bound_radius;
   if (dx * dx + dy * dy > reach * reach) return false;
@@ -91,9 +98,8 @@ bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, 
   request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
   request.num_max_contacts = 1;
   result.clear();
-  fcl::collide(shapes.hull.get(), fcl_pose(x, y, shapes.hull_center_z, psi),
-               shapes.obstacles[i].get(), fcl_pose(ox, oy, shapes.obstacle_center_z[i], yaw),
-               request, result);
+  fcl::collide(shapes.hull.get(), fcl_pose(x, y, shapes.hull_center_z, psi), &geometry,
+               fcl_pose(ox, oy, center_z, yaw), request, result);
   return result.isCollision();
 }
 

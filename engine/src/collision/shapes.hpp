@@ -46,5 +46,10 @@ ObstacleShape lidar_shape(const CollisionShapes& shapes, const ObstacleSpec& obs
 /// `result` is caller-owned scratch, so a step allocates nothing once its capacity is reached.
 bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle, int i, Real x,
                   Real y, Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result);
+/// The same against an obstacle given by its own FCL geometry, centred `center_z` [m] above
+/// the water (a generated obstacle's, resized in the caller's scratch).
+bool hull_contact(const CollisionShapes& shapes, const ObstacleShape& obstacle,
+                  const fcl::CollisionGeometryd& geometry, double center_z, Real x, Real y,
+                  Real psi, Real ox, Real oy, Real yaw, fcl::CollisionResultd& result);
 
 }  // namespace usv::detail

@@ -9,14 +9,15 @@
 namespace usv::detail {
 
 struct DrumDrift {
-  Real blend;           // 1 - exp(-dt / tau) over one action period
-  Real dt;              // [s] action period
-  Real wind_x, wind_y;  // [m/s] windage velocity: windage ratio x wind
+  Real blend;  // 1 - exp(-dt / tau) over one action period
+  Real dt;     // [s] action period
 };
 
 /// Advances one drum in every lane of `block`; x, y, vx, vy are its lanes (exact relaxation of
-/// the velocity, then the position with the new velocity).
-inline void drift_drums(const Model& m, const LaneBlock& b, const DrumDrift& d, Lanes& x, Lanes& y,
+/// the velocity, then the position with the new velocity); windage_x, windage_y [m/s] are each
+/// world's windage velocity (windage ratio x wind).
+inline void drift_drums(const Model& m, const LaneBlock& b, const DrumDrift& d,
+                        const Lanes& windage_x, const Lanes& windage_y, Lanes& x, Lanes& y,
                         Lanes& vx, Lanes& vy) {
   const Lanes zero = Lanes{} + Real(0);
   Lanes orbital_x = zero, orbital_y = zero;
@@ -29,8 +30,8 @@ inline void drift_drums(const Model& m, const LaneBlock& b, const DrumDrift& d, 
     orbital_x += b.wave_orbital[i] * cs * b.wave_dir_cos[i];
     orbital_y += b.wave_orbital[i] * cs * b.wave_dir_sin[i];
   }
-  const Lanes target_x = m.current_x + d.wind_x + b.stokes_x + orbital_x;
-  const Lanes target_y = m.current_y + d.wind_y + b.stokes_y + orbital_y;
+  const Lanes target_x = b.current_x + windage_x + b.stokes_x + orbital_x;
+  const Lanes target_y = b.current_y + windage_y + b.stokes_y + orbital_y;
   vx += d.blend * (target_x - vx);
   vy += d.blend * (target_y - vy);
   x += vx * d.dt;

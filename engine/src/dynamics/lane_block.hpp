@@ -26,7 +26,11 @@ namespace usv::detail {
   X(turn, command_turn)                           \
   X(time, world_time)                             \
   X(stokes_x, wave_stokes_x)                      \
-  X(stokes_y, wave_stokes_y)
+  X(stokes_y, wave_stokes_y)                      \
+  X(current_x, water_current_x)                   \
+  X(current_y, water_current_y)                   \
+  X(wind_x, air_wind_x)                           \
+  X(wind_y, air_wind_y)
 
 #define USV_LANE_WAVE_FIELDS(X)                   \
   X(wave_omega)                                   \

@@ -28,8 +28,8 @@ void substep_block(const Model& m, LaneBlock& b) {
   Lanes sin_psi, cos_psi;
   math::sincos(b.psi, sin_psi, cos_psi);
   // current + Stokes drift in the body frame
-  const Lanes current_x = m.current_x + b.stokes_x;
-  const Lanes current_y = m.current_y + b.stokes_y;
+  const Lanes current_x = b.current_x + b.stokes_x;
+  const Lanes current_y = b.current_y + b.stokes_y;
   const Lanes current_u = current_x * cos_psi + current_y * sin_psi;
   const Lanes current_v = -current_x * sin_psi + current_y * cos_psi;
 
@@ -51,8 +51,8 @@ void substep_block(const Model& m, LaneBlock& b) {
   const Lanes jet_n = m.jet_x * jet_y + m.jet_y * cos_nozzle * (b.thrust_starboard - b.thrust_port);
 
   // wind on the topsides (VRX USVWind form), air velocity relative to the moving hull
-  const Lanes air_x = m.wind_x - (b.u * cos_psi - b.v * sin_psi);
-  const Lanes air_y = m.wind_y - (b.u * sin_psi + b.v * cos_psi);
+  const Lanes air_x = b.wind_x - (b.u * cos_psi - b.v * sin_psi);
+  const Lanes air_y = b.wind_y - (b.u * sin_psi + b.v * cos_psi);
   const Lanes air_u = air_x * cos_psi + air_y * sin_psi;
   const Lanes air_v = -air_x * sin_psi + air_y * cos_psi;
 

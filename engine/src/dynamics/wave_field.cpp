@@ -24,7 +24,7 @@ double sample_spreading(Rng& rng, double s) {
 
 }  // namespace
 
-void sample_waves(const Model& model, State& state, int w) {
+void sample_waves(const Model& model, State& state, int w, double direction) {
   const int base = w * kMaxWaveComponents;
   const WaveSpec& spec = model.water.waves;
   Rng rng(state.seed, state.world_key[w], state.world_episode[w], 0, RngStream::kWaves);
@@ -37,7 +37,7 @@ void sample_waves(const Model& model, State& state, int w) {
       omega = model.wave_omega_lo + (i + rng.uniform()) * model.wave_domega;
       k = omega * omega / kGravity;
       amplitude = std::sqrt(2.0 * wave_spectral_density(spec, omega) * model.wave_domega);
-      dir = spec.direction + sample_spreading(rng, spec.spreading);
+      dir = direction + sample_spreading(rng, spec.spreading);
       phase = rng.uniform(0.0, 2.0 * kPi);
     }
     state.wave_omega[base + i] = static_cast<Real>(omega);

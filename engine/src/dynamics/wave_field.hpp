@@ -7,7 +7,7 @@
 namespace usv::detail {
 
 /// Draws the wave components and Stokes drift of world w for its current episode
-/// (state.world_episode[w]) into the state's wave fields.
-void sample_waves(const Model& model, State& state, int w);
+/// (state.world_episode[w]) into the state's wave fields, about the mean `direction` [rad].
+void sample_waves(const Model& model, State& state, int w, double direction);
 
 }  // namespace usv::detail

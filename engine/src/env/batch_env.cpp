@@ -12,17 +12,32 @@
 namespace usv {
 
 void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
-  const int num_obstacles = env.dims.num_obstacles;
-  for (const int i : env.drums) {
+  const int stride = env.dims.num_obstacles;
+  Lanes windage_x, windage_y;
+  for (int l = 0; l < kLanes; ++l) {
+    const int w = block.first + (l < block.count ? l : 0);
+    windage_x[l] = drum_windage_x[w], windage_y[l] = drum_windage_y[w];
+  }
+  // the file's drums in every world, then the generated ones (slot num_fixed + j) of the worlds
+  // that drew more than j drums
+  const int num_fixed_drums = static_cast<int>(env.drums.size());
+  for (int k = 0; k < num_fixed_drums + env.dims.max_drums; ++k) {
+    const bool generated = k >= num_fixed_drums;
+    const int i = generated ? env.dims.num_fixed + (k - num_fixed_drums) : env.drums[k];
     Lanes x, y, vx, vy;
+    bool any = !generated;
     for (int l = 0; l < kLanes; ++l) {
-      const std::size_t o =
-          static_cast<std::size_t>(block.first + (l < block.count ? l : 0)) * num_obstacles + i;
+      const int w = block.first + (l < block.count ? l : 0);
+      const std::size_t o = static_cast<std::size_t>(w) * stride + i;
       x[l] = obstacle_x[o], y[l] = obstacle_y[o], vx[l] = obstacle_vx[o], vy[l] = obstacle_vy[o];
+      any |= l < block.count && i < env.dims.num_fixed + drum_count[w];
     }
-    detail::drift_drums(env.model, block, env.drift, x, y, vx, vy);
+    if (!any) continue;
+    detail::drift_drums(env.model, block, env.drift, windage_x, windage_y, x, y, vx, vy);
     for (int l = 0; l < block.count; ++l) {
-      const std::size_t o = static_cast<std::size_t>(block.first + l) * num_obstacles + i;
+      const int w = block.first + l;
+      if (generated && i >= env.dims.num_fixed + drum_count[w]) continue;
+      const std::size_t o = static_cast<std::size_t>(w) * stride + i;
       obstacle_x[o] = x[l], obstacle_y[o] = y[l], obstacle_vx[o] = vx[l], obstacle_vy[o] = vy[l];
     }
   }
@@ -51,6 +66,7 @@ void hash_record(std::uint64_t& h, const EpisodeRecord& r) {
   detail::fnv1a(h, r.terms, sizeof r.terms);
   detail::fnv1a(h, &r.path_length, sizeof r.path_length);
   detail::fnv1a(h, &r.collision_obstacle, sizeof r.collision_obstacle);
+  detail::fnv1a(h, &r.collision_kind, sizeof r.collision_kind);
 }
 
 }  // namespace
@@ -99,6 +115,7 @@ const float* BatchEnv::obstacle_x() const { return impl_->obstacle_x.data(); }
 const float* BatchEnv::obstacle_y() const { return impl_->obstacle_y.data(); }
 const float* BatchEnv::obstacle_yaw() const { return impl_->obstacle_yaw.data(); }
 int BatchEnv::num_obstacles() const { return impl_->env.dims.num_obstacles; }
+const std::int32_t* BatchEnv::obstacle_counts() const { return impl_->obstacle_count.data(); }
 const State& BatchEnv::state() const { return impl_->state; }
 const std::int32_t* BatchEnv::episode_steps() const { return impl_->steps.data(); }
 const float* BatchEnv::step_terms() const { return impl_->terms.data(); }

@@ -18,7 +18,11 @@ DivergenceLimits divergence_limits(const Model& model, const ScenarioSpec& scena
   DivergenceLimits l;
   l.max_speed = static_cast<Real>(std::max(10.0 * model.top_speed, 10.0));
   l.max_yaw_rate = static_cast<Real>(20.0);
-  const double w = scenario.arena_width, h = scenario.arena_height;
+  // a generator's worlds: its largest arena
+  const double w = std::max(scenario.arena_width,
+                            scenario.generator ? scenario.generator->arena_width.max : 0.0);
+  const double h = std::max(scenario.arena_height,
+                            scenario.generator ? scenario.generator->arena_height.max : 0.0);
   const double pad = std::hypot(w, h) + scenario.lidar.max_range;
   l.min_x = static_cast<Real>(-pad), l.max_x = static_cast<Real>(w + pad);
   l.min_y = static_cast<Real>(-pad), l.max_y = static_cast<Real>(h + pad);
@@ -54,14 +58,35 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   const double period = m.spec.action_period;
   m.drift.dt = static_cast<Real>(period);
   m.drift.blend = static_cast<Real>(1.0 - std::exp(-period / scenario.drums.time_constant));
-  m.drift.wind_x = static_cast<Real>(m.model.wind_x * scenario.drums.windage);
-  m.drift.wind_y = static_cast<Real>(m.model.wind_y * scenario.drums.windage);
   m.reward = scenario.reward;
   m.collision_rule = scenario.episode.collision;
   m.max_steps = scenario.episode.max_steps;
   m.seed = config.seed;
   m.limits = divergence_limits(m.model, scenario);
   m.dims.num_obstacles = num_obstacles;
+  m.dims.num_fixed = num_obstacles;
+  if (scenario.generator) {
+    if (config.lidar == LidarBackend::kBox2D) {
+      throw InputError(scenario.source +
+                       ": generator: the Box2D lidar reference needs a fixed "
+                       "layout; use the vectorized lidar");
+    }
+    m.generator = detail::compile_generator(scenario, period);
+    m.dims.num_obstacles = m.generator->capacity;
+    m.dims.max_drums = m.generator->spec.drums.count.max;
+    // the layout every world falls back to must itself be solvable
+    detail::FeasibilityGrid grid;
+    grid.reserve(scenario.arena_width, scenario.arena_height);
+    const detail::ObstacleView file{m.shapes.data(), m.base_x.data(), m.base_y.data(),
+                                    m.base_yaw.data(), num_obstacles};
+    if (grid.shortest_path(file, scenario.arena_width, scenario.arena_height, m.generator->inflate,
+                           m.fallback.start_x, m.fallback.start_y, m.fallback.goal_x,
+                           m.fallback.goal_y, m.generator->max_path) < 0) {
+      throw InputError(scenario.source +
+                       ": generator: the fallback layout (the file's own obstacles and [arena]) "
+                       "has no start and goal a boat can reach within episode.max_steps");
+    }
+  }
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.dims.obs_dim = m.spec.obs_dim;
   return m;
@@ -88,6 +113,16 @@ void BatchEnv::Impl::allocate() {
 #undef USV_ALLOCATE_ENV_FIELD
   records.assign(n, EpisodeRecord{});
   running.assign(n, EpisodeRecord{});
+  // every world starts as the file says: its obstacles, arena and wind
+  const int stride = dims.num_obstacles;
+  for (std::size_t w = 0; w < n; ++w) {
+    std::copy(env.shapes.begin(), env.shapes.end(), obstacle_shape.begin() + w * stride);
+    obstacle_count[w] = dims.num_fixed;
+    arena_width[w] = static_cast<float>(scenario.arena_width);
+    arena_height[w] = static_cast<float>(scenario.arena_height);
+    drum_windage_x[w] = static_cast<Real>(env.model.wind_x * scenario.drums.windage);
+    drum_windage_y[w] = static_cast<Real>(env.model.wind_y * scenario.drums.windage);
+  }
 }
 
 // The per-world overrides of EnvConfig: RNG keys, sea states (one compiled Model per distinct
@@ -103,9 +138,32 @@ void BatchEnv::Impl::compile_world_variants() {
                              ? config.first_world + static_cast<std::uint32_t>(w)
                              : config.world_key[w];
   }
+  const GeneratorSpec* generator = env.generator ? &env.generator->spec : nullptr;
+  if (generator != nullptr && generator->wave_level && !config.world_wave_level.empty()) {
+    throw InputError("env: world_wave_level: the scenario's generator draws each world's level");
+  }
+  if (generator != nullptr && generator->noise_variance && !config.world_noise_variance.empty()) {
+    throw InputError(
+        "env: world_noise_variance: the scenario's generator draws each world's lidar noise");
+  }
   env.sea_models.assign(1, env.model);
   std::fill(world_sea.begin(), world_sea.end(), std::uint8_t{0});
-  int sea_of_level[4] = {-1, -1, -1, -1};
+  int* sea_of_level = env.sea_of_level;
+  const auto add_sea = [&](int level) {
+    if (sea_of_level[level] >= 0) return;
+    WaterSpec water = scenario.water;
+    water.waves = wave_level(level);
+    water.waves.direction = scenario.water.waves.direction;
+    sea_of_level[level] = static_cast<int>(env.sea_models.size());
+    env.sea_models.push_back(compile_model(scenario.vessel, water, scenario.step));
+    env.model.num_wave_components =
+        std::max(env.model.num_wave_components, env.sea_models.back().num_wave_components);
+  };
+  if (generator != nullptr && generator->wave_level) {
+    for (int level = generator->wave_level->min; level <= generator->wave_level->max; ++level) {
+      add_sea(level);
+    }
+  }
   for (std::size_t w = 0; w < config.world_wave_level.size(); ++w) {
     const int level = config.world_wave_level[w];
     if (level == -1) continue;
@@ -113,15 +171,7 @@ void BatchEnv::Impl::compile_world_variants() {
       throw InputError("env: world_wave_level: " + std::to_string(level) + " of world " +
                        std::to_string(w) + " is not a wave level 0..3 (or -1)");
     }
-    if (sea_of_level[level] < 0) {
-      WaterSpec water = scenario.water;
-      water.waves = wave_level(level);
-      water.waves.direction = scenario.water.waves.direction;
-      sea_of_level[level] = static_cast<int>(env.sea_models.size());
-      env.sea_models.push_back(compile_model(scenario.vessel, water, scenario.step));
-      env.model.num_wave_components =
-          std::max(env.model.num_wave_components, env.sea_models.back().num_wave_components);
-    }
+    add_sea(level);
     world_sea[w] = static_cast<std::uint8_t>(sea_of_level[level]);
   }
   std::fill(world_noise_sigma.begin(), world_noise_sigma.end(), env.lidar.noise_sigma);
@@ -150,6 +200,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   for (Impl::Scratch& s : m.scratch) {
     s.scan = detail::make_scan(m.env.lidar);
     s.noisy_features.assign(m.env.dims.num_features, 0);
+    if (m.env.generator) s.grid.reserve(m.env.generator->max_width, m.env.generator->max_height);
     if (config.lidar == LidarBackend::kBox2D) {
       s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes);
     }

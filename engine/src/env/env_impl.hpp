@@ -9,12 +9,17 @@
 #include "geometry/shapes.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/lidar_box2d.hpp"
+#include "tasks/layout.hpp"
 #include "tasks/resets.hpp"
 
 #include "usv/env.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace usv {
@@ -23,7 +28,9 @@ namespace usv {
 struct EnvDims {
   int obs_dim = 0;        // kObsLidar + rings x sectors
   int num_features = 0;   // rings x sectors
-  int num_obstacles = 0;  // of the scenario
+  int num_obstacles = 0;  // slots per world: the file's obstacles and the generator's maxima
+  int num_fixed = 0;      // the file's obstacles, slots [0, num_fixed)
+  int max_drums = 0;      // generated drums per world at most, slots after the file's
 };
 
 /// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
@@ -38,6 +45,7 @@ struct DivergenceLimits {
 struct EnvModel {
   Model model;  // steps every world; its wave lanes cover the largest sea in sea_models
   std::vector<Model> sea_models;  // [0] the scenario's sea, then one per overriding wave level
+  int sea_of_level[4] = {-1, -1, -1, -1};  // index into sea_models of each preset level
   detail::LidarModel lidar;
   LidarBackend lidar_backend = LidarBackend::kVectorized;
   detail::CollisionShapes collision;
@@ -46,6 +54,7 @@ struct EnvModel {
   std::vector<int> drums;                      // indices of the drifting obstacles
   detail::ResetRules resets;                   // start and goal rules, arena
   detail::EpisodeStart fallback{};
+  std::optional<detail::GeneratorModel> generator;  // per-world layouts and water
   detail::DrumDrift drift{};
   RewardSpec reward;                                           // Eqs. 13-18
   CollisionRule collision_rule = CollisionRule::kHullOrLidar;  // Eq. 14 or hull contact only
@@ -75,6 +84,14 @@ struct EnvModel {
   X(obstacle_yaw, float, dims.num_obstacles) /* [rad] */                                    \
   X(obstacle_vx, float, dims.num_obstacles) /* [m/s] drift */                               \
   X(obstacle_vy, float, dims.num_obstacles) /* [m/s] */                                     \
+  X(obstacle_shape, detail::ObstacleShape, dims.num_obstacles) /* kind and size */        \
+  X(obstacle_count, std::int32_t, 1)        /* [-] active slots [0, count) */               \
+  X(drum_count, std::int32_t, 1)            /* [-] generated drums, after the file's */     \
+  X(layout_attempts, std::int32_t, 1)       /* [-] layouts drawn at the last reset */       \
+  X(arena_width, float, 1)                  /* [m] this episode's */                        \
+  X(arena_height, float, 1)                 /* [m] */                                       \
+  X(drum_windage_x, Real, 1)                /* [m/s] drums' windage drift: windage x wind */ \
+  X(drum_windage_y, Real, 1)                /* [m/s] */                                     \
   X(terminated, std::uint8_t, 1)            /* goal, collision or divergence this step */   \
   X(truncated, std::uint8_t, 1)             /* step limit this step */                      \
   X(steps, std::int32_t, 1)                 /* in this episode */                           \
@@ -99,6 +116,9 @@ struct BatchEnv::Impl {
     detail::LidarScan scan;
     AlignedVector<Real> noisy_features;  // (rings x sectors) [m]
     fcl::CollisionResultd contact;
+    fcl::Cylinderd cylinder{1.0, 1.0};  // a generated obstacle's FCL shape, resized per test
+    fcl::Boxd box{1.0, 1.0, 1.0};
+    detail::FeasibilityGrid grid;  // the generator's reset check
     std::unique_ptr<detail::Box2dLidar> box2d;
   };
   std::vector<Scratch> scratch;
@@ -110,20 +130,22 @@ struct BatchEnv::Impl {
   }
   detail::ObstacleView obstacles_of(int w) const {
     const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
-    return detail::ObstacleView{env.shapes.data(), obstacle_x.data() + o, obstacle_y.data() + o,
-                                obstacle_yaw.data() + o, env.dims.num_obstacles};
+    return detail::ObstacleView{obstacle_shape.data() + o, obstacle_x.data() + o,
+                                obstacle_y.data() + o, obstacle_yaw.data() + o, obstacle_count[w]};
   }
 
-  void allocate();                                        // compile_env.cpp
-  void compile_world_variants();                          // compile_env.cpp
-  void observe(int w, Scratch& s);                        // observe.cpp
-  void begin_episode(int w);                              // episode.cpp
-  void step_world(int w, bool valid_action, Scratch& s);  // episode.cpp
-  bool diverged(int w) const;                             // episode.cpp
-  void end_diverged(int w, Scratch& s);                   // episode.cpp
-  int obstacle_in_contact(int w, Scratch& s);             // episode.cpp; its index, or -1
-  int nearest_obstacle(int w) const;                      // episode.cpp
-  void drift_block(const detail::LaneBlock& block);       // batch_env.cpp
+  void allocate();                        // compile_env.cpp
+  void compile_world_variants();          // compile_env.cpp
+  void observe(int w, Scratch& s);        // observe.cpp
+  void begin_episode(int w, Scratch& s);  // episode.cpp
+  detail::EpisodeStart draw_generated(int w, std::uint32_t episode, Scratch& s,
+                                      WorldStart& start);  // episode.cpp
+  void step_world(int w, bool valid_action, Scratch& s);   // episode.cpp
+  bool diverged(int w) const;                              // episode.cpp
+  void end_diverged(int w, Scratch& s);                    // episode.cpp
+  int obstacle_in_contact(int w, Scratch& s);              // episode.cpp; its index, or -1
+  int nearest_obstacle(int w) const;                       // episode.cpp
+  void drift_block(const detail::LaneBlock& block);        // batch_env.cpp
 };
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).

@@ -14,16 +14,47 @@
 
 namespace usv {
 
-void BatchEnv::Impl::begin_episode(int w) {
-  const int num_obstacles = env.dims.num_obstacles;
-  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+// A generator world's episode: its water, then its layout, start and goal, redrawn until
+// solvable (tasks/layout.hpp); where the generator keeps a quantity, the world keeps its own.
+detail::EpisodeStart BatchEnv::Impl::draw_generated(int w, std::uint32_t episode, Scratch& s,
+                                                    WorldStart& start) {
+  const detail::GeneratorModel& g = *env.generator;
+  const std::uint32_t key = state.world_key[w];
+  const detail::WorldWater water = detail::draw_water(g, env.seed, key, episode);
+  if (water.wave_level >= 0)
+    world_sea[w] = static_cast<std::uint8_t>(env.sea_of_level[water.wave_level]);
+  if (g.spec.noise_variance) world_noise_sigma[w] = water.noise_sigma;
+  start.own_water = true;
+  start.current_x = water.current_x, start.current_y = water.current_y;
+  start.wind_x = water.wind_x, start.wind_y = water.wind_y;
+  start.wave_direction = water.wave_direction;
+  drum_windage_x[w] = water.drum_windage_x;
+  drum_windage_y[w] = water.drum_windage_y;
+  const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+  const detail::LayoutSlots slots{obstacle_shape.data() + o, obstacle_x.data() + o,
+                                  obstacle_y.data() + o, obstacle_yaw.data() + o};
+  const detail::DrawnLayout d =
+      detail::draw_layout(g, reset_context(), env.seed, key, episode, slots, s.grid);
+  obstacle_count[w] = d.count;
+  drum_count[w] = d.drums;
+  layout_attempts[w] = d.attempts;
+  arena_width[w] = d.arena_width;
+  arena_height[w] = d.arena_height;
+  return d.start;
+}
+
+void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
+  const int stride = env.dims.num_obstacles;
+  const std::size_t o = static_cast<std::size_t>(w) * stride;
   const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
-  const detail::EpisodeStart e =
-      detail::sample_episode(reset_context(), env.seed, state.world_key[w], episode,
-                             obstacle_x.data() + o, obstacle_y.data() + o, obstacle_yaw.data() + o);
-  std::fill_n(obstacle_vx.data() + o, num_obstacles, 0.0f);
-  std::fill_n(obstacle_vy.data() + o, num_obstacles, 0.0f);
   WorldStart start;
+  const detail::EpisodeStart e =
+      env.generator ? draw_generated(w, episode, s, start)
+                    : detail::sample_episode(reset_context(), env.seed, state.world_key[w], episode,
+                                             obstacle_x.data() + o, obstacle_y.data() + o,
+                                             obstacle_yaw.data() + o);
+  std::fill_n(obstacle_vx.data() + o, stride, 0.0f);
+  std::fill_n(obstacle_vy.data() + o, stride, 0.0f);
   start.x = e.start_x;
   start.y = e.start_y;
   start.psi = e.start_heading;
@@ -38,14 +69,31 @@ void BatchEnv::Impl::begin_episode(int w) {
 }
 
 int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
-  const int num_obstacles = env.dims.num_obstacles;
-  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
-  for (int i = 0; i < num_obstacles; ++i) {
-    if (detail::hull_contact(env.collision, env.shapes[i], i, state.hull_x[w], state.hull_y[w],
-                             state.hull_psi[w], obstacle_x[o + i], obstacle_y[o + i],
-                             obstacle_yaw[o + i], s.contact)) {
-      return i;
+  const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+  for (int i = 0; i < obstacle_count[w]; ++i) {
+    const detail::ObstacleShape& shape = obstacle_shape[o + i];
+    const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+    bool contact = false;
+    if (i < env.dims.num_fixed) {
+      contact = detail::hull_contact(env.collision, shape, i, x, y, psi, obstacle_x[o + i],
+                                     obstacle_y[o + i], obstacle_yaw[o + i], s.contact);
+    } else {
+      // a generated obstacle: FCL's shape of its size, in this thread's scratch
+      const double vertical = shape.height + detail::kObstacleDepth;
+      fcl::CollisionGeometryd* geometry = &s.cylinder;
+      if (shape.kind == ObstacleKind::kReef) {
+        s.box.side = fcl::Vector3d(2.0 * shape.half_length, 2.0 * shape.half_width, vertical);
+        geometry = &s.box;
+      } else {
+        s.cylinder.radius = shape.radius;
+        s.cylinder.lz = vertical;
+      }
+      geometry->computeLocalAABB();
+      contact = detail::hull_contact(
+          env.collision, shape, *geometry, 0.5 * (shape.height - detail::kObstacleDepth), x, y, psi,
+          obstacle_x[o + i], obstacle_y[o + i], obstacle_yaw[o + i], s.contact);
     }
+    if (contact) return i;
   }
   return -1;
 }
@@ -53,13 +101,13 @@ int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
 // A collision by the lidar rule (Eq. 14) has no contact to name: it is the obstacle whose
 // footprint is nearest the lidar, at the hull centre.
 int BatchEnv::Impl::nearest_obstacle(int w) const {
-  const int num_obstacles = env.dims.num_obstacles;
-  const std::size_t o = static_cast<std::size_t>(w) * num_obstacles;
+  const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
   int nearest = -1;
   Real best = std::numeric_limits<Real>::max();
-  for (int i = 0; i < num_obstacles; ++i) {
-    const Real gap = detail::footprint_gap(env.shapes[i], obstacle_x[o + i], obstacle_y[o + i],
-                                           obstacle_yaw[o + i], state.hull_x[w], state.hull_y[w]);
+  for (int i = 0; i < obstacle_count[w]; ++i) {
+    const Real gap =
+        detail::footprint_gap(obstacle_shape[o + i], obstacle_x[o + i], obstacle_y[o + i],
+                              obstacle_yaw[o + i], state.hull_x[w], state.hull_y[w]);
     if (gap < best) best = gap, nearest = i;
   }
   return nearest;
@@ -76,11 +124,15 @@ bool BatchEnv::Impl::diverged(int w) const {
       std::isfinite(state.jet_thrust_starboard[w]) && std::isfinite(state.jet_nozzle_angle[w]);
   if (!sane) return true;
   const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+  const auto finite = [&](int i) {
+    return std::isfinite(obstacle_x[o + i]) && std::isfinite(obstacle_y[o + i]) &&
+           std::isfinite(obstacle_vx[o + i]) && std::isfinite(obstacle_vy[o + i]);
+  };
   for (const int i : env.drums) {
-    if (!std::isfinite(obstacle_x[o + i]) || !std::isfinite(obstacle_y[o + i]) ||
-        !std::isfinite(obstacle_vx[o + i]) || !std::isfinite(obstacle_vy[o + i])) {
-      return true;
-    }
+    if (!finite(i)) return true;
+  }
+  for (int j = 0; j < drum_count[w]; ++j) {
+    if (!finite(env.dims.num_fixed + j)) return true;
   }
   return false;
 }
@@ -101,7 +153,7 @@ void BatchEnv::Impl::end_diverged(int w, Scratch& s) {
   records[w] = episode;
   std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
               obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
-  begin_episode(w);
+  begin_episode(w, s);
   observe(w, s);
 }
 
@@ -147,11 +199,18 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
     episode.outcome = r.success     ? Outcome::kSuccess
                       : r.collision ? Outcome::kCollision
                                     : Outcome::kLost;
-    if (r.collision) episode.collision_obstacle = contact >= 0 ? contact : nearest_obstacle(w);
+    if (r.collision) {
+      episode.collision_obstacle = contact >= 0 ? contact : nearest_obstacle(w);
+      if (episode.collision_obstacle >= 0) {
+        const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
+        episode.collision_kind =
+            static_cast<std::int32_t>(obstacle_shape[o + episode.collision_obstacle].kind);
+      }
+    }
     records[w] = episode;
     std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
                 obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);
-    begin_episode(w);
+    begin_episode(w, s);
     observe(w, s);
   }
 }
@@ -161,8 +220,9 @@ void BatchEnv::reset() {
   const int n = m.config.num_worlds;
 #pragma omp parallel for schedule(static) num_threads(m.config.num_threads)
   for (int w = 0; w < n; ++w) {
-    m.begin_episode(w);
-    m.observe(w, m.scratch[omp_get_thread_num()]);
+    Impl::Scratch& s = m.scratch[omp_get_thread_num()];
+    m.begin_episode(w, s);
+    m.observe(w, s);
     m.terminated[w] = m.truncated[w] = 0;
     m.reward[w] = 0;
     std::fill_n(m.terms.data() + static_cast<std::size_t>(w) * kNumRewardTerms, kNumRewardTerms,

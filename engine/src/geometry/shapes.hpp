@@ -20,6 +20,15 @@ struct ObstacleShape {
   Real bound_radius;  // [m] horizontal bounding circle
 };
 
+/// Obstacles in the world frame: shapes, positions and yaws, one entry per obstacle.
+struct ObstacleView {
+  const ObstacleShape* shapes;
+  const Real* x;
+  const Real* y;
+  const Real* yaw;
+  int count;
+};
+
 /// Horizontal gap from (x, y) to the footprint of `shape` at (ox, oy, yaw) [m], negative inside.
 inline Real footprint_gap(const ObstacleShape& shape, Real ox, Real oy, Real yaw, Real x, Real y) {
   const bool box = shape.kind == ObstacleKind::kReef;

@@ -1,5 +1,7 @@
 // Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
 // are refused, and the combination is checked (start clear of obstacles, goal ranges).
+#include "scenario/generator_file.hpp"
+
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
 #include "usv/toml_fields.hpp"
@@ -210,6 +212,15 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     s.observation.normalize = t.boolean_or("normalize", true);
     s.observation.goal_distance_scale = t.number_or("goal_distance_scale_m", 0.0, 1.0, 1e6);
     t.finish();
+  }
+  if (top.has_table("generator")) {
+    s.generator = detail::read_generator(top.table("generator"), s);
+    // worlds of one env may differ in arena: the observation must read a distance alike in all
+    if (s.observation.normalize && s.observation.goal_distance_scale <= 0) {
+      top.fail("generator",
+               "needs observation.goal_distance_scale_m (a fixed goal-distance "
+               "scale, since each world draws its own arena)");
+    }
   }
   top.finish();
 

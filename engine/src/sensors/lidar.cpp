@@ -40,8 +40,8 @@ LidarScan make_scan(const LidarModel& lidar) {
   scan.noisy = scan.ranges;
   scan.enter.assign(lidar.beams, 0);
   scan.exit.assign(lidar.beams, 0);
-  scan.window_first.reserve(64);
-  scan.window_last.reserve(64);
+  scan.window_first.reserve(kMaxWorldObstacles);
+  scan.window_last.reserve(kMaxWorldObstacles);
   return scan;
 }
 

@@ -31,15 +31,6 @@ struct LidarModel {
 
 LidarModel compile_lidar(const LidarSpec& spec);
 
-/// Obstacles in the world frame: positions and yaws, one entry per obstacle.
-struct ObstacleView {
-  const ObstacleShape* shapes;
-  const Real* x;
-  const Real* y;
-  const Real* yaw;
-  int count;
-};
-
 /// A scan in progress: beam ranges [rings x beams] that hold max_range everywhere except inside
 /// the windows of the obstacles cast this time, which is all that pooling and clearing touch.
 struct LidarScan {

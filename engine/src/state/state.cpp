@@ -31,7 +31,9 @@ void reset_world(const Model& model, State& state, int w, const WorldStart& star
   USV_ASSERT(w >= 0 && w < state.num_worlds, "reset_world: world index out of range");
   USV_ASSERT(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.psi) &&
                  std::isfinite(start.u) && std::isfinite(start.v) && std::isfinite(start.r) &&
-                 std::isfinite(start.push) && std::isfinite(start.turn),
+                 std::isfinite(start.push) && std::isfinite(start.turn) &&
+                 std::isfinite(start.current_x) && std::isfinite(start.current_y) &&
+                 std::isfinite(start.wind_x) && std::isfinite(start.wind_y),
              "reset_world: non-finite start");
   state.world_episode[w] += 1;
   state.world_time[w] = 0;
@@ -47,7 +49,12 @@ void reset_world(const Model& model, State& state, int w, const WorldStart& star
   state.jet_thrust_port[w] = jets.thrust_port;
   state.jet_thrust_starboard[w] = jets.thrust_starboard;
   state.jet_nozzle_angle[w] = jets.nozzle_angle;
-  detail::sample_waves(model, state, w);
+  state.water_current_x[w] = start.own_water ? start.current_x : model.current_x;
+  state.water_current_y[w] = start.own_water ? start.current_y : model.current_y;
+  state.air_wind_x[w] = start.own_water ? start.wind_x : model.wind_x;
+  state.air_wind_y[w] = start.own_water ? start.wind_y : model.wind_y;
+  detail::sample_waves(model, state, w,
+                       start.own_water ? start.wave_direction : model.water.waves.direction);
 }
 
 using detail::fnv1a;

@@ -24,23 +24,15 @@ ResetRules compile_reset_rules(const ScenarioSpec& scenario) {
 }
 
 namespace {
-
 constexpr int kAttempts = 256;
+bool clear_of(const ObstacleView& layout, Real px, Real py, Real gap);
+}  // namespace
 
-bool clear_of(const ResetContext& c, const Real* x, const Real* y, const Real* yaw, Real px,
-              Real py, Real gap) {
-  for (int i = 0; i < c.num_obstacles; ++i) {
-    if (footprint_gap(c.shapes[i], x[i], y[i], yaw[i], px, py) < gap) return false;
-  }
-  return true;
-}
-
-// One draw of start and goal for a given layout; false if none fits within kAttempts.
-bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, const Real* yaw,
-               EpisodeStart& out) {
-  const EpisodeSpec& e = c.rules.episode;
-  const double half_hull = c.rules.half_hull;
-  const double w = c.rules.arena_width, h = c.rules.arena_height, m = e.margin;
+bool draw_start_goal(const ResetRules& rules, double w, double h, const ObstacleView& layout,
+                     Rng& rng, EpisodeStart& out) {
+  const EpisodeSpec& e = rules.episode;
+  const double half_hull = rules.half_hull;
+  const double m = e.margin;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     if (e.start == StartRule::kFixed) {
       out.start_x = static_cast<Real>(e.start_x);
@@ -55,14 +47,36 @@ bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, co
     out.goal_y = static_cast<Real>(rng.uniform(m, h - m));
     const double distance = std::hypot(out.goal_x - out.start_x, out.goal_y - out.start_y);
     if (distance < e.min_goal_distance || distance > e.max_goal_distance) continue;
-    if (!clear_of(c, x, y, yaw, out.start_x, out.start_y,
-                  static_cast<Real>(e.clearance + half_hull))) {
+    if (!clear_of(layout, out.start_x, out.start_y, static_cast<Real>(e.clearance + half_hull))) {
       continue;
     }
-    if (!clear_of(c, x, y, yaw, out.goal_x, out.goal_y, static_cast<Real>(e.clearance))) continue;
+    if (!clear_of(layout, out.goal_x, out.goal_y, static_cast<Real>(e.clearance))) continue;
     return true;
   }
   return false;
+}
+
+namespace {
+
+bool clear_of(const ObstacleView& layout, Real px, Real py, Real gap) {
+  for (int i = 0; i < layout.count; ++i) {
+    if (footprint_gap(layout.shapes[i], layout.x[i], layout.y[i], layout.yaw[i], px, py) < gap) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool clear_of(const ResetContext& c, const Real* x, const Real* y, const Real* yaw, Real px,
+              Real py, Real gap) {
+  return clear_of(ObstacleView{c.shapes, x, y, yaw, c.num_obstacles}, px, py, gap);
+}
+
+// One draw of start and goal for a given layout; false if none fits within kAttempts.
+bool draw_pair(const ResetContext& c, Rng& rng, const Real* x, const Real* y, const Real* yaw,
+               EpisodeStart& out) {
+  return draw_start_goal(c.rules, c.rules.arena_width, c.rules.arena_height,
+                         ObstacleView{c.shapes, x, y, yaw, c.num_obstacles}, rng, out);
 }
 
 }  // namespace

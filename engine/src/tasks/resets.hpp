@@ -6,6 +6,10 @@
 
 #include "usv/scenario.hpp"
 
+namespace usv {
+class Rng;
+}
+
 namespace usv::detail {
 
 struct EpisodeStart {
@@ -24,6 +28,11 @@ struct ResetRules {
   std::string source;                        // scenario file, for messages
 };
 ResetRules compile_reset_rules(const ScenarioSpec& scenario);
+
+/// One draw of start and goal for `layout` in a w x h arena [m] under the episode rules;
+/// false after 256 rejected draws.
+bool draw_start_goal(const ResetRules& rules, double w, double h, const ObstacleView& layout,
+                     Rng& rng, EpisodeStart& out);
 
 struct ResetContext {
   const ResetRules& rules;

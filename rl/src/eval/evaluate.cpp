@@ -105,10 +105,7 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
       --remaining;
       outcomes[w] = WorldOutcome{e.outcome, e.episode_return, static_cast<double>(e.length),
                                  e.path_length, -1};
-      if (e.collision_obstacle >= 0) {
-        const ObstacleSpec& hit = env.scenario().obstacles[e.collision_obstacle];
-        outcomes[w].collision_kind = static_cast<int>(hit.kind);
-      }
+      if (e.collision_obstacle >= 0) outcomes[w].collision_kind = e.collision_kind;
       if (w < traced) traces[w].outcome = e.outcome;
     }
   }

@@ -27,7 +27,8 @@ struct WorldPlan {
   std::vector<expert::Footprint> obstacles;
   std::vector<double> built_x, built_y;  // obstacle positions the field was built on
   expert::GoalField field;
-  double turn = 0;  // last command
+  double turn = 0;                           // last command
+  double arena_width = 0, arena_height = 0;  // [m] of this episode
 };
 
 class Expert {
@@ -44,9 +45,9 @@ class Expert {
     WorldPlan& p = plans_[w];
     const State& s = env_.state();
     if (!p.started || p.episode != s.world_episode[w]) begin(w);
-    const int n = env_.num_obstacles();
+    const int n = env_.num_obstacles();  // slots per world, of which the plan's are in use
     bool drifted = false;  // only drums move; reefs keep the yaw read at the episode start
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
       expert::Footprint& f = p.obstacles[i];
       const double x = env_.obstacle_x()[w * n + i], y = env_.obstacle_y()[w * n + i];
       f.vx += kVelocityBlend * ((x - f.x) / spec_.period - f.vx);
@@ -79,14 +80,20 @@ class Expert {
     p.episode = env_.state().world_episode[w];
     p.turn = 0;
     p.obstacles.clear();
-    const int n = env_.num_obstacles();
-    for (int i = 0; i < n; ++i) {
-      const ObstacleSpec& o = scenario_.obstacles[i];
+    // the world's own layout: a generator draws one per episode
+    const BatchEnv::WorldLayout layout = env_.layout(w);
+    p.arena_width = layout.arena_width;
+    p.arena_height = layout.arena_height;
+    for (std::size_t i = 0; i < layout.obstacles.size(); ++i) {
+      // the file's obstacles keep their sizes as written (the layout's are rounded to Real)
+      const bool file = i < scenario_.obstacles.size();
+      ObstacleSpec o = file ? scenario_.obstacles[i] : layout.obstacles[i];
+      o.x = layout.obstacles[i].x, o.y = layout.obstacles[i].y, o.yaw = layout.obstacles[i].yaw;
       expert::Footprint f;
       f.kind = o.kind;
-      f.x = env_.obstacle_x()[w * n + i];
-      f.y = env_.obstacle_y()[w * n + i];
-      f.yaw = env_.obstacle_yaw()[w * n + i];
+      f.x = o.x;
+      f.y = o.y;
+      f.yaw = o.yaw;
       f.cos_yaw = std::cos(f.yaw);
       f.sin_yaw = std::sin(f.yaw);
       f.radius = o.radius;
@@ -107,8 +114,8 @@ class Expert {
       p.built_y.push_back(f.y);
     }
     const State& s = env_.state();
-    p.field.build(scenario_, p.obstacles, s.hull_x[w], s.hull_y[w], env_.goal_x()[w],
-                  env_.goal_y()[w]);
+    p.field.build(p.arena_width, p.arena_height, p.obstacles, s.hull_x[w], s.hull_y[w],
+                  env_.goal_x()[w], env_.goal_y()[w]);
   }
 
   const BatchEnv& env_;

@@ -54,12 +54,13 @@ double footprint_gap(const Footprint& f, double x, double y, double px, double p
                                          f.sin_yaw, px - x, py - y);
 }
 
-void GoalField::build(const ScenarioSpec& scenario, const std::vector<Footprint>& obstacles,
-                      double boat_x, double boat_y, double goal_x, double goal_y) {
+void GoalField::build(double arena_width, double arena_height,
+                      const std::vector<Footprint>& obstacles, double boat_x, double boat_y,
+                      double goal_x, double goal_y) {
   const double x0 = std::max(-kBorder, std::min(boat_x, goal_x) - kWindow);
-  const double x1 = std::min(scenario.arena_width + kBorder, std::max(boat_x, goal_x) + kWindow);
+  const double x1 = std::min(arena_width + kBorder, std::max(boat_x, goal_x) + kWindow);
   const double y0 = std::max(-kBorder, std::min(boat_y, goal_y) - kWindow);
-  const double y1 = std::min(scenario.arena_height + kBorder, std::max(boat_y, goal_y) + kWindow);
+  const double y1 = std::min(arena_height + kBorder, std::max(boat_y, goal_y) + kWindow);
   origin_x_ = x0;
   origin_y_ = y0;
   nx_ = std::max(2, static_cast<int>(std::ceil((x1 - x0) / kCell)));

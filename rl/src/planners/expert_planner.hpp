@@ -29,8 +29,8 @@ double footprint_gap(const Footprint& f, double x, double y, double px, double p
 /// needs more, and the Dijkstra pass is the expert's largest cost.
 class GoalField {
  public:
-  void build(const ScenarioSpec& scenario, const std::vector<Footprint>& obstacles, double boat_x,
-             double boat_y, double goal_x, double goal_y);
+  void build(double arena_width, double arena_height, const std::vector<Footprint>& obstacles,
+             double boat_x, double boat_y, double goal_x, double goal_y);
   /// Bilinear cost-to-go at (x, y) [m]; large inside the inflated obstacles.
   double at(double x, double y) const;
 

@@ -8,14 +8,11 @@ namespace usv::viewer {
 void capture_frame(const BatchEnv& env, Frame& frame) {
   const ScenarioSpec& s = env.scenario();
   const State& state = env.state();
-  frame.arena_width = s.arena_width;
-  frame.arena_height = s.arena_height;
-  frame.obstacles = s.obstacles;
-  for (int i = 0; i < env.num_obstacles(); ++i) {
-    frame.obstacles[i].x = env.obstacle_x()[i];
-    frame.obstacles[i].y = env.obstacle_y()[i];
-    frame.obstacles[i].yaw = env.obstacle_yaw()[i];
-  }
+  // world 0's own layout: a generator draws one per episode
+  const BatchEnv::WorldLayout layout = env.layout(0);
+  frame.arena_width = layout.arena_width;
+  frame.arena_height = layout.arena_height;
+  frame.obstacles = layout.obstacles;
   frame.goal_x = env.goal_x()[0];
   frame.goal_y = env.goal_y()[0];
   frame.goal_radius = s.reward.goal_radius;

@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace usv {
@@ -23,6 +24,14 @@ class TomlFields {
   double number_or(std::string_view key, double fallback, double min, double max);
   /// A required non-empty array of numbers, each in [min, max].
   std::vector<double> number_list(std::string_view key, double min, double max);
+  /// An optional range: one number (min = max) or an array [min, max] with min <= max, each
+  /// in [lo, hi]; `fallback` when the key is absent.
+  std::pair<double, double> range_or(std::string_view key, std::pair<double, double> fallback,
+                                     double lo, double hi);
+  /// The same for integers.
+  std::pair<long long, long long> integer_range_or(std::string_view key,
+                                                   std::pair<long long, long long> fallback,
+                                                   long long lo, long long hi);
   long long integer(std::string_view key, long long min, long long max);
   long long integer_or(std::string_view key, long long fallback, long long min, long long max);
   std::string string(std::string_view key);

@@ -1,0 +1,117 @@
+// The [generator] section of a scenario file (docs/scenario-format.md#generator): every range is
+// one number or [min, max] with min <= max, every count within the world's obstacle capacity.
+#include "scenario/generator_file.hpp"
+
+#include "usv/error.hpp"
+#include "usv/model.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace usv::detail {
+namespace {
+
+constexpr double kDegree = kPi / 180.0;
+
+Range range(TomlFields& t, std::string_view key, Range fallback, double lo, double hi,
+            double unit = 1.0) {
+  const auto [a, b] = t.range_or(key, {fallback.min / unit, fallback.max / unit}, lo, hi);
+  return Range{a * unit, b * unit};
+}
+
+std::optional<Range> optional_range(TomlFields& t, std::string_view key, double lo, double hi,
+                                    double unit = 1.0) {
+  if (!t.has(key)) {
+    t.range_or(key, {0, 0}, lo, hi);  // marks the key as known
+    return std::nullopt;
+  }
+  return range(t, key, {}, lo, hi, unit);
+}
+
+CountRange count(TomlFields& t, std::string_view key, CountRange fallback, int hi) {
+  const auto [a, b] = t.integer_range_or(key, {fallback.min, fallback.max}, 0, hi);
+  return CountRange{static_cast<int>(a), static_cast<int>(b)};
+}
+
+// Sizes of cylinders (buoys, drums, moored objects) or of reefs, in the file's ranges.
+void read_sizes(TomlFields& t, ObstacleKind kind, PieceSpec& p, double max_radius) {
+  if (kind == ObstacleKind::kReef) {
+    p.length = range(t, "length_m", p.length, 0.05, 100.0);
+    p.width = range(t, "width_m", p.width, 0.05, 100.0);
+    p.height = range(t, "height_m", Range{0.05, 0.05}, 0.0, 1.0);
+  } else {
+    p.radius = range(t, "radius_m", p.radius, 0.02, max_radius);
+    p.height = range(t, "height_m", p.height, 0.01, 20.0);
+  }
+}
+
+void read_piece(TomlFields t, ObstacleKind kind, PieceSpec& p, double max_radius) {
+  p.count = count(t, "count", p.count, kMaxWorldObstacles);
+  read_sizes(t, kind, p, max_radius);
+  t.finish();
+}
+
+void read_lines(TomlFields t, LineSpec& l) {
+  l.count = count(t, "count", l.count, kMaxWorldObstacles);
+  l.buoys = count(t, "buoys", l.buoys, kMaxWorldObstacles);
+  l.gaps = count(t, "gaps", l.gaps, 16);
+  l.spacing = range(t, "spacing_m", l.spacing, 0.1, 100.0);
+  l.gap = range(t, "gap_m", l.gap, 0.1, 100.0);
+  l.radius = range(t, "radius_m", l.radius, 0.02, 2.5);
+  l.height = range(t, "height_m", l.height, 0.01, 20.0);
+  if (l.buoys.min < 1 && l.count.max > 0) t.fail("buoys", "a line needs at least 1 buoy");
+  t.finish();
+}
+
+void read_group(TomlFields t, ObstacleKind kind, GroupSpec& g) {
+  g.count = count(t, "count", g.count, kMaxWorldObstacles);
+  g.members = count(t, "members", g.members, kMaxWorldObstacles);
+  g.spread = range(t, "spread_m", g.spread, 0.0, 100.0);
+  read_sizes(t, kind, g.piece, 2.5);
+  t.finish();
+}
+
+}  // namespace
+
+GeneratorSpec read_generator(TomlFields t, const ScenarioSpec& s) {
+  GeneratorSpec g;
+  g.arena_width = range(t, "arena_width_m", Range{s.arena_width, s.arena_width}, 1.0, 1000.0);
+  g.arena_height = range(t, "arena_height_m", Range{s.arena_height, s.arena_height}, 1.0, 1000.0);
+  if (t.has("wave_level")) {
+    g.wave_level = count(t, "wave_level", {}, 3);
+  } else {
+    count(t, "wave_level", {}, 3);
+  }
+  g.wave_direction = optional_range(t, "wave_direction_deg", -360.0, 360.0, kDegree);
+  g.current_speed = optional_range(t, "current_speed_mps", 0.0, 5.0);
+  g.current_direction = optional_range(t, "current_direction_deg", -360.0, 360.0, kDegree);
+  g.wind_speed = optional_range(t, "wind_speed_mps", 0.0, 40.0);
+  g.wind_direction = optional_range(t, "wind_direction_deg", -360.0, 360.0, kDegree);
+  g.noise_variance = optional_range(t, "noise_variance_m2", 0.0, 100.0);
+  g.attempts = static_cast<int>(t.integer_or("attempts", g.attempts, 1, 1000));
+  if (t.has_table("buoys")) read_piece(t.table("buoys"), ObstacleKind::kBuoy, g.buoys, 20.0);
+  if (t.has_table("drums")) read_piece(t.table("drums"), ObstacleKind::kDrum, g.drums, 20.0);
+  if (t.has_table("reefs")) read_piece(t.table("reefs"), ObstacleKind::kReef, g.reefs, 20.0);
+  g.moored.radius = Range{1.0, 1.0};
+  g.moored.height = Range{1.0, 1.0};
+  if (t.has_table("moored")) read_piece(t.table("moored"), ObstacleKind::kBuoy, g.moored, 2.5);
+  if (t.has_table("lines")) read_lines(t.table("lines"), g.lines);
+  if (t.has_table("clusters")) read_group(t.table("clusters"), ObstacleKind::kBuoy, g.clusters);
+  if (t.has_table("reef_fields")) {
+    read_group(t.table("reef_fields"), ObstacleKind::kReef, g.reef_fields);
+  }
+  const int total = g.capacity() + static_cast<int>(s.obstacles.size());
+  if (total > kMaxWorldObstacles) {
+    t.fail("buoys", "the generator's maxima and the file's obstacles make " +
+                        std::to_string(total) + " obstacles per world, more than the capacity " +
+                        std::to_string(kMaxWorldObstacles));
+  }
+  const double margin = 2 * s.episode.margin;
+  if (margin >= std::min(g.arena_width.min, g.arena_height.min)) {
+    t.fail("arena_width_m", "the smallest arena leaves no room inside episode.margin_m");
+  }
+  t.finish();
+  return g;
+}
+
+}  // namespace usv::detail
