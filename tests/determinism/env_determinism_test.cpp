@@ -84,7 +84,7 @@ TEST(EnvDeterminism, HashCoversTheEnvFieldsBeyondTheVesselState) {
   EXPECT_NE(x.world_hash(0), y.world_hash(0));
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, EnvDeterminism, ::testing::Values("phase2", "test"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, EnvDeterminism, ::testing::Values("phase2", "test", "open-sea"));
 
 }  // namespace
 }  // namespace usv

@@ -91,11 +91,16 @@ void bench_env_pair(const std::string& base_path, const std::string& other_path,
   config.num_worlds = worlds;
   config.num_threads = threads;
   config.seed = 2025;
-  std::vector<double> base_rates, other_rates, ratios;
+  std::vector<double> base_rates, other_rates, ratios, base_resets, other_resets;
   for (int r = 0; r < repeats; ++r) {
-    base_rates.push_back(bench::measure_env_steps(base, config, steps).steps_per_s);
-    other_rates.push_back(bench::measure_env_steps(other, config, steps).steps_per_s);
-    ratios.push_back(other_rates.back() / base_rates.back());
+    const bench::EnvThroughput a = bench::measure_env_steps(base, config, steps);
+    const bench::EnvThroughput b = bench::measure_env_steps(other, config, steps);
+    base_rates.push_back(a.steps_per_s);
+    other_rates.push_back(b.steps_per_s);
+    ratios.push_back(b.steps_per_s / a.steps_per_s);
+    // episodes ended per 1000 env-steps: the share of steps that reset a world
+    base_resets.push_back(1000 * a.episodes_per_s / a.steps_per_s);
+    other_resets.push_back(1000 * b.episodes_per_s / b.steps_per_s);
   }
   const auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -112,14 +117,18 @@ void bench_env_pair(const std::string& base_path, const std::string& other_path,
                 {"steps_per_s", median(base_rates)},
                 {"compare_steps_per_s", median(other_rates)},
                 {"ratio", ratio},
+                {"resets_per_1000_steps", median(base_resets)},
+                {"compare_resets_per_1000_steps", median(other_resets)},
                 {"machine", bench::machine_description()}});
     return;
   }
   std::printf(
       "%s\n%d worlds, %d threads, %lld steps, %d alternating repeats (medians)\n"
-      "%s: %.4g env-steps/s\n%s: %.4g env-steps/s\nratio: %.3f\n",
+      "%s: %.4g env-steps/s, %.1f resets per 1000 steps\n"
+      "%s: %.4g env-steps/s, %.1f resets per 1000 steps\nratio: %.3f\n",
       bench::machine_description().c_str(), worlds, threads, steps, repeats, base_path.c_str(),
-      median(base_rates), other_path.c_str(), median(other_rates), ratio);
+      median(base_rates), median(base_resets), other_path.c_str(), median(other_rates),
+      median(other_resets), ratio);
 }
 
 }  // namespace

@@ -82,6 +82,7 @@ void add_scenario_command(CLI::App& app) {
     if (spec.generator) {
       extended["redrawn_fraction"] = f.redrawn;
       extended["mean_attempts"] = f.mean_attempts;
+      extended["mean_obstacles"] = f.mean_obstacles;
       extended["obstacle_capacity"] = env.num_obstacles();
     }
     if (!options->picture.empty()) {
@@ -113,12 +114,14 @@ void add_scenario_command(CLI::App& app) {
           100 * f.fallback);
     } else {
       std::printf(
-          "generator: %d obstacle slots per world; over %d resets %.1f %% of the layouts drawn "
+          "generator: %d obstacle slots per world, %.1f in use on average; over %d resets %.1f %% "
+          "of the layouts drawn "
           "were solvable (start and goal within %d steps at 1 m/s), %.1f %% of resets redrew "
           "their first layout, %.2f layouts per reset, %.1f %% fell back to the file's layout; "
           "mean path %.2f x the straight line\n",
-          env.num_obstacles(), options->samples, 100 * f.feasible, spec.episode.max_steps,
-          100 * f.redrawn, f.mean_attempts, 100 * f.fallback, f.mean_detour);
+          env.num_obstacles(), f.mean_obstacles, options->samples, 100 * f.feasible,
+          spec.episode.max_steps, 100 * f.redrawn, f.mean_attempts, 100 * f.fallback,
+          f.mean_detour);
     }
     if (!options->picture.empty()) std::printf("picture: %s\n", options->picture.c_str());
   });

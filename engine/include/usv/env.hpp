@@ -173,6 +173,7 @@ class BatchEnv {
   struct ResetFeasibility {
     double feasible = 0, mean_detour = 0, fallback = 0;
     double redrawn = 0, mean_attempts = 1;
+    double mean_obstacles = 0;  // per accepted layout
   };
   ResetFeasibility reset_feasibility(double speed, int samples) const;
 

@@ -108,11 +108,12 @@ BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples
     LocalSlots slots(m.env.dims.num_obstacles);
     long long attempts = 0;
     int redrawn = 0, fallbacks = 0;
-    double detour = 0;
+    double detour = 0, obstacles = 0;
     for (int s = 0; s < samples; ++s) {
       const detail::DrawnLayout d = detail::draw_layout(
           g, m.reset_context(), m.env.seed, static_cast<std::uint32_t>(s), 1, slots.view(), grid);
       attempts += d.attempts;
+      obstacles += d.count;
       redrawn += d.attempts > 1 || d.start.fallback;
       fallbacks += d.start.fallback;
       const detail::ObstacleView view{slots.shapes.data(), slots.x.data(), slots.y.data(),
@@ -129,11 +130,17 @@ BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples
     f.fallback = static_cast<double>(fallbacks) / samples;
     f.redrawn = static_cast<double>(redrawn) / samples;
     f.mean_attempts = static_cast<double>(attempts) / samples;
+    f.mean_obstacles = obstacles / samples;
     return f;
   }
   const detail::Feasibility f = detail::reset_feasibility(
       m.reset_context(), speed, m.env.spec.action_period, samples, m.env.seed);
-  return ResetFeasibility{f.feasible_fraction, f.mean_detour, f.fallback_fraction, 0, 1};
+  return ResetFeasibility{f.feasible_fraction,
+                          f.mean_detour,
+                          f.fallback_fraction,
+                          0,
+                          1,
+                          static_cast<double>(m.env.dims.num_fixed)};
 }
 
 std::vector<float> BatchEnv::ring_reach() const { return impl_->env.spec.ring_reach; }

@@ -78,7 +78,11 @@ int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
       contact = detail::hull_contact(env.collision, shape, i, x, y, psi, obstacle_x[o + i],
                                      obstacle_y[o + i], obstacle_yaw[o + i], s.contact);
     } else {
-      // a generated obstacle: FCL's shape of its size, in this thread's scratch
+      // a generated obstacle: FCL's shape of its size, in this thread's scratch, resized only
+      // where the bounding circles meet (hull_contact's own first test)
+      const Real dx = obstacle_x[o + i] - x, dy = obstacle_y[o + i] - y;
+      const Real reach = env.collision.hull_bound_radius + shape.bound_radius;
+      if (dx * dx + dy * dy > reach * reach) continue;
       const double vertical = shape.height + detail::kObstacleDepth;
       fcl::CollisionGeometryd* geometry = &s.cylinder;
       if (shape.kind == ObstacleKind::kReef) {

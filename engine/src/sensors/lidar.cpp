@@ -40,6 +40,7 @@ LidarScan make_scan(const LidarModel& lidar) {
   scan.noisy = scan.ranges;
   scan.enter.assign(lidar.beams, 0);
   scan.exit.assign(lidar.beams, 0);
+  scan.distance.assign(kMaxWorldObstacles, 0);
   scan.window_first.reserve(kMaxWorldObstacles);
   scan.window_last.reserve(kMaxWorldObstacles);
   return scan;
@@ -81,14 +82,24 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
   Real sin_psi, cos_psi;
   math::sincos<Real>(psi, sin_psi, cos_psi);
   const Real half_fan = -lidar.first_angle + Real(0.5) * lidar.spacing;
+  // every obstacle's distance first, in one loop the compiler vectorises: most are out of
+  // range, and a layout of a few dozen costs little more than a handful
+  Real* distances = scan.distance.data();
+#pragma omp simd
+  for (int i = 0; i < obstacles.count; ++i) {
+    const Real wx = obstacles.x[i] - x, wy = obstacles.y[i] - y;
+    const Real ox = wx * cos_psi + wy * sin_psi;
+    const Real oy = -wx * sin_psi + wy * cos_psi;
+    distances[i] = std::sqrt(ox * ox + oy * oy);
+  }
   for (int i = 0; i < obstacles.count; ++i) {
     const ObstacleShape& shape = obstacles.shapes[i];
+    const Real distance = distances[i];
+    if (distance - shape.bound_radius >= lidar.max_range) continue;
     // obstacle centre in the lidar frame
     const Real wx = obstacles.x[i] - x, wy = obstacles.y[i] - y;
     const Real ox = wx * cos_psi + wy * sin_psi;
     const Real oy = -wx * sin_psi + wy * cos_psi;
-    const Real distance = std::sqrt(ox * ox + oy * oy);
-    if (distance - shape.bound_radius >= lidar.max_range) continue;
     // angular window of the bounding circle, clipped to the fan
     int first = 0, last = beams - 1;
     if (distance > shape.bound_radius) {

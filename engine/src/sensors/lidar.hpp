@@ -38,6 +38,7 @@ struct LidarScan {
   AlignedVector<Real> noisy;   // (rings x beams) [m] ranges with noise on the returns
   std::vector<int> window_first, window_last;  // beam windows touched (same for every ring)
   AlignedVector<Real> enter, exit;             // (beams) [m] scratch of one obstacle
+  AlignedVector<Real> distance;                // (kMaxWorldObstacles) [m] scratch of a cast
 };
 
 /// Allocates a scan with every beam at max_range.

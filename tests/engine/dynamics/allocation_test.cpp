@@ -27,7 +27,8 @@ TEST(Allocation, StepAllocatesNothing) {
 }
 
 TEST(Allocation, EnvStepAllocatesOnlyAtHullContacts) {
-  for (const char* name : {"phase2", "test"}) {
+  // open-sea: a generator redraws every world's layout, water and noise at each reset
+  for (const char* name : {"phase2", "test", "open-sea"}) {
     ScenarioSpec s = test::scenario(name);
     s.lidar.noise_variance = 0.5;
     EnvConfig c;
