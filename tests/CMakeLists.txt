@@ -91,7 +91,10 @@ usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
 usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/policy_act_test.cpp rl/evaluate_test.cpp LIBS usv::rl
              LEARNING "EvaluatePolicy.CountsAddUp*")
 target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
-                                        engine/env/world_variants_test.cpp)
+                                        engine/env/world_variants_test.cpp
+                                        engine/env/generator_env_test.cpp
+                                        engine/scenario/generator_file_test.cpp
+                                        engine/tasks/layout_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(eval_cli_test SOURCES tools/usv_eval_cli_test.cpp
                LIBS usv::rl nlohmann_json::nlohmann_json)

@@ -84,7 +84,8 @@ TEST(EnvDeterminism, HashCoversTheEnvFieldsBeyondTheVesselState) {
   EXPECT_NE(x.world_hash(0), y.world_hash(0));
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, EnvDeterminism, ::testing::Values("phase2", "test", "open-sea"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, EnvDeterminism,
+                         ::testing::Values("phase2", "test", "open-sea"));
 
 }  // namespace
 }  // namespace usv

@@ -153,5 +153,17 @@ TEST(Expert, ReachesTheGoalInNearlyEveryEpisode) {
   }
 }
 
+// On generated water the expert reads each world's own layout. Measured at seed 7: 298 of 300
+// episodes on open-sea (2 lost, 0 collisions); the threshold leaves room for 100 episodes.
+TEST(Expert, SolvesGeneratedOpenSea) {
+  const ScenarioSpec s = load_scenario_file(resolve_scenario_path("open-sea"));
+  ExpertStats stats;
+  const DemoSet d = generate_expert_demos(s, 100, 7, false, 16, &stats);
+  ASSERT_EQ(d.episodes.size(), 100u);
+  EXPECT_GE(stats.success_rate(), 0.94)
+      << stats.successes << " of " << stats.episodes << ", " << stats.collisions << " collisions, "
+      << stats.lost << " lost";
+}
+
 }  // namespace
 }  // namespace usv::rl

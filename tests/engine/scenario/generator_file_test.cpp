@@ -1,0 +1,134 @@
+// Tests engine/src/scenario/generator_file.cpp: the shipped generator loads with its ranges, and
+// every class of bad [generator] section is refused with file, line and key named.
+#include "support/scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace usv {
+namespace {
+
+std::string open_sea_text() {
+  std::ifstream in(resolve_scenario_path("open-sea"));
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.toml", USV_SCENARIO_DIR);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+int line_of(const std::string& text, const std::string& needle) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.find(needle); ++i) line += text[i] == '\n';
+  return line;
+}
+
+TEST(GeneratorFile, OpenSeaLoadsWithItsRanges) {
+  const ScenarioSpec s = load_scenario_file(resolve_scenario_path("open-sea"));
+  ASSERT_TRUE(s.generator.has_value());
+  const GeneratorSpec& g = *s.generator;
+  EXPECT_EQ(g.arena_width.min, 20);
+  EXPECT_EQ(g.arena_width.max, 40);
+  ASSERT_TRUE(g.wave_level.has_value());
+  EXPECT_EQ(g.wave_level->min, 1);
+  EXPECT_EQ(g.wave_level->max, 3);
+  ASSERT_TRUE(g.wind_speed.has_value());
+  EXPECT_EQ(g.wind_speed->max, 9);
+  EXPECT_NEAR(g.current_direction->max, kPi, 1e-12);  // degrees in the file
+  EXPECT_EQ(g.moored.radius.max, 2.5);
+  EXPECT_GT(g.lines.count.max, 0);
+  EXPECT_GT(g.clusters.count.max, 0);
+  EXPECT_GT(g.reef_fields.count.max, 0);
+  EXPECT_EQ(s.observation.goal_distance_scale, 42.43);
+  EXPECT_LE(g.capacity(), kMaxWorldObstacles);
+}
+
+TEST(GeneratorFile, ASingleNumberIsAFixedRange) {
+  const std::string text =
+      replaced(open_sea_text(), "arena_width_m = [20, 40]", "arena_width_m = 25");
+  const ScenarioSpec s = parse_scenario(text, "one.toml", USV_SCENARIO_DIR);
+  EXPECT_EQ(s.generator->arena_width.min, 25);
+  EXPECT_EQ(s.generator->arena_width.max, 25);
+}
+
+TEST(GeneratorFile, BadRangesNameFileLineAndKey) {
+  const std::string base = open_sea_text();
+  struct Case {
+    std::string from, to, key, rule;
+  };
+  const Case cases[] = {
+      {"wind_speed_mps = [0, 9]", "wind_speed_mps = [9, 0]", "generator.wind_speed_mps",
+       "min must not exceed max"},
+      {"arena_width_m = [20, 40]", "arena_width_m = [20, 4000]", "generator.arena_width_m",
+       "out of range"},
+      {"attempts = 16", "attempts = 0", "generator.attempts", "out of range"},
+      {"count = [1, 6]", "count = [1, 2, 3]", "generator.buoys.count", "range [min, max]"},
+      {"count = [1, 6]", "count = [6, 1]", "generator.buoys.count", "min must not exceed max"},
+      {"radius_m = [0.8, 2.5]", "radius_m = [0.8, 3.0]", "generator.moored.radius_m",
+       "out of range"},
+      {"noise_variance_m2 = [0, 0.5]", "noise_variance_m2 = \"loud\"",
+       "generator.noise_variance_m2", "expected a number"},
+  };
+  for (const Case& c : cases) {
+    const std::string text = replaced(base, c.from, c.to);
+    const std::string error = error_of(text);
+    const std::string where = "bad.toml:" + std::to_string(line_of(text, c.to)) + ": " + c.key;
+    EXPECT_NE(error.find(where), std::string::npos) << error << "\nexpected " << where;
+    EXPECT_NE(error.find(c.rule), std::string::npos) << error;
+  }
+}
+
+TEST(GeneratorFile, UnknownKeysAreRefused) {
+  const std::string base = open_sea_text();
+  std::string text = replaced(base, "attempts = 16", "attempts = 16\nislands = 3");
+  std::string error = error_of(text);
+  EXPECT_NE(error.find("bad.toml:" + std::to_string(line_of(text, "islands")) +
+                       ": generator.islands: unknown key"),
+            std::string::npos)
+      << error;
+  text = replaced(base, "[generator.clusters]\n", "[generator.clusters]\nshape = \"ring\"\n");
+  error = error_of(text);
+  EXPECT_NE(error.find("generator.clusters.shape: unknown key"), std::string::npos) << error;
+}
+
+TEST(GeneratorFile, MaximaBeyondTheCapacityAreRefused) {
+  const std::string text = replaced(open_sea_text(), "count = [0, 1]\nbuoys = [6, 12]",
+                                    "count = [0, 2]\nbuoys = [6, 200]");
+  const std::string error = error_of(text);
+  EXPECT_NE(error.find("bad.toml:"), std::string::npos) << error;
+  EXPECT_NE(error.find("generator.buoys"), std::string::npos) << error;
+  EXPECT_NE(error.find("make 422 obstacles per world, more than the capacity 256"),
+            std::string::npos)
+      << error;
+}
+
+TEST(GeneratorFile, NeedsAFixedGoalDistanceScale) {
+  const std::string text = replaced(open_sea_text(), "goal_distance_scale_m = 42.43", "");
+  const std::string error = error_of(text);
+  EXPECT_NE(error.find("bad.toml:"), std::string::npos) << error;
+  EXPECT_NE(error.find("generator: needs observation.goal_distance_scale_m"), std::string::npos)
+      << error;
+}
+
+TEST(GeneratorFile, TheSmallestArenaMustLeaveRoomInsideTheMargin) {
+  const std::string text =
+      replaced(open_sea_text(), "arena_height_m = [20, 40]", "arena_height_m = [2, 40]");
+  const std::string error = error_of(text);
+  EXPECT_NE(error.find("generator.arena_width_m: the smallest arena"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace usv
