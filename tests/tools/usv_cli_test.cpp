@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -139,6 +140,34 @@ TEST(UsvCli, ScenarioCheckReportsFeasibility) {
   const CommandResult bad = usv("scenario check --scenario /nonexistent.toml");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("/nonexistent.toml: cannot open"), std::string::npos) << bad.output;
+}
+
+TEST(UsvCli, ScenarioCheckOfAGeneratorReportsRedrawsAndDrawsASheet) {
+  const auto sheet = std::filesystem::temp_directory_path() /
+                     ("usv_cli_layouts_" + std::to_string(::getpid()) + ".svg");
+  const CommandResult r = usv("scenario check " + std::string(USV_SCENARIO_DIR) +
+                              "/open-sea.toml --draws 60 --picture " + sheet.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_TRUE(json["generator"].get<bool>());
+  EXPECT_EQ(json["samples"].get<int>(), 60);
+  EXPECT_GT(json["feasible_fraction"].get<double>(), 0.9);
+  EXPECT_GE(json["mean_attempts"].get<double>(), 1.0);
+  EXPECT_GE(json["redrawn_fraction"].get<double>(), 0.0);
+  EXPECT_GT(json["mean_obstacles"].get<double>(), 3.0);
+  const std::string svg = usv::test::file_bytes(sheet.string());
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  std::filesystem::remove(sheet);
+}
+
+TEST(UsvCli, BenchEnvComparesTwoScenariosInOneRun) {
+  const CommandResult r =
+      usv("bench env --scenario phase2 --compare " + std::string(USV_SCENARIO_DIR) +
+          "/open-sea.toml --worlds 32 --threads 1 --steps 5 --repeats 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(json["ratio"].get<double>(),
+              json["compare_steps_per_s"].get<double>() / json["steps_per_s"].get<double>(), 1e-9);
 }
 
 }  // namespace
