@@ -5,6 +5,7 @@
 #include "usv/error.hpp"
 #include "usv/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -75,8 +76,13 @@ void read_group(TomlFields t, ObstacleKind kind, GroupSpec& g) {
 
 GeneratorSpec read_generator(TomlFields t, const ScenarioSpec& s) {
   GeneratorSpec g;
-  g.arena_width = range(t, "arena_width_m", Range{s.arena_width, s.arena_width}, 1.0, 1000.0);
-  g.arena_height = range(t, "arena_height_m", Range{s.arena_height, s.arena_height}, 1.0, 1000.0);
+  // the solvability grid of the largest arena is per-thread scratch: 200 m keeps it near 13 MB
+  g.arena_width = range(t, "arena_width_m", Range{s.arena_width, s.arena_width}, 1.0, 200.0);
+  g.arena_height = range(t, "arena_height_m", Range{s.arena_height, s.arena_height}, 1.0, 200.0);
+  if (std::max(s.arena_width, s.arena_height) > 200.0) {
+    t.fail("arena_width_m",
+           "a generator's arenas, the file's [arena] among them, are at most 200 m");
+  }
   if (t.has("wave_level")) {
     g.wave_level = count(t, "wave_level", {}, 3);
   } else {
