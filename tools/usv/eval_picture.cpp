@@ -17,13 +17,14 @@ const char* outcome_name(Outcome o) {
 plot::Scene episode_scene(const ScenarioSpec& scenario, const rl::EpisodeTrace& t) {
   plot::Scene scene;
   scene.title = "world " + std::to_string(t.world) + ": " + outcome_name(t.outcome);
-  scene.x_limits = {0.0, scenario.arena_width};
-  scene.y_limits = {0.0, scenario.arena_height};
-  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
-    const ObstacleSpec& o = scenario.obstacles[i];
-    const double x = t.obstacle_x[i], y = t.obstacle_y[i];
+  scene.x_limits = {0.0, t.arena_width};
+  scene.y_limits = {0.0, t.arena_height};
+  for (std::size_t i = 0; i < t.obstacles.size(); ++i) {
+    // the file's obstacles keep their sizes as written; a generator's come from the trace
+    const ObstacleSpec& o = i < scenario.obstacles.size() ? scenario.obstacles[i] : t.obstacles[i];
+    const double x = t.obstacles[i].x, y = t.obstacles[i].y;
     if (o.kind == ObstacleKind::kReef) {
-      scene.rects.push_back(plot::RotatedRect{x, y, o.length, o.width, t.obstacle_yaw[i], "reef",
+      scene.rects.push_back(plot::RotatedRect{x, y, o.length, o.width, t.obstacles[i].yaw, "reef",
                                               plot::Color{0.55, 0.35, 0.2}});
     } else if (o.kind == ObstacleKind::kDrum) {
       scene.circles.push_back(

@@ -139,10 +139,16 @@ void BatchEnv::Impl::compile_world_variants() {
                              : config.world_key[w];
   }
   const GeneratorSpec* generator = env.generator ? &env.generator->spec : nullptr;
-  if (generator != nullptr && generator->wave_level && !config.world_wave_level.empty()) {
+  // where the generator draws a quantity, a world may only keep the scenario's own
+  if (generator != nullptr && generator->wave_level &&
+      std::any_of(config.world_wave_level.begin(), config.world_wave_level.end(),
+                  [](int level) { return level != -1; })) {
     throw InputError("env: world_wave_level: the scenario's generator draws each world's level");
   }
-  if (generator != nullptr && generator->noise_variance && !config.world_noise_variance.empty()) {
+  const double own_noise = scenario.lidar.noise_variance;
+  if (generator != nullptr && generator->noise_variance &&
+      std::any_of(config.world_noise_variance.begin(), config.world_noise_variance.end(),
+                  [own_noise](double v) { return v != own_noise; })) {
     throw InputError(
         "env: world_noise_variance: the scenario's generator draws each world's lidar noise");
   }

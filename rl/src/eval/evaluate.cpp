@@ -55,13 +55,17 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
 }
 
 void start_trace(const BatchEnv& env, int w, int world, EpisodeTrace& t) {
-  const int m = env.num_obstacles();
+  const int m = env.num_obstacles(), used = env.obstacle_counts()[w];
   t.world = world;
   t.goal_x = env.goal_x()[w];
   t.goal_y = env.goal_y()[w];
-  t.obstacle_x.assign(env.obstacle_x() + w * m, env.obstacle_x() + (w + 1) * m);
-  t.obstacle_y.assign(env.obstacle_y() + w * m, env.obstacle_y() + (w + 1) * m);
-  t.obstacle_yaw.assign(env.obstacle_yaw() + w * m, env.obstacle_yaw() + (w + 1) * m);
+  t.obstacle_x.assign(env.obstacle_x() + w * m, env.obstacle_x() + w * m + used);
+  t.obstacle_y.assign(env.obstacle_y() + w * m, env.obstacle_y() + w * m + used);
+  t.obstacle_yaw.assign(env.obstacle_yaw() + w * m, env.obstacle_yaw() + w * m + used);
+  BatchEnv::WorldLayout layout = env.layout(w);
+  t.arena_width = layout.arena_width;
+  t.arena_height = layout.arena_height;
+  t.obstacles = std::move(layout.obstacles);
 }
 
 // Runs every world of `env` (global worlds first..) to the end of its first episode, writing

@@ -57,6 +57,9 @@ struct EpisodeTrace {
   std::vector<float> x, y;  // [m] the hull before every action, the start first
   float goal_x = 0, goal_y = 0;
   std::vector<float> obstacle_x, obstacle_y, obstacle_yaw;  // [m], [rad] at the episode's start
+  /// The world's layout at the episode's start (a generator draws one per world and episode).
+  double arena_width = 0, arena_height = 0;  // [m]
+  std::vector<ObstacleSpec> obstacles;
 };
 
 /// Runs spec.episodes worlds of each cell with `controller` until each has finished its first
