@@ -2,6 +2,7 @@
 
 #include "collision/shapes.hpp"
 
+#include "usv/assert.hpp"
 #include "usv/rng.hpp"
 
 #include <algorithm>
@@ -24,10 +25,12 @@ int draw(Rng& rng, const CountRange& r) {
 // Appends generated obstacles to the slots of one world.
 class SlotWriter {
  public:
-  SlotWriter(const LayoutSlots& slots, int first) : slots_(slots), count_(first) {}
+  SlotWriter(const LayoutSlots& slots, int first, int capacity)
+      : slots_(slots), count_(first), capacity_(capacity) {}
 
   void add(ObstacleKind kind, double x, double y, double yaw, double radius, double length,
            double width, double height) {
+    USV_ASSERT(count_ < capacity_, "SlotWriter: more obstacles than the generator's maxima");
     slots_.shapes[count_] = generated_shape(kind, radius, length, width, height);
     slots_.x[count_] = static_cast<Real>(x);
     slots_.y[count_] = static_cast<Real>(y);
@@ -50,6 +53,7 @@ class SlotWriter {
  private:
   const LayoutSlots& slots_;
   int count_;
+  int capacity_;
 };
 
 void add_pieces(Rng& rng, SlotWriter& out, ObstacleKind kind, const PieceSpec& p, double w,
@@ -179,7 +183,7 @@ DrawnLayout draw_layout(const GeneratorModel& g, const ResetContext& base, std::
           base.base_y[i] + static_cast<Real>(jitter > 0 ? rng.uniform(-jitter, jitter) : 0.0);
       slots.yaw[i] = base.base_yaw[i];
     }
-    SlotWriter out(slots, g.num_fixed);
+    SlotWriter out(slots, g.num_fixed, g.capacity);
     add_pieces(rng, out, ObstacleKind::kDrum, s.drums, w, h);  // drums first: they drift
     const int drums = out.count() - g.num_fixed;
     add_pieces(rng, out, ObstacleKind::kBuoy, s.buoys, w, h);
