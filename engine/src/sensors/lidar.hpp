@@ -31,15 +31,6 @@ struct LidarModel {
 
 LidarModel compile_lidar(const LidarSpec& spec);
 
-/// Obstacles in the world frame: positions and yaws, one entry per obstacle.
-struct ObstacleView {
-  const ObstacleShape* shapes;
-  const Real* x;
-  const Real* y;
-  const Real* yaw;
-  int count;
-};
-
 /// A scan in progress: beam ranges [rings x beams] that hold max_range everywhere except inside
 /// the windows of the obstacles cast this time, which is all that pooling and clearing touch.
 struct LidarScan {
@@ -47,6 +38,7 @@ struct LidarScan {
   AlignedVector<Real> noisy;   // (rings x beams) [m] ranges with noise on the returns
   std::vector<int> window_first, window_last;  // beam windows touched (same for every ring)
   AlignedVector<Real> enter, exit;             // (beams) [m] scratch of one obstacle
+  AlignedVector<Real> distance;                // (kMaxWorldObstacles) [m] scratch of a cast
 };
 
 /// Allocates a scan with every beam at max_range.
