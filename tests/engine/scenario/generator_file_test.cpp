@@ -1,40 +1,21 @@
 // Tests engine/src/scenario/generator_file.cpp: the shipped generator loads with its ranges, and
 // every class of bad [generator] section is refused with file, line and key named.
+#include "support/scenario_text.hpp"
 #include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 
 namespace usv {
 namespace {
 
-std::string open_sea_text() {
-  std::ifstream in(resolve_scenario_path("open-sea"));
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using test::error_of;
+using test::line_of;
+using test::replaced;
+using test::shipped_text;
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return at == std::string::npos ? text : text.replace(at, from.size(), to);
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml", USV_SCENARIO_DIR);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.find(needle); ++i) line += text[i] == '\n';
-  return line;
-}
+std::string open_sea_text() { return shipped_text("open-sea"); }
 
 TEST(GeneratorFile, OpenSeaLoadsWithItsRanges) {
   const ScenarioSpec s = load_scenario_file(resolve_scenario_path("open-sea"));

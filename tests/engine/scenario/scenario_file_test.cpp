@@ -1,41 +1,20 @@
 // Tests engine/src/scenario/scenario_file.cpp: the shipped scenarios, and every class of bad file
 // refused with file, line and key named.
+#include "support/scenario_text.hpp"
 #include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace usv {
 namespace {
 
-std::string shipped_text(const std::string& name) {
-  std::ifstream in(resolve_scenario_path(name));
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "bad.toml", USV_SCENARIO_DIR);
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.find(needle); ++i) line += text[i] == '\n';
-  return line;
-}
+using test::error_of;
+using test::line_of;
+using test::replaced;
+using test::shipped_text;
 
 TEST(ScenarioFile, ShippedScenariosMatchThePaper) {
   const ScenarioSpec p1 = test::scenario("phase1");
