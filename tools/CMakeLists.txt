@@ -26,7 +26,7 @@ target_sources(usv PRIVATE usv/method.cpp usv/sweep.cpp usv/cmd_sweep.cpp usv/co
 target_sources(usv PRIVATE usv/cmd_teleop.cpp usv/cmd_view.cpp)
 target_link_libraries(usv PRIVATE usv::viewer)
 # issue 15: usv bench policy, and usv export --onnx when ONNX is found (docs/deployment.md)
-target_sources(usv PRIVATE usv/cmd_bench_policy.cpp)
+target_sources(usv PRIVATE usv/cmd_bench_policy.cpp usv/cmd_bench_train.cpp)
 if(TARGET usv_onnx)
   target_sources(usv PRIVATE usv/cmd_export.cpp)
   target_link_libraries(usv PRIVATE usv::onnx)

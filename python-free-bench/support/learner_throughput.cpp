@@ -21,7 +21,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double gemm_ceiling() {
+}  // namespace
+
+double gemm_ceiling_gflops(int threads) {
+  Eigen::setNbThreads(threads);
   const Eigen::MatrixXf a = Eigen::MatrixXf::Random(512, 512),
                         b = Eigen::MatrixXf::Random(512, 3000);
   Eigen::MatrixXf c(512, 3000);
@@ -29,8 +32,12 @@ double gemm_ceiling() {
   const int reps = 40;
   const auto t0 = std::chrono::steady_clock::now();
   for (int i = 0; i < reps; ++i) c.noalias() = a * b;
-  return 2.0 * 512 * 512 * 3000 * reps / seconds_since(t0) / 1e9;
+  const double gflops = 2.0 * 512 * 512 * 3000 * reps / seconds_since(t0) / 1e9;
+  Eigen::setNbThreads(1);  // the learner's setting
+  return gflops;
 }
+
+namespace {
 
 // `samples` transitions of the phase-2 scenario under the untrained policy.
 rl::Rollout phase2_rollout(rl::ActorCritic& model, int samples) {
@@ -104,8 +111,7 @@ LearnerThroughput measure_learner(const std::string& profile, int threads, int s
   r.epochs = spec.epochs;
   r.update_s = times[times.size() / 2];
   r.gflops = rl::ppo_update_flops(model, r.samples, spec.epochs) / r.update_s / 1e9;
-  Eigen::setNbThreads(threads);  // the update leaves Eigen single-threaded
-  r.gemm_ceiling_gflops = gemm_ceiling();
+  r.gemm_ceiling_gflops = gemm_ceiling_gflops(threads);
   r.samples_per_s = static_cast<double>(r.samples) * spec.epochs / r.update_s;
   return r;
 }

@@ -17,6 +17,10 @@ struct LearnerThroughput {
   double samples_per_s = 0;        // samples x epochs / update_s
 };
 
+/// Eigen float GEMM 512 x 512 x 3000 on `threads` threads, in GFLOP/s: what the learner's
+/// products could reach (leaves Eigen single-threaded, the learner's setting).
+double gemm_ceiling_gflops(int threads);
+
 /// `profile` is "paper" (80 full-batch epochs) or "modern" (10 epochs x 32 minibatches).
 LearnerThroughput measure_learner(const std::string& profile, int threads, int samples,
                                   int repeats = 1);

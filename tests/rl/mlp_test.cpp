@@ -4,11 +4,13 @@
 #include "usvrl/nn/mlp.hpp"
 
 #include "usvrl/nn/adam.hpp"
+#include "usvrl/nn/batched_forward.hpp"
 #include "usvrl/nn/gaussian.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace usv::rl {
@@ -137,6 +139,30 @@ TEST(Gaussian, LogProbAndEntropyMatchClosedForms) {
     const Eigen::RowVectorXd numeric_s =
         (gaussian_log_prob(action, mean, s_up) - gaussian_log_prob(action, mean, s_down)) / (2 * h);
     for (int n = 0; n < 3; ++n) EXPECT_NEAR(numeric_s[n], grad_log_std(d, n), 1e-6);
+  }
+}
+
+// The trainer's rollout inference runs in blocks on every thread; PPO's first epoch relies on it
+// being bitwise forward()'s (its ratio must be exactly 1), for any thread count.
+TEST(BatchedForward, IsBitwiseTheFullForwardForAnyThreadCount) {
+  Eigen::setNbThreads(1);  // the learner's setting: products on fixed shapes
+  Mlp<float> net(MlpSpec{{94, 512, 256, 2}, OutputActivation::kTanh});
+  std::uint32_t state = 7;
+  net.initialise([&state] {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / 16777216.0;
+  });
+  for (const int n : {1, 255, 257, 3000}) {
+    const Eigen::MatrixXf x = Eigen::MatrixXf::Random(94, n);
+    const Eigen::MatrixXf full = net.forward(x);
+    for (const int threads : {1, 2, 3}) {
+      BatchedForward batched;
+      Eigen::MatrixXf out;
+      batched.run(net, x, out, threads);
+      ASSERT_EQ(out.cols(), n);
+      EXPECT_EQ(std::memcmp(out.data(), full.data(), sizeof(float) * full.size()), 0)
+          << n << " columns, " << threads << " threads";
+    }
   }
 }
 

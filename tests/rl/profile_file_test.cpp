@@ -75,7 +75,35 @@ TEST(ProfileFile, RefusesUnknownMissingAndOutOfRangeKeys) {
   std::string negative = good;
   negative.replace(negative.find("clip = 0.2"), 10, "clip = -1");
   refused(negative, ":8: ppo.clip");
+  std::string both = good;
+  both.replace(both.find("minibatches = 32"), 16, "minibatches = 32\nminibatch_size = 64");
+  refused(both, "exactly one of minibatches and minibatch_size");
+  std::string no_rollout = good;
+  no_rollout.erase(no_rollout.find("[rollout]"),
+                   no_rollout.find("[policy]") - no_rollout.find("[rollout]"));
+  refused(no_rollout, "rollout");
+  refused(good + "\n[demos]\nmode = \"dagger\"\nfraction = 0.2\nbc_weight = 1\nbc_decay = 0.9\n",
+          "demos.mode");
+  std::string widths = good;
+  widths.replace(widths.find("[rollout]"), 9, "critic_hidden = [64.5]\n[rollout]");
+  refused(widths, "ppo.critic_hidden");
   std::filesystem::remove(path);
+}
+
+TEST(ProfileFile, OpenSeaTrainsAtScaleWithItsOwnCriticAndDemoSchedule) {
+  const LearnerProfile open_sea = load_profile_file(resolve_profile_path("open-sea"));
+  EXPECT_GE(open_sea.worlds, 4096);
+  EXPECT_GT(open_sea.ppo.minibatch_size, 0);
+  EXPECT_EQ(open_sea.ppo.critic_hidden, (std::vector<int>{256, 256}));
+  ASSERT_TRUE(open_sea.demos.has_value());
+  EXPECT_EQ(open_sea.demos->mode, DemoMode::kBc);
+  // the shipped small-scale profiles keep the 3,000 samples of Table 3's update_timestep
+  for (const char* name : {"paper", "modern", "paper-kl"}) {
+    const LearnerProfile p = load_profile_file(resolve_profile_path(name));
+    EXPECT_EQ(p.worlds * p.rollout_steps, 3000) << name;
+    EXPECT_EQ(p.ppo.critic_hidden, (std::vector<int>{512, 256})) << name;
+    EXPECT_FALSE(p.demos.has_value()) << name;
+  }
 }
 
 }  // namespace

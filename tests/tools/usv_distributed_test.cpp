@@ -48,6 +48,9 @@ max_grad_norm = 0.0
 target_kl = 0.0
 bootstrap_truncation = false
 bootstrap_cut = false
+[rollout]
+worlds = 30
+steps = 100
 [policy]
 initial_std = 0.5
 learn_std = true
@@ -70,6 +73,9 @@ max_grad_norm = 0.5
 target_kl = 0.0
 bootstrap_truncation = true
 bootstrap_cut = true
+[rollout]
+worlds = 30
+steps = 100
 [policy]
 initial_std = 0.5
 learn_std = true

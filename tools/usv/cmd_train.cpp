@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,8 @@ void add_train_command(CLI::App& app) {
     long long steps = 100000;
     std::vector<long long> phase_steps;  // --curriculum: steps of each phase
     std::uint64_t seed = 1;
-    int worlds = 30;
+    int worlds = 0;         // 0: the profile's (PPO), 30 (SAC)
+    int rollout_steps = 0;  // 0: the profile's
     int threads = 2;
     int shards = 0;  // 0: the profile's
     std::string out;
@@ -54,6 +56,7 @@ void add_train_command(CLI::App& app) {
     double bc_decay = 0.97;
     int demo_episodes = 200;
     int checkpoint_every = 5;
+    long long snapshot_every = 0;
     bool resume = false;
     bool quiet = false;
     bool trace = false;
@@ -67,8 +70,9 @@ void add_train_command(CLI::App& app) {
   train
       ->add_option("--curriculum", o->curriculum,
                    "paper: phase 1 for 100,000 steps, then phase 2 for 200,000 (Sec. 4.2); "
+                   "open-sea: phases 1 and 2, then generated water, with the open-sea profile; "
                    "defaults to --algo ppo-demo")
-      ->check(CLI::IsMember({"paper"}));
+      ->check(CLI::IsMember({"paper", "open-sea"}));
   // parsed straight into TrainAlgo: only the names are accepted, never their numbers
   std::vector<std::string> algo_names;
   for (const auto& [name, algo] : train_algo_names()) algo_names.push_back(name);
@@ -98,9 +102,15 @@ void add_train_command(CLI::App& app) {
       ->delimiter(',')
       ->check(CLI::Range(1LL, 1000000000LL));
   add_seed_option(train, o->seed, "seed");
-  train->add_option("--worlds", o->worlds, "lockstep worlds (samples per update = 3000)")
-      ->check(CLI::Range(1, 3000))
-      ->capture_default_str();
+  train
+      ->add_option("--worlds", o->worlds,
+                   "lockstep worlds (default: the PPO profile's [rollout] worlds; SAC: 30)")
+      ->check(CLI::Range(1, 1 << 20));
+  train
+      ->add_option("--rollout-steps", o->rollout_steps,
+                   "PPO: steps of every world between updates (default: the profile's; samples "
+                   "per update = worlds x rollout steps)")
+      ->check(CLI::Range(1, 100000));
   add_threads_option(train, o->threads, "threads of each rank");
   train
       ->add_option("--shards", o->shards,
@@ -128,6 +138,11 @@ void add_train_command(CLI::App& app) {
   train->add_option("--checkpoint-every", o->checkpoint_every, "updates between checkpoints")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  train
+      ->add_option("--snapshot-every", o->snapshot_every,
+                   "also write the policy every N env steps to DIR/snapshots/policy_<steps>.usvpol "
+                   "(success-against-steps curves)")
+      ->check(CLI::Range(1LL, 1000000000LL));
   add_out_option(train, o->out);
   train->add_flag("--resume", o->resume, "continue from DIR/checkpoint.usvckpt");
   train->add_flag("--quiet", o->quiet, "no progress line (also when CI is set)");
@@ -141,9 +156,12 @@ void add_train_command(CLI::App& app) {
                : o->curriculum.empty()    ? TrainAlgo::kPpo
                                           : TrainAlgo::kPpoDemo;
     run.scenario_overrides = o->overrides;
-    run.phases = o->curriculum == "paper"
-                     ? paper_curriculum()
+    run.phases = o->curriculum == "paper" ? paper_curriculum()
+                 : o->curriculum == "open-sea"
+                     ? open_sea_curriculum()
                      : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, ""}};
+    // the open-sea curriculum trains at scale unless a profile is named
+    if (o->curriculum == "open-sea" && train->count("--profile") == 0) o->profile = "open-sea";
     if (!o->phase_steps.empty()) {
       if (o->curriculum.empty()) throw InputError("train: --phase-steps needs --curriculum");
       if (o->phase_steps.size() != run.phases.size()) {
@@ -162,25 +180,40 @@ void add_train_command(CLI::App& app) {
       for (std::size_t i = 0; i < o->demos.size(); ++i) run.phases[i].demo_file = o->demos[i];
     }
     rl::TrainSpec& spec = run.spec;
+    std::optional<rl::DemoSchedule> profile_demos;
     if (run.algo != TrainAlgo::kSac) {
       const rl::LearnerProfile profile =
           rl::load_profile_file(rl::resolve_profile_path(o->profile));
+      profile_demos = profile.demos;
       spec.ppo = profile.ppo;
       spec.initial_std = profile.initial_std;
       spec.learn_std = profile.learn_std;
+      spec.worlds = o->worlds > 0 ? o->worlds : profile.worlds;
+      spec.rollout_steps = o->rollout_steps > 0 ? o->rollout_steps : profile.rollout_steps;
       if (o->shards > 0) spec.ppo.shards = o->shards;
-    } else if (o->shards > 0) {
-      throw InputError("train: --shards is a PPO setting (not with --algo sac)");
+    } else {
+      for (const char* flag : {"--shards", "--rollout-steps"}) {
+        if (train->count(flag) > 0) {
+          throw InputError(std::string("train: ") + flag +
+                           " is a PPO setting (not with --algo sac)");
+        }
+      }
+      spec.worlds = o->worlds > 0 ? o->worlds : 30;
     }
-    spec.worlds = o->worlds;
-    spec.rollout_steps = std::max(1, 3000 / o->worlds);
     spec.seed = o->seed;
     spec.threads = o->threads;
     if (run.algo == TrainAlgo::kPpoDemo) {
-      spec.demo_fraction = o->demo_fraction;
-      spec.demo_mode = o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper;
-      spec.bc_weight = o->bc_weight;
-      spec.bc_decay = o->bc_decay;
+      // a flag overrides the profile's [demos], which overrides the flags' defaults
+      const rl::DemoSchedule d = profile_demos.value_or(rl::DemoSchedule{});
+      const auto given = [&train](const char* flag) { return train->count(flag) > 0; };
+      const bool from_profile = profile_demos.has_value();
+      spec.demo_fraction =
+          given("--demo-fraction") || !from_profile ? o->demo_fraction : d.fraction;
+      spec.demo_mode = given("--demo-mode") || !from_profile
+                           ? (o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper)
+                           : d.mode;
+      spec.bc_weight = given("--bc-weight") || !from_profile ? o->bc_weight : d.bc_weight;
+      spec.bc_decay = given("--bc-decay") || !from_profile ? o->bc_decay : d.bc_decay;
     }
     if (run.algo == TrainAlgo::kSac) {
       const std::string name = train->count("--profile") > 0 ? o->profile : "default";
@@ -190,6 +223,7 @@ void add_train_command(CLI::App& app) {
     run.out = o->out;
     run.demo_episodes = o->demo_episodes;
     run.checkpoint_every = o->checkpoint_every;
+    run.snapshot_every = o->snapshot_every;
     run.resume = o->resume;
     run.quiet = o->quiet;
     run.trace = o->trace;

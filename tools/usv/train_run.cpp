@@ -138,6 +138,11 @@ std::vector<TrainPhase> paper_curriculum() {
   return {TrainPhase{"phase1", 100000, ""}, TrainPhase{"phase2", 200000, ""}};
 }
 
+std::vector<TrainPhase> open_sea_curriculum() {
+  return {TrainPhase{"phase1", 600000, ""}, TrainPhase{"phase2", 1400000, ""},
+          TrainPhase{"open-sea", 6000000, ""}};
+}
+
 void run_training(const TrainRunOptions& o) {
   const rl::dist::Communicator& comm = rl::dist::Communicator::world();
   if (o.algo == TrainAlgo::kSac && comm.size() > 1) {
@@ -193,6 +198,14 @@ void run_training(const TrainRunOptions& o) {
     }
   }
 
+  // the policy as it stands, for success-against-steps curves (docs/learner.md#open-sea)
+  const fs::path snapshots = fs::path(o.out) / "snapshots";
+  long long next_snapshot = o.snapshot_every;
+  if (root && o.snapshot_every > 0) {
+    fs::create_directories(snapshots, error);
+    if (error) throw InputError(snapshots.string() + ": cannot create the snapshot folder");
+    while (next_snapshot <= trainer.steps()) next_snapshot += o.snapshot_every;
+  }
   long long total = 0;
   std::vector<long long> phase_end;
   for (const TrainPhase& p : o.phases) phase_end.push_back(total += p.steps);
@@ -207,6 +220,14 @@ void run_training(const TrainRunOptions& o) {
       if (o.trace) trace << rl::trace_row(m) << "\n" << std::flush;
       if (trainer.updates() % o.checkpoint_every == 0) {
         trainer.save_checkpoint(checkpoint_path, config);
+      }
+      if (o.snapshot_every > 0 && m.env_steps >= next_snapshot) {
+        rl::Policy snapshot = rl::policy_from_model(trainer.model(), scenarios[p].name,
+                                                    describe(scenarios[p]).observation_layout);
+        snapshot.contract = rl::observation_contract(scenarios[p]);
+        rl::save_policy(
+            snapshot, (snapshots / ("policy_" + std::to_string(m.env_steps) + ".usvpol")).string());
+        while (next_snapshot <= m.env_steps) next_snapshot += o.snapshot_every;
       }
       if (!quiet) {
         const double eta = (total - m.env_steps) / m.steps_per_second;

@@ -38,6 +38,7 @@ struct TrainRunOptions {
   std::string out;
   int demo_episodes = 200;  // expert episodes generated per phase when no file is given
   int checkpoint_every = 5;
+  long long snapshot_every = 0;  // env steps between DIR/snapshots/policy_<steps>.usvpol (0: none)
   bool resume = false;
   bool quiet = false;
   bool trace = false;  // also DIR/trace.csv (PPO; docs/learner.md#traces)
@@ -46,6 +47,10 @@ struct TrainRunOptions {
 /// The paper's curriculum (Sec. 4.2, Table 3): phase 1 for 100,000 steps, then phase 2 for
 /// 200,000.
 std::vector<TrainPhase> paper_curriculum();
+
+/// The open-sea curriculum (docs/learner.md#open-sea): the paper's two phases, then generated
+/// water (scenarios/open-sea.toml), at the scale of the open-sea profile.
+std::vector<TrainPhase> open_sea_curriculum();
 
 /// The scenario of every phase, with the run's --set overrides.
 std::vector<ScenarioSpec> load_phases(const TrainRunOptions& options);

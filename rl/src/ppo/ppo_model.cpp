@@ -7,6 +7,17 @@
 
 namespace usv::rl {
 
+namespace {
+
+std::vector<int> critic_layers(int obs_dim, const std::vector<int>& hidden) {
+  std::vector<int> layers{obs_dim};
+  layers.insert(layers.end(), hidden.begin(), hidden.end());
+  layers.push_back(1);
+  return layers;
+}
+
+}  // namespace
+
 PpoSpec paper_profile() { return PpoSpec{}; }
 
 PpoSpec modern_profile() {
@@ -31,7 +42,7 @@ PpoSpec modern_profile() {
 ActorCritic::ActorCritic(int obs_dim, int action_dim, const PpoSpec& spec, double initial_std,
                          std::uint64_t seed)
     : actor(MlpSpec{{obs_dim, 512, 256, action_dim}, OutputActivation::kTanh}),
-      critic(MlpSpec{{obs_dim, 512, 256, 1}, OutputActivation::kLinear}),
+      critic(MlpSpec{critic_layers(obs_dim, spec.critic_hidden), OutputActivation::kLinear}),
       log_std(Vector::Constant(action_dim, static_cast<float>(std::log(initial_std)))),
       actor_optimiser(actor.parameters().size(),
                       AdamSpec{spec.actor_learning_rate, 0.9, 0.999, 1e-8, spec.max_grad_norm}),

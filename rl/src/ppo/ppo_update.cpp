@@ -3,6 +3,7 @@
 // fixed tree order, and every rank applies the same optimiser steps.
 #include "ppo_terms.hpp"
 #include "shard_sum.hpp"
+#include "usvrl/nn/batched_forward.hpp"
 #include "usvrl/nn/gaussian.hpp"
 
 #include "usv/rng.hpp"
@@ -139,9 +140,11 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<Shard
   // from. For on-policy samples this equals the recorded behaviour log-prob; it is how the paper
   // scores demonstrations (Sec. 3.2); and it runs on the first epoch's shapes, so the first
   // epoch's ratio is exactly 1.
-#pragma omp parallel for num_threads(std::min(team, L)) schedule(static)
+  // (blocks of columns on every thread: bitwise forward()'s, batched_forward.hpp)
+  BatchedForward inference;
+  Matrix mean0;
   for (int j = 0; j < L; ++j) {
-    const Matrix mean0 = workers[j].actor->forward(local[j].rollout->observations);
+    inference.run(m.actor, local[j].rollout->observations, mean0, place.threads);
     workers[j].behaviour_lp = gaussian_log_prob(local[j].rollout->actions, mean0, m.log_std);
   }
   const bool full = spec.minibatches == 1;

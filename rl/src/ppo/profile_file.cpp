@@ -17,7 +17,15 @@ LearnerProfile load_profile_file(const std::string& path) {
     PpoSpec& s = p.ppo;
     s.profile = std::filesystem::path(path).stem().string();
     s.epochs = static_cast<int>(t.integer("epochs", 1, 10000));
-    s.minibatches = static_cast<int>(t.integer("minibatches", 1, 100000));
+    // a count of minibatches, or their size in samples: one of the two
+    if (t.has("minibatches") == t.has("minibatch_size")) {
+      t.fail("minibatches", "set exactly one of minibatches and minibatch_size");
+    }
+    if (t.has("minibatches")) {
+      s.minibatches = static_cast<int>(t.integer("minibatches", 1, 100000));
+    } else {
+      s.minibatch_size = static_cast<int>(t.integer("minibatch_size", 1, 10000000));
+    }
     s.gamma = t.number("gamma", 0.0, 1.0);
     s.gae_lambda = t.number("gae_lambda", 0.0, 1.0);
     s.clip = t.number("clip", 0.0, 10.0);
@@ -39,6 +47,21 @@ LearnerProfile load_profile_file(const std::string& path) {
     s.bootstrap_cut = flag("bootstrap_cut");
     // optional: 1, the single-process learner, unless set (docs/distributed.md)
     if (t.has("shards")) s.shards = static_cast<int>(t.integer("shards", 1, 4096));
+    // optional: the paper's 512-256 unless set
+    if (t.has("critic_hidden")) {
+      s.critic_hidden.clear();
+      for (const double width : t.number_list("critic_hidden", 1, 4096)) {
+        if (width != static_cast<int>(width)) t.fail("critic_hidden", "widths are integers");
+        s.critic_hidden.push_back(static_cast<int>(width));
+      }
+      if (s.critic_hidden.empty()) t.fail("critic_hidden", "at least one hidden layer");
+    }
+    t.finish();
+  }
+  {
+    TomlFields t = top.table("rollout");
+    p.worlds = static_cast<int>(t.integer("worlds", 1, 1 << 20));
+    p.rollout_steps = static_cast<int>(t.integer("steps", 1, 100000));
     t.finish();
   }
   {
@@ -47,6 +70,18 @@ LearnerProfile load_profile_file(const std::string& path) {
     if (!t.has("learn_std")) t.fail("learn_std", "missing (required true or false)");
     p.learn_std = t.boolean_or("learn_std", true);
     t.finish();
+  }
+  if (top.has_table("demos")) {
+    TomlFields t = top.table("demos");
+    DemoSchedule d;
+    const std::string mode = t.string("mode");
+    if (mode != "bc" && mode != "paper") t.fail("mode", "expected \"bc\" or \"paper\"");
+    d.mode = mode == "bc" ? DemoMode::kBc : DemoMode::kPaper;
+    d.fraction = t.number("fraction", 0.0, 0.9);
+    d.bc_weight = t.number("bc_weight", 0.0, 1000.0);
+    d.bc_decay = t.number("bc_decay", 0.0, 1.0);
+    t.finish();
+    p.demos = d;
   }
   top.finish();
   return p;

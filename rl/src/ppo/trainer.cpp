@@ -31,10 +31,19 @@ int local_worlds(const TrainSpec& spec) {
   return spec.worlds / ranks;
 }
 
+// A profile's minibatch size becomes a count of minibatches of the batch this run collects.
+TrainSpec with_minibatch_count(TrainSpec spec) {
+  if (spec.ppo.minibatch_size > 0) {
+    const long long samples = static_cast<long long>(spec.worlds) * spec.rollout_steps;
+    spec.ppo.minibatches = static_cast<int>(std::max(1LL, samples / spec.ppo.minibatch_size));
+  }
+  return spec;
+}
+
 }  // namespace
 
 Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
-    : spec_(spec),
+    : spec_(with_minibatch_count(spec)),
       shard_worlds_(spec.worlds / std::max(1, spec.ppo.shards)),
       first_shard_(rank_of(spec) * (spec.ppo.shards / rank_count(spec))),
       collector_(scenario, local_worlds(spec), spec.threads, spec.seed,
@@ -109,6 +118,7 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
     collect(metrics);
     metrics.phase = phase_;
     steps_ += static_cast<long long>(spec_.worlds) * spec_.rollout_steps;
+    const auto update_start = std::chrono::steady_clock::now();
     for (Shard& s : shards_) compute_returns(spec_.ppo, s.rollout, s.returns, s.advantages);
     const std::uint64_t update_seed =
         spec_.seed * 1000003ull + static_cast<std::uint64_t>(updates_);
@@ -134,6 +144,8 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
     } else {
       metrics.ppo = ppo_update(spec_.ppo, model_, batches, placement, update_seed);
     }
+    metrics.times.update_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - update_start).count();
     if (spec_.trace) {
       std::vector<const RowVector*> returns, advantages;
       for (const ShardBatch& b : batches) {

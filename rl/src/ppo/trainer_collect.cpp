@@ -3,10 +3,20 @@
 // in shard order (docs/distributed.md).
 #include "usvrl/ppo/trainer.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
 namespace usv::rl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
 
 void Trainer::update_normalizer(const Matrix& raw) {
   ObservationNormalizer& norm = model_.obs_norm;
@@ -55,7 +65,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
   const BatchEnv& env = collector_.env();
   const int W = collector_.worlds(), D = obs_dim_, Ws = shard_worlds_;
   const int L = static_cast<int>(shards_.size());
-  Matrix obs(D, W), final_obs(D, W), noise, block, actions(kActionDim, W);
+  Matrix obs(D, W), final_obs(D, W), noise, mean, values, actions(kActionDim, W);
   std::vector<EpisodeMetrics> episodes(static_cast<std::size_t>(L));
   ObservationTrace& seen = metrics.observations;
   for (int t = 0; t < spec_.rollout_steps; ++t) {
@@ -76,9 +86,10 @@ void Trainer::collect(UpdateMetrics& metrics) {
                        static_cast<std::uint32_t>(t), noise);
     for (int j = 0; j < L; ++j) {
       Rollout& r = shards_[j].rollout;
-      block = obs.middleCols(j * Ws, Ws);
-      r.observations.middleCols(t * Ws, Ws) = block;
-      const Matrix mean = model_.actor.forward(block);
+      r.observations.middleCols(t * Ws, Ws) = obs.middleCols(j * Ws, Ws);
+      const auto act = Clock::now();
+      inference_.run(model_.actor, obs.middleCols(j * Ws, Ws), mean, spec_.threads);
+      metrics.times.inference_seconds += seconds_since(act);
       for (int w = 0; w < Ws; ++w) {
         for (int k = 0; k < kActionDim; ++k) {
           const float a = mean(k, w) + std::exp(model_.log_std[k]) * noise(k, j * Ws + w);
@@ -87,7 +98,9 @@ void Trainer::collect(UpdateMetrics& metrics) {
         }
       }
     }
+    const auto stepped = Clock::now();
     collector_.step(actions.data(), episodes.data(), Ws);
+    metrics.times.env_seconds += seconds_since(stepped);
     bool truncated = false;
     for (int w = 0; w < W; ++w) truncated |= env.truncated()[w] != 0;
     if (truncated && spec_.ppo.bootstrap_truncation) {
@@ -105,21 +118,23 @@ void Trainer::collect(UpdateMetrics& metrics) {
         any_truncated |= env.truncated()[e] != 0;
       }
       if (any_truncated && spec_.ppo.bootstrap_truncation) {
-        block = final_obs.middleCols(j * Ws, Ws);
-        const Matrix v = model_.critic.forward(block);
-        for (int w = 0; w < Ws; ++w) r.truncation_values[t * Ws + w] = v(0, w);
+        inference_.run(model_.critic, final_obs.middleCols(j * Ws, Ws), values, spec_.threads);
+        for (int w = 0; w < Ws; ++w) r.truncation_values[t * Ws + w] = values(0, w);
       }
     }
   }
   obs = Eigen::Map<const Matrix>(env.observations(), D, W);
   model_.obs_norm.apply(obs);
+  const auto valued = Clock::now();
   for (int j = 0; j < L; ++j) {
     Rollout& r = shards_[j].rollout;
-    block = obs.middleCols(j * Ws, Ws);
-    r.last_values = model_.critic.forward(block).row(0);
-    r.values = model_.critic.forward(r.observations).row(0);
+    inference_.run(model_.critic, obs.middleCols(j * Ws, Ws), values, spec_.threads);
+    r.last_values = values.row(0);
+    inference_.run(model_.critic, r.observations, values, spec_.threads);
+    r.values = values.row(0);
     shards_[j].episodes = episodes[j];
   }
+  metrics.times.inference_seconds += seconds_since(valued);
   gather_episodes(metrics);
   metrics.average_episodes();
   const double samples = static_cast<double>(W) * spec_.rollout_steps;

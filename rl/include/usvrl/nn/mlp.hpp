@@ -108,6 +108,28 @@ class Mlp {
     return post_.back();
   }
 
+  /// The forward pass for inference: the same operations as forward() into caller-owned buffers
+  /// (`output` [outputs x batch], `scratch` two hidden-layer buffers), keeping nothing, so copies
+  /// of the buffers let several threads run one network at once (batched_forward.hpp).
+  template <class Input>
+  void infer(const Input& input, Matrix& output, Matrix (&scratch)[2]) const {
+    USV_ASSERT(input.rows() == spec_.sizes.front(), "Mlp::infer: input rows != input size");
+    for (int l = 0; l < layers(); ++l) {
+      Matrix& pre = l + 1 < layers() ? scratch[l % 2] : output;
+      if (l == 0) {
+        pre.noalias() = weight(l) * input;
+      } else {
+        pre.noalias() = weight(l) * scratch[(l - 1) % 2];
+      }
+      pre.colwise() += bias(l);
+      if (l + 1 < layers()) {
+        pre = pre.cwiseMax(Scalar(0));
+      } else if (spec_.output == OutputActivation::kTanh) {
+        pre = pre.array().tanh();
+      }
+    }
+  }
+
   /// The last forward() output [outputs x batch].
   const Matrix& output() const { return post_.back(); }
 

@@ -27,6 +27,10 @@ struct PpoSpec {
   std::string profile = "paper";
   int epochs = 80;      // K_epochs
   int minibatches = 1;  // the paper updates on the full batch
+  /// Samples per minibatch; when > 0 it sets `minibatches` from the batch a trainer collects
+  /// (worlds x rollout steps / minibatch_size), so a profile keeps its minibatch as the world
+  /// count changes.
+  int minibatch_size = 0;
   double gamma = 0.99;
   double gae_lambda = 1.0;  // 1: Monte-Carlo returns (the paper's Eq. 9)
   double clip = 0.2;        // eps_clip
@@ -47,6 +51,9 @@ struct PpoSpec {
   /// each holding shards / R shards train bitwise the same policy (docs/distributed.md). 1: the
   /// single-process learner as it always was.
   int shards = 1;
+  /// Hidden layers of the critic; the actor is the paper's 512-256 (180,482 parameters with 94
+  /// inputs), which deployment expects. A smaller critic frees the update's time at scale.
+  std::vector<int> critic_hidden = {512, 256};
 };
 
 /// The paper profile (Table 3) and the modern profile.

@@ -3,16 +3,29 @@
 /// PPO profiles as files (scenarios/ppo/*.toml): the update's hyperparameters and the policy's
 /// standard deviation. Every key is required, so a profile file is the whole configuration.
 
-#include "usvrl/ppo/ppo.hpp"
+#include "usvrl/ppo/trainer.hpp"
 
+#include <optional>
 #include <string>
 
 namespace usv::rl {
 
+/// How demonstrations enter a ppo-demo run of this profile (`[demos]`, optional: the command
+/// line's defaults otherwise; usvrl/ppo/trainer.hpp TrainSpec).
+struct DemoSchedule {
+  DemoMode mode = DemoMode::kBc;
+  double fraction = 0.25;  // rho
+  double bc_weight = 3.0;  // lambda_0
+  double bc_decay = 0.97;  // lambda_1 per update
+};
+
 struct LearnerProfile {
   PpoSpec ppo;
+  int worlds = 30;          // [rollout] lockstep worlds (usv train --worlds overrides)
+  int rollout_steps = 100;  // [rollout] steps of every world between updates
   double initial_std = 0.5;
   bool learn_std = true;
+  std::optional<DemoSchedule> demos;
 };
 
 /// Reads a profile file; InputError names the file, line and key of anything wrong.

@@ -3,6 +3,7 @@
 /// On-policy training: batched rollouts from a BatchEnv, PPO updates, per-update metrics.
 
 #include "usvrl/demos/demos.hpp"
+#include "usvrl/nn/batched_forward.hpp"
 #include "usvrl/ppo/ppo.hpp"
 #include "usvrl/train/collector.hpp"
 #include "usvrl/train/metrics.hpp"
@@ -58,9 +59,17 @@ struct ObservationTrace {
   double nearest_range_mean = 0;  // the smallest lidar entry of each sample, averaged
 };
 
+/// Where an update's wall time went (`usv bench train`): stepping the worlds, the networks'
+/// inference during the rollout (actions, values), and the update (returns, demonstrations and
+/// the PPO epochs); the rest of the wall time is bookkeeping (normaliser, copies, metrics).
+struct UpdateTimes {
+  double env_seconds = 0, inference_seconds = 0, update_seconds = 0;
+};
+
 /// One row of metrics.csv: the episodes since the last update and this update's statistics.
 struct UpdateMetrics : EpisodeMetrics {
   PpoStats ppo;
+  UpdateTimes times;
   double demo_weight = 0;  // lambda_k of the bc term (0 when none)
   ObservationTrace observations;
 };
@@ -122,6 +131,7 @@ class Trainer {
   int first_shard_;   // this rank's first shard
   Collector collector_;
   ActorCritic model_;
+  BatchedForward inference_;  // the rollout's actions and values on spec_.threads
   int obs_dim_;
   std::vector<Shard> shards_;  // this rank's
   const DemoSet* demos_ = nullptr;

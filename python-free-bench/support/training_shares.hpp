@@ -1,0 +1,30 @@
+#pragma once
+// Training at scale, end to end (`usv bench train`): a short Trainer run of a profile on a
+// scenario with its env steps per second and where the time of its updates went, beside the
+// GEMM ceiling of the same threads measured in the same run (docs/benchmarks.md#training).
+
+#include "usvrl/ppo/profile_file.hpp"
+
+#include <string>
+
+namespace usv::bench {
+
+struct TrainingShares {
+  std::string scenario, profile;
+  int worlds = 0, threads = 0, rollout_steps = 0, epochs = 0, minibatches = 0, updates = 0;
+  bool demos = false;          // the profile's [demos] schedule ran with expert demonstrations
+  double steps_per_s = 0;      // env steps of the timed updates over their wall time
+  double env_share = 0;        // stepping the worlds
+  double inference_share = 0;  // the rollout's actor and critic passes
+  double update_share = 0;     // returns, demonstrations and the PPO epochs
+  double update_gflops = 0;    // of the update's forward and backward passes
+  double gemm_ceiling_gflops = 0;
+};
+
+/// Trains `updates` + 1 updates of `profile` on `scenario` with `worlds` worlds and `threads`
+/// threads (seed 1), and times the last `updates` (the first warms caches and buffers). A
+/// profile with [demos] trains in its demo mode on 50 expert episodes, generated untimed.
+TrainingShares measure_training_shares(const std::string& scenario, const std::string& profile,
+                                       int worlds, int threads, int updates);
+
+}  // namespace usv::bench

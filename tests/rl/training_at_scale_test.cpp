@@ -1,0 +1,71 @@
+// Tests training at the engine's scale (usvrl/ppo/trainer.hpp, profile_file.hpp): thousands of
+// worlds train bitwise alike for any thread count, and a profile's minibatch size is the count
+// it implies.
+#include "usvrl/ppo/profile_file.hpp"
+#include "usvrl/ppo/trainer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace usv::rl {
+namespace {
+
+// One update of 8,192 open-sea worlds: every world draws its own layout and water.
+TrainSpec at_scale(int threads) {
+  TrainSpec spec;
+  spec.ppo = load_profile_file(resolve_profile_path("open-sea")).ppo;
+  spec.ppo.epochs = 1;
+  spec.ppo.critic_hidden = {64, 64};
+  spec.worlds = 8192;
+  spec.rollout_steps = 2;
+  spec.total_steps = 8192 * 2;
+  spec.seed = 5;
+  spec.threads = threads;
+  return spec;
+}
+
+Vector trained_actor(const TrainSpec& spec) {
+  Trainer trainer(load_scenario_file(resolve_scenario_path("open-sea")), spec);
+  trainer.run([](const UpdateMetrics&) {});
+  EXPECT_EQ(trainer.steps(), spec.total_steps);
+  return trainer.model().actor.parameters();
+}
+
+bool same_bits(const Vector& a, const Vector& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(float) * a.size()) == 0;
+}
+
+TEST(TrainingAtScale, EightThousandWorldsTrainBitwiseAlikeOnOneAndTwoThreads) {
+  const Vector one = trained_actor(at_scale(1)), two = trained_actor(at_scale(2));
+  EXPECT_TRUE(same_bits(one, two));
+  TrainSpec untrained = at_scale(2);
+  untrained.total_steps = 0;
+  EXPECT_FALSE(same_bits(two, trained_actor(untrained)));  // the update moved the actor
+}
+
+TEST(TrainingAtScale, AMinibatchSizeIsTheMinibatchCountItImplies) {
+  TrainSpec by_size = at_scale(2);
+  by_size.worlds = 512;
+  by_size.total_steps = 512 * 2;
+  by_size.ppo.minibatch_size = 256;  // 1,024 samples: 4 minibatches
+  TrainSpec by_count = by_size;
+  by_count.ppo.minibatch_size = 0;
+  by_count.ppo.minibatches = 4;
+  TrainSpec other = by_count;
+  other.ppo.minibatches = 2;
+  const Vector sized = trained_actor(by_size);
+  EXPECT_TRUE(same_bits(sized, trained_actor(by_count)));
+  EXPECT_FALSE(same_bits(sized, trained_actor(other)));
+}
+
+TEST(TrainingAtScale, TheCriticTakesTheProfilesHiddenLayers) {
+  PpoSpec spec = modern_profile();
+  spec.critic_hidden = {128, 64, 32};
+  const ActorCritic model(94, 2, spec, 0.5, 1);
+  EXPECT_EQ(model.critic.spec().sizes, (std::vector<int>{94, 128, 64, 32, 1}));
+  EXPECT_EQ(model.actor.spec().sizes, (std::vector<int>{94, 512, 256, 2}));  // the paper's actor
+}
+
+}  // namespace
+}  // namespace usv::rl
