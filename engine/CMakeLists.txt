@@ -18,6 +18,7 @@ add_library(usv_engine
   src/trials/trial_data.cpp
   src/scenario/scenario_file.cpp
   src/scenario/generator_file.cpp
+  src/scenario/water_file.cpp
   src/collision/shapes.cpp
   src/sensors/lidar.cpp
   src/sensors/lidar_box2d.cpp
@@ -32,6 +33,12 @@ add_library(usv_engine
   src/env/observe.cpp
   src/geometry/ray.cpp
 )
+# Charts: kilometre maps, their polygons and generators (docs/chart-format.md, issue 14).
+target_sources(usv_engine PRIVATE src/chart/chart_file.cpp src/chart/chart_obstacle.cpp
+                                  src/chart/chart_writer.cpp src/chart/uncharted_file.cpp
+                                  src/chart/uncharted_draw.cpp src/chart/placement.cpp
+                                  src/chart/polygon.cpp src/chart/polygon_decompose.cpp
+                                  src/chart/random_chart.cpp src/chart/harbour_chart.cpp)
 add_library(usv::engine ALIAS usv_engine)
 target_include_directories(usv_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -2,6 +2,8 @@
 /// @file usv.hpp
 /// Umbrella header of the engine's public API.
 
+#include "usv/chart.hpp"
+#include "usv/chart_generator.hpp"
 #include "usv/dynamics.hpp"
 #include "usv/env.hpp"
 #include "usv/env_spec.hpp"

@@ -255,3 +255,43 @@ std::pair<long long, long long> TomlFields::integer_range_or(
 }
 
 }  // namespace usv
+
+namespace usv {
+
+std::vector<std::pair<double, double>> TomlFields::point_list(std::string_view key,
+                                                              std::size_t min_count, double min,
+                                                              double max) {
+  const toml::node* node = get(key);
+  if (node == nullptr) fail(key, "missing (required array of points [x, y])");
+  const auto* array = node->as_array();
+  if (array == nullptr) fail(key, "expected an array of points [x, y]");
+  std::vector<std::pair<double, double>> points;
+  for (const toml::node& item : *array) {
+    const std::string name = "point " + std::to_string(points.size());
+    const auto* pair = item.as_array();
+    if (pair == nullptr || pair->size() != 2) fail(key, name + " is not a pair [x, y]");
+    double xy[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const toml::node& c = *pair->get(k);
+      if (const auto* f = c.as_floating_point()) {
+        xy[k] = f->get();
+      } else if (const auto* i = c.as_integer()) {
+        xy[k] = static_cast<double>(i->get());
+      } else {
+        fail(key, name + " has a coordinate that is not a number");
+      }
+      if (!std::isfinite(xy[k]) || xy[k] < min || xy[k] > max) {
+        fail(key, name + (k == 0 ? " x = " : " y = ") + format_number(xy[k]) + " out of range [" +
+                      format_number(min) + ", " + format_number(max) + "]");
+      }
+    }
+    points.emplace_back(xy[0], xy[1]);
+  }
+  if (points.size() < min_count) {
+    fail(key, "has " + std::to_string(points.size()) + " points, at least " +
+                  std::to_string(min_count) + " needed");
+  }
+  return points;
+}
+
+}  // namespace usv

@@ -1,6 +1,7 @@
 // Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
 // are refused, and the combination is checked (start clear of obstacles, goal ranges).
 #include "scenario/generator_file.hpp"
+#include "scenario/water_file.hpp"
 
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
@@ -14,31 +15,6 @@ namespace {
 
 constexpr double kDegree = kPi / 180.0;
 constexpr double kFar = 1e5;  // [m] coordinate bound
-
-void read_water(TomlFields t, WaterSpec& water) {
-  const std::string level = t.string_or("level", "calm");
-  try {
-    water.waves = wave_level(parse_wave_level(level));
-  } catch (const InputError& error) {
-    t.fail("level", error.what());
-  }
-  WaveSpec& w = water.waves;
-  w.direction = t.number_or("wave_direction_deg", 0.0, -360.0, 360.0) * kDegree;
-  w.significant_height = t.number_or("significant_height_m", w.significant_height, 0.0, 5.0);
-  w.peak_period = t.number_or("peak_period_s", w.peak_period, 0.2, 30.0);
-  w.spreading = t.number_or("spreading", w.spreading, 0.0, 50.0);
-  w.components = static_cast<int>(t.integer_or("components", w.components, 1, kMaxWaveComponents));
-  if (w.significant_height > 0 && w.spectrum == WaveSpectrum::kNone) {
-    w.spectrum = WaveSpectrum::kJonswap;
-  }
-  water.density = t.number_or("density_kgpm3", water.density, 900.0, 1100.0);
-  water.current_speed = t.number_or("current_speed_mps", 0.0, 0.0, 5.0);
-  water.current_direction = t.number_or("current_direction_deg", 0.0, -360.0, 360.0) * kDegree;
-  water.wind_speed = t.number_or("wind_speed_mps", 0.0, 0.0, 40.0);
-  water.wind_direction = t.number_or("wind_direction_deg", 0.0, -360.0, 360.0) * kDegree;
-  water.stokes_drift = t.boolean_or("stokes_drift", true);
-  t.finish();
-}
 
 ObstacleSpec read_obstacle(TomlFields t, ObstacleKind kind) {
   ObstacleSpec o;
@@ -178,7 +154,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     }
     t.finish();
   }
-  read_water(top.table("water"), s.water);
+  detail::read_water(top.table("water"), s.water);
   if (top.has_table("step")) {
     TomlFields t = top.table("step");
     s.step.physics_dt = t.number_or("physics_dt_s", s.step.physics_dt, 1e-4, 0.1);

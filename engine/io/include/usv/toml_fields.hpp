@@ -24,6 +24,10 @@ class TomlFields {
   double number_or(std::string_view key, double fallback, double min, double max);
   /// A required non-empty array of numbers, each in [min, max].
   std::vector<double> number_list(std::string_view key, double min, double max);
+  /// A required array of at least `min_count` points [x, y], each coordinate in [min, max]
+  /// (polygon vertices, docs/chart-format.md).
+  std::vector<std::pair<double, double>> point_list(std::string_view key, std::size_t min_count,
+                                                    double min, double max);
   /// An optional range: one number (min = max) or an array [min, max] with min <= max, each
   /// in [lo, hi]; `fallback` when the key is absent.
   std::pair<double, double> range_or(std::string_view key, std::pair<double, double> fallback,
