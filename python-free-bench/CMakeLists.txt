@@ -1,6 +1,7 @@
 # python-free-bench: throughput benchmarks (never timed tests). docs/benchmarks.md records them.
 add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env_throughput.cpp
-            support/learner_throughput.cpp support/training_throughput.cpp)
+            support/learner_throughput.cpp support/training_throughput.cpp
+            support/plan_timing.cpp)
 target_include_directories(usv_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(usv_bench_support PUBLIC usv::engine usv::rl PRIVATE usv::build_flags)
 

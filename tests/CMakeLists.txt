@@ -176,6 +176,12 @@ if(USV_BUILD_TOOLS)
 endif()
 
 # Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.
+# Charts, the global planner and pure pursuit (docs/chart-format.md; issue 14).
+usv_add_test(chart_test SOURCES engine/chart/polygon_test.cpp engine/chart/chart_file_test.cpp
+             engine/chart/chart_generator_test.cpp)
+usv_add_test(nav_test SOURCES rl/nav/global_planner_test.cpp rl/nav/occupancy_grid_test.cpp
+             rl/nav/pure_pursuit_test.cpp LIBS usv::rl)
+
 usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
 if(USV_BUILD_TOOLS)
   usv_add_test(crash_safety_test SOURCES tools/crash_safety_test.cpp LIBS usv::rl)

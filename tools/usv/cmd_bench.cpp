@@ -18,6 +18,7 @@ namespace usv::cli {
 void add_bench_env_command(CLI::App& bench);
 void add_bench_learner_command(CLI::App& bench);
 void add_bench_policy_command(CLI::App& bench);  // cmd_bench_policy.cpp (issue 15)
+void add_bench_plan_command(CLI::App& bench);    // cmd_bench_plan.cpp (issue 14)
 
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "throughput benchmarks (docs/benchmarks.md)");
@@ -51,6 +52,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_env_command(*bench);
   add_bench_learner_command(*bench);
   add_bench_policy_command(*bench);
+  add_bench_plan_command(*bench);
   dynamics->callback([options] {
     const int level = parse_wave_level(options->level);
     WaterSpec water;
