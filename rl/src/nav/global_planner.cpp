@@ -75,12 +75,13 @@ Plan GlobalPlanner::plan(double sx, double sy, double gx, double gy) {
   const int nx = grid_.nx();
   const int start = static_cast<int>(sy / cell) * nx + static_cast<int>(sx / cell);
   const int goal = static_cast<int>(gy / cell) * nx + static_cast<int>(gx / cell);
-  search(start, goal, plan);
+  if (grid_.area(start) == grid_.area(goal)) search(start, goal, plan);
   if (plan.grid_path.empty()) {
     plan.status = PlanStatus::kUnreachable;
     plan.message = "the goal " + point_text(gx, gy) + " is unreachable from the start " +
-                   point_text(sx, sy) + " (" + std::to_string(plan.expanded) +
-                   " cells searched): charted obstacles close every way";
+                   point_text(sx, sy) +
+                   ": charted obstacles close every way (they lie in "
+                   "different water areas of the grid)";
     return plan;
   }
   plan.status = PlanStatus::kFound;

@@ -47,6 +47,7 @@ OccupancyGrid::OccupancyGrid(const ChartSpec& chart, const GridSettings& s) : ce
     charted_index_.push_back(static_cast<int>(k));
     rasterise(o, reach);
   }
+  label_areas();
 }
 
 OccupancyGrid::OccupancyGrid(int nx, int ny, double cell, std::vector<std::uint8_t> blocked)
@@ -54,6 +55,32 @@ OccupancyGrid::OccupancyGrid(int nx, int ny, double cell, std::vector<std::uint8
   if (nx < 1 || ny < 1 || blocked_.size() != static_cast<std::size_t>(nx) * ny) {
     throw InputError("occupancy grid: " + std::to_string(blocked_.size()) + " cells for " +
                      std::to_string(nx) + " x " + std::to_string(ny));
+  }
+  label_areas();
+}
+
+void OccupancyGrid::label_areas() {
+  // flood fill with an explicit stack: one pass over the cells, no recursion
+  area_.assign(blocked_.size(), 0);
+  std::vector<int> stack;
+  std::uint32_t label = 0;
+  for (int seed = 0; seed < static_cast<int>(blocked_.size()); ++seed) {
+    if (blocked_[seed] != 0 || area_[seed] != 0) continue;
+    area_[seed] = ++label;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      const int i = c % nx_, j = c / nx_;
+      const int next[4] = {i > 0 ? c - 1 : -1, i + 1 < nx_ ? c + 1 : -1, j > 0 ? c - nx_ : -1,
+                           j + 1 < ny_ ? c + nx_ : -1};
+      for (const int n : next) {
+        if (n >= 0 && blocked_[n] == 0 && area_[n] == 0) {
+          area_[n] = label;
+          stack.push_back(n);
+        }
+      }
+    }
   }
 }
 

@@ -43,16 +43,23 @@ class OccupancyGrid {
   bool blocked_at(double x, double y) const;
   bool inside(double x, double y) const;
   const std::vector<std::uint8_t>& cells() const { return blocked_; }
+  /// The connected water area of a free cell (0 for blocked cells). Without corner cutting,
+  /// 8-connected paths join exactly the cells that 4-connected ones do, so the areas are the
+  /// 4-connected components, labelled once at construction: a goal in another area is refused
+  /// without a search.
+  std::uint32_t area(int index) const { return area_[index]; }
   /// The charted obstacle nearest (x, y) and its gap [m], for messages ("" without a chart).
   std::string nearest_obstacle(double x, double y) const;
 
  private:
   void rasterise(const ChartObstacle& o, double reach);
   void fill_polygon(const ChartObstacle& o, double reach);
+  void label_areas();
 
   int nx_ = 0, ny_ = 0;
   double cell_ = 0.5;
   std::vector<std::uint8_t> blocked_;   // (ny x nx) [-] 1 where blocked
+  std::vector<std::uint32_t> area_;     // (ny x nx) [-] water area label, 0 where blocked
   std::vector<ChartObstacle> charted_;  // the obstacles rasterised, for messages
   std::vector<int> charted_index_;      // their indices in the chart
 };
