@@ -3,7 +3,7 @@
 # CTest fuzz_replay_<name>) and, with USV_FUZZ (clang, the asan preset), as a libFuzzer program
 # that CTest runs for USV_FUZZ_SECONDS from that corpus (fuzz_run_<name>).
 set(USV_FUZZ_HARNESSES scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos
-                       checkpoint policy)
+                       checkpoint policy chart)
 set(USV_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz_run_<name> test fuzzes")
 # A whole checkpoint is 4.3 MB (the 512-256 networks and their Adam states), too large to commit:
 # the fixture fuzz_seed_checkpoint has the harness write one into the build tree
