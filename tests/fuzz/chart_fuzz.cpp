@@ -2,9 +2,9 @@
 // and the engine do next with an accepted chart: convex pieces of every polygon, the uncharted
 // draw of a mission, a coarse occupancy grid and a plan of each mission.
 #include "fuzz_input.hpp"
+#include "usvrl/nav/global_planner.hpp"
 
 #include "usv/chart.hpp"
-#include "usvrl/nav/global_planner.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = usv::fuzz::bytes(data, size);

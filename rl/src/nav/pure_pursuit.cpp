@@ -35,10 +35,12 @@ polygon::Point PathTracker::point_at(double s) const {
 
 const TrackPoint& PathTracker::update(double x, double y, double u) {
   // the nearest point of the segments from the progress's on, up to the window's end
+  // (only those: the path's far end may pass nearer, and must not pull the progress to it)
   const int segments = static_cast<int>(path_.size()) - 1;
-  double best_distance = std::hypot(x - path_.back().x, y - path_.back().y);
-  double best_s = length();
-  int best_segment = std::max(0, segments - 1);
+  double best_distance = std::hypot(x - path_.front().x, y - path_.front().y);  // one point
+  double best_s = 0;
+  int best_segment = 0;
+  if (segments > 0) best_distance = INFINITY;
   const double window_end = last_.progress + settings_.search_window;
   for (int k = segment_; k < segments && cumulative_[k] <= window_end; ++k) {
     const polygon::Point a = path_[k], b = path_[k + 1];
@@ -52,7 +54,6 @@ const TrackPoint& PathTracker::update(double x, double y, double u) {
       best_segment = k;
     }
   }
-  if (segments == 0) best_segment = 0;
   // never back: the progress and the target keep their furthest values
   if (best_s >= last_.progress) {
     last_.progress = best_s;

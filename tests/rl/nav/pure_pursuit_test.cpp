@@ -69,6 +69,16 @@ TEST(NavPursuit, TargetsAdvanceAndNeverJumpBack) {
   EXPECT_DOUBLE_EQ(p.target.y, 10);
 }
 
+TEST(NavPursuit, IgnoresThePathsFarEndPassingNear) {
+  // a U-turn: the last leg passes 2 m from the boat, the first 8 m; only the first is in the
+  // 30 m window ahead of the progress
+  PathTracker tracker({{0, 0}, {50, 0}, {50, 10}, {0, 10}}, PursuitSettings{});
+  const TrackPoint p = tracker.update(5, 8, 0);
+  EXPECT_DOUBLE_EQ(p.progress, 5);
+  EXPECT_DOUBLE_EQ(p.cross_track, 8);
+  EXPECT_FALSE(p.at_end);
+}
+
 TEST(NavPursuit, SteersTowardTheTarget) {
   const PursuitSettings s;
   EXPECT_GT(pursuit_command(s, 0, 0, 0, 1, {5, 1}).turn, 0);  // to port: turn > 0
