@@ -1,0 +1,69 @@
+// Tests tools/usv/cmd_chart.cpp and cmd_bench_plan.cpp: usv chart check (counts, plans, picture),
+// chart generate (a file that reads back), bench plan --json, and a bad chart's message.
+#include "support/usv_cli.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+using usv::test::CommandResult;
+using usv::test::usv;
+
+const std::string kHarbour = std::string(USV_SCENARIO_DIR) + "/maps/harbour.toml";
+
+std::string scratch(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("usv_chart_cli_" + name)).string();
+}
+
+TEST(ChartCli, CheckCountsPlansAndDrawsTheHarbour) {
+  const std::string picture = scratch("harbour.svg");
+  const CommandResult r =
+      usv("chart check " + kHarbour + " --plan --cell 2 --json --picture " + picture, false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_GE(json["charted"].get<int>(), 500);
+  EXPECT_GE(json["uncharted"].get<int>(), 100);
+  EXPECT_EQ(json["charted_by_kind"]["coastline"].get<int>(), 1);
+  ASSERT_EQ(json["plans"].size(), 4u);
+  for (const auto& p : json["plans"]) EXPECT_EQ(p["status"], "found") << p["message"];
+  EXPECT_GT(std::filesystem::file_size(picture), 1000u);
+  std::filesystem::remove(picture);
+}
+
+TEST(ChartCli, GeneratesARandomChartThatChecks) {
+  const std::string file = scratch("random.toml");
+  CommandResult r = usv("chart generate --size 1000 --density 50 --seed 3 --out " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = usv("chart check " + file + " --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(nlohmann::json::parse(r.output)["charted"].get<int>(), 30);
+  std::filesystem::remove(file);
+}
+
+TEST(ChartCli, BenchPlanPrintsItsTimes) {
+  const CommandResult r =
+      usv("bench plan --map " + kHarbour + " --cell 2 --pairs 2 --builds 1 --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["pairs"].get<int>(), 2);
+  EXPECT_GT(json["plan_s"].get<double>(), 0);
+  EXPECT_EQ(json["grid"][0].get<int>(), 600);
+}
+
+TEST(ChartCli, ABadChartFailsNamingLineAndKey) {
+  const std::string file = scratch("bad.toml");
+  std::ofstream(file) << "[chart]\nname = \"x\"\nwidth_m = 500\nheight_m = 1000\n";
+  const CommandResult r = usv("chart check " + file);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(file + ":3: chart.width_m: value 500 out of range [1000, 100000]"),
+            std::string::npos)
+      << r.output;
+  std::filesystem::remove(file);
+}
+
+}  // namespace
