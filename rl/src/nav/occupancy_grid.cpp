@@ -60,26 +60,53 @@ OccupancyGrid::OccupancyGrid(int nx, int ny, double cell, std::vector<std::uint8
 }
 
 void OccupancyGrid::label_areas() {
-  // flood fill with an explicit stack: one pass over the cells, no recursion
-  area_.assign(blocked_.size(), 0);
-  std::vector<int> stack;
-  std::uint32_t label = 0;
-  for (int seed = 0; seed < static_cast<int>(blocked_.size()); ++seed) {
-    if (blocked_[seed] != 0 || area_[seed] != 0) continue;
-    area_[seed] = ++label;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const int c = stack.back();
-      stack.pop_back();
-      const int i = c % nx_, j = c / nx_;
-      const int next[4] = {i > 0 ? c - 1 : -1, i + 1 < nx_ ? c + 1 : -1, j > 0 ? c - nx_ : -1,
-                           j + 1 < ny_ ? c + nx_ : -1};
-      for (const int n : next) {
-        if (n >= 0 && blocked_[n] == 0 && area_[n] == 0) {
-          area_[n] = label;
-          stack.push_back(n);
-        }
+  // runs of free cells row by row, joined (union-find) with the runs they overlap in the row
+  // below: 4-connectivity at the cost of a pass over the cells plus one per run
+  std::vector<int> run_begin, run_end, run_parent, row_first(ny_ + 1, 0);
+  for (int j = 0; j < ny_; ++j) {
+    row_first[j] = static_cast<int>(run_begin.size());
+    const std::uint8_t* row = &blocked_[static_cast<std::size_t>(j) * nx_];
+    for (int i = 0; i < nx_;) {
+      if (row[i] != 0) {
+        ++i;
+        continue;
       }
+      const int begin = i;
+      while (i < nx_ && row[i] == 0) ++i;
+      run_begin.push_back(begin);
+      run_end.push_back(i);
+      run_parent.push_back(static_cast<int>(run_parent.size()));
+    }
+  }
+  row_first[ny_] = static_cast<int>(run_begin.size());
+  const auto root = [&](int r) {
+    while (run_parent[r] != r) r = run_parent[r] = run_parent[run_parent[r]];
+    return r;
+  };
+  for (int j = 1; j < ny_; ++j) {
+    int a = row_first[j - 1], b = row_first[j];
+    while (a < row_first[j] && b < row_first[j + 1]) {
+      if (run_begin[a] < run_end[b] && run_begin[b] < run_end[a]) {
+        const int ra = root(a), rb = root(b);
+        if (ra != rb) run_parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+      if (run_end[a] < run_end[b]) {
+        ++a;
+      } else {
+        ++b;
+      }
+    }
+  }
+  // consecutive labels from 1, in order of each area's first run
+  area_.assign(blocked_.size(), 0);
+  std::vector<std::uint32_t> label(run_begin.size(), 0);
+  std::uint32_t next = 0;
+  for (int j = 0; j < ny_; ++j) {
+    for (int r = row_first[j]; r < row_first[j + 1]; ++r) {
+      std::uint32_t& l = label[root(r)];
+      if (l == 0) l = ++next;
+      std::fill(&area_[static_cast<std::size_t>(j) * nx_ + run_begin[r]],
+                &area_[static_cast<std::size_t>(j) * nx_ + run_end[r]], l);
     }
   }
 }
