@@ -22,7 +22,8 @@ target_link_libraries(usv PRIVATE usv::engine usv::io usv::rl usv::plot usv_benc
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_sources(usv PRIVATE usv/cmd_eval.cpp usv/eval_picture.cpp usv/cmd_policy.cpp)
 target_sources(usv PRIVATE usv/method.cpp usv/sweep.cpp usv/cmd_sweep.cpp usv/command_runner.cpp
-                           usv/cmd_report.cpp usv/report_document.cpp)
+                           usv/cmd_report.cpp usv/report_document.cpp
+                           usv/report_generalization.cpp)
 target_sources(usv PRIVATE usv/cmd_teleop.cpp usv/cmd_view.cpp)
 target_link_libraries(usv PRIVATE usv::viewer)
 # issue 15: usv bench policy, and usv export --onnx when ONNX is found (docs/deployment.md)

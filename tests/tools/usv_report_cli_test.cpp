@@ -96,11 +96,26 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string md = read_text(out + "/report.md");
   for (const char* section :
-       {"## Tables 1 and 2", "## Reward curves", "## The test scenario: every method",
-        "## The paper's recipe", "## Lidar noise", "## Single-line against 3-ring lidar",
-        "## Commands", "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
+       {"## Tables 1 and 2",
+        "## Reward curves",
+        "## The test scenario: every method",
+        "## The paper's recipe",
+        "## Lidar noise",
+        "## Single-line against 3-ring lidar",
+        "## Commands",
+        "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
         "--algo ppo-demo --profile paper --demo-mode paper --demo-episodes 10 --seed 2",
-        "--scenario phase2 --policy", "--episodes 30 --seed 77", "usv sweep --scenario test"}) {
+        "--scenario phase2 --policy",
+        "--episodes 30 --seed 77",
+        "usv sweep --scenario test",
+        "## Generalization: layouts never trained on",
+        "usv train --curriculum open-sea --seed 1 --phase-steps 3000,3000,3000",
+        "| ppo-demo open-sea |",
+        "| ppo-demo paper curriculum |",
+        "| expert (map known) |",
+        " channel |",
+        " shoal |",
+        " pooled |"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
   // the compared methods are ranked, each once
@@ -120,9 +135,10 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
               10);
   }
   EXPECT_EQ(read_csv(out + "/noise/sweep.csv").size(), 1u + 3u * 4u);  // levels I-III x 4 noises
-  for (const char* picture : {"curves_mean_return.svg", "curves_success_rate.svg",
-                              "lidar_curves.svg", "test_outcomes.svg", "trajectories_test.svg",
-                              "noise/outcomes_by_noise.svg", "noise/success_heatmap.svg"}) {
+  for (const char* picture :
+       {"curves_mean_return.svg", "curves_success_rate.svg", "lidar_curves.svg",
+        "test_outcomes.svg", "trajectories_test.svg", "noise/outcomes_by_noise.svg",
+        "noise/success_heatmap.svg", "generalization.svg"}) {
     EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
   }
   // the paper recipe's table: both scenarios, both seeds, 30 episodes each

@@ -35,12 +35,24 @@ void add_demos_command(CLI::App& app) {
   generate->add_flag("--all-outcomes", options->all_outcomes,
                      "keep collisions and lost episodes too (default: successes only)");
   generate->add_option("--out", options->out, "file to write")->required();
+  generate->add_flag("--json", options->json,
+                     "print the expert's outcome counts as one JSON object (usv report)");
   generate->callback([options] {
     const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
     rl::ExpertStats stats;
     const rl::DemoSet set = rl::generate_expert_demos(scenario, options->episodes, options->seed,
                                                       !options->all_outcomes, 16, &stats);
     rl::save_demos(set, options->out);
+    if (options->json) {
+      print_json({{"scenario", set.scenario},
+                  {"file", options->out},
+                  {"episodes", stats.episodes},
+                  {"success", stats.successes},
+                  {"collision", stats.collisions},
+                  {"lost", stats.lost},
+                  {"transitions", set.transitions()}});
+      return;
+    }
     std::printf("expert: %d of %d episodes successful (%.1f %%), %d collisions, %d lost\n",
                 stats.successes, stats.episodes, 100 * stats.success_rate(), stats.collisions,
                 stats.lost);

@@ -1,12 +1,14 @@
 // usv report: regenerates the reproduction of the paper (docs/results.md) by running the
 // documented commands: Tables 1 and 2, the curriculum's reward curves of ppo, ppo-demo and sac
 // over seeds (Fig. 12, 14), the 100-episode test of every method (Fig. 15, Table 5), noise
-// robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), and trajectories
-// (Fig. 16). `--quick` runs the same steps at a CI-sized budget.
+// robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), trajectories
+// (Fig. 16), and generalization to held-out layouts (issue 13, report_generalization.cpp).
+// `--quick` runs the same steps at a CI-sized budget.
 #include "cli_options.hpp"
 #include "command_runner.hpp"
 #include "commands.hpp"
 #include "report_document.hpp"
+#include "report_generalization.hpp"
 #include "report_progress.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
@@ -241,6 +243,20 @@ void run_report(const ReportOptions& o) {
            std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
            threads + " --out " + (fs::path(o.out) / "noise").string()},
       o.jobs, comm);
+  GeneralizationPlan held_out;
+  held_out.runs = o.runs;
+  held_out.out = o.out;
+  held_out.paper_policy = runs["ppo-demo"][0] + "/policy.usvpol";
+  held_out.episodes = 3 * budget.episodes;
+  held_out.threads = threads;
+  held_out.jobs = o.jobs;
+  held_out.resume = o.resume;
+  if (o.quick) {
+    held_out.phase_steps = "3000,3000,3000";
+    held_out.worlds = 64;
+    held_out.demo_episodes = budget.demo_episodes;
+  }
+  const GeneralizationSection generalization = run_generalization(usv, comm, held_out, progress);
   if (!comm.root()) return;
 
   // Tables 1 and 2
@@ -301,7 +317,8 @@ void run_report(const ReportOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.seconds = seconds;
-  write_file_atomic((fs::path(o.out) / "report.md").string(), report_markdown(summary));
+  write_file_atomic((fs::path(o.out) / "report.md").string(),
+                    report_markdown(summary) + generalization_markdown(generalization));
   std::printf("wrote %s/report.md and its pictures in %.0f s\n", o.out.c_str(), seconds);
 }
 
