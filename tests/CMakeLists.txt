@@ -81,7 +81,7 @@ target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 # the learning tests, and the bitwise checks of whole multi-update runs (10 min under ASan)
 set(rl_long_tests "Trainer.*Learns*:Trainer.*Beat*:Trainer.Bitwise*:Trainer.ZeroDemoFraction*")
 string(APPEND rl_long_tests ":Checkpoint.HoldsTheLearnerStateBitwise:Checkpoint.ResumedRuns*")
-string(APPEND rl_long_tests ":TrainingAtScale.EightThousand*:TrainingAtScale.AMinibatch*")
+string(APPEND rl_long_tests ":TrainingAtScale.EightThousand*:TrainingAtScale.AMinibatch*:TrainingAtScale.OpenSea*")
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   rl/training_at_scale_test.cpp
   rl/demos_test.cpp rl/checkpoint_test.cpp

@@ -1,12 +1,14 @@
 // Tests training at the engine's scale (usvrl/ppo/trainer.hpp, profile_file.hpp): thousands of
 // worlds train bitwise alike for any thread count, and a profile's minibatch size is the count
 // it implies.
+#include "usvrl/demos/demos.hpp"
 #include "usvrl/ppo/profile_file.hpp"
 #include "usvrl/ppo/trainer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <vector>
 
 namespace usv::rl {
 namespace {
@@ -65,6 +67,52 @@ TEST(TrainingAtScale, TheCriticTakesTheProfilesHiddenLayers) {
   const ActorCritic model(94, 2, spec, 0.5, 1);
   EXPECT_EQ(model.critic.spec().sizes, (std::vector<int>{94, 128, 64, 32, 1}));
   EXPECT_EQ(model.actor.spec().sizes, (std::vector<int>{94, 512, 256, 2}));  // the paper's actor
+}
+
+}  // namespace
+}  // namespace usv::rl
+
+namespace usv::rl {
+namespace {
+
+// The open-sea learning regression test: the open-sea profile at 1,024 worlds (16,384 samples
+// per update) on generated water, from scratch, with the expert's demonstrations in bc mode.
+// Each world draws its own layout and water at every episode, so the success rate of the worlds'
+// episodes is already a measure over many layouts. Returns the success of the last three of
+// twelve updates.
+double open_sea_success(std::uint64_t seed, std::vector<UpdateMetrics>& curve) {
+  const ScenarioSpec open_sea = load_scenario_file(resolve_scenario_path("open-sea"));
+  const LearnerProfile profile = load_profile_file(resolve_profile_path("open-sea"));
+  const DemoSet demos = generate_expert_demos(open_sea, 100, seed);
+  TrainSpec spec;
+  spec.ppo = profile.ppo;
+  spec.initial_std = profile.initial_std;
+  spec.learn_std = profile.learn_std;
+  spec.worlds = 1024;
+  spec.rollout_steps = profile.rollout_steps;
+  spec.total_steps = 12LL * 1024 * profile.rollout_steps;
+  spec.seed = seed;
+  spec.demos = &demos;
+  spec.demo_fraction = profile.demos->fraction;
+  spec.demo_mode = profile.demos->mode;
+  spec.bc_weight = profile.demos->bc_weight;
+  spec.bc_decay = profile.demos->bc_decay;
+  Trainer trainer(open_sea, spec);
+  trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
+  double success = 0;
+  for (std::size_t i = curve.size() - 3; i < curve.size(); ++i) success += curve[i].success_rate;
+  return success / 3;
+}
+
+TEST(TrainingAtScale, OpenSeaProfileLearnsGeneratedWaterFromDemonstrations) {
+  std::vector<UpdateMetrics> curve;
+  const double success = open_sea_success(1, curve);
+  ASSERT_EQ(curve.size(), 12u);
+  // measured (seeds 1, 2, 3): success of the last three updates 0.71, 0.80, 0.82 from 0 at the
+  // second update; collisions from 1.0 at the second update to 0.15, 0.17, 0.19
+  EXPECT_GT(success, 0.6);
+  EXPECT_GT(success, curve[1].success_rate + 0.3);
+  EXPECT_LT(curve.back().collision_rate, 0.5 * curve[1].collision_rate + 0.05);
 }
 
 }  // namespace
