@@ -174,6 +174,32 @@ TEST(UsvCli, BenchEnvComparesTwoScenariosInOneRun) {
 
 namespace {
 
+// The shares add up to at most the wall time; the profile's shape is reported as it ran.
+TEST(UsvCli, BenchTrainReportsItsSharesAndTheProfilesShape) {
+  const CommandResult r =
+      usv("bench train --scenario open-sea --worlds 256 --threads 1 --updates 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["worlds"].get<int>(), 256);
+  EXPECT_EQ(json["threads"].get<int>(), 1);
+  EXPECT_EQ(json["rollout_steps"].get<int>(), 16);
+  EXPECT_EQ(json["minibatches"].get<int>(), 2);  // 256 x 16 samples in minibatches of 2,048
+  EXPECT_TRUE(json["demos"].get<bool>());
+  double shares = 0;
+  for (const char* key : {"env_share", "inference_share", "update_share"}) {
+    EXPECT_GT(json[key].get<double>(), 0.0) << key;
+    shares += json[key].get<double>();
+  }
+  EXPECT_LE(shares, 1.0);
+  for (const char* key : {"steps_per_s", "update_gflops", "gemm_ceiling_gflops"}) {
+    EXPECT_GT(json[key].get<double>(), 0.0) << key;
+  }
+  const CommandResult sac = usv("train --algo sac --scenario phase1 --rollout-steps 8 --out " +
+                                (std::filesystem::temp_directory_path() / "usv_never").string());
+  EXPECT_NE(sac.exit_code, 0);
+  EXPECT_NE(sac.output.find("--rollout-steps is a PPO setting"), std::string::npos) << sac.output;
+}
+
 TEST(UsvCli, BenchLearnerJson) {
   const CommandResult r = usv("bench learner --profile modern --threads 1 --samples 300 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
