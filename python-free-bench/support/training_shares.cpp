@@ -15,12 +15,8 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
                                        int updates) {
   const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(scenario_name));
   const rl::LearnerProfile profile = rl::load_profile_file(rl::resolve_profile_path(profile_name));
-  rl::TrainSpec spec;
-  spec.ppo = profile.ppo;
-  spec.initial_std = profile.initial_std;
-  spec.learn_std = profile.learn_std;
+  rl::TrainSpec spec = rl::train_spec_of(profile);
   spec.worlds = worlds;
-  spec.rollout_steps = profile.rollout_steps;
   spec.threads = threads;
   spec.seed = 1;
   const long long per_update = static_cast<long long>(worlds) * profile.rollout_steps;
@@ -29,10 +25,6 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
   if (profile.demos) {
     demos = rl::generate_expert_demos(scenario, 50, 1);
     spec.demos = &demos;
-    spec.demo_fraction = profile.demos->fraction;
-    spec.demo_mode = profile.demos->mode;
-    spec.bc_weight = profile.demos->bc_weight;
-    spec.bc_decay = profile.demos->bc_decay;
   }
   rl::Trainer trainer(scenario, spec);
   TrainingShares r;

@@ -87,6 +87,22 @@ LearnerProfile load_profile_file(const std::string& path) {
   return p;
 }
 
+TrainSpec train_spec_of(const LearnerProfile& profile) {
+  TrainSpec spec;
+  spec.ppo = profile.ppo;
+  spec.initial_std = profile.initial_std;
+  spec.learn_std = profile.learn_std;
+  spec.worlds = profile.worlds;
+  spec.rollout_steps = profile.rollout_steps;
+  if (profile.demos) {
+    spec.demo_mode = profile.demos->mode;
+    spec.demo_fraction = profile.demos->fraction;
+    spec.bc_weight = profile.demos->bc_weight;
+    spec.bc_decay = profile.demos->bc_decay;
+  }
+  return spec;
+}
+
 std::string resolve_profile_path(const std::string& name_or_path) {
   if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
     return name_or_path;

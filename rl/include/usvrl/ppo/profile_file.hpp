@@ -28,6 +28,10 @@ struct LearnerProfile {
   std::optional<DemoSchedule> demos;
 };
 
+/// The trainer's settings a profile fixes: the PPO spec, the rollout's worlds and steps, the
+/// policy's std, and its [demos] schedule when it has one (the caller attaches the set).
+TrainSpec train_spec_of(const LearnerProfile& profile);
+
 /// Reads a profile file; InputError names the file, line and key of anything wrong.
 LearnerProfile load_profile_file(const std::string& path);
 
