@@ -38,3 +38,16 @@ if(USV_BUILD_BENCH)
   target_link_libraries(bench_exchange PRIVATE usv::rl usv::build_flags CLI11::CLI11)
   set_target_properties(bench_exchange PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# GEMM backends at the learner's shapes (docs/benchmarks.md#gemm-backends-for-the-learner):
+# OpenBLAS and BLIS are dlopen'd when installed, never linked; the bf16 kernel's file is compiled
+# for AVX-512 BF16 and runs only where the CPU has it.
+if(USV_BUILD_BENCH)
+  add_executable(bench_gemm bench_gemm.cpp support/gemm_timing.cpp support/cblas_library.cpp
+                            support/bf16_gemm.cpp)
+  set_source_files_properties(support/bf16_gemm.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512bw;-mavx512bf16")
+  target_link_libraries(bench_gemm PRIVATE usv_bench_support usv::build_flags CLI11::CLI11
+                                           ${CMAKE_DL_LIBS})
+  set_target_properties(bench_gemm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()
