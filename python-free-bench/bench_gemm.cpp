@@ -57,7 +57,7 @@ struct Bench {
     eigen_gemm(x);  // reference: Eigen on a zeroed C
     const Eigen::MatrixXf reference = x.c;
     // 2 threads are for reference only: shorter cells, no bf16 kernel (it runs on one thread)
-    const double cell = threads == 1 ? seconds : seconds / 2;
+    const double cell = threads == 1 ? seconds : seconds / 4;
     Eigen::setNbThreads(threads);
     add(shape, threads, "Eigen", seconds_per_call([&] { eigen_gemm(x); }, cell), 0);
     Eigen::setNbThreads(1);
@@ -68,7 +68,9 @@ struct Bench {
       add(shape, threads, lib->name(), seconds_per_call([&] { sgemm(x); }, cell), error);
       lib->set_threads(1);
       // OpenBLAS's workers spin about 2^28 cycles after a threaded call: let them park
-      if (threads > 1) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (threads > 1 && lib->name() == "OpenBLAS") {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
       if (threads == 1 && lib->sbgemm() != nullptr && bf16) {
         const Bf16Timing t = time_sbgemm(lib->sbgemm(), x, reference, seconds);
         add(shape, 1, lib->name() + " sbgemm", t.convert_s + t.kernel_s, t.max_relative_error,
@@ -179,7 +181,7 @@ int main(int argc, char** argv) {
   // the paper's actor and the open-sea profile's critic (scenarios/ppo/open-sea.toml)
   std::vector<int> actor{94, 512, 256, 2}, critic{94, 256, 256, 1};
   app.add_option("--csv", csv_path, "CSV output path")->capture_default_str();
-  app.add_option("--seconds", bench.seconds, "time per one-thread cell (2-thread cells: half)")
+  app.add_option("--seconds", bench.seconds, "time per one-thread cell (2-thread cells: a quarter)")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
   app.add_option("--batches", batches, "sample counts n (columns of X)")
@@ -205,7 +207,8 @@ int main(int argc, char** argv) {
                 bench.bf16 ? "AVX-512 BF16 present, runs (inputs rounded from float each call)"
                            : "absent (the CPU lacks AVX-512 BF16)");
     std::printf(
-        "GFLOP/s, and x = Eigen's time / this backend's, same shape and threads; bf16 "
+        "GFLOP/s (lower quartile of calls timed one by one), and x = Eigen's time / this "
+        "backend's, same shape and threads; bf16 "
         "columns: end to end, kernel only, conversion share, max |err| / max |C|\n");
     std::printf("%-34s thr    Eigen", "network layer product  m x n x k");
     for (const auto* lib : bench.libraries) {

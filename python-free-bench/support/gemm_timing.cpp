@@ -100,13 +100,13 @@ void cblas_gemm(CblasSgemm sgemm, GemmOperands& x) {
 }
 
 double seconds_per_call(const std::function<void()>& run, double seconds) {
-  const double first = seconds_of(run, 1);  // warm-up: page faults, packing buffers, threads
-  const double once = std::max(seconds_of(run, 1), 1e-7);
-  const long long calls =
-      std::max(1LL, static_cast<long long>(seconds / 3 / std::min(first, once)));
-  double best = 1e300;
-  for (int chunk = 0; chunk < 3; ++chunk) best = std::min(best, seconds_of(run, calls) / calls);
-  return best;
+  seconds_of(run, 1);  // warm-up: page faults, packing buffers, worker threads
+  std::vector<double> calls;
+  for (double total = 0; total < seconds || calls.size() < 5; total += calls.back()) {
+    calls.push_back(seconds_of(run, 1));
+  }
+  std::nth_element(calls.begin(), calls.begin() + calls.size() / 4, calls.end());
+  return calls[calls.size() / 4];
 }
 
 Bf16Timing time_bf16_kernel(GemmOperands& x, const Eigen::MatrixXf& reference, double seconds) {

@@ -52,8 +52,8 @@ double max_relative_error(GemmOperands& x, const Eigen::MatrixXf& reference, Run
   return (x.c - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
 }
 
-/// Seconds per call of `run()`: after one warm-up call, three chunks of calls lasting about
-/// `seconds` together, the fastest chunk (other processes' time slices inflate the others).
+/// Seconds per call of `run()`: after one warm-up call, calls timed one by one for about
+/// `seconds`, their lower quartile (on a shared machine the preempted calls fill the top).
 double seconds_per_call(const std::function<void()>& run, double seconds);
 
 /// The bf16 kernel on one shape: packing (conversion to bf16) and the kernel, timed apart.
