@@ -116,7 +116,9 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
   std::mt19937 rng(16);
   int kills = 0, in_write = 0, finished = 0;
   // A life whose delay outlasts the run (a resume near the end takes well under a second) lands
-  // no kill: one clean-clone CI run landed only 23 in 80 lives, so the cap leaves room
+  // no kill: one clean-clone CI run landed only 23 in 80 lives, so the cap leaves room. The
+  // delays reach 0.7 s: a whole 6-update run takes about 1.4 s since the rollout's inference
+  // runs in blocks (1.2 s delays landed only 19-23 kills in 120 lives)
   for (int life = 0; kills < 24 || in_write < 3; ++life) {
     ASSERT_LT(life, 120) << "too few kills landed: " << kills << " kills, " << in_write
                          << " inside a checkpoint write\n"
@@ -128,7 +130,7 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
     // --resume also starts a run that has no checkpoint yet from the beginning; a run killed
     // before it wrote anything (no metrics.csv) is started again without it
     const pid_t pid = usv::test::spawn_usv(fs::exists(metrics) ? resume : train, log);
-    const Ending e = kill_somewhere(pid, kills, rng, checkpoint, 1200, 2);
+    const Ending e = kill_somewhere(pid, kills, rng, checkpoint, 700, 2);
     if (e.killed) {
       ++kills;
       in_write += e.in_write;

@@ -86,7 +86,7 @@ TEST(GeneratorFile, UnknownKeysAreRefused) {
 }
 
 TEST(GeneratorFile, MaximaBeyondTheCapacityAreRefused) {
-  const std::string text = replaced(open_sea_text(), "count = [0, 1]\nbuoys = [6, 12]",
+  const std::string text = replaced(open_sea_text(), "count = [0, 2]\nbuoys = [6, 30]",
                                     "count = [0, 2]\nbuoys = [6, 200]");
   const std::string error = error_of(text);
   EXPECT_NE(error.find("bad.toml:"), std::string::npos) << error;
