@@ -132,9 +132,12 @@ void add_islands(std::vector<ChartObstacle>& out) {
     for (int k = 0; k < 6; ++k) {
       const double angle = (k + rng.uniform(0, 0.5)) * kPi / 3;
       const double r = island.radius + rng.uniform(10, 25);
+      // one draw per statement: the order of a call's arguments is the compiler's choice
+      const double length = detail::centimetres(rng.uniform(4, 12));
+      const double width = detail::centimetres(rng.uniform(2, 5));
       out.push_back(box(ChartKind::kReef, island.x + r * std::cos(angle),
-                        island.y + r * std::sin(angle), detail::centimetres(rng.uniform(4, 12)),
-                        detail::centimetres(rng.uniform(2, 5)), std::round(angle / kDegree), 0.05));
+                        island.y + r * std::sin(angle), length, width, std::round(angle / kDegree),
+                        0.05));
     }
   }
 }
@@ -152,15 +155,18 @@ void add_uncharted(ChartSpec& c, std::uint64_t seed) {
     for (int attempt = 0; attempt < 64; ++attempt) {
       ChartObstacle o;
       if (n < 90) {
-        o = cylinder(n < 50 ? ChartKind::kDrum : ChartKind::kBuoy, rng.uniform(5, kWidth - 5),
-                     rng.uniform(5, kHeight - 5), n < 50 ? 0.3 : 0.35, n < 50 ? 0.45 : 0.8);
+        const double x = rng.uniform(5, kWidth - 5);
+        const double y = rng.uniform(5, kHeight - 5);
+        o = cylinder(n < 50 ? ChartKind::kDrum : ChartKind::kBuoy, x, y, n < 50 ? 0.3 : 0.35,
+                     n < 50 ? 0.45 : 0.8);
       } else {
         const ChartObstacle& m =
             moorings[static_cast<std::size_t>(rng.uniform() * moorings.size())];
         const double yaw = c.water.wind_direction;
-        o = box(ChartKind::kBoat, m.x + 6 * std::cos(yaw), m.y + 6 * std::sin(yaw),
-                detail::centimetres(rng.uniform(3.5, 6)),
-                detail::centimetres(rng.uniform(1.4, 2.2)), std::round(yaw / kDegree), 0.9);
+        const double length = detail::centimetres(rng.uniform(3.5, 6));
+        const double width = detail::centimetres(rng.uniform(1.4, 2.2));
+        o = box(ChartKind::kBoat, m.x + 6 * std::cos(yaw), m.y + 6 * std::sin(yaw), length, width,
+                std::round(yaw / kDegree), 0.9);
       }
       o.charted = false;
       const double clearance = o.kind == ChartKind::kBoat ? 2.0 : 5.0;

@@ -33,8 +33,9 @@ ChartObstacle draw_shape(Rng& rng, ChartKind kind, double size) {
   switch (kind) {
     case ChartKind::kIsland: {
       const double radius = rng.uniform(15, 60);
-      o.vertices =
-          detail::star_polygon(rng, o.x, o.y, radius, 10 + static_cast<int>(rng.uniform() * 20));
+      // drawn before the polygon's own draws: a call's argument order is the compiler's choice
+      const int vertices = 10 + static_cast<int>(rng.uniform() * 20);
+      o.vertices = detail::star_polygon(rng, o.x, o.y, radius, vertices);
       o.height = detail::centimetres(rng.uniform(2, 15));
       const polygon::Point mean = polygon::vertex_mean(o.vertices);
       o.x = mean.x;

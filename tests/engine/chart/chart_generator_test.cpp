@@ -7,10 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 namespace usv {
 namespace {
@@ -40,12 +43,47 @@ TEST(ChartGenerator, ShippedHarbourLoadsWithTheRequiredCounts) {
   EXPECT_TRUE(c.uncharted_random.has_value());
 }
 
+// The words of a chart's text, numbers apart from the rest.
+std::vector<std::string> words_of(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : text + "\n") {
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '[' || c == ']' ||
+        c == '=') {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  return words;
+}
+
+bool as_number(const std::string& word, double& value) {
+  char* end = nullptr;
+  value = std::strtod(word.c_str(), &end);
+  return end == word.c_str() + word.size();
+}
+
 TEST(ChartGenerator, ShippedHarbourIsTheGeneratorsOutput) {
   // regenerate with: build/usv chart generate --harbour --out scenarios/maps/harbour.toml
-  const std::string written = write_chart(generate_harbour_chart());
+  // The generator rounds vertices to centimetres after sin and cos, whose last bits may differ
+  // between compilers and libm versions: a number may round to the neighbouring centimetre.
+  const std::vector<std::string> written = words_of(write_chart(generate_harbour_chart()));
   std::ifstream in(kHarbour);
-  const std::string shipped(std::istreambuf_iterator<char>(in), {});
-  EXPECT_TRUE(shipped == written) << "scenarios/maps/harbour.toml is out of date";
+  const std::vector<std::string> shipped =
+      words_of(std::string(std::istreambuf_iterator<char>(in), {}));
+  ASSERT_EQ(shipped.size(), written.size()) << "scenarios/maps/harbour.toml is out of date";
+  int differing = 0;
+  for (std::size_t i = 0; i < shipped.size(); ++i) {
+    double a = 0, b = 0;
+    if (as_number(shipped[i], a) && as_number(written[i], b)) {
+      differing += std::fabs(a - b) > 0.0101;
+    } else {
+      differing += shipped[i] != written[i];
+    }
+  }
+  EXPECT_EQ(differing, 0) << "scenarios/maps/harbour.toml is out of date";
 }
 
 TEST(ChartGenerator, RandomChartHasItsDensityAndReadsBack) {
