@@ -69,12 +69,6 @@ TEST(TrainingAtScale, TheCriticTakesTheProfilesHiddenLayers) {
   EXPECT_EQ(model.actor.spec().sizes, (std::vector<int>{94, 512, 256, 2}));  // the paper's actor
 }
 
-}  // namespace
-}  // namespace usv::rl
-
-namespace usv::rl {
-namespace {
-
 // The open-sea learning regression test: the open-sea profile at 1,024 worlds (16,384 samples
 // per update) on generated water, from scratch, with the expert's demonstrations in bc mode.
 // Each world draws its own layout and water at every episode, so the success rate of the worlds'
