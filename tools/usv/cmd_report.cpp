@@ -109,16 +109,6 @@ void save_method_bars(const std::vector<std::string>& methods,
   plot::save_chart(chart, path);
 }
 
-// A training the report ran before with this very command: its folder holds the command and
-// the run's policy (--resume keeps it instead of training again).
-bool finished_before(const std::string& dir, const std::string& command) {
-  std::ifstream in(dir + "/report_command.txt");
-  std::string recorded;
-  std::getline(in, recorded);
-  return in && recorded == command && fs::exists(dir + "/policy.usvpol") &&
-         fs::exists(dir + "/metrics.csv");
-}
-
 std::string machine_line(int threads) {
   std::ifstream cpu("/proc/cpuinfo");
   std::string line, model = "unknown CPU";

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -180,16 +179,14 @@ void add_train_command(CLI::App& app) {
       for (std::size_t i = 0; i < o->demos.size(); ++i) run.phases[i].demo_file = o->demos[i];
     }
     rl::TrainSpec& spec = run.spec;
-    std::optional<rl::DemoSchedule> profile_demos;
+    bool profile_demos = false;  // the profile's [demos] set the schedule
     if (run.algo != TrainAlgo::kSac) {
       const rl::LearnerProfile profile =
           rl::load_profile_file(rl::resolve_profile_path(o->profile));
-      profile_demos = profile.demos;
-      spec.ppo = profile.ppo;
-      spec.initial_std = profile.initial_std;
-      spec.learn_std = profile.learn_std;
-      spec.worlds = o->worlds > 0 ? o->worlds : profile.worlds;
-      spec.rollout_steps = o->rollout_steps > 0 ? o->rollout_steps : profile.rollout_steps;
+      profile_demos = profile.demos.has_value();
+      spec = rl::train_spec_of(profile);
+      if (o->worlds > 0) spec.worlds = o->worlds;
+      if (o->rollout_steps > 0) spec.rollout_steps = o->rollout_steps;
       if (o->shards > 0) spec.ppo.shards = o->shards;
     } else {
       for (const char* flag : {"--shards", "--rollout-steps"}) {
@@ -203,17 +200,17 @@ void add_train_command(CLI::App& app) {
     spec.seed = o->seed;
     spec.threads = o->threads;
     if (run.algo == TrainAlgo::kPpoDemo) {
-      // a flag overrides the profile's [demos], which overrides the flags' defaults
-      const rl::DemoSchedule d = profile_demos.value_or(rl::DemoSchedule{});
-      const auto given = [&train](const char* flag) { return train->count(flag) > 0; };
-      const bool from_profile = profile_demos.has_value();
-      spec.demo_fraction =
-          given("--demo-fraction") || !from_profile ? o->demo_fraction : d.fraction;
-      spec.demo_mode = given("--demo-mode") || !from_profile
-                           ? (o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper)
-                           : d.mode;
-      spec.bc_weight = given("--bc-weight") || !from_profile ? o->bc_weight : d.bc_weight;
-      spec.bc_decay = given("--bc-decay") || !from_profile ? o->bc_decay : d.bc_decay;
+      // a flag overrides the profile's [demos] (already in spec), which overrides the flags'
+      // defaults
+      const auto use_flag = [&](const char* flag) {
+        return train->count(flag) > 0 || !profile_demos;
+      };
+      if (use_flag("--demo-fraction")) spec.demo_fraction = o->demo_fraction;
+      if (use_flag("--demo-mode")) {
+        spec.demo_mode = o->demo_mode == "bc" ? rl::DemoMode::kBc : rl::DemoMode::kPaper;
+      }
+      if (use_flag("--bc-weight")) spec.bc_weight = o->bc_weight;
+      if (use_flag("--bc-decay")) spec.bc_decay = o->bc_decay;
     }
     if (run.algo == TrainAlgo::kSac) {
       const std::string name = train->count("--profile") > 0 ? o->profile : "default";

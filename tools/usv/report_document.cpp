@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace usv::cli {
@@ -36,6 +38,14 @@ std::string interval(const nlohmann::json& ci, const char* format, double scale 
 }
 
 }  // namespace
+
+bool finished_before(const std::string& dir, const std::string& command) {
+  std::ifstream in(dir + "/report_command.txt");
+  std::string recorded;
+  std::getline(in, recorded);
+  return in && recorded == command && std::filesystem::exists(dir + "/policy.usvpol") &&
+         std::filesystem::exists(dir + "/metrics.csv");
+}
 
 Pooled pool(const std::vector<Evaluation>& evaluations, const std::string& method) {
   Pooled p;

@@ -41,6 +41,11 @@ struct ReportSummary {
   std::vector<std::string> commands;
 };
 
+/// A training the report ran before with this very command: its folder holds the command
+/// (report_command.txt), the run's policy and metrics (--resume keeps it instead of training
+/// again).
+bool finished_before(const std::string& dir, const std::string& command);
+
 /// report.md: the tables, the pictures' links and the commands, in Markdown.
 std::string report_markdown(const ReportSummary& r);
 

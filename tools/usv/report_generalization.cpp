@@ -1,6 +1,7 @@
 // usv report's generalization section (report_generalization.hpp).
 #include "report_generalization.hpp"
 
+#include "report_document.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
 #include "usvrl/eval/statistics.hpp"
@@ -109,11 +110,7 @@ GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Com
       (plan.demo_episodes > 0 ? " --demo-episodes " + std::to_string(plan.demo_episodes) : "") +
       (plan.worlds > 0 ? " --worlds " + std::to_string(plan.worlds) : "") + plan.threads +
       " --out " + dir + " --quiet";
-  std::ifstream recorded_in(dir + "/report_command.txt");
-  std::string recorded;
-  std::getline(recorded_in, recorded);
-  const bool kept = plan.resume && recorded == train && fs::exists(dir + "/policy.usvpol");
-  if (!kept) {
+  if (!(plan.resume && finished_before(dir, train))) {
     std::error_code error;
     if (comm.root()) fs::remove_all(dir, error);
     comm.barrier();
