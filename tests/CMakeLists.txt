@@ -182,10 +182,14 @@ endif()
 usv_add_test(chart_test SOURCES engine/chart/polygon_test.cpp engine/chart/chart_file_test.cpp
              engine/chart/chart_generator_test.cpp)
 usv_add_test(nav_test SOURCES rl/nav/global_planner_test.cpp rl/nav/occupancy_grid_test.cpp
-             rl/nav/pure_pursuit_test.cpp LIBS usv::rl)
+             rl/nav/pure_pursuit_test.cpp rl/nav/switching_test.cpp rl/nav/replanning_test.cpp
+             rl/nav/missions_test.cpp rl/nav/mission_runner_test.cpp LIBS usv::rl)
 if(USV_BUILD_TOOLS)
   usv_add_test(chart_cli_test SOURCES tools/usv_chart_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(chart_cli_test usv)
+  usv_add_test(navigate_cli_test SOURCES tools/usv_navigate_cli_test.cpp
+               LIBS usv::rl nlohmann_json::nlohmann_json)
+  add_dependencies(navigate_cli_test usv)
 endif()
 
 usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)

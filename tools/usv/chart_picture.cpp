@@ -2,6 +2,7 @@
 
 #include "usvplot/chart.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace usv::cli {
@@ -30,6 +31,49 @@ plot::Color kind_color(ChartKind kind) {
 
 }  // namespace
 
+void add_chart_obstacles(plot::Scene& scene, const std::vector<ChartObstacle>& obstacles,
+                         double min_radius, const ChartWindow* window) {
+  const plot::Color uncharted{0.85, 0.1, 0.1};
+  for (const ChartObstacle& o : obstacles) {
+    const std::string label = o.charted ? chart_kind_name(o.kind) : "uncharted";
+    const plot::Color color = o.charted ? kind_color(o.kind) : uncharted;
+    switch (chart_shape(o.kind)) {
+      case ChartShape::kPolygon: {
+        if (window != nullptr) {
+          bool near = false;
+          for (const polygon::Point& p : o.vertices) near |= window->touches(p.x, p.y, 0);
+          // a polygon can cover a window without a vertex in it: also its bounding box
+          double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+          for (const polygon::Point& p : o.vertices) {
+            x0 = std::min(x0, p.x), y0 = std::min(y0, p.y);
+            x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+          }
+          near |= x1 >= window->x0 && x0 <= window->x1 && y1 >= window->y0 && y0 <= window->y1;
+          if (!near) break;
+        }
+        plot::Polyline outline{label, {}, {}, color, 1.0, false};
+        for (const polygon::Point& p : o.vertices) {
+          outline.x.push_back(p.x);
+          outline.y.push_back(p.y);
+        }
+        outline.x.push_back(o.vertices.front().x);
+        outline.y.push_back(o.vertices.front().y);
+        scene.paths.push_back(std::move(outline));
+        break;
+      }
+      case ChartShape::kBox:
+        if (window != nullptr && !window->touches(o.x, o.y, o.length)) break;
+        scene.rects.push_back(plot::RotatedRect{o.x, o.y, o.length, o.width, o.yaw, label, color});
+        break;
+      case ChartShape::kCylinder:
+        if (window != nullptr && !window->touches(o.x, o.y, o.radius)) break;
+        scene.circles.push_back(
+            plot::Circle{o.x, o.y, std::max(o.radius, min_radius), label, color});
+        break;
+    }
+  }
+}
+
 void save_chart_picture(const ChartSpec& chart,
                         const std::vector<std::vector<polygon::Point>>& paths,
                         const std::string& path) {
@@ -42,31 +86,7 @@ void save_chart_picture(const ChartSpec& chart,
   scene.title = title;
   scene.x_limits = {0.0, chart.width};
   scene.y_limits = {0.0, chart.height};
-  const plot::Color uncharted{0.85, 0.1, 0.1};
-  for (const ChartObstacle& o : chart.obstacles) {
-    const std::string label = o.charted ? chart_kind_name(o.kind) : "uncharted";
-    const plot::Color color = o.charted ? kind_color(o.kind) : uncharted;
-    switch (chart_shape(o.kind)) {
-      case ChartShape::kPolygon: {
-        plot::Polyline outline{label, {}, {}, color, 1.0, false};
-        for (const polygon::Point& p : o.vertices) {
-          outline.x.push_back(p.x);
-          outline.y.push_back(p.y);
-        }
-        outline.x.push_back(o.vertices.front().x);
-        outline.y.push_back(o.vertices.front().y);
-        scene.paths.push_back(std::move(outline));
-        break;
-      }
-      case ChartShape::kBox:
-        scene.rects.push_back(plot::RotatedRect{o.x, o.y, o.length, o.width, o.yaw, label, color});
-        break;
-      case ChartShape::kCylinder:
-        // drawn at least 1.5 m across, so that a buoy is a dot at kilometre scale
-        scene.circles.push_back(plot::Circle{o.x, o.y, std::max(o.radius, 1.5), label, color});
-        break;
-    }
-  }
+  add_chart_obstacles(scene, chart.obstacles, 1.5);
   for (const auto& p : paths) {
     plot::Polyline line{"planned path", {}, {}, plot::Color{0.1, 0.3, 0.9}, 1.2, true};
     for (const polygon::Point& w : p) {

@@ -1,5 +1,7 @@
-// usv view: watch a policy drive, or replay a demonstration set (docs/teleop.md).
+// usv view: watch a policy drive, replay a demonstration set (docs/teleop.md) or a mission of
+// usv navigate (docs/navigation.md#replay).
 #include "commands.hpp"
+#include "usvviewer/replay_view.hpp"
 #include "usvviewer/view.hpp"
 
 #include <cstdio>
@@ -12,18 +14,26 @@ void add_view_command(CLI::App& app) {
   struct Options {
     std::string scenario = "phase1";
     viewer::ViewOptions view;
+    std::string replay;
+    double window = 40;
     bool fast = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* view = app.add_subcommand(
       "view",
-      "watch a policy drive live (--policy) or replay a demonstration set (--demos), with "
-      "pause, single step and speed (docs/teleop.md)");
+      "watch a policy drive live (--policy), replay a demonstration set (--demos) or a mission "
+      "of usv navigate --record (--replay), with pause, single step and speed (docs/teleop.md)");
   view->add_option("--scenario", o->scenario, "scenario name or file")->capture_default_str();
   CLI::Option* policy = view->add_option("--policy", o->view.policy, "policy file");
   CLI::Option* demos = view->add_option("--demos", o->view.demos, "demonstration file");
+  CLI::Option* replay =
+      view->add_option("--replay", o->replay, "mission replay of usv navigate --record");
   policy->excludes(demos);
   demos->excludes(policy);
+  replay->excludes(policy)->excludes(demos);
+  view->add_option("--window", o->window, "--replay: side of the square around the boat [m]")
+      ->check(CLI::Range(5.0, 2000.0))
+      ->capture_default_str();
   view->add_option("--seed", o->view.seed, "env seed of the policy's episodes")
       ->capture_default_str();
   view->add_option("--episodes", o->view.episodes, "quit after this many episodes (0: never)")
@@ -39,6 +49,19 @@ void add_view_command(CLI::App& app) {
                    "simulated time [s] of the screenshot (default: at the end)")
       ->check(CLI::Range(0.0, 1e9));
   view->callback([o] {
+    if (!o->replay.empty()) {
+      viewer::ReplayViewOptions r;
+      r.replay = o->replay;
+      r.window = o->window;
+      r.session = o->view.session;
+      r.session.title = "usv view: " + o->replay;
+      r.session.real_time = !o->fast;
+      r.session.speed_keys = true;
+      const viewer::ReplayViewSummary s = viewer::run_replay_view(r);
+      std::printf("replayed %d actions; the replay %s its recording (largest pose gap %.2g m)\n",
+                  s.steps, s.max_pose_error < 1e-6 ? "kept to" : "LEFT", s.max_pose_error);
+      return;
+    }
     viewer::ViewOptions& v = o->view;
     v.scenario = load_scenario_file(resolve_scenario_path(o->scenario));
     v.session.title = "usv view: " + v.scenario.name;

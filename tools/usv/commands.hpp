@@ -21,6 +21,8 @@ void add_teleop_command(CLI::App& app);
 void add_view_command(CLI::App& app);
 // issue 14: usv chart check | generate
 void add_chart_command(CLI::App& app);
+// issue 14: usv navigate
+void add_navigate_command(CLI::App& app);
 // issue 15: usv export --onnx (built with ONNX only: USV_HAVE_ONNX)
 void add_export_command(CLI::App& app);
 

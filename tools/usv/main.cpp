@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   usv::cli::add_teleop_command(app);
   usv::cli::add_view_command(app);
   usv::cli::add_chart_command(app);  // issue 14
+  usv::cli::add_navigate_command(app);
 #ifdef USV_HAVE_ONNX
   usv::cli::add_export_command(app);  // issue 15
 #endif

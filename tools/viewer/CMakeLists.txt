@@ -17,6 +17,8 @@ add_library(usv_viewer STATIC
   src/session.cpp
   src/teleop.cpp
   src/view.cpp
+  src/chart_frame.cpp
+  src/replay_view.cpp
 )
 add_library(usv::viewer ALIAS usv_viewer)
 target_include_directories(usv_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

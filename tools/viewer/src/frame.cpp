@@ -6,13 +6,17 @@
 namespace usv::viewer {
 
 void capture_frame(const BatchEnv& env, Frame& frame) {
-  const ScenarioSpec& s = env.scenario();
-  const State& state = env.state();
   // world 0's own layout: a generator draws one per episode
   const BatchEnv::WorldLayout layout = env.layout(0);
   frame.arena_width = layout.arena_width;
   frame.arena_height = layout.arena_height;
   frame.obstacles = layout.obstacles;
+  capture_boat(env, frame);
+}
+
+void capture_boat(const BatchEnv& env, Frame& frame) {
+  const ScenarioSpec& s = env.scenario();
+  const State& state = env.state();
   frame.goal_x = env.goal_x()[0];
   frame.goal_y = env.goal_y()[0];
   frame.goal_radius = s.reward.goal_radius;

@@ -40,15 +40,28 @@ void draw_arena(cairo_t* cr, const Frame& f, const SceneMap& m) {
   cairo_stroke(cr);
   set_font(cr, 10);
   set_color(cr, Color{0.35, 0.35, 0.35});
-  for (int x = 0; x <= f.arena_width; x += 5)
-    text(cr, m.px(x) - 3, m.py(0) + 14, std::to_string(x));
-  for (int y = 5; y <= f.arena_height; y += 5) {
-    text(cr, m.px(0) - 5, m.py(y) + 4, std::to_string(y), true);
+  // every 5 m of the chart (a replay's window starts at its origin)
+  const int ox = static_cast<int>(f.origin_x), oy = static_cast<int>(f.origin_y);
+  for (int x = 0; x <= f.arena_width; ++x) {
+    if ((ox + x) % 5 == 0) text(cr, m.px(x) - 3, m.py(0) + 14, std::to_string(ox + x));
+  }
+  for (int y = 1; y <= f.arena_height; ++y) {
+    if ((oy + y) % 5 == 0) text(cr, m.px(0) - 5, m.py(y) + 4, std::to_string(oy + y), true);
   }
   text(cr, m.px(0) - 5, m.py(0) + 14, "m", true);
 }
 
 void draw_obstacles(cairo_t* cr, const Frame& f, const SceneMap& m) {
+  for (const auto& outline : f.outlines) {
+    cairo_new_path(cr);
+    for (const polygon::Point& p : outline) cairo_line_to(cr, m.px(p.x), m.py(p.y));
+    cairo_close_path(cr);
+    set_color(cr, Color{0.62, 0.7, 0.5, 0.9});
+    cairo_fill_preserve(cr);
+    set_color(cr, Color{0, 0, 0, 0.7});
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+  }
   for (const ObstacleSpec& o : f.obstacles) {
     cairo_new_path(cr);
     if (o.kind == ObstacleKind::kReef) {
@@ -95,6 +108,18 @@ void draw_goal(cairo_t* cr, const Frame& f, const SceneMap& m) {
 }
 
 void draw_track(cairo_t* cr, const Frame& f, const SceneMap& m) {
+  if (f.path_x.size() > 1) {
+    cairo_new_path(cr);
+    for (std::size_t i = 0; i < f.path_x.size(); ++i) {
+      cairo_line_to(cr, m.px(f.path_x[i]), m.py(f.path_y[i]));
+    }
+    const double dashes[] = {8, 5};
+    cairo_set_dash(cr, dashes, 2, 0);
+    set_color(cr, Color{0.1, 0.3, 0.9, 0.8});
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
   if (f.track_x.empty()) return;
   cairo_new_path(cr);
   for (std::size_t i = 0; i < f.track_x.size(); ++i) {

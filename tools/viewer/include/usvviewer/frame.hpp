@@ -6,6 +6,7 @@
 /// of the session. The renderer draws a Frame; capture_frame fills one from an env.
 
 #include "usv/env.hpp"
+#include "usv/polygon.hpp"
 #include "usv/scenario.hpp"
 
 #include <string>
@@ -21,6 +22,12 @@ struct Frame {
   double hull_x = 0, hull_y = 0, hull_psi = 0;  // heading CCW from +x
   double hull_length = 1, hull_beam = 0.45;
   std::vector<float> track_x, track_y;  // the hull before every action of the episode
+  // a chart replay (usv view --replay): the arena is a window of the chart around the boat, every
+  // position in the frame relative to the window's corner (origin_x, origin_y) [m, whole metres],
+  // which the axis labels add back; polygons and boxes as filled outlines; the planned path
+  double origin_x = 0, origin_y = 0;
+  std::vector<std::vector<polygon::Point>> outlines;
+  std::vector<float> path_x, path_y;
 
   // the lidar at the hull: beam ranges [rings x beams] [m], beam angles from the bow [rad],
   // each ring's reach [m] (where its beams meet the water) and elevation [rad], and the pooled
@@ -48,5 +55,8 @@ struct Frame {
 /// Fills the scene, lidar and step fields of `frame` from world 0 of `env` (the track, the
 /// action, the return and the text are the session's). Casts the lidar anew (allocates).
 void capture_frame(const BatchEnv& env, Frame& frame);
+
+/// The part of capture_frame that is not the layout: goal, hull, lidar and the last step.
+void capture_boat(const BatchEnv& env, Frame& frame);
 
 }  // namespace usv::viewer
