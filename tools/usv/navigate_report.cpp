@@ -40,6 +40,10 @@ std::string kinds_text(const int (&counts)[kChartKinds]) {
 
 ordered_json navigation_json(const rl::nav::NavigationSummary& s,
                              const rl::nav::NavigationRun& run) {
+  // means over the successful missions: null without one
+  const auto over_successes = [&s](double x) {
+    return s.success > 0 ? number_json(x) : ordered_json(nullptr);
+  };
   char hash[24];
   std::snprintf(hash, sizeof hash, "%016" PRIx64, run.hash);
   return ordered_json{{"success", s.success},
@@ -54,10 +58,10 @@ ordered_json navigation_json(const rl::nav::NavigationSummary& s,
                       {"success_ci", interval_json(s.success_ci)},
                       {"collision_ci", interval_json(s.collision_ci)},
                       {"lost_ci", interval_json(s.lost_ci)},
-                      {"mean_driven_path_m", s.mean_driven_path},
-                      {"mean_planned_path_m", s.mean_planned_path},
-                      {"path_ratio", s.path_ratio},
-                      {"mean_path_ratio", s.mean_path_ratio},
+                      {"mean_driven_path_m", over_successes(s.mean_driven_path)},
+                      {"mean_planned_path_m", over_successes(s.mean_planned_path)},
+                      {"path_ratio", over_successes(s.path_ratio)},
+                      {"mean_path_ratio", over_successes(s.mean_path_ratio)},
                       {"mean_time_s", number_json(s.time.mean)},
                       {"mean_time_s_ci", interval_json(s.time.ci)},
                       {"policy_share", s.policy_share},
