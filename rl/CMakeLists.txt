@@ -45,7 +45,8 @@ target_sources(usv_rl PRIVATE src/nav/occupancy_grid.cpp src/nav/global_planner.
                               src/nav/navigation_settings.cpp src/nav/switching.cpp
                               src/nav/replanning.cpp src/nav/missions.cpp
                               src/nav/mission_guide.cpp src/nav/mission_runner.cpp
-                              src/nav/mission_replay.cpp src/nav/navigation_summary.cpp)
+                              src/nav/mission_replay.cpp src/nav/navigation_summary.cpp
+                              src/nav/encounters.cpp)
 # The deployable actor as a C library (docs/deployment.md); its forward pass is also Policy::act's.
 target_include_directories(usv_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/deploy/src)
 # MPI (docs/distributed.md): only the communicator sees it; without it a run is one process.

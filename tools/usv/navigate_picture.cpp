@@ -16,35 +16,76 @@ const plot::Color kPlanned{0.1, 0.3, 0.9};
 const plot::Color kTrack{0.1, 0.1, 0.1};
 const plot::Color kTarget{0.6, 0.1, 0.7};
 
+// The parameter range [t0, t1] of the segment a + t (b - a), t in [0, 1], inside `w`
+// (Liang-Barsky); false when it misses.
+bool clip_segment(polygon::Point a, polygon::Point b, const ChartWindow& w, double& t0,
+                  double& t1) {
+  t0 = 0, t1 = 1;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - w.x0, w.x1 - a.x, a.y - w.y0, w.y1 - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+  }
+  return t0 <= t1;
+}
+
 // The parts of `points` inside `window` (all of it without one), as polylines.
 void add_polyline(plot::Scene& scene, const std::vector<polygon::Point>& points,
                   const std::string& label, plot::Color color, double width, bool dashed,
                   const ChartWindow* window) {
   plot::Polyline line{label, {}, {}, color, width, dashed};
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const bool inside = window == nullptr || window->touches(points[k].x, points[k].y, 2);
-    if (!inside) {
-      if (line.x.size() > 1) scene.paths.push_back(line);
-      line.x.clear();
-      line.y.clear();
+  const auto flush = [&] {
+    if (line.x.size() > 1) scene.paths.push_back(line);
+    line.x.clear();
+    line.y.clear();
+  };
+  if (window == nullptr) {
+    for (const polygon::Point& p : points) {
+      line.x.push_back(p.x);
+      line.y.push_back(p.y);
+    }
+    flush();
+    return;
+  }
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const polygon::Point a = points[k], b = points[k + 1];
+    double t0 = 0, t1 = 1;
+    if (!clip_segment(a, b, *window, t0, t1)) {
+      flush();
       continue;
     }
-    line.x.push_back(points[k].x);
-    line.y.push_back(points[k].y);
+    if (line.x.empty() || t0 > 0) {
+      flush();
+      line.x.push_back(a.x + t0 * (b.x - a.x));
+      line.y.push_back(a.y + t0 * (b.y - a.y));
+    }
+    line.x.push_back(a.x + t1 * (b.x - a.x));
+    line.y.push_back(a.y + t1 * (b.y - a.y));
+    if (t1 < 1) flush();
   }
-  if (line.x.size() > 1) scene.paths.push_back(std::move(line));
+  flush();
 }
 
-void add_mission(plot::Scene& scene, const rl::nav::MissionRecord& r, bool targets,
+// `target_every`: one local target in that many of the recorded ones
+void add_mission(plot::Scene& scene, const rl::nav::MissionRecord& r, int target_every,
                  const ChartWindow* window) {
   add_polyline(scene, r.planned, "planned path", kPlanned, 1.2, true, window);
   add_polyline(scene, r.track, "driven track", kTrack, 1.0, false, window);
-  if (targets) {
-    for (const polygon::Point& t : r.targets) {
-      if (window != nullptr && !window->touches(t.x, t.y, 0)) continue;
-      scene.markers.push_back(
-          plot::Marker{"local target", t.x, t.y, plot::MarkerShape::kDiamond, kTarget, 4});
-    }
+  for (std::size_t k = 0; k < r.targets.size(); k += target_every) {
+    const polygon::Point& t = r.targets[k];
+    if (window != nullptr && !window->touches(t.x, t.y, 0)) continue;
+    scene.markers.push_back(
+        plot::Marker{"local target", t.x, t.y, plot::MarkerShape::kDiamond, kTarget, 4});
   }
   const ChartMission& m = r.mission;
   scene.markers.push_back(
@@ -76,7 +117,7 @@ void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRu
     add_chart_obstacles(scene, chart.obstacles, 1.5);
     for (int m = 0; m < n; ++m) {
       if (m < missions_drawn) {
-        add_mission(scene, run.missions[m], true, nullptr);
+        add_mission(scene, run.missions[m], 4, nullptr);
       } else {
         add_polyline(scene, run.missions[m].planned, "planned path", kPlanned, 0.4, false, nullptr);
       }
@@ -88,10 +129,18 @@ void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRu
   for (int m = 0; m < n; ++m) {
     if (run.missions[m].outcome == Outcome::kCollision) order.push_back(m);
   }
+  for (int m = 0; m < n; ++m) {
+    const auto& r = run.missions[m];
+    if (r.outcome != Outcome::kCollision && r.uncharted_on_path > 0 &&
+        std::isfinite(r.on_path.gap)) {
+      order.push_back(m);
+    }
+  }
   std::vector<int> passes;
   for (int m = 0; m < n; ++m) {
     const auto& r = run.missions[m];
-    if (r.outcome != Outcome::kCollision && std::isfinite(r.closest_uncharted.gap)) {
+    if (r.outcome != Outcome::kCollision && r.uncharted_on_path == 0 &&
+        std::isfinite(r.closest_uncharted.gap)) {
       passes.push_back(m);
     }
   }
@@ -103,7 +152,8 @@ void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRu
   for (const int m : order) {
     const rl::nav::MissionRecord& r = run.missions[m];
     const bool hit = r.outcome == Outcome::kCollision;
-    const polygon::Point at = hit ? r.track.back() : r.closest_uncharted.at;
+    const rl::nav::Encounter& e = r.uncharted_on_path > 0 ? r.on_path : r.closest_uncharted;
+    const polygon::Point at = hit ? r.track.back() : e.at;
     const ChartWindow window{at.x - kInsetSide / 2, at.y - kInsetSide / 2, at.x + kInsetSide / 2,
                              at.y + kInsetSide / 2};
     plot::Scene scene;
@@ -115,17 +165,17 @@ void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRu
                         ? chart_kind_name(static_cast<ChartKind>(r.collision_chart_kind))
                         : "obstacle");
     } else {
-      std::snprintf(title, sizeof title, "mission %d (%s): %s passed at %.1f m%s", m,
-                    outcome_word(r.outcome), chart_kind_name(r.closest_uncharted.obstacle.kind),
-                    r.closest_uncharted.gap,
-                    r.closest_uncharted.under_policy ? ", policy at the helm" : "");
+      std::snprintf(title, sizeof title, "mission %d (%s): %s %s passed at %.1f m%s", m,
+                    outcome_word(r.outcome), chart_kind_name(e.obstacle.kind),
+                    r.uncharted_on_path > 0 ? "on the path" : "near it", e.gap,
+                    e.under_policy ? ", policy" : ", pursuit");
     }
     scene.title = title;
     scene.x_limits = {window.x0, window.x1};
     scene.y_limits = {window.y0, window.y1};
     add_chart_obstacles(scene, chart.obstacles, 0, &window);
     add_chart_obstacles(scene, rl::nav::world_uncharted(chart, run.seed, m), 0, &window);
-    add_mission(scene, r, true, &window);
+    add_mission(scene, r, 1, &window);
     figure.panels.push_back(scene);
   }
   figure.columns = figure.panels.size() > 1 ? 3 : 1;

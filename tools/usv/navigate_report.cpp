@@ -69,6 +69,9 @@ ordered_json navigation_json(const rl::nav::NavigationSummary& s,
                       {"failed_replans", s.failed_replans},
                       {"planning_s", s.planning_seconds},
                       {"mean_planning_s", s.mean_planning_seconds},
+                      {"obstructed", s.obstructed},
+                      {"obstructed_arrived", s.obstructed_arrived},
+                      {"obstructed_uncharted_collisions", s.obstructed_uncharted_collisions},
                       {"close_encounters", s.close_encounters},
                       {"steps", run.steps},
                       {"hash", hash}};
@@ -102,6 +105,10 @@ void print_navigation_table(const rl::nav::NavigationSummary& s, const rl::nav::
       "planning: %d first plans and %d replans (%d failed), %.3f s in all, %.4f s per "
       "mission\n",
       s.missions, s.replans, s.failed_replans, s.planning_seconds, s.mean_planning_seconds);
+  std::printf(
+      "an uncharted obstacle on the planned path: %d missions, %d of them arrived, %d hit "
+      "an uncharted obstacle\n",
+      s.obstructed, s.obstructed_arrived, s.obstructed_uncharted_collisions);
   std::printf("uncharted obstacles passed within %.0f m without a collision: %d missions\n",
               rl::nav::kCloseEncounter, s.close_encounters);
   std::printf("%lld lockstep actions in %.1f s, result hash %016" PRIx64 "\n",

@@ -1,6 +1,7 @@
 // N missions in lockstep (usvrl/nav/mission_runner.hpp).
 #include "usvrl/nav/mission_runner.hpp"
 
+#include "usvrl/nav/encounters.hpp"
 #include "usvrl/nav/mission_guide.hpp"
 #include "usvrl/nav/switching.hpp"
 
@@ -15,10 +16,8 @@
 namespace usv::rl::nav {
 namespace {
 
-// [m] encounters are looked for while the lidar shows anything this near, among the uncharted
-// obstacles whose centre lies this near
+// [m] encounters are looked for while the lidar shows anything this near
 constexpr double kEncounterRange = 10.0;
-constexpr double kEncounterReach = 30.0;
 
 struct Fnv {
   std::uint64_t h = 1469598103934665603ull;
@@ -29,15 +28,6 @@ struct Fnv {
     for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
   }
 };
-
-void update_encounter(Encounter& e, const std::vector<ChartObstacle>& uncharted, double x, double y,
-                      bool under_policy) {
-  for (const ChartObstacle& o : uncharted) {
-    if (std::fabs(o.x - x) > kEncounterReach || std::fabs(o.y - y) > kEncounterReach) continue;
-    const double gap = chart_footprint_gap(o, x, y);
-    if (gap < e.gap) e = Encounter{gap, {x, y}, o, under_policy};
-  }
-}
 
 }  // namespace
 
@@ -95,16 +85,18 @@ NavigationRun run_missions(const ChartSpec& chart, const ScenarioSpec& base,
 
   std::vector<MissionGuide> guides;
   std::vector<SwitchingRule> switching(n, SwitchingRule(s.switching_range, hold));
-  std::vector<std::vector<ChartObstacle>> uncharted(n);
+  std::vector<std::vector<ChartObstacle>> uncharted(n), on_path(n);
   run.missions.resize(n);
   for (int w = 0; w < n; ++w) {
     const PlannedMission& m = missions[w];
     guides.emplace_back(m.plan, m.mission.goal_x, m.mission.goal_y, s, period);
     uncharted[w] = world_uncharted(chart, options.seed, static_cast<std::uint32_t>(w));
+    on_path[w] = obstacles_on_path(uncharted[w], m.plan.waypoints);
     MissionRecord& r = run.missions[w];
     r.mission = m.mission;
     r.planned_path = m.plan.length;
     r.planned = m.plan.waypoints;
+    r.uncharted_on_path = static_cast<std::int32_t>(on_path[w].size());
     r.track.push_back({m.mission.start_x, m.mission.start_y});
   }
   if (options.record_mission >= 0 && options.record_mission < n) {
@@ -196,6 +188,7 @@ NavigationRun run_missions(const ChartSpec& chart, const ScenarioSpec& base,
         const float* features = env.true_features() + static_cast<std::size_t>(w) * rings * sectors;
         if (nearest_return(features, rings, sectors, reach.data()) < kEncounterRange) {
           update_encounter(r.closest_uncharted, uncharted[w], x, y, under_policy[w]);
+          update_encounter(r.on_path, on_path[w], x, y, under_policy[w]);
         }
         if (r.steps % options.track_interval == 0) r.track.push_back({x, y});
       }
@@ -218,6 +211,7 @@ NavigationRun run_missions(const ChartSpec& chart, const ScenarioSpec& base,
         r.collision_charted = e.collision_charted;
         if (outcome == Outcome::kCollision && r.collision_charted == 0) {
           update_encounter(r.closest_uncharted, uncharted[w], x, y, under_policy[w]);
+          update_encounter(r.on_path, on_path[w], x, y, under_policy[w]);
         }
       } else if (r.steps >= budget[w]) {
         outcome = Outcome::kLost;
@@ -247,6 +241,7 @@ NavigationRun run_missions(const ChartSpec& chart, const ScenarioSpec& base,
     fnv.add(r.collision_chart_obstacle);
     fnv.add(r.collision_charted);
     fnv.add(r.closest_uncharted.gap);
+    fnv.add(r.on_path.gap);
     for (const polygon::Point& p : r.track) fnv.add(p);
   }
   fnv.add(env.state_hash());

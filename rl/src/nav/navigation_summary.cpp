@@ -43,6 +43,12 @@ NavigationSummary summarize(const std::vector<MissionRecord>& missions) {
         ++s.lost;
         break;
     }
+    if (r.uncharted_on_path > 0) {
+      ++s.obstructed;
+      s.obstructed_arrived += r.outcome == Outcome::kSuccess;
+      s.obstructed_uncharted_collisions +=
+          r.outcome == Outcome::kCollision && r.collision_charted == 0;
+    }
     if (r.outcome != Outcome::kCollision && r.closest_uncharted.gap < kCloseEncounter) {
       ++s.close_encounters;
     }

@@ -36,7 +36,9 @@ struct MissionRecord {
   std::int32_t collision_chart_obstacle = -1;
   std::int32_t collision_chart_kind = -1;
   std::int8_t collision_charted = -1;
-  Encounter closest_uncharted;
+  Encounter closest_uncharted;          // of all the world's uncharted obstacles
+  std::int32_t uncharted_on_path = 0;   // uncharted obstacles on the first plan (encounters.hpp)
+  Encounter on_path;                    // the closest pass of those
   std::vector<polygon::Point> planned;  // [m] the first plan's waypoints
   std::vector<polygon::Point> track;    // [m] the hull every track interval, and at the end
   std::vector<polygon::Point> targets;  // [m] the local target every target interval

@@ -28,6 +28,9 @@ struct NavigationSummary {
   int replans = 0, failed_replans = 0;
   double planning_seconds = 0;       // [s] all plans, first ones included
   double mean_planning_seconds = 0;  // [s] per mission
+  // missions with an uncharted obstacle on the first plan (encounters.hpp), of those the ones
+  // that arrived and the ones that hit an uncharted obstacle
+  int obstructed = 0, obstructed_arrived = 0, obstructed_uncharted_collisions = 0;
   int close_encounters = 0;  // missions passing within kCloseEncounter of an uncharted obstacle
                              // without hitting anything
 };
