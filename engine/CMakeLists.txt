@@ -33,6 +33,12 @@ add_library(usv_engine
   src/env/observe.cpp
   src/geometry/ray.cpp
 )
+# Chart scenes: a chart's obstacles as one static scene behind a uniform grid, the lidar and hull
+# contact against it, and the worlds on it (docs/environment.md#chart-scenes).
+target_sources(usv_engine PRIVATE src/scene/static_scene.cpp src/scene/scene_lidar.cpp
+                                  src/scene/scene_contact.cpp src/scene/scene_episode.cpp
+                                  src/scene/chart_draws.cpp src/scene/chart_scenario.cpp
+                                  src/env/chart_worlds.cpp)
 # Charts: kilometre maps, their polygons and generators (docs/chart-format.md, issue 14).
 target_sources(usv_engine PRIVATE src/chart/chart_file.cpp src/chart/chart_obstacle.cpp
                                   src/chart/chart_writer.cpp src/chart/uncharted_file.cpp

@@ -4,6 +4,10 @@ add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env
             support/training_shares.cpp support/plan_timing.cpp)
 target_include_directories(usv_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(usv_bench_support PUBLIC usv::engine usv::rl PRIVATE usv::build_flags)
+# The static scene's index candidates are timed on the engine's private scene code, as the tests
+# reach it (docs/benchmarks.md#chart-scenes).
+target_sources(usv_bench_support PRIVATE support/scene_index_timing.cpp)
+target_link_libraries(usv_bench_support PRIVATE usv_engine_private fcl)
 
 if(USV_BUILD_BENCH)
   add_executable(bench_dynamics bench_dynamics.cpp)

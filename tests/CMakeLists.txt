@@ -178,6 +178,8 @@ if(USV_BUILD_TOOLS)
 endif()
 
 # Reliability (docs/reliability.md): assertions, crash safety, fuzz harnesses of the file readers.
+# Chart scenes: the static scene's index, casts and contacts, and worlds on a chart.
+usv_add_test(scene_test SOURCES engine/scene/static_scene_test.cpp engine/env/chart_env_test.cpp)
 # Charts, the global planner and pure pursuit (docs/chart-format.md; issue 14).
 usv_add_test(chart_test SOURCES engine/chart/polygon_test.cpp engine/chart/chart_file_test.cpp
              engine/chart/chart_generator_test.cpp)

@@ -20,6 +20,11 @@ void add_bench_learner_command(CLI::App& bench);
 void add_bench_policy_command(CLI::App& bench);  // cmd_bench_policy.cpp (issue 15)
 void add_bench_train_command(CLI::App& bench);   // cmd_bench_train.cpp
 void add_bench_plan_command(CLI::App& bench);    // cmd_bench_plan.cpp (issue 14)
+void add_bench_chart_command(CLI::App& bench);   // cmd_bench_chart.cpp (issue 14)
+// Two scenarios' env-steps per second measured in turn (here, below).
+void bench_env_pair(const ScenarioSpec& base, const std::string& base_path,
+                    const ScenarioSpec& other, const std::string& other_path, int worlds,
+                    int threads, long long steps, int repeats, bool json);
 
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "throughput benchmarks (docs/benchmarks.md)");
@@ -55,6 +60,7 @@ void add_bench_command(CLI::App& app) {
   add_bench_policy_command(*bench);
   add_bench_train_command(*bench);
   add_bench_plan_command(*bench);
+  add_bench_chart_command(*bench);
   dynamics->callback([options] {
     const int level = parse_wave_level(options->level);
     WaterSpec water;
@@ -83,14 +89,12 @@ void add_bench_command(CLI::App& app) {
 }  // namespace usv::cli
 
 namespace usv::cli {
-namespace {
 
 // Two scenarios measured in turn, repeat by repeat, so that the load of other processes falls on
 // both alike; the ratio is the median of the per-repeat ratios (docs/benchmarks.md).
-void bench_env_pair(const std::string& base_path, const std::string& other_path, int worlds,
+void bench_env_pair(const ScenarioSpec& base, const std::string& base_path,
+                    const ScenarioSpec& other, const std::string& other_path, int worlds,
                     int threads, long long steps, int repeats, bool json) {
-  const ScenarioSpec base = load_scenario_file(base_path);
-  const ScenarioSpec other = load_scenario_file(other_path);
   EnvConfig config;
   config.num_worlds = worlds;
   config.num_threads = threads;
@@ -135,8 +139,6 @@ void bench_env_pair(const std::string& base_path, const std::string& other_path,
       median(other_resets), ratio);
 }
 
-}  // namespace
-
 void add_bench_env_command(CLI::App& bench) {
   struct Options {
     std::string scenario = "phase2";
@@ -176,8 +178,10 @@ void add_bench_env_command(CLI::App& bench) {
   env->callback([options] {
     const std::string path = resolve_scenario_path(options->scenario);
     if (!options->compare.empty()) {
-      bench_env_pair(path, resolve_scenario_path(options->compare), options->worlds,
-                     options->threads, options->steps, options->repeats, options->json);
+      const std::string other = resolve_scenario_path(options->compare);
+      bench_env_pair(load_scenario_file(path), path, load_scenario_file(other), other,
+                     options->worlds, options->threads, options->steps, options->repeats,
+                     options->json);
       return;
     }
     ScenarioSpec scenario = load_scenario_file(path);

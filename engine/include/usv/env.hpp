@@ -19,6 +19,13 @@ enum class LidarBackend {
   kBox2D,       // the reference: one b2World::RayCast per beam
 };
 
+/// A world's own start pose and first goal in place of the drawn ones (missions on a chart).
+struct WorldMission {
+  double start_x = 0, start_y = 0;  // [m]
+  double start_heading = 0;         // [rad] CCW from +x
+  double goal_x = 0, goal_y = 0;    // [m]
+};
+
 /// Run-time settings, separate from the scenario (../shared/reference/style.md §8.9).
 struct EnvConfig {
   int num_worlds = 1;
@@ -40,6 +47,9 @@ struct EnvConfig {
   std::vector<int> world_wave_level;
   /// Lidar noise variance [m^2] of each world in place of the scenario's.
   std::vector<double> world_noise_variance;
+  /// Every episode of world w starts at world_mission[w] instead of a drawn start and goal
+  /// (the obstacles are drawn as usual).
+  std::vector<WorldMission> world_mission;
 };
 
 /// kDiverged: the world's state went non-finite or physically absurd, or its action was NaN/inf
@@ -79,6 +89,12 @@ struct EpisodeRecord {
   /// Collisions: the ObstacleKind of that obstacle (a generated one has no entry in the
   /// scenario's list); -1 otherwise.
   std::int32_t collision_kind = -1;
+  /// Chart scenes (usv/chart_scenario.hpp): the index in ChartSpec::obstacles of what was hit
+  /// (collision_obstacle is then num_obstacles() + that index), -1 for a drawn
+  /// `[uncharted_random]` one or no collision.
+  std::int32_t collision_chart_obstacle = -1;
+  std::int32_t collision_chart_kind = -1;  // chart scenes: the ChartKind of what was hit
+  std::int8_t collision_charted = -1;      // chart scenes: 1 charted, 0 uncharted, -1 none
 };
 
 class BatchEnv {
@@ -97,6 +113,13 @@ class BatchEnv {
   /// Outcome::kDiverged: reward 0, terminated, final observation the last finite one (the
   /// previous step's), then the world is reset. No allocation.
   void step(const float* actions);
+
+  /// Moves world w's goal to (x, y) [m] now: its observation's goal entries and the distance
+  /// that Eq. 17 differences are rewritten, so the move earns no reward. A terminal goal ends
+  /// the episode in success when reached (Eq. 13); a waypoint (terminal false) does not, and
+  /// earns no goal reward. A reset makes the goal terminal again. For mission runners that
+  /// feed a policy local targets (Sec. 4.3); not thread-safe against step().
+  void set_goal(int w, double x, double y, bool terminal);
 
   int num_worlds() const;
   int obs_dim() const;  // 4 + rings x sectors

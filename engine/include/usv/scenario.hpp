@@ -3,11 +3,13 @@
 /// Scenario files (TOML, docs/scenario-format.md): the vessel, the water, the arena and its
 /// obstacles, the lidar, the reward of Eqs. 13-18 and the episode rules of Sec. 4.2.
 
+#include "usv/chart.hpp"
 #include "usv/generator.hpp"
 #include "usv/model.hpp"
 #include "usv/vessel.hpp"
 #include "usv/water.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -104,6 +106,9 @@ struct ScenarioSpec {
   /// Per-world layouts and water drawn at every episode (usv/generator.hpp), beside the fixed
   /// obstacles above.
   std::optional<GeneratorSpec> generator;
+  /// A chart under the boat (usv/chart_scenario.hpp): its obstacles a static scene shared by
+  /// every world, beside the obstacles above; null without one.
+  std::shared_ptr<const ChartSpec> chart;
 };
 
 /// Loads and validates a scenario file; the vessel file it names is resolved relative to it.

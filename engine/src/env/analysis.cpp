@@ -1,6 +1,9 @@
 // Analysis helpers of an env, outside the step: the lidar's beams for viewers, the reachability
 // of the reset distribution, and the rings' reach.
 #include "env/env_impl.hpp"
+#include "scene/scene_lidar.hpp"
+
+#include "usv/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,9 +21,14 @@ std::vector<float> BatchEnv::beam_angles() const {
 
 void BatchEnv::cast_beams(int world, float* ranges) const {
   const Impl& m = *impl_;
-  detail::LidarScan scan = detail::make_scan(m.env.lidar);
-  detail::cast_lidar(m.env.lidar, m.obstacles_of(world), m.state.hull_x[world],
-                     m.state.hull_y[world], m.state.hull_psi[world], scan);
+  const Real x = m.state.hull_x[world], y = m.state.hull_y[world], psi = m.state.hull_psi[world];
+  detail::LidarScan scan =
+      detail::make_scan(m.env.lidar, m.env.scene ? m.env.scene->max_candidates : 0);
+  detail::cast_lidar(m.env.lidar, m.obstacles_of(world), x, y, psi, scan);
+  if (m.env.scene) {
+    detail::SceneQuery query = detail::make_scene_query(*m.env.scene);
+    detail::cast_scene(m.env.lidar, *m.env.scene, x, y, psi, query, scan);
+  }
   std::copy(scan.ranges.begin(), scan.ranges.end(), ranges);
 }
 
@@ -63,7 +71,20 @@ BatchEnv::WorldLayout BatchEnv::layout(int w) const {
   return l;
 }
 
+namespace {
+
+void refuse_chart(const BatchEnv& env, const char* what) {
+  if (env.scenario().chart) {
+    throw InputError(env.scenario().source + ": " + what +
+                     " draws a scenario's own layouts; on a chart the layout is the chart's "
+                     "(usv chart check)");
+  }
+}
+
+}  // namespace
+
 BatchEnv::WorldLayout BatchEnv::draw_layout(std::uint32_t world_key, std::uint32_t episode) const {
+  refuse_chart(*this, "draw_layout");
   const Impl& m = *impl_;
   WorldLayout l;
   LocalSlots slots(m.env.dims.num_obstacles);
@@ -99,6 +120,7 @@ BatchEnv::WorldLayout BatchEnv::draw_layout(std::uint32_t world_key, std::uint32
 }
 
 BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples) const {
+  refuse_chart(*this, "reset_feasibility");
   const Impl& m = *impl_;
   if (m.env.generator) {
     // the reset's own rule decides; this counts how often it redraws or falls back

@@ -3,11 +3,15 @@
 // (docs/environment.md); the accessors and the env state hash.
 #include "dynamics/block_loop.hpp"
 #include "env/env_impl.hpp"
+#include "util/fast_math.hpp"
 #include "util/fnv.hpp"
+
+#include "usv/error.hpp"
 
 #include <omp.h>
 
 #include <cmath>
+#include <string>
 
 namespace usv {
 
@@ -18,26 +22,28 @@ void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
     const int w = block.first + (l < block.count ? l : 0);
     windage_x[l] = drum_windage_x[w], windage_y[l] = drum_windage_y[w];
   }
-  // the file's drums in every world, then the generated ones (slot num_fixed + j) of the worlds
-  // that drew more than j drums
+  // the file's drums in every world, then the generated (or woken) ones, slot drum_first + j
+  // of the worlds that hold more than j
   const int num_fixed_drums = static_cast<int>(env.drums.size());
   for (int k = 0; k < num_fixed_drums + env.dims.max_drums; ++k) {
     const bool generated = k >= num_fixed_drums;
-    const int i = generated ? env.dims.num_fixed + (k - num_fixed_drums) : env.drums[k];
+    const int j = k - num_fixed_drums;
+    const auto slot = [&](int w) { return generated ? drum_first[w] + j : env.drums[k]; };
     Lanes x, y, vx, vy;
     bool any = !generated;
     for (int l = 0; l < kLanes; ++l) {
       const int w = block.first + (l < block.count ? l : 0);
-      const std::size_t o = static_cast<std::size_t>(w) * stride + i;
+      const bool held = !generated || j < drum_count[w];
+      const std::size_t o = static_cast<std::size_t>(w) * stride + (held ? slot(w) : 0);
       x[l] = obstacle_x[o], y[l] = obstacle_y[o], vx[l] = obstacle_vx[o], vy[l] = obstacle_vy[o];
-      any |= l < block.count && i < env.dims.num_fixed + drum_count[w];
+      any |= l < block.count && held;
     }
     if (!any) continue;
     detail::drift_drums(env.model, block, env.drift, windage_x, windage_y, x, y, vx, vy);
     for (int l = 0; l < block.count; ++l) {
       const int w = block.first + l;
-      if (generated && i >= env.dims.num_fixed + drum_count[w]) continue;
-      const std::size_t o = static_cast<std::size_t>(w) * stride + i;
+      if (generated && j >= drum_count[w]) continue;
+      const std::size_t o = static_cast<std::size_t>(w) * stride + slot(w);
       obstacle_x[o] = x[l], obstacle_y[o] = y[l], obstacle_vx[o] = vx[l], obstacle_vy[o] = vy[l];
     }
   }
@@ -67,6 +73,9 @@ void hash_record(std::uint64_t& h, const EpisodeRecord& r) {
   detail::fnv1a(h, &r.path_length, sizeof r.path_length);
   detail::fnv1a(h, &r.collision_obstacle, sizeof r.collision_obstacle);
   detail::fnv1a(h, &r.collision_kind, sizeof r.collision_kind);
+  detail::fnv1a(h, &r.collision_chart_obstacle, sizeof r.collision_chart_obstacle);
+  detail::fnv1a(h, &r.collision_chart_kind, sizeof r.collision_chart_kind);
+  detail::fnv1a(h, &r.collision_charted, sizeof r.collision_charted);
 }
 
 }  // namespace
@@ -95,6 +104,27 @@ std::uint64_t BatchEnv::world_hash(int w) const {
   hash_record(h, m.records[w]);
   hash_record(h, m.running[w]);
   return h;
+}
+
+void BatchEnv::set_goal(int w, double x, double y, bool terminal) {
+  Impl& m = *impl_;
+  if (w < 0 || w >= m.config.num_worlds || !std::isfinite(x) || !std::isfinite(y)) {
+    throw InputError("env: set_goal: world " + std::to_string(w) + " of " +
+                     std::to_string(m.config.num_worlds) + ", goal (" + std::to_string(x) + ", " +
+                     std::to_string(y) + ") m: a world of the batch and a finite goal");
+  }
+  m.goal_x[w] = static_cast<float>(x);
+  m.goal_y[w] = static_cast<float>(y);
+  m.goal_terminal[w] = terminal ? 1 : 0;
+  // the observation's goal entries as observe() writes them, and Eq. 17's previous distance
+  const Real dx = m.goal_x[w] - m.state.hull_x[w], dy = m.goal_y[w] - m.state.hull_y[w];
+  const Real distance = std::sqrt(dx * dx + dy * dy);
+  m.goal_distance[w] = static_cast<float>(distance);
+  float* out = m.obs.data() + static_cast<std::size_t>(w) * m.env.dims.obs_dim;
+  const ObservationScale& scale = m.env.spec.scale;
+  out[kObsGoalDistance] = distance * scale.goal_distance;
+  out[kObsGoalBearing] =
+      math::wrap_angle<Real>(math::atan2(dy, dx) - m.state.hull_psi[w]) * scale.goal_bearing;
 }
 
 int BatchEnv::num_worlds() const { return impl_->config.num_worlds; }

@@ -1,6 +1,7 @@
 // Compiling an env: the immutable env model from the scenario, the per-world variants of
 // EnvConfig (RNG keys, sea states, lidar noise), and the allocation of every per-world field.
 #include "env/env_impl.hpp"
+#include "scene/scene_episode.hpp"
 
 #include "usv/error.hpp"
 
@@ -11,6 +12,12 @@
 namespace usv {
 
 namespace {
+
+// Side of the static scene's grid cells [m]: docs/benchmarks.md#chart-scenes measures it.
+constexpr Real kSceneCell = 10;
+// Slots for a world's woken chart drums: a boat meets a handful at a time; a full world lets the
+// farthest go (env/chart_worlds.cpp).
+constexpr int kWakeSlots = 32;
 
 // docs/environment.md#divergence gives the reason for each number. A sane run stays far inside
 // them; a world past one has blown up, and its numbers are no longer a boat's.
@@ -27,6 +34,42 @@ DivergenceLimits divergence_limits(const Model& model, const ScenarioSpec& scena
   l.min_x = static_cast<Real>(-pad), l.max_x = static_cast<Real>(w + pad);
   l.min_y = static_cast<Real>(-pad), l.max_y = static_cast<Real>(h + pad);
   return l;
+}
+
+// A chart's static scene and the world slots its drawn obstacles and woken drums need.
+void compile_chart(const ScenarioSpec& scenario, const EnvConfig& config, EnvModel& m) {
+  const ChartSpec& chart = *scenario.chart;
+  if (scenario.generator || !scenario.obstacles.empty()) {
+    throw InputError(scenario.source + ": a chart scenario takes its layout from the chart (" +
+                     chart.source + "): no [generator] or obstacles of its own");
+  }
+  m.scene = std::make_shared<const detail::StaticScene>(
+      detail::compile_scene(chart, kSceneCell, m.lidar.max_range));
+  const detail::StaticScene& scene = *m.scene;
+  const int drawn = detail::uncharted_capacity(chart);
+  if (config.lidar == LidarBackend::kBox2D && (drawn > 0 || !scene.drums.empty())) {
+    throw InputError(chart.source +
+                     ": the Box2D lidar reference needs a fixed layout: a chart without drums "
+                     "or [uncharted_random]; use the vectorized lidar");
+  }
+  m.wake_slots = std::min(kWakeSlots, static_cast<int>(scene.drums.size()));
+  if (drawn + m.wake_slots > kMaxWorldObstacles) {
+    throw InputError(chart.source + ": uncharted_random: up to " + std::to_string(drawn) +
+                     " obstacles per mission and " + std::to_string(m.wake_slots) +
+                     " slots for woken drums exceed the " + std::to_string(kMaxWorldObstacles) +
+                     " a world holds");
+  }
+  Real drum_radius = 0;
+  for (const detail::SceneDrum& d : scene.drums) {
+    drum_radius = std::max(drum_radius, d.footprint.radius);
+  }
+  // any drum the lidar or the hull could meet this step is awake
+  m.wake_radius = m.lidar.max_range + drum_radius + m.collision.hull_bound_radius + Real(1);
+  m.dims.num_obstacles = drawn + m.wake_slots;
+  m.dims.max_drums =
+      (chart.uncharted_random ? chart.uncharted_random->drums.count_max : 0) + m.wake_slots;
+  m.dims.drum_words = scene.drum_words;
+  m.scene_fallback = detail::find_scene_fallback(m.resets, scene);
 }
 
 }  // namespace
@@ -48,13 +91,16 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
     if (spec.kind == ObstacleKind::kDrum) m.drums.push_back(i);
   }
   m.resets = detail::compile_reset_rules(scenario);
-  m.fallback = detail::find_fallback(detail::ResetContext{m.resets,
-                                                          m.shapes.data(),
-                                                          m.base_x.data(),
-                                                          m.base_y.data(),
-                                                          m.base_yaw.data(),
-                                                          num_obstacles,
-                                                          {}});
+  // a chart's resets have their own fallback (compile_chart)
+  if (!scenario.chart) {
+    m.fallback = detail::find_fallback(detail::ResetContext{m.resets,
+                                                            m.shapes.data(),
+                                                            m.base_x.data(),
+                                                            m.base_y.data(),
+                                                            m.base_yaw.data(),
+                                                            num_obstacles,
+                                                            {}});
+  }
   const double period = m.spec.action_period;
   m.drift.dt = static_cast<Real>(period);
   m.drift.blend = static_cast<Real>(1.0 - std::exp(-period / scenario.drums.time_constant));
@@ -87,6 +133,7 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
                        "has no start and goal a boat can reach within episode.max_steps");
     }
   }
+  if (scenario.chart) compile_chart(scenario, config, m);
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.dims.obs_dim = m.spec.obs_dim;
   return m;
@@ -122,7 +169,10 @@ void BatchEnv::Impl::allocate() {
     arena_height[w] = static_cast<float>(scenario.arena_height);
     drum_windage_x[w] = static_cast<Real>(env.model.wind_x * scenario.drums.windage);
     drum_windage_y[w] = static_cast<Real>(env.model.wind_y * scenario.drums.windage);
+    drum_first[w] = dims.num_fixed;
+    goal_terminal[w] = 1;
   }
+  std::fill(obstacle_chart.begin(), obstacle_chart.end(), -1);
 }
 
 // The per-world overrides of EnvConfig: RNG keys, sea states (one compiled Model per distinct
@@ -180,6 +230,20 @@ void BatchEnv::Impl::compile_world_variants() {
     add_sea(level);
     world_sea[w] = static_cast<std::uint8_t>(sea_of_level[level]);
   }
+  check_per_world(config.world_mission, n, "world_mission");
+  for (std::size_t w = 0; w < config.world_mission.size(); ++w) {
+    const WorldMission& g = config.world_mission[w];
+    if (!std::isfinite(g.start_x) || !std::isfinite(g.start_y) || !std::isfinite(g.start_heading) ||
+        !std::isfinite(g.goal_x) || !std::isfinite(g.goal_y)) {
+      throw InputError("env: world_mission: world " + std::to_string(w) +
+                       " has a non-finite start or goal");
+    }
+  }
+  if (env.scene) {
+    env.chart_draws = detail::draw_chart_worlds(
+        *scenario.chart, config.seed,
+        std::vector<std::uint32_t>(state.world_key.begin(), state.world_key.end()));
+  }
   std::fill(world_noise_sigma.begin(), world_noise_sigma.end(), env.lidar.noise_sigma);
   for (std::size_t w = 0; w < config.world_noise_variance.size(); ++w) {
     const double variance = config.world_noise_variance[w];
@@ -204,11 +268,12 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.compile_world_variants();
   m.scratch.resize(config.num_threads);
   for (Impl::Scratch& s : m.scratch) {
-    s.scan = detail::make_scan(m.env.lidar);
+    s.scan = detail::make_scan(m.env.lidar, m.env.scene ? m.env.scene->max_candidates : 0);
+    if (m.env.scene) s.query = detail::make_scene_query(*m.env.scene);
     s.noisy_features.assign(m.env.dims.num_features, 0);
     if (m.env.generator) s.grid.reserve(m.env.generator->max_width, m.env.generator->max_height);
     if (config.lidar == LidarBackend::kBox2D) {
-      s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes);
+      s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes, m.env.scene.get());
     }
   }
   reset();

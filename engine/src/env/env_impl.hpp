@@ -7,6 +7,8 @@
 #include "dynamics/drums.hpp"
 #include "dynamics/lane_block.hpp"
 #include "geometry/shapes.hpp"
+#include "scene/chart_draws.hpp"
+#include "scene/static_scene.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/lidar_box2d.hpp"
 #include "tasks/layout.hpp"
@@ -30,7 +32,8 @@ struct EnvDims {
   int num_features = 0;   // rings x sectors
   int num_obstacles = 0;  // slots per world: the file's obstacles and the generator's maxima
   int num_fixed = 0;      // the file's obstacles, slots [0, num_fixed)
-  int max_drums = 0;      // generated drums per world at most, slots after the file's
+  int max_drums = 0;      // generated (or woken) drums per world at most
+  int drum_words = 0;     // 64-bit words of a world's awake-drum bitset (chart scenes)
 };
 
 /// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
@@ -55,6 +58,12 @@ struct EnvModel {
   detail::ResetRules resets;                   // start and goal rules, arena
   detail::EpisodeStart fallback{};
   std::optional<detail::GeneratorModel> generator;  // per-world layouts and water
+  /// A chart's obstacles shared by every world (usv/chart_scenario.hpp), null without a chart.
+  std::shared_ptr<const detail::StaticScene> scene;
+  detail::ChartDraws chart_draws;  // every world's [uncharted_random] set
+  int wake_slots = 0;              // slots for a world's woken chart drums
+  Real wake_radius = 0;            // [m] a chart drum this near the hull wakes
+  detail::EpisodeStart scene_fallback{};
   detail::DrumDrift drift{};
   RewardSpec reward;                                           // Eqs. 13-18
   CollisionRule collision_rule = CollisionRule::kHullOrLidar;  // Eq. 14 or hull contact only
@@ -86,7 +95,12 @@ struct EnvModel {
   X(obstacle_vy, float, dims.num_obstacles) /* [m/s] */                                     \
   X(obstacle_shape, detail::ObstacleShape, dims.num_obstacles) /* kind and size */        \
   X(obstacle_count, std::int32_t, 1)        /* [-] active slots [0, count) */               \
-  X(drum_count, std::int32_t, 1)            /* [-] generated drums, after the file's */     \
+  X(drum_count, std::int32_t, 1)            /* [-] generated or woken drums */              \
+  X(drum_first, std::int32_t, 1)            /* [-] slot of the first of them */             \
+  X(drum_awake, std::uint64_t, dims.drum_words) /* chart drums woken this episode (bits) */ \
+  X(obstacle_chart, std::int32_t, dims.num_obstacles) /* chart index of a woken drum, else -1 */ \
+  X(obstacle_chart_kind, std::int8_t, dims.num_obstacles) /* ChartKind (chart scenes) */    \
+  X(goal_terminal, std::uint8_t, 1)         /* reaching the goal ends the episode */        \
   X(layout_attempts, std::int32_t, 1)       /* [-] layouts drawn at the last reset */       \
   X(arena_width, float, 1)                  /* [m] this episode's */                        \
   X(arena_height, float, 1)                 /* [m] */                                       \
@@ -119,6 +133,7 @@ struct BatchEnv::Impl {
     fcl::Cylinderd cylinder{1.0, 1.0};  // a generated obstacle's FCL shape, resized per test
     fcl::Boxd box{1.0, 1.0, 1.0};
     detail::FeasibilityGrid grid;  // the generator's reset check
+    detail::SceneQuery query;      // chart scenes: elements near the boat
     std::unique_ptr<detail::Box2dLidar> box2d;
   };
   std::vector<Scratch> scratch;
@@ -143,9 +158,15 @@ struct BatchEnv::Impl {
   void step_world(int w, bool valid_action, Scratch& s);   // episode.cpp
   bool diverged(int w) const;                              // episode.cpp
   void end_diverged(int w, Scratch& s);                    // episode.cpp
-  int obstacle_in_contact(int w, Scratch& s);              // episode.cpp; its index, or -1
-  int nearest_obstacle(int w) const;                       // episode.cpp
-  void drift_block(const detail::LaneBlock& block);        // batch_env.cpp
+  // a slot in [0, num_obstacles), num_obstacles + a scene element, or -1
+  int obstacle_in_contact(int w, Scratch& s);                           // episode.cpp
+  int nearest_obstacle(int w, Scratch& s);                              // episode.cpp
+  void record_collision(int w, int hit, EpisodeRecord& episode) const;  // episode.cpp
+  void cast_world(int w, Scratch& s);  // observe.cpp: the noise-free scan of world w
+  void begin_chart_episode(int w, std::uint32_t episode, Scratch& s,
+                           detail::EpisodeStart& e);  // scene_episode.cpp
+  void wake_drums(int w);                             // scene_drums.cpp
+  void drift_block(const detail::LaneBlock& block);   // batch_env.cpp
 };
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).

@@ -2,6 +2,7 @@
 // (Eqs. 13-18), termination, the episode record and the same-step auto-reset
 // (docs/environment.md).
 #include "env/env_impl.hpp"
+#include "scene/scene_contact.hpp"
 #include "tasks/reward.hpp"
 #include "util/fast_math.hpp"
 
@@ -48,11 +49,22 @@ void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
   const std::size_t o = static_cast<std::size_t>(w) * stride;
   const std::uint32_t episode = state.world_episode[w] + 1;  // reset_world increments it
   WorldStart start;
-  const detail::EpisodeStart e =
-      env.generator ? draw_generated(w, episode, s, start)
-                    : detail::sample_episode(reset_context(), env.seed, state.world_key[w], episode,
-                                             obstacle_x.data() + o, obstacle_y.data() + o,
-                                             obstacle_yaw.data() + o);
+  detail::EpisodeStart e{};
+  if (env.scene) {
+    begin_chart_episode(w, episode, s, e);
+  } else if (env.generator) {
+    e = draw_generated(w, episode, s, start);
+  } else {
+    e = detail::sample_episode(reset_context(), env.seed, state.world_key[w], episode,
+                               obstacle_x.data() + o, obstacle_y.data() + o,
+                               obstacle_yaw.data() + o);
+  }
+  if (!config.world_mission.empty()) {
+    const WorldMission& mission = config.world_mission[w];
+    e.start_x = static_cast<Real>(mission.start_x), e.start_y = static_cast<Real>(mission.start_y);
+    e.start_heading = static_cast<Real>(mission.start_heading);
+    e.goal_x = static_cast<Real>(mission.goal_x), e.goal_y = static_cast<Real>(mission.goal_y);
+  }
   std::fill_n(obstacle_vx.data() + o, stride, 0.0f);
   std::fill_n(obstacle_vy.data() + o, stride, 0.0f);
   start.x = e.start_x;
@@ -64,6 +76,8 @@ void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
   goal_distance[w] = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
   last_x[w] = e.start_x;
   last_y[w] = e.start_y;
+  goal_terminal[w] = 1;
+  if (env.scene) wake_drums(w);  // the drums the first observation can see
   steps[w] = 0;
   running[w] = EpisodeRecord{};
 }
@@ -99,12 +113,17 @@ int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
     }
     if (contact) return i;
   }
+  if (env.scene) {
+    const int e = detail::scene_contact(env.collision, *env.scene, state.hull_x[w], state.hull_y[w],
+                                        state.hull_psi[w], s.query, s.contact);
+    if (e >= 0) return env.dims.num_obstacles + e;
+  }
   return -1;
 }
 
 // A collision by the lidar rule (Eq. 14) has no contact to name: it is the obstacle whose
 // footprint is nearest the lidar, at the hull centre.
-int BatchEnv::Impl::nearest_obstacle(int w) const {
+int BatchEnv::Impl::nearest_obstacle(int w, Scratch& s) {
   const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
   int nearest = -1;
   Real best = std::numeric_limits<Real>::max();
@@ -114,7 +133,40 @@ int BatchEnv::Impl::nearest_obstacle(int w) const {
                               obstacle_yaw[o + i], state.hull_x[w], state.hull_y[w]);
     if (gap < best) best = gap, nearest = i;
   }
+  if (env.scene) {
+    int element = -1;
+    const Real reach = std::min(best, env.lidar.max_range);
+    const Real gap =
+        detail::scene_gap(*env.scene, state.hull_x[w], state.hull_y[w], reach, s.query, &element);
+    if (element >= 0 && gap < best) nearest = env.dims.num_obstacles + element;
+  }
   return nearest;
+}
+
+// What a collision hit: a slot of the world's, or (chart scenes) an element of the scene, named
+// by its chart obstacle.
+void BatchEnv::Impl::record_collision(int w, int hit, EpisodeRecord& episode) const {
+  const int slots = env.dims.num_obstacles;
+  episode.collision_obstacle = hit;
+  if (hit < 0) return;
+  if (hit >= slots) {
+    const detail::SceneElement& e = env.scene->elements[hit - slots];
+    episode.collision_obstacle = slots + e.chart_index;
+    episode.collision_kind =
+        e.shape == detail::SceneShape::kConvex ? -1 : static_cast<std::int32_t>(e.footprint.kind);
+    episode.collision_chart_obstacle = e.chart_index;
+    episode.collision_chart_kind = static_cast<std::int32_t>(e.chart_kind);
+    episode.collision_charted = e.charted ? 1 : 0;
+    return;
+  }
+  const std::size_t o = static_cast<std::size_t>(w) * slots + hit;
+  episode.collision_kind = static_cast<std::int32_t>(obstacle_shape[o].kind);
+  if (!env.scene) return;
+  const int chart_index = obstacle_chart[o];
+  episode.collision_chart_obstacle = chart_index;
+  episode.collision_chart_kind = obstacle_chart_kind[o];
+  episode.collision_charted =
+      chart_index >= 0 && scenario.chart->obstacles[chart_index].charted ? 1 : 0;
 }
 
 // Written so that a NaN fails every bound: !(|a| <= max) holds for NaN.
@@ -136,7 +188,7 @@ bool BatchEnv::Impl::diverged(int w) const {
     if (!finite(i)) return true;
   }
   for (int j = 0; j < drum_count[w]; ++j) {
-    if (!finite(env.dims.num_fixed + j)) return true;
+    if (!finite(drum_first[w] + j)) return true;
   }
   return false;
 }
@@ -167,6 +219,7 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
     end_diverged(w, s);
     return;
   }
+  if (env.scene) wake_drums(w);
   observe(w, s);
 
   // Eqs. 13-18 on the noise-free ranges and the true geometry
@@ -180,7 +233,12 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
   facts.min_range = *std::min_element(truth, truth + num_features);
   const int contact = obstacle_in_contact(w, s);
   facts.hull_contact = contact >= 0;
-  const detail::StepReward r = detail::compute_reward(env.reward, env.collision_rule, facts);
+  detail::StepReward r = detail::compute_reward(env.reward, env.collision_rule, facts);
+  if (r.success && !goal_terminal[w]) {  // a waypoint (set_goal): passed, not reached
+    r.total -= r.terms[kGoalTerm];
+    r.terms[kGoalTerm] = 0;
+    r.success = false;
+  }
   goal_distance[w] = static_cast<float>(facts.goal_distance);
   reward[w] = r.total;
   EpisodeRecord& episode = running[w];
@@ -203,14 +261,7 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
     episode.outcome = r.success     ? Outcome::kSuccess
                       : r.collision ? Outcome::kCollision
                                     : Outcome::kLost;
-    if (r.collision) {
-      episode.collision_obstacle = contact >= 0 ? contact : nearest_obstacle(w);
-      if (episode.collision_obstacle >= 0) {
-        const std::size_t o = static_cast<std::size_t>(w) * env.dims.num_obstacles;
-        episode.collision_kind =
-            static_cast<std::int32_t>(obstacle_shape[o + episode.collision_obstacle].kind);
-      }
-    }
+    if (r.collision) record_collision(w, contact >= 0 ? contact : nearest_obstacle(w, s), episode);
     records[w] = episode;
     std::memcpy(final_obs.data() + static_cast<std::size_t>(w) * obs_dim,
                 obs.data() + static_cast<std::size_t>(w) * obs_dim, sizeof(float) * obs_dim);

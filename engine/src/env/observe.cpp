@@ -1,6 +1,7 @@
 // The observation of one world (docs/environment.md#observation): the lidar cast and pooled into
 // sectors, noise on what the policy sees only, and the navigation entries, scaled per the spec.
 #include "env/env_impl.hpp"
+#include "scene/scene_lidar.hpp"
 #include "util/fast_math.hpp"
 
 #include "usv/rng.hpp"
@@ -9,15 +10,21 @@
 
 namespace usv {
 
-void BatchEnv::Impl::observe(int w, Scratch& s) {
-  const detail::LidarModel& lidar = env.lidar;
+void BatchEnv::Impl::cast_world(int w, Scratch& s) {
   const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
   if (env.lidar_backend == LidarBackend::kBox2D) {
     s.box2d->set_poses(obstacles_of(w));
     s.box2d->cast(x, y, psi, s.scan);
-  } else {
-    detail::cast_lidar(lidar, obstacles_of(w), x, y, psi, s.scan);
+    return;
   }
+  detail::cast_lidar(env.lidar, obstacles_of(w), x, y, psi, s.scan);
+  if (env.scene) detail::cast_scene(env.lidar, *env.scene, x, y, psi, s.query, s.scan);
+}
+
+void BatchEnv::Impl::observe(int w, Scratch& s) {
+  const detail::LidarModel& lidar = env.lidar;
+  const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+  cast_world(w, s);
   const int num_features = env.dims.num_features;
   float* truth = true_features.data() + static_cast<std::size_t>(w) * num_features;
   detail::pool_sectors(lidar, s.scan, s.scan.ranges.data(), truth);

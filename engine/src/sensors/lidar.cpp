@@ -34,21 +34,18 @@ LidarModel compile_lidar(const LidarSpec& spec) {
   return l;
 }
 
-LidarScan make_scan(const LidarModel& lidar) {
+LidarScan make_scan(const LidarModel& lidar, int scene_windows) {
   LidarScan scan;
   scan.ranges.assign(static_cast<std::size_t>(lidar.num_rings) * lidar.beams, lidar.max_range);
   scan.noisy = scan.ranges;
   scan.enter.assign(lidar.beams, 0);
   scan.exit.assign(lidar.beams, 0);
   scan.distance.assign(kMaxWorldObstacles, 0);
-  scan.window_first.reserve(kMaxWorldObstacles);
-  scan.window_last.reserve(kMaxWorldObstacles);
+  scan.window_first.reserve(kMaxWorldObstacles + scene_windows);
+  scan.window_last.reserve(kMaxWorldObstacles + scene_windows);
   return scan;
 }
 
-namespace {
-
-// Sorts the windows and merges overlapping ones, so every beam is visited at most once.
 void merge_windows(LidarScan& scan) {
   const std::size_t n = scan.window_first.size();
   for (std::size_t i = 1; i < n; ++i) {  // insertion sort: a handful of windows
@@ -71,17 +68,49 @@ void merge_windows(LidarScan& scan) {
   scan.window_last.resize(kept);
 }
 
-}  // namespace
+bool beam_window(const LidarModel& lidar, Real ox, Real oy, Real distance, Real bound, int& first,
+                 int& last) {
+  if (distance - bound >= lidar.max_range) return false;
+  first = 0, last = lidar.beams - 1;
+  if (distance <= bound) return true;
+  const Real half_fan = -lidar.first_angle + Real(0.5) * lidar.spacing;
+  const Real bearing = math::atan2(oy, ox);
+  const Real ratio = bound / distance;
+  const Real half = math::atan2(ratio, std::sqrt(Real(1) - ratio * ratio)) + Real(1e-4);
+  if (std::fabs(bearing) - half > half_fan) return false;
+  first = std::max(
+      0, static_cast<int>(std::floor((bearing - half - lidar.first_angle) / lidar.spacing)));
+  last =
+      std::min(lidar.beams - 1,
+               static_cast<int>(std::ceil((bearing + half - lidar.first_angle) / lidar.spacing)));
+  return first <= last;
+}
+
+void gate_window(const LidarModel& lidar, Real distance, Real bound, Real height, int first,
+                 int count, LidarScan& scan) {
+  scan.window_first.push_back(first);
+  scan.window_last.push_back(first + count - 1);
+  const Real* enter = scan.enter.data();
+  const Real* exit = scan.exit.data();
+  for (int k = 0; k < lidar.num_rings; ++k) {
+    // downward rings meet the water within a few metres: farther obstacles are out of reach
+    if (distance - bound >= lidar.ring_limit[k]) continue;
+    Real* range = scan.ranges.data() + k * lidar.beams + first;
+    const Real slope = lidar.ring_slope[k], limit = lidar.ring_limit[k];
+#pragma omp simd
+    for (int j = 0; j < count; ++j) {
+      const Real hit = gate_height(enter[j], exit[j], height, lidar.mount_height, slope, limit);
+      range[j] = hit < limit && hit < range[j] ? hit : range[j];  // limit means no return
+    }
+  }
+}
 
 void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, Real y, Real psi,
                 LidarScan& scan) {
-  const int beams = lidar.beams;
-  Real* ranges = scan.ranges.data();
   scan.window_first.clear();
   scan.window_last.clear();
   Real sin_psi, cos_psi;
   math::sincos<Real>(psi, sin_psi, cos_psi);
-  const Real half_fan = -lidar.first_angle + Real(0.5) * lidar.spacing;
   // every obstacle's distance first, in one loop the compiler vectorises: most are out of
   // range, and a layout of a few dozen costs little more than a handful
   Real* distances = scan.distance.data();
@@ -100,21 +129,8 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
     const Real wx = obstacles.x[i] - x, wy = obstacles.y[i] - y;
     const Real ox = wx * cos_psi + wy * sin_psi;
     const Real oy = -wx * sin_psi + wy * cos_psi;
-    // angular window of the bounding circle, clipped to the fan
-    int first = 0, last = beams - 1;
-    if (distance > shape.bound_radius) {
-      const Real bearing = math::atan2(oy, ox);
-      const Real ratio = shape.bound_radius / distance;
-      const Real half = math::atan2(ratio, std::sqrt(Real(1) - ratio * ratio)) + Real(1e-4);
-      if (std::fabs(bearing) - half > half_fan) continue;
-      first = std::max(
-          0, static_cast<int>(std::floor((bearing - half - lidar.first_angle) / lidar.spacing)));
-      last = std::min(beams - 1, static_cast<int>(std::ceil((bearing + half - lidar.first_angle) /
-                                                            lidar.spacing)));
-      if (first > last) continue;
-    }
-    scan.window_first.push_back(first);
-    scan.window_last.push_back(last);
+    int first, last;
+    if (!beam_window(lidar, ox, oy, distance, shape.bound_radius, first, last)) continue;
     // footprint crossings of the window's beams, then the height rule ring by ring: two flat
     // loops over the beams that the compiler vectorises
     const int count = last - first + 1;
@@ -140,18 +156,7 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
         exit[j] = crosses ? out : lidar.max_range;
       }
     }
-    for (int k = 0; k < lidar.num_rings; ++k) {
-      // downward rings meet the water within a few metres: farther obstacles are out of reach
-      if (distance - shape.bound_radius >= lidar.ring_limit[k]) continue;
-      Real* range = ranges + k * beams + first;
-      const Real slope = lidar.ring_slope[k], limit = lidar.ring_limit[k];
-#pragma omp simd
-      for (int j = 0; j < count; ++j) {
-        const Real hit =
-            gate_height(enter[j], exit[j], shape.height, lidar.mount_height, slope, limit);
-        range[j] = hit < limit && hit < range[j] ? hit : range[j];  // limit means no return
-      }
-    }
+    gate_window(lidar, distance, shape.bound_radius, shape.height, first, count, scan);
   }
   merge_windows(scan);
 }

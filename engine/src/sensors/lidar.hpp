@@ -41,8 +41,9 @@ struct LidarScan {
   AlignedVector<Real> distance;                // (kMaxWorldObstacles) [m] scratch of a cast
 };
 
-/// Allocates a scan with every beam at max_range.
-LidarScan make_scan(const LidarModel& lidar);
+/// Allocates a scan with every beam at max_range, with room for the windows of a world's
+/// obstacle slots and `scene_windows` more (a static scene's elements in reach).
+LidarScan make_scan(const LidarModel& lidar, int scene_windows = 0);
 
 /// Noise-free horizontal range of every beam of every ring from a lidar at (x, y) with heading
 /// psi; max_range where a beam returns nothing (no obstacle, or it reached the water first).
@@ -50,6 +51,21 @@ LidarScan make_scan(const LidarModel& lidar);
 /// so the cost grows with what is near, not with the beam count. The scan must be clear.
 void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, Real y, Real psi,
                 LidarScan& scan);
+
+/// The beams [first, last] that a footprint's bounding circle of radius `bound` [m], centred at
+/// (ox, oy) in the lidar frame `distance` [m] away, can cross; false when it lies beyond the
+/// range or outside the fan.
+bool beam_window(const LidarModel& lidar, Real ox, Real oy, Real distance, Real bound, int& first,
+                 int& last);
+
+/// Lowers the rings' ranges of the beams [first, first + count) to where each beam meets a
+/// footprint of `height` [m] (gate_height on scan.enter / scan.exit [count], the window's
+/// crossings), and records the window.
+void gate_window(const LidarModel& lidar, Real distance, Real bound, Real height, int first,
+                 int count, LidarScan& scan);
+
+/// Sorts the scan's windows and merges overlapping ones, so every beam is visited at most once.
+void merge_windows(LidarScan& scan);
 
 /// Minimum over the beams of each sector [rings x sectors] of `ranges` (the scan's ranges or
 /// noisy), visiting only the scan's windows.

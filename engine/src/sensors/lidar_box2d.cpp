@@ -24,8 +24,10 @@ class AllHits : public b2RayCastCallback {
 
 }  // namespace
 
-Box2dLidar::Box2dLidar(const LidarModel& lidar, const std::vector<ObstacleShape>& shapes)
+Box2dLidar::Box2dLidar(const LidarModel& lidar, const std::vector<ObstacleShape>& shapes,
+                       const StaticScene* scene)
     : lidar_(lidar), shapes_(shapes), world_(std::make_unique<b2World>(b2Vec2(0, 0))) {
+  for (const ObstacleShape& s : shapes_) heights_.push_back(s.height);
   for (std::size_t i = 0; i < shapes_.size(); ++i) {
     b2BodyDef body;
     body.type = b2_staticBody;
@@ -43,6 +45,46 @@ Box2dLidar::Box2dLidar(const LidarModel& lidar, const std::vector<ObstacleShape>
     }
     b->CreateFixture(&fixture);
     bodies_.push_back(b);
+  }
+  if (scene == nullptr) return;
+  for (std::size_t i = 0; i < scene->elements.size(); ++i) {
+    const SceneElement& e = scene->elements[i];
+    b2BodyDef body;
+    body.type = b2_staticBody;
+    body.userData.pointer = heights_.size();
+    heights_.push_back(e.footprint.height);
+    if (e.shape == SceneShape::kConvex) {
+      b2Body* b = world_->CreateBody(&body);  // at the origin: vertices in the world frame
+      const int first = e.first_edge;
+      for (int k = 1; k + 1 < e.num_edges; ++k) {
+        const b2Vec2 triangle[3] = {
+            b2Vec2(scene->vertex_x[first], scene->vertex_y[first]),
+            b2Vec2(scene->vertex_x[first + k], scene->vertex_y[first + k]),
+            b2Vec2(scene->vertex_x[first + k + 1], scene->vertex_y[first + k + 1])};
+        b2PolygonShape polygon;
+        polygon.Set(triangle, 3);
+        b2FixtureDef fixture;
+        fixture.shape = &polygon;
+        b->CreateFixture(&fixture);
+      }
+      scene_bodies_.push_back(b);
+      continue;
+    }
+    body.position = b2Vec2(e.x, e.y);
+    body.angle = e.yaw;
+    b2Body* b = world_->CreateBody(&body);
+    b2CircleShape circle;
+    b2PolygonShape box;
+    b2FixtureDef fixture;
+    if (e.shape == SceneShape::kBox) {
+      box.SetAsBox(e.footprint.half_length, e.footprint.half_width);
+      fixture.shape = &box;
+    } else {
+      circle.m_radius = e.footprint.radius;
+      fixture.shape = &circle;
+    }
+    b->CreateFixture(&fixture);
+    scene_bodies_.push_back(b);
   }
 }
 
@@ -68,9 +110,12 @@ void Box2dLidar::cast(Real x, Real y, Real psi, LidarScan& scan) const {
     hits_.clear();
     world_->RayCast(&callback, origin, end);
     // a ray that starts inside a shape is not reported by Box2D: test the origin too
-    for (b2Body* body : bodies_) {
-      b2Fixture* f = body->GetFixtureList();
-      if (f->TestPoint(origin)) hits_.push_back({f, 0.0f});
+    for (const auto* list : {&bodies_, &scene_bodies_}) {
+      for (b2Body* body : *list) {
+        for (b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+          if (f->TestPoint(origin)) hits_.push_back({f, 0.0f});
+        }
+      }
     }
     for (int k = 0; k < lidar_.num_rings; ++k) ranges[k * beams + b] = lidar_.max_range;
     for (const Hit& hit : hits_) {
@@ -82,9 +127,9 @@ void Box2dLidar::cast(Real x, Real y, Real psi, LidarScan& scan) const {
                              ? lidar_.max_range * (1.0f - out.fraction)
                              : lidar_.max_range;
       const float enter = hit.fraction * lidar_.max_range;
-      const ObstacleShape& shape = shapes_[fixture->GetBody()->GetUserData().pointer];
+      const Real height = heights_[fixture->GetBody()->GetUserData().pointer];
       for (int k = 0; k < lidar_.num_rings; ++k) {
-        const Real range = gate_height(enter, exit, shape.height, lidar_.mount_height,
+        const Real range = gate_height(enter, exit, height, lidar_.mount_height,
                                        lidar_.ring_slope[k], lidar_.ring_limit[k]);
         Real& r = ranges[k * beams + b];
         if (range < lidar_.ring_limit[k]) r = std::min(r, range);

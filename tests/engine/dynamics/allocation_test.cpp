@@ -3,6 +3,8 @@
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"
 
+#include "usv/chart_scenario.hpp"
+
 #include <gtest/gtest.h>
 
 namespace usv {
@@ -27,9 +29,14 @@ TEST(Allocation, StepAllocatesNothing) {
 }
 
 TEST(Allocation, EnvStepAllocatesOnlyAtHullContacts) {
-  // open-sea: a generator redraws every world's layout, water and noise at each reset
-  for (const char* name : {"phase2", "test", "open-sea"}) {
-    ScenarioSpec s = test::scenario(name);
+  // open-sea: a generator redraws every world's layout, water and noise at each reset; harbour:
+  // a chart scene, its drums woken as boats pass
+  for (const char* name : {"phase2", "test", "open-sea", "harbour"}) {
+    ScenarioSpec s =
+        std::string(name) == "harbour"
+            ? chart_scenario(test::scenario("phase2"),
+                             load_chart_file(std::string(USV_SCENARIO_DIR) + "/maps/harbour.toml"))
+            : test::scenario(name);
     s.lidar.noise_variance = 0.5;
     EnvConfig c;
     c.num_worlds = 200;
@@ -47,9 +54,11 @@ TEST(Allocation, EnvStepAllocatesOnlyAtHullContacts) {
             env.terminated()[w] && env.episode_records()[w].outcome == Outcome::kCollision;
       }
     }
-    // FCL's libccd glue allocates 2-3 small objects per narrowphase call, and the step calls it
-    // only where footprints meet: at most once per collision (which ends the episode)
-    EXPECT_LE(test::allocation_count() - before, 3L * hull_contacts) << name;
+    // FCL's libccd glue allocates 2-3 small objects per narrowphase call (6-7 for a chart's
+    // convex prisms), and the step calls it only where footprints meet: at most once per
+    // collision (which ends the episode)
+    const long per_call = std::string(name) == "harbour" ? 7 : 3;
+    EXPECT_LE(test::allocation_count() - before, per_call * hull_contacts) << name;
     EXPECT_GT(hull_contacts, 0) << name;
   }
 }
