@@ -23,13 +23,14 @@ struct Pose {
   Real x, y, psi;
 };
 
-using Gather = std::function<void(Real x, Real y, Real radius, std::vector<int>& out)>;
+using Gather =
+    std::function<void(Real x, Real y, Real radius, std::vector<detail::SceneListing>& out)>;
 
 // FCL's broadphase as a candidate index: the elements' collision objects in a dynamic AABB
 // tree, queried with a box of the query square.
 class FclTreeIndex {
  public:
-  explicit FclTreeIndex(const detail::StaticScene& scene) {
+  explicit FclTreeIndex(const detail::StaticScene& scene) : scene_(scene) {
     for (std::size_t i = 0; i < scene.elements.size(); ++i) {
       const detail::SceneElement& e = scene.elements[i];
       auto object = std::make_unique<fcl::CollisionObjectd>(
@@ -40,23 +41,26 @@ class FclTreeIndex {
     }
     manager_.setup();
   }
-  void gather(Real x, Real y, Real radius, std::vector<int>& out) {
+  void gather(Real x, Real y, Real radius, std::vector<detail::SceneListing>& out) {
     auto box = std::make_shared<fcl::Boxd>(2 * radius, 2 * radius, 20.0);
     fcl::CollisionObjectd query(box, detail::fcl_pose(x, y, 0, 0));
     query.setUserData(nullptr);  // FCL leaves it uninitialised
-    out.clear();
+    found_.clear();
     manager_.collide(
-        &query, &out, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+        &query, &found_, [](fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
           auto& found = *static_cast<std::vector<int>*>(data);
           const fcl::CollisionObjectd* element = a->getUserData() != nullptr ? a : b;
           found.push_back(static_cast<int>(reinterpret_cast<std::size_t>(element->getUserData())) -
                           1);
           return false;  // keep going
         });
-    std::sort(out.begin(), out.end());
+    out.clear();
+    for (const int i : found_) out.push_back(scene_.listing[i]);
   }
 
  private:
+  const detail::StaticScene& scene_;
+  std::vector<int> found_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;
   fcl::DynamicAABBTreeCollisionManagerd manager_;
 };
@@ -67,7 +71,7 @@ IndexTiming time_index(const std::string& name, const detail::StaticScene& scene
   IndexTiming t;
   t.index = name;
   detail::LidarScan scan = detail::make_scan(lidar, static_cast<int>(scene.elements.size()));
-  std::vector<int> candidates, contact_candidates;
+  std::vector<detail::SceneListing> candidates, contact_candidates;
   candidates.reserve(scene.elements.size());
   contact_candidates.reserve(scene.elements.size());
   fcl::CollisionResultd result;
@@ -80,13 +84,15 @@ IndexTiming time_index(const std::string& name, const detail::StaticScene& scene
     for (const Pose& p : poses) {
       gather(p.x, p.y, lidar.max_range, candidates);
       gathered += static_cast<long long>(candidates.size());
-      detail::cast_elements(lidar, scene, p.x, p.y, p.psi, candidates, scan);
+      detail::cast_elements(lidar, scene, p.x, p.y, p.psi, candidates.data(),
+                            static_cast<int>(candidates.size()), scan);
       detail::fnv1a(h, scan.ranges.data(), scan.ranges.size() * sizeof(Real));
       detail::clear_scan(lidar, scan);
       gather(p.x, p.y, shapes.hull_bound_radius, contact_candidates);
       // which element is found first differs with the index's order: hash whether any is
       const bool touches =
-          detail::contact_elements(shapes, scene, p.x, p.y, p.psi, contact_candidates, result) >= 0;
+          detail::contact_elements(shapes, scene, p.x, p.y, p.psi, contact_candidates.data(),
+                                   static_cast<int>(contact_candidates.size()), result) >= 0;
       detail::fnv1a(h, &touches, sizeof touches);
     }
     seconds.push_back(
@@ -116,27 +122,30 @@ std::vector<IndexTiming> measure_scene_indexes(const ChartSpec& chart, const Sce
   {
     const detail::StaticScene scene = detail::compile_scene(chart, 5, lidar.max_range);
     detail::SceneQuery query = detail::make_scene_query(scene);
-    out.push_back(time_index("brute force", scene, lidar, shapes, drawn, repeats,
-                             [&](Real x, Real y, Real radius, std::vector<int>& found) {
-                               detail::gather_elements(scene, x, y, radius, query, false);
-                               found = query.candidates;
-                             }));
+    out.push_back(
+        time_index("brute force", scene, lidar, shapes, drawn, repeats,
+                   [&](Real x, Real y, Real radius, std::vector<detail::SceneListing>& found) {
+                     detail::gather_elements(scene, x, y, radius, query, false);
+                     found = query.candidates;
+                   }));
     FclTreeIndex tree(scene);
-    out.push_back(time_index("FCL dynamic AABB tree", scene, lidar, shapes, drawn, repeats,
-                             [&](Real x, Real y, Real radius, std::vector<int>& found) {
-                               tree.gather(x, y, radius, found);
-                             }));
+    out.push_back(
+        time_index("FCL dynamic AABB tree", scene, lidar, shapes, drawn, repeats,
+                   [&](Real x, Real y, Real radius, std::vector<detail::SceneListing>& found) {
+                     tree.gather(x, y, radius, found);
+                   }));
   }
   for (const Real cell : {Real(2.5), Real(5), Real(10), Real(20), Real(40)}) {
     const detail::StaticScene scene = detail::compile_scene(chart, cell, lidar.max_range);
     detail::SceneQuery query = detail::make_scene_query(scene);
     char name[32];
     std::snprintf(name, sizeof name, "grid %g m", static_cast<double>(cell));
-    out.push_back(time_index(name, scene, lidar, shapes, drawn, repeats,
-                             [&](Real x, Real y, Real radius, std::vector<int>& found) {
-                               detail::gather_elements(scene, x, y, radius, query);
-                               found = query.candidates;
-                             }));
+    out.push_back(
+        time_index(name, scene, lidar, shapes, drawn, repeats,
+                   [&](Real x, Real y, Real radius, std::vector<detail::SceneListing>& found) {
+                     detail::gather_elements(scene, x, y, radius, query);
+                     found = query.candidates;
+                   }));
   }
   return out;
 }

@@ -10,6 +10,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -25,7 +26,11 @@ void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
   // the file's drums in every world, then the generated (or woken) ones, slot drum_first + j
   // of the worlds that hold more than j
   const int num_fixed_drums = static_cast<int>(env.drums.size());
-  for (int k = 0; k < num_fixed_drums + env.dims.max_drums; ++k) {
+  int held_at_most = 0;  // most generated or woken drums a world of the block holds
+  for (int w = block.first; w < block.first + block.count; ++w) {
+    held_at_most = std::max(held_at_most, drum_count[w]);
+  }
+  for (int k = 0; k < num_fixed_drums + held_at_most; ++k) {
     const bool generated = k >= num_fixed_drums;
     const int j = k - num_fixed_drums;
     const auto slot = [&](int w) { return generated ? drum_first[w] + j : env.drums[k]; };

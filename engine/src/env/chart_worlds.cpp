@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace usv {
 
@@ -28,6 +29,8 @@ void BatchEnv::Impl::begin_chart_episode(int w, std::uint32_t episode, Scratch& 
   drum_count[w] = n - drum_first[w];
   std::fill_n(drum_awake.data() + static_cast<std::size_t>(w) * env.dims.drum_words,
               env.dims.drum_words, std::uint64_t{0});
+  wake_x[w] = wake_y[w] = std::numeric_limits<Real>::infinity();  // check at the start
+  near_x[w] = near_y[w] = std::numeric_limits<Real>::infinity();  // and gather
   if (config.world_mission.empty()) {
     e = detail::draw_scene_start(env.resets, *env.scene, obstacles_of(w), env.scene_fallback,
                                  env.seed, state.world_key[w], episode, s.query);
@@ -40,7 +43,13 @@ void BatchEnv::Impl::wake_drums(int w) {
   const int stride = env.dims.num_obstacles;
   const std::size_t o = static_cast<std::size_t>(w) * stride;
   std::uint64_t* awake = drum_awake.data() + static_cast<std::size_t>(w) * env.dims.drum_words;
-  const Real x = state.hull_x[w], y = state.hull_y[w], r = env.wake_radius;
+  // checked once the hull has gone wake_stride from the last check, over the wake radius plus
+  // that stride: no drum comes within the wake radius unseen, and most steps skip the grid
+  const Real x = state.hull_x[w], y = state.hull_y[w];
+  const Real moved_x = x - wake_x[w], moved_y = y - wake_y[w];
+  if (moved_x * moved_x + moved_y * moved_y < env.wake_stride * env.wake_stride) return;
+  wake_x[w] = x, wake_y[w] = y;
+  const Real r = env.wake_radius + env.wake_stride;
   scene.drum_grid.visit(x - r, y - r, x + r, y + r, [&](int i) {
     if ((awake[i / 64] >> (i % 64)) & 1u) return;  // woken already (or listed in two cells)
     const detail::SceneDrum& drum = scene.drums[i];

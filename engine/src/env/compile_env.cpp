@@ -65,6 +65,7 @@ void compile_chart(const ScenarioSpec& scenario, const EnvConfig& config, EnvMod
   }
   // any drum the lidar or the hull could meet this step is awake
   m.wake_radius = m.lidar.max_range + drum_radius + m.collision.hull_bound_radius + Real(1);
+  m.wake_stride = Real(2);
   m.dims.num_obstacles = drawn + m.wake_slots;
   m.dims.max_drums =
       (chart.uncharted_random ? chart.uncharted_random->drums.count_max : 0) + m.wake_slots;
@@ -159,6 +160,11 @@ void BatchEnv::Impl::allocate() {
   USV_ENV_FIELDS(USV_ALLOCATE_ENV_FIELD)
 #undef USV_ALLOCATE_ENV_FIELD
   records.assign(n, EpisodeRecord{});
+  if (env.scene) {
+    near_list.assign(n * kNearCapacity, detail::SceneListing{});
+    near_count.assign(n, 0);
+    near_x.assign(n, 0), near_y.assign(n, 0);
+  }
   running.assign(n, EpisodeRecord{});
   // every world starts as the file says: its obstacles, arena and wind
   const int stride = dims.num_obstacles;

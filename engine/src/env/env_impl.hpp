@@ -63,6 +63,7 @@ struct EnvModel {
   detail::ChartDraws chart_draws;  // every world's [uncharted_random] set
   int wake_slots = 0;              // slots for a world's woken chart drums
   Real wake_radius = 0;            // [m] a chart drum this near the hull wakes
+  Real wake_stride = 0;            // [m] the hull's travel between waking checks
   detail::EpisodeStart scene_fallback{};
   detail::DrumDrift drift{};
   RewardSpec reward;                                           // Eqs. 13-18
@@ -100,6 +101,8 @@ struct EnvModel {
   X(drum_awake, std::uint64_t, dims.drum_words) /* chart drums woken this episode (bits) */ \
   X(obstacle_chart, std::int32_t, dims.num_obstacles) /* chart index of a woken drum, else -1 */ \
   X(obstacle_chart_kind, std::int8_t, dims.num_obstacles) /* ChartKind (chart scenes) */    \
+  X(wake_x, Real, 1)                        /* [m] hull at the last drum-waking check */  \
+  X(wake_y, Real, 1)                        /* [m] */                                       \
   X(goal_terminal, std::uint8_t, 1)         /* reaching the goal ends the episode */        \
   X(layout_attempts, std::int32_t, 1)       /* [-] layouts drawn at the last reset */       \
   X(arena_width, float, 1)                  /* [m] this episode's */                        \
@@ -124,6 +127,13 @@ struct BatchEnv::Impl {
   USV_ENV_FIELDS(USV_DECLARE_ENV_FIELD)
 #undef USV_DECLARE_ENV_FIELD
   std::vector<EpisodeRecord> records, running;  // (nworld) finished, current
+  // Chart scenes: each world's near list, the scene's listings within the lidar's range plus
+  // kNearSkin of where it was gathered, regathered once the hull has gone kNearSkin from there.
+  // A cache of the static scene, not state (not hashed): the casts and contacts it serves are
+  // the same as a gather's, and the lists stream in world order where a gather's cells do not.
+  AlignedVector<detail::SceneListing> near_list;  // (nworld x kNearCapacity)
+  AlignedVector<std::int32_t> near_count;         // (nworld) entries; -1: too many, gather
+  AlignedVector<Real> near_x, near_y;             // (nworld) [m] where gathered
 
   // per-thread scratch
   struct Scratch {
@@ -162,12 +172,16 @@ struct BatchEnv::Impl {
   int obstacle_in_contact(int w, Scratch& s);                           // episode.cpp
   int nearest_obstacle(int w, Scratch& s);                              // episode.cpp
   void record_collision(int w, int hit, EpisodeRecord& episode) const;  // episode.cpp
-  void cast_world(int w, Scratch& s);  // observe.cpp: the noise-free scan of world w
+  void cast_world(int w, Scratch& s);        // observe.cpp: the noise-free scan of world w
+  void update_near_list(int w, Scratch& s);  // observe.cpp
   void begin_chart_episode(int w, std::uint32_t episode, Scratch& s,
                            detail::EpisodeStart& e);  // scene_episode.cpp
-  void wake_drums(int w);                             // scene_drums.cpp
+  void wake_drums(int w);                             // chart_worlds.cpp
   void drift_block(const detail::LaneBlock& block);   // batch_env.cpp
 };
+
+inline constexpr int kNearCapacity = 32;  // listings of a world's near list
+inline constexpr Real kNearSkin = 3;      // [m]
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config);

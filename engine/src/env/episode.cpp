@@ -114,8 +114,15 @@ int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {
     if (contact) return i;
   }
   if (env.scene) {
-    const int e = detail::scene_contact(env.collision, *env.scene, state.hull_x[w], state.hull_y[w],
-                                        state.hull_psi[w], s.query, s.contact);
+    // the near list holds all the hull can touch: observe() updated it at this pose
+    const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+    const int e =
+        near_count[w] < 0
+            ? detail::scene_contact(env.collision, *env.scene, x, y, psi, s.query, s.contact)
+            : detail::contact_elements(
+                  env.collision, *env.scene, x, y, psi,
+                  near_list.data() + static_cast<std::size_t>(w) * kNearCapacity, near_count[w],
+                  s.contact);
     if (e >= 0) return env.dims.num_obstacles + e;
   }
   return -1;

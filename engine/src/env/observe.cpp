@@ -6,19 +6,42 @@
 
 #include "usv/rng.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace usv {
 
+void BatchEnv::Impl::update_near_list(int w, Scratch& s) {
+  const Real x = state.hull_x[w], y = state.hull_y[w];
+  const Real dx = x - near_x[w], dy = y - near_y[w];
+  if (dx * dx + dy * dy < kNearSkin * kNearSkin) return;
+  near_x[w] = x, near_y[w] = y;
+  detail::gather_elements(*env.scene, x, y, env.lidar.max_range + kNearSkin, s.query);
+  const int n = static_cast<int>(s.query.candidates.size());
+  near_count[w] = n <= kNearCapacity ? n : -1;
+  if (n <= kNearCapacity) {
+    std::copy_n(s.query.candidates.data(), n,
+                near_list.data() + static_cast<std::size_t>(w) * kNearCapacity);
+  }
+}
+
 void BatchEnv::Impl::cast_world(int w, Scratch& s) {
   const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+  if (env.scene) update_near_list(w, s);  // the hull contact test after it reads it too
   if (env.lidar_backend == LidarBackend::kBox2D) {
     s.box2d->set_poses(obstacles_of(w));
     s.box2d->cast(x, y, psi, s.scan);
     return;
   }
   detail::cast_lidar(env.lidar, obstacles_of(w), x, y, psi, s.scan);
-  if (env.scene) detail::cast_scene(env.lidar, *env.scene, x, y, psi, s.query, s.scan);
+  if (!env.scene) return;
+  if (near_count[w] < 0) {
+    detail::cast_scene(env.lidar, *env.scene, x, y, psi, s.query, s.scan);
+  } else {
+    detail::cast_elements(env.lidar, *env.scene, x, y, psi,
+                          near_list.data() + static_cast<std::size_t>(w) * kNearCapacity,
+                          near_count[w], s.scan);
+  }
 }
 
 void BatchEnv::Impl::observe(int w, Scratch& s) {

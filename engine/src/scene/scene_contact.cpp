@@ -40,12 +40,19 @@ bool piece_apart(const CollisionShapes& shapes, const StaticScene& scene, const 
 int scene_contact(const CollisionShapes& shapes, const StaticScene& scene, Real x, Real y, Real psi,
                   SceneQuery& query, fcl::CollisionResultd& result, bool use_index) {
   gather_elements(scene, x, y, shapes.hull_bound_radius, query, use_index);
-  return contact_elements(shapes, scene, x, y, psi, query.candidates, result);
+  return contact_elements(shapes, scene, x, y, psi, query.candidates.data(),
+                          static_cast<int>(query.candidates.size()), result);
 }
 
 int contact_elements(const CollisionShapes& shapes, const StaticScene& scene, Real x, Real y,
-                     Real psi, const std::vector<int>& candidates, fcl::CollisionResultd& result) {
-  for (const int i : candidates) {
+                     Real psi, const SceneListing* candidates, int count,
+                     fcl::CollisionResultd& result) {
+  for (const SceneListing* it = candidates; it != candidates + count; ++it) {
+    const SceneListing& l = *it;
+    const Real dx = l.x - x, dy = l.y - y;
+    const Real reach = shapes.hull_bound_radius + l.bound;
+    if (dx * dx + dy * dy > reach * reach) continue;
+    const int i = l.element;
     const SceneElement& e = scene.elements[i];
     if (e.shape != SceneShape::kConvex) {
       if (hull_contact(shapes, e.footprint, *scene.geometry[i], scene.center_z[i], x, y, psi, e.x,
@@ -54,9 +61,7 @@ int contact_elements(const CollisionShapes& shapes, const StaticScene& scene, Re
       }
       continue;
     }
-    const Real dx = e.x - x, dy = e.y - y;
-    const Real reach = shapes.hull_bound_radius + e.footprint.bound_radius;
-    if (dx * dx + dy * dy > reach * reach || piece_apart(shapes, scene, e, x, y, psi)) continue;
+    if (piece_apart(shapes, scene, e, x, y, psi)) continue;
     fcl::CollisionRequestd request;
     request.gjk_solver_type = fcl::GJKSolverType::GST_LIBCCD;
     request.num_max_contacts = 1;

@@ -15,8 +15,10 @@ namespace usv::detail {
 int scene_contact(const CollisionShapes& shapes, const StaticScene& scene, Real x, Real y, Real psi,
                   SceneQuery& query, fcl::CollisionResultd& result, bool use_index = true);
 
-/// The same among given elements (another index's candidates, python-free-bench).
+/// The same among given candidates [count] (a world's near list, another index's candidates),
+/// which must hold every element the hull could touch.
 int contact_elements(const CollisionShapes& shapes, const StaticScene& scene, Real x, Real y,
-                     Real psi, const std::vector<int>& candidates, fcl::CollisionResultd& result);
+                     Real psi, const SceneListing* candidates, int count,
+                     fcl::CollisionResultd& result);
 
 }  // namespace usv::detail

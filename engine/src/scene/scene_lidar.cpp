@@ -72,13 +72,14 @@ void box_crossings(const LidarModel& lidar, const SceneElement& e, Real ox, Real
 
 // Whether any ring can return from a footprint of `height` [m] whose nearest point is `near`
 // [m] away: a downward ring until it meets the water, a level or rising one only where it
-// still passes below the top (gate_height's two rules). A chart holds many low reefs and buoys
-// that only the downward rings see, and only within a few metres.
+// still passes below the top (gate_height's two rules), with gate_window's millimetre of
+// margin. A chart holds many low reefs and buoys that only the downward rings see, and only
+// within a few metres.
 bool any_ring_reaches(const LidarModel& lidar, Real near, Real height) {
   for (int k = 0; k < lidar.num_rings; ++k) {
     if (near >= lidar.ring_limit[k]) continue;
     const Real slope = lidar.ring_slope[k];
-    if (slope < 0 || lidar.mount_height + near * slope <= height) return true;
+    if (slope < 0 || lidar.mount_height + near * slope <= height + Real(1e-3)) return true;
   }
   return false;
 }
@@ -98,12 +99,13 @@ void cast_scene(const LidarModel& lidar, const StaticScene& scene, Real x, Real 
     const Real y0 = s <= 0 ? -r : -r * std::fabs(c), y1 = s >= 0 ? r : r * std::fabs(c);
     gather_rectangle(scene, x + x0, y + y0, x + x1, y + y1, query);
   }
-  cast_elements(lidar, scene, x, y, psi, query.candidates, scan);
+  cast_elements(lidar, scene, x, y, psi, query.candidates.data(),
+                static_cast<int>(query.candidates.size()), scan);
 }
 
 void cast_elements(const LidarModel& lidar, const StaticScene& scene, Real x, Real y, Real psi,
-                   const std::vector<int>& candidates, LidarScan& scan) {
-  if (candidates.empty()) return;
+                   const SceneListing* candidates, int count, LidarScan& scan) {
+  if (count == 0) return;
   Real sin_psi, cos_psi;
   math::sincos<Real>(psi, sin_psi, cos_psi);
   Real* enter = scan.enter.data();
@@ -111,32 +113,32 @@ void cast_elements(const LidarModel& lidar, const StaticScene& scene, Real x, Re
   // when every beam points forward of the beam, nothing abaft the lidar's athwartship line
   // can return (the 180-degree fan's outermost beams are half a spacing inside it)
   const bool behind_is_outside = std::fabs(lidar.first_angle) < Real(kPi / 2);
-  for (const int i : candidates) {
-    const SceneElement& e = scene.elements[i];
-    const Real wx = e.x - x, wy = e.y - y;
+  for (const SceneListing* it = candidates; it != candidates + count; ++it) {
+    const SceneListing& l = *it;
+    const Real wx = l.x - x, wy = l.y - y;
     const Real ox = wx * cos_psi + wy * sin_psi;
     const Real oy = -wx * sin_psi + wy * cos_psi;
-    const Real bound = e.footprint.bound_radius;
+    const Real bound = l.bound;
     if (ox + bound < 0 && behind_is_outside) continue;  // wholly abaft the beam
     const Real distance = std::sqrt(ox * ox + oy * oy);
-    if (!any_ring_reaches(lidar, distance - bound > 0 ? distance - bound : Real(0),
-                          e.footprint.height)) {
+    if (!any_ring_reaches(lidar, distance - bound > 0 ? distance - bound : Real(0), l.height)) {
       continue;
     }
     int first, last;
     if (!beam_window(lidar, ox, oy, distance, bound, first, last)) continue;
-    const int count = last - first + 1;
-    switch (e.shape) {
+    const int beams = last - first + 1;
+    switch (l.shape) {
       case SceneShape::kConvex:
-        convex_crossings(lidar, scene, e, x, y, cos_psi, sin_psi, first, count, enter, exit);
+        convex_crossings(lidar, scene, scene.elements[l.element], x, y, cos_psi, sin_psi, first,
+                         beams, enter, exit);
         break;
       case SceneShape::kBox:
-        box_crossings(lidar, e, ox, oy, psi, first, count, enter, exit);
+        box_crossings(lidar, scene.elements[l.element], ox, oy, psi, first, beams, enter, exit);
         break;
       case SceneShape::kCylinder: {
-        const Real radius_sq = e.footprint.radius * e.footprint.radius;
+        const Real radius_sq = bound * bound;  // a cylinder's bounding circle is itself
 #pragma omp simd
-        for (int j = 0; j < count; ++j) {
+        for (int j = 0; j < beams; ++j) {
           Real in, out;
           const bool crosses = ray_circle(ox, oy, radius_sq, lidar.beam_cos[first + j],
                                           lidar.beam_sin[first + j], in, out);
@@ -146,7 +148,7 @@ void cast_elements(const LidarModel& lidar, const StaticScene& scene, Real x, Re
         break;
       }
     }
-    gate_window(lidar, distance, bound, e.footprint.height, first, count, scan);
+    gate_window(lidar, distance, bound, l.height, first, beams, scan);
   }
   merge_windows(scan);
 }

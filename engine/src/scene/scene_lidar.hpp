@@ -14,8 +14,9 @@ namespace usv::detail {
 void cast_scene(const LidarModel& lidar, const StaticScene& scene, Real x, Real y, Real psi,
                 SceneQuery& query, LidarScan& scan, bool use_index = true);
 
-/// The same for given elements (another index's candidates, python-free-bench).
+/// The same for given candidates [count] (a world's near list, another index's candidates):
+/// they must hold every element within the lidar's range.
 void cast_elements(const LidarModel& lidar, const StaticScene& scene, Real x, Real y, Real psi,
-                   const std::vector<int>& candidates, LidarScan& scan);
+                   const SceneListing* candidates, int count, LidarScan& scan);
 
 }  // namespace usv::detail

@@ -129,14 +129,25 @@ StaticScene compile_scene(const ChartSpec& chart, Real cell, Real query_radius) 
       }
     }
   }
-  for (const SceneElement& e : s.elements) s.element_box.push_back(box_of(e));
-  s.grid = UniformGrid(s.element_box, chart.width, chart.height, cell);
+  std::vector<ItemBox> boxes;
+  for (const SceneElement& e : s.elements) boxes.push_back(box_of(e));
+  s.grid = UniformGrid<SceneListing>(boxes, chart.width, chart.height, cell,
+                                     [](int) { return SceneListing{}; });
+  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+    const SceneElement& e = s.elements[i];
+    s.listing.push_back(SceneListing{e.x, e.y, e.footprint.bound_radius, e.footprint.height,
+                                     static_cast<std::int32_t>(i), e.shape,
+                                     s.grid.spans(boxes[i])});
+  }
+  s.grid = UniformGrid<SceneListing>(boxes, chart.width, chart.height, cell,
+                                     [&s](int i) { return s.listing[i]; });
   std::vector<ItemBox> drum_boxes;
   for (const SceneDrum& d : s.drums) {
     const Real r = d.footprint.bound_radius;
     drum_boxes.push_back(ItemBox{d.x - r, d.y - r, d.x + r, d.y + r});
   }
-  s.drum_grid = UniformGrid(drum_boxes, chart.width, chart.height, cell);
+  s.drum_grid =
+      UniformGrid<int>(drum_boxes, chart.width, chart.height, cell, [](int i) { return i; });
   s.drum_words = static_cast<int>((s.drums.size() + 63) / 64);
   s.max_candidates =
       std::min(static_cast<int>(s.elements.size()), s.grid.max_listings(query_radius + Real(1)));
@@ -155,7 +166,7 @@ void gather_elements(const StaticScene& scene, Real x, Real y, Real radius, Scen
                      bool use_index) {
   query.candidates.clear();
   if (!use_index) {
-    for (int i = 0; i < static_cast<int>(scene.elements.size()); ++i) query.candidates.push_back(i);
+    query.candidates.insert(query.candidates.end(), scene.listing.begin(), scene.listing.end());
     return;
   }
   gather_rectangle(scene, x - radius, y - radius, x + radius, y + radius, query);
@@ -169,12 +180,15 @@ void gather_rectangle(const StaticScene& scene, Real x0, Real y0, Real x1, Real 
     query.generation = 1;
   }
   const std::uint32_t g = query.generation;
-  scene.grid.visit(x0, y0, x1, y1, [&](int i) {
-    if (query.stamp[i] == g) return;
-    query.stamp[i] = g;
-    const ItemBox& b = scene.element_box[i];
-    if (b.max_x < x0 || b.min_x > x1 || b.max_y < y0 || b.min_y > y1) return;
-    query.candidates.push_back(i);
+  scene.grid.visit(x0, y0, x1, y1, [&](const SceneListing& l) {
+    if (l.x + l.bound < x0 || l.x - l.bound > x1 || l.y + l.bound < y0 || l.y - l.bound > y1) {
+      return;
+    }
+    if (l.spans) {
+      if (query.stamp[l.element] == g) return;
+      query.stamp[l.element] = g;
+    }
+    query.candidates.push_back(l);
   });
 }
 
@@ -203,11 +217,11 @@ Real scene_gap(const StaticScene& scene, Real x, Real y, Real reach, SceneQuery&
   Real best = reach;
   if (nearest != nullptr) *nearest = -1;
   gather_elements(scene, x, y, reach, query);
-  for (const int i : query.candidates) {
-    const Real gap = element_gap(scene, scene.elements[i], x, y);
+  for (const SceneListing& l : query.candidates) {
+    const Real gap = element_gap(scene, scene.elements[l.element], x, y);
     if (gap < best) {
       best = gap;
-      if (nearest != nullptr) *nearest = i;
+      if (nearest != nullptr) *nearest = l.element;
     }
   }
   // a drum listed in several cells gives the same gap each time: no stamps needed

@@ -36,6 +36,17 @@ struct SceneElement {
   bool charted = true;
 };
 
+/// What a query reads of an element before touching it (the grid's cells hold these): its
+/// bounding circle, height and shape.
+struct SceneListing {
+  Real x, y;             // [m] centre of the bounding circle
+  Real bound;            // [m] its radius
+  Real height;           // [m] top above the water
+  std::int32_t element;  // index into StaticScene::elements
+  SceneShape shape;      //
+  bool spans;            // listed in several cells: a query may meet it twice
+};
+
 /// A drum of the chart: it sleeps at its charted place until a boat comes within the wake
 /// radius, then drifts in that world's own obstacle slots (env/scene_drums.cpp).
 struct SceneDrum {
@@ -54,12 +65,12 @@ struct StaticScene {
   // FCL: a cylinder, box or convex prism per element, centred center_z [m] above the water
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;  // (elements)
   std::vector<double> center_z;                                    // (elements)
-  std::vector<ItemBox> element_box;  // (elements) [m] bounding boxes of their bounding circles
-  UniformGrid grid;                  // elements by those boxes
+  std::vector<SceneListing> listing;  // (elements) each element's listing
+  UniformGrid<SceneListing> grid;     // elements by their bounding circles' boxes
 
   std::vector<SceneDrum> drums;
-  UniformGrid drum_grid;  // drums by their bounding boxes
-  int drum_words = 0;     // 64-bit words of a world's awake-drum bitset
+  UniformGrid<int> drum_grid;  // drums by their bounding boxes
+  int drum_words = 0;          // 64-bit words of a world's awake-drum bitset
 
   double width = 0, height = 0;  // [m] the chart's area
   int max_candidates = 0;        // most elements a lidar query can return (scratch capacity)
@@ -74,7 +85,7 @@ StaticScene compile_scene(const ChartSpec& chart, Real cell, Real query_radius);
 /// Per-thread scratch of scene queries: the candidate list and the stamps that keep an element
 /// spanning several cells from being visited twice.
 struct SceneQuery {
-  std::vector<int> candidates;
+  std::vector<SceneListing> candidates;
   std::vector<std::uint32_t> stamp;  // (elements) generation of the last visit
   std::uint32_t generation = 0;
 };

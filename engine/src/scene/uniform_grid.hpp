@@ -16,19 +16,24 @@ struct ItemBox {
   Real min_x, min_y, max_x, max_y;  // [m]
 };
 
+/// `Listing` is what a cell holds of an item: its index, or a copy of what queries read first,
+/// so that a query reads the cells' runs and not the items scattered in memory.
+template <class Listing>
 class UniformGrid {
  public:
   UniformGrid() = default;
   /// Cells of side `cell` [m] over [0, width] x [0, height]; items outside are clamped to the
-  /// border cells.
-  UniformGrid(const std::vector<ItemBox>& boxes, double width, double height, Real cell)
+  /// border cells; listing(i) is item i's entry.
+  template <class MakeListing>
+  UniformGrid(const std::vector<ItemBox>& boxes, double width, double height, Real cell,
+              MakeListing&& listing)
       : cell_(cell),
         nx_(std::max(1, static_cast<int>(std::ceil(width / cell)))),
         ny_(std::max(1, static_cast<int>(std::ceil(height / cell)))) {
     cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
     for (int pass = 0; pass < 2; ++pass) {  // count, then fill
       std::vector<int> next(cell_start_.begin(), cell_start_.end() - 1);
-      if (pass == 1) items_.assign(cell_start_.back(), 0);
+      if (pass == 1) items_.resize(cell_start_.back());
       for (std::size_t i = 0; i < boxes.size(); ++i) {
         const ItemBox& b = boxes[i];
         const int i0 = column(b.min_x), i1 = column(b.max_x);
@@ -39,7 +44,7 @@ class UniformGrid {
             if (pass == 0) {
               ++cell_start_[index + 1];
             } else {
-              items_[next[index]++] = static_cast<int>(i);
+              items_[next[index]++] = listing(static_cast<int>(i));
             }
           }
         }
@@ -50,16 +55,22 @@ class UniformGrid {
     }
   }
 
-  /// Calls visit(item) for every listing in the cells the square [x0, x1] x [y0, y1] overlaps.
+  /// Calls visit(listing) for every listing in the cells the rectangle [x0, x1] x [y0, y1]
+  /// overlaps.
   template <class Visit>
   void visit(Real x0, Real y0, Real x1, Real y1, Visit&& visit) const {
     if (items_.empty()) return;
     const int i0 = column(x0), i1 = column(x1), j0 = row(y0), j1 = row(y1);
     for (int j = j0; j <= j1; ++j) {
-      const int* first = items_.data() + cell_start_[j * nx_ + i0];
-      const int* last = items_.data() + cell_start_[j * nx_ + i1 + 1];
-      for (const int* it = first; it != last; ++it) visit(*it);
+      const Listing* first = items_.data() + cell_start_[j * nx_ + i0];
+      const Listing* last = items_.data() + cell_start_[j * nx_ + i1 + 1];
+      for (const Listing* it = first; it != last; ++it) visit(*it);
     }
+  }
+
+  /// Whether the box spans more than one cell (a query may then meet it twice).
+  bool spans(const ItemBox& b) const {
+    return column(b.min_x) != column(b.max_x) || row(b.min_y) != row(b.max_y);
   }
 
   /// The most listings a square of half-side `radius` [m] can visit (scratch capacity).
@@ -92,7 +103,7 @@ class UniformGrid {
   Real cell_ = 1;
   int nx_ = 0, ny_ = 0;
   std::vector<int> cell_start_;  // (nx ny + 1) first listing of each cell, row-major
-  std::vector<int> items_;       // (listings) item indices, cell by cell
+  std::vector<Listing> items_;   // (listings) cell by cell
 };
 
 }  // namespace usv::detail

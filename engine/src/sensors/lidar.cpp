@@ -86,17 +86,27 @@ bool beam_window(const LidarModel& lidar, Real ox, Real oy, Real distance, Real 
   return first <= last;
 }
 
+namespace {
+constexpr Real kClear = Real(1e-3);  // [m]
+}  // namespace
+
 void gate_window(const LidarModel& lidar, Real distance, Real bound, Real height, int first,
                  int count, LidarScan& scan) {
   scan.window_first.push_back(first);
   scan.window_last.push_back(first + count - 1);
   const Real* enter = scan.enter.data();
   const Real* exit = scan.exit.data();
+  const Real near = distance - bound;
   for (int k = 0; k < lidar.num_rings; ++k) {
-    // downward rings meet the water within a few metres: farther obstacles are out of reach
-    if (distance - bound >= lidar.ring_limit[k]) continue;
-    Real* range = scan.ranges.data() + k * lidar.beams + first;
+    // downward rings meet the water within a few metres: farther obstacles are out of reach;
+    // a level or rising ring passes over what is lower than it is at the nearest point (a
+    // millimetre clear, far beyond the rounding of the crossing ranges)
+    if (near >= lidar.ring_limit[k]) continue;
     const Real slope = lidar.ring_slope[k], limit = lidar.ring_limit[k];
+    if (slope >= 0 && lidar.mount_height + (near > 0 ? near : Real(0)) * slope > height + kClear) {
+      continue;
+    }
+    Real* range = scan.ranges.data() + k * lidar.beams + first;
 #pragma omp simd
     for (int j = 0; j < count; ++j) {
       const Real hit = gate_height(enter[j], exit[j], height, lidar.mount_height, slope, limit);

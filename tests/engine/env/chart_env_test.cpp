@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace usv {
@@ -171,6 +172,35 @@ TEST(ChartEnv, StateIsIndependentOfTheThreadCount) {
     hashes[threads - 1] = env.state_hash();
   }
   EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+// Each world casts from its near list (a cache regathered every few metres); cast_beams casts
+// from a fresh gather. Pooled, they agree to the bit at every step, and so do the contacts'
+// outcomes (the collisions end episodes the same way in both thread counts above).
+TEST(ChartEnv, NearListsSeeWhatAFreshGatherSees) {
+  const ScenarioSpec s = chart_scenario(test::scenario("phase2"), load_chart_file(kHarbour));
+  EnvConfig c;
+  c.num_worlds = 24;
+  c.seed = 4;
+  BatchEnv env(s, c);
+  std::vector<float> actions(48), beams(3 * env.num_beams());
+  for (int w = 0; w < 24; ++w) actions[2 * w] = 1.0f, actions[2 * w + 1] = (w % 5 - 2) * 0.2f;
+  const int sectors = env.spec().sectors, per = env.num_beams() / sectors;
+  long returns = 0;
+  for (int step = 0; step < 120; ++step) {
+    env.step(actions.data());
+    for (int w = 0; w < 24; ++w) {
+      env.cast_beams(w, beams.data());
+      for (int f = 0; f < 3 * sectors; ++f) {
+        float m = env.spec().max_range;
+        for (int b = 0; b < per; ++b)
+          m = std::min(m, beams[(f / sectors) * env.num_beams() + (f % sectors) * per + b]);
+        ASSERT_EQ(env.true_features()[w * 3 * sectors + f], m) << "step " << step << " world " << w;
+        returns += m < env.spec().max_range;
+      }
+    }
+  }
+  EXPECT_GT(returns, 24 * 60);  // the harbour is busy (2725 sector returns)
 }
 
 TEST(ChartEnv, RefusesTheBox2DReferenceAndBadMissions) {

@@ -96,7 +96,10 @@ TEST(StaticScene, GridIndexFindsWhatBruteForceFinds) {
     const SceneElement& e = scene.elements[i];
     gather_elements(scene, e.x + e.footprint.bound_radius, e.y, 0.5f, query);
     const auto& found = query.candidates;
-    ASSERT_EQ(std::count(found.begin(), found.end(), i), 1) << "element " << i;
+    ASSERT_EQ(std::count_if(found.begin(), found.end(),
+                            [i](const SceneListing& l) { return l.element == i; }),
+              1)
+        << "element " << i;
   }
 }
 
