@@ -38,6 +38,7 @@ add_library(usv_engine
 target_sources(usv_engine PRIVATE src/scene/static_scene.cpp src/scene/scene_lidar.cpp
                                   src/scene/scene_contact.cpp src/scene/scene_episode.cpp
                                   src/scene/chart_draws.cpp src/scene/chart_scenario.cpp
+                                  src/scene/tile_clip.cpp
                                   src/env/chart_worlds.cpp)
 # Charts: kilometre maps, their polygons and generators (docs/chart-format.md, issue 14).
 target_sources(usv_engine PRIVATE src/chart/chart_file.cpp src/chart/chart_obstacle.cpp

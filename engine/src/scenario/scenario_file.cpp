@@ -3,12 +3,14 @@
 #include "scenario/generator_file.hpp"
 #include "scenario/water_file.hpp"
 
+#include "usv/chart_scenario.hpp"
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
 #include "usv/toml_fields.hpp"
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace usv {
 namespace {
@@ -154,14 +156,35 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     }
     t.finish();
   }
-  detail::read_water(top.table("water"), s.water);
+  // [chart]: the area, water and layout are the chart's (usv/chart_scenario.hpp)
+  std::optional<ChartSpec> chart;
+  if (top.has_table("chart")) {
+    TomlFields t = top.table("chart");
+    const std::string file = t.string("file");
+    const std::string path = std::filesystem::path(file).is_absolute()
+                                 ? file
+                                 : (std::filesystem::path(base_dir) / file).string();
+    try {
+      chart = load_chart_file(path);
+    } catch (const InputError& error) {
+      t.fail("file", std::string("cannot load the chart: ") + error.what());
+    }
+    t.finish();
+    for (const char* table : {"water", "arena", "generator"}) {
+      if (top.has_table(table)) {
+        top.fail(table, "a [chart] scenario takes its water, area and layout from the chart");
+      }
+    }
+  } else {
+    detail::read_water(top.table("water"), s.water);
+  }
   if (top.has_table("step")) {
     TomlFields t = top.table("step");
     s.step.physics_dt = t.number_or("physics_dt_s", s.step.physics_dt, 1e-4, 0.1);
     s.step.substeps = static_cast<int>(t.integer_or("substeps", s.step.substeps, 1, 1000));
     t.finish();
   }
-  {
+  if (!chart) {
     TomlFields t = top.table("arena");
     s.arena_width = t.number("width_m", 1.0, kFar);
     s.arena_height = t.number("height_m", 1.0, kFar);
@@ -174,6 +197,11 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   for (auto& t : top.table_array("reef"))
     s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
   if (s.obstacles.size() > 64) top.fail("buoy", "at most 64 obstacles");
+  if (chart && !s.obstacles.empty()) {
+    top.fail("buoy",
+             "a [chart] scenario's obstacles are the chart's: no [[buoy]], [[drum]] or "
+             "[[reef]] of its own");
+  }
   read_lidar(top.table("lidar"), s.lidar);
   if (top.has_table("reward")) read_reward(top.table("reward"), s.reward);
   read_episode(top.table("episode"), s.episode);
@@ -197,6 +225,16 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
                "needs observation.goal_distance_scale_m (a fixed goal-distance "
                "scale, since each world draws its own arena)");
     }
+  }
+  if (chart) {
+    // a policy's goal distances must read alike on any chart: the scale is the file's to say
+    if (s.observation.normalize && s.observation.goal_distance_scale <= 0) {
+      top.fail("chart",
+               "needs observation.goal_distance_scale_m (the goal-distance scale the policy was "
+               "trained with, e.g. the training arena's diagonal)");
+    }
+    s = chart_scenario(s, *chart);
+    s.source = source_name;
   }
   top.finish();
 

@@ -1,5 +1,7 @@
 #include "scene/static_scene.hpp"
 
+#include "scene/tile_clip.hpp"
+
 #include "usv/polygon.hpp"
 
 #include <fcl/geometry/shape/box.h>
@@ -12,6 +14,10 @@
 
 namespace usv::detail {
 namespace {
+
+// [m] side of the tiles convex pieces are cut into: the grid's cell, so that a piece is listed
+// in one to four cells and a boat meets only the coast near it
+constexpr double kPieceTile = 10;
 
 // The piece extruded from kObstacleDepth below the water to `height`, centred on z = 0 in its
 // own frame; faces are outward and counter-clockwise seen from outside, as fcl::Convex wants.
@@ -87,8 +93,9 @@ StaticScene compile_scene(const ChartSpec& chart, Real cell, Real query_radius) 
     const double vertical = o.height + kObstacleDepth;
     switch (chart_shape(o.kind)) {
       case ChartShape::kPolygon:
-        for (const auto& piece : polygon::decompose_convex(o.vertices))
-          add_piece(o, index, piece, s);
+        for (const auto& piece : polygon::decompose_convex(o.vertices)) {
+          for (const auto& part : clip_to_tiles(piece, kPieceTile)) add_piece(o, index, part, s);
+        }
         break;
       case ChartShape::kBox: {
         SceneElement e{};

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -95,6 +96,38 @@ TEST(ScenarioFile, BadVesselPathAndUnreadableFileAreNamed) {
       << message;
   EXPECT_NE(message.find("vessels/none.toml: cannot open"), std::string::npos) << message;
   EXPECT_THROW(load_scenario_file("/nonexistent/scenario.toml"), InputError);
+}
+
+TEST(ScenarioFile, AChartScenarioTakesTheChartsAreaWaterAndLayout) {
+  const ScenarioSpec s = test::scenario("harbour");
+  ASSERT_TRUE(s.chart);
+  EXPECT_EQ(s.arena_width, s.chart->width);
+  EXPECT_EQ(s.arena_width, 1200);
+  EXPECT_TRUE(s.obstacles.empty());
+  EXPECT_EQ(s.water.current_speed, s.chart->water.current_speed);
+  EXPECT_NEAR(s.observation.goal_distance_scale, std::hypot(30.0, 30.0), 1e-12);
+  // a phase-2 policy's contract: the same goal-distance scale to the bit
+  EXPECT_EQ(describe(s).scale.goal_distance,
+            describe(test::scenario("phase2")).scale.goal_distance);
+}
+
+TEST(ScenarioFile, AChartScenarioRefusesWhatTheChartDecides) {
+  const std::string harbour = shipped_text("harbour");
+  std::string message =
+      error_of(replaced(harbour, "[lidar]", "[arena]\nwidth_m = 30\nheight_m = 30\n\n[lidar]"));
+  EXPECT_NE(message.find("bad.toml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("arena: a [chart] scenario takes its water, area and layout"),
+            std::string::npos)
+      << message;
+  message = error_of(replaced(
+      harbour, "[lidar]", "[[buoy]]\nx_m = 5\ny_m = 5\nradius_m = 0.3\nheight_m = 0.5\n\n[lidar]"));
+  EXPECT_NE(message.find("obstacles are the chart's"), std::string::npos) << message;
+  message = error_of(replaced(harbour, "goal_distance_scale_m = 42.42640687119285", ""));
+  EXPECT_NE(message.find("chart: needs observation.goal_distance_scale_m"), std::string::npos)
+      << message;
+  message =
+      error_of(replaced(harbour, "file = \"maps/harbour.toml\"", "file = \"maps/none.toml\""));
+  EXPECT_NE(message.find("chart.file: cannot load the chart"), std::string::npos) << message;
 }
 
 TEST(ScenarioFile, SyntaxErrorGivesLineAndColumn) {

@@ -112,7 +112,7 @@ TEST(StaticScene, ConvexPieceCastsLikeTheSameBox) {
       polygon_obstacle(ChartKind::kIsland, {{496, 498}, {504, 498}, {504, 502}, {496, 502}}, 0.8)};
   pier.obstacles = {box_obstacle(ChartKind::kPier, 500, 500, 8, 4, 0, 0.8)};
   const StaticScene a = compile_scene(island, 5, 10), b = compile_scene(pier, 5, 10);
-  ASSERT_EQ(a.elements.size(), 1u);
+  ASSERT_EQ(a.elements.size(), 4u);  // cut at x = 500 and y = 500 into 10 m tiles
   EXPECT_EQ(a.elements[0].shape, SceneShape::kConvex);
   const Caster caster(test::open_water());
   std::mt19937 random(3);
@@ -192,7 +192,7 @@ TEST(StaticScene, HullTouchesAPolygonThroughFcl) {
       ChartKind::kCoastline,
       {{500, 500}, {520, 500}, {520, 505}, {505, 505}, {505, 520}, {500, 520}}, 1.5)};
   const StaticScene scene = compile_scene(chart, 5, 10);
-  EXPECT_EQ(scene.elements.size(), 2u);
+  EXPECT_EQ(scene.elements.size(), 4u);  // two convex arms, each cut into two 10 m tiles
   const Caster caster(test::open_water());
   SceneQuery query = make_scene_query(scene);
   fcl::CollisionResultd result;
