@@ -135,18 +135,9 @@ void cast_elements(const LidarModel& lidar, const StaticScene& scene, Real x, Re
       case SceneShape::kBox:
         box_crossings(lidar, scene.elements[l.element], ox, oy, psi, first, beams, enter, exit);
         break;
-      case SceneShape::kCylinder: {
-        const Real radius_sq = bound * bound;  // a cylinder's bounding circle is itself
-#pragma omp simd
-        for (int j = 0; j < beams; ++j) {
-          Real in, out;
-          const bool crosses = ray_circle(ox, oy, radius_sq, lidar.beam_cos[first + j],
-                                          lidar.beam_sin[first + j], in, out);
-          enter[j] = crosses ? in : lidar.max_range;
-          exit[j] = crosses ? out : lidar.max_range;
-        }
+      case SceneShape::kCylinder:  // a cylinder's bounding circle is itself
+        circle_crossings(lidar, ox, oy, bound * bound, first, beams, enter, exit);
         break;
-      }
     }
     gate_window(lidar, distance, bound, l.height, first, beams, scan);
   }

@@ -68,6 +68,18 @@ void merge_windows(LidarScan& scan) {
   scan.window_last.resize(kept);
 }
 
+void circle_crossings(const LidarModel& lidar, Real ox, Real oy, Real radius_sq, int first,
+                      int count, Real* enter, Real* exit) {
+#pragma omp simd
+  for (int j = 0; j < count; ++j) {
+    Real in, out;
+    const bool crosses = ray_circle(ox, oy, radius_sq, lidar.beam_cos[first + j],
+                                    lidar.beam_sin[first + j], in, out);
+    enter[j] = crosses ? in : lidar.max_range;
+    exit[j] = crosses ? out : lidar.max_range;
+  }
+}
+
 bool beam_window(const LidarModel& lidar, Real ox, Real oy, Real distance, Real bound, int& first,
                  int& last) {
   if (distance - bound >= lidar.max_range) return false;
@@ -156,15 +168,7 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
         }
       }
     } else {
-      const Real radius_sq = shape.radius * shape.radius;
-#pragma omp simd
-      for (int j = 0; j < count; ++j) {
-        Real in, out;
-        const bool crosses = ray_circle(ox, oy, radius_sq, lidar.beam_cos[first + j],
-                                        lidar.beam_sin[first + j], in, out);
-        enter[j] = crosses ? in : lidar.max_range;
-        exit[j] = crosses ? out : lidar.max_range;
-      }
+      circle_crossings(lidar, ox, oy, shape.radius * shape.radius, first, count, enter, exit);
     }
     gate_window(lidar, distance, shape.bound_radius, shape.height, first, count, scan);
   }

@@ -58,6 +58,11 @@ void cast_lidar(const LidarModel& lidar, const ObstacleView& obstacles, Real x, 
 bool beam_window(const LidarModel& lidar, Real ox, Real oy, Real distance, Real bound, int& first,
                  int& last);
 
+/// Entry and exit ranges [count] of the beams [first, first + count) through a circle of squared
+/// radius `radius_sq` centred at (ox, oy) in the lidar frame; max_range for a miss.
+void circle_crossings(const LidarModel& lidar, Real ox, Real oy, Real radius_sq, int first,
+                      int count, Real* enter, Real* exit);
+
 /// Lowers the rings' ranges of the beams [first, first + count) to where each beam meets a
 /// footprint of `height` [m] (gate_height on scan.enter / scan.exit [count], the window's
 /// crossings), and records the window.
