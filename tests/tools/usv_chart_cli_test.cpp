@@ -1,5 +1,6 @@
-// Tests tools/usv/cmd_chart.cpp and cmd_bench_plan.cpp: usv chart check (counts, plans, picture),
-// chart generate (a file that reads back), bench plan --json, and a bad chart's message.
+// Tests tools/usv/cmd_chart.cpp, cmd_bench_plan.cpp and cmd_bench_chart.cpp: usv chart check
+// (counts, plans, picture), chart generate (a file that reads back), bench plan --json, bench
+// chart (the env on a chart, the index candidates agreeing), and a bad chart's message.
 #include "support/usv_cli.hpp"
 
 #include <gtest/gtest.h>
@@ -53,6 +54,26 @@ TEST(ChartCli, BenchPlanPrintsItsTimes) {
   EXPECT_EQ(json["pairs"].get<int>(), 2);
   EXPECT_GT(json["plan_s"].get<double>(), 0);
   EXPECT_EQ(json["grid"][0].get<int>(), 600);
+}
+
+TEST(ChartCli, BenchChartComparesTheEnvOnAChartAndTheIndexes) {
+  CommandResult r = usv(
+      "bench chart --obstacles 2000 --worlds 32 --threads 1 --steps 5 --repeats 1 --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto json = nlohmann::json::parse(r.output);
+  EXPECT_GT(json["steps_per_s"].get<double>(), 0);
+  EXPECT_GT(json["compare_steps_per_s"].get<double>(), 0);
+  EXPECT_NE(json["compare"].get<std::string>().find("obstacles"), std::string::npos);
+  r = usv("bench chart --indexes --obstacles 2000 --poses 200 --repeats 1 --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  json = nlohmann::json::parse(r.output);
+  ASSERT_EQ(json["indexes"].size(), 7u);  // brute force, FCL's tree, five grids
+  for (const auto& index : json["indexes"]) {
+    EXPECT_TRUE(index["same_answers"].get<bool>()) << index["index"];
+  }
+  r = usv("bench chart --obstacles -3");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("--obstacles: Value -3 not in range"), std::string::npos) << r.output;
 }
 
 TEST(ChartCli, ABadChartFailsNamingLineAndKey) {
