@@ -28,8 +28,9 @@ struct Inputs {
     usv::rl::save_policy(usv::rl::policy_from_model(model, "phase2"), policy);
   }
   // a few short missions, so that a test takes seconds
-  std::string navigate(const std::string& more) const {
-    return "navigate --map " + map + " --missions 3 --min-distance 120 --seed 5 --quiet " + more;
+  std::string navigate(const std::string& more, int missions = 3) const {
+    return "navigate --map " + map + " --missions " + std::to_string(missions) +
+           " --min-distance 120 --seed 5 --quiet " + more;
   }
 };
 
@@ -68,8 +69,9 @@ TEST(NavigateCli, ThreeControllersAPictureAndAReplay) {
   const Inputs in;
   const std::string picture = in.dir.file("nav.svg"), replay = in.dir.file("mission.json");
   const CommandResult r =
-      usv(in.navigate("--controller all --policy " + in.policy + " --missions 2 --picture " +
-                      picture + " --record " + replay + " --record-mission 1"));
+      usv(in.navigate("--controller all --policy " + in.policy + " --picture " + picture +
+                          " --record " + replay + " --record-mission 1",
+                      2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* line : {"policy controller", "pursuit controller", "switching controller",
                            "pursuit alone hit an uncharted obstacle", "replay of mission 1"}) {
@@ -89,7 +91,7 @@ TEST(NavigateCli, RefusesBadInput) {
     EXPECT_NE(r.exit_code, 0) << args;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   };
-  refuses(in.navigate("--missions 0 --controller pursuit"), "--missions");
+  refuses(in.navigate("--controller pursuit", 0), "--missions");
   refuses("navigate --map /nonexistent.toml --controller pursuit --missions 1",
           "/nonexistent.toml");
   refuses(in.navigate("--controller policy"), "--policy: the policy controller needs");

@@ -90,7 +90,10 @@ NavigationRun run_missions(const ChartSpec& chart, const ScenarioSpec& base,
   for (int w = 0; w < n; ++w) {
     const PlannedMission& m = missions[w];
     guides.emplace_back(m.plan, m.mission.goal_x, m.mission.goal_y, s, period);
-    uncharted[w] = world_uncharted(chart, options.seed, static_cast<std::uint32_t>(w));
+    // drums drift once a boat wakes them: their charted place says nothing of where they were
+    for (const ChartObstacle& o : world_uncharted(chart, options.seed, std::uint32_t(w))) {
+      if (o.kind != ChartKind::kDrum) uncharted[w].push_back(o);
+    }
     on_path[w] = obstacles_on_path(uncharted[w], m.plan.waypoints);
     MissionRecord& r = run.missions[w];
     r.mission = m.mission;

@@ -3,7 +3,8 @@
 /// Encounters with what the chart does not show: the uncharted obstacles that lie on a mission's
 /// planned path (the planner could not know them, so the boat must leave the path to pass), and
 /// the closest the boat came to them. The counts tell a controller that avoids from one that
-/// does not; the picture's insets show them.
+/// does not; the picture's insets show them. The runner leaves drums out: they drift once a boat
+/// wakes them, so their charted place does not say where they were.
 
 #include "usvrl/nav/mission_record.hpp"
 
