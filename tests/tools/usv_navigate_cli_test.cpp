@@ -2,6 +2,7 @@
 // count, the picture and the replay file, and bad input refused with a non-zero exit naming it.
 #include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
+#include "support/virtual_display.hpp"
 #include "usvrl/policy/policy_file.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace {
@@ -70,18 +72,38 @@ TEST(NavigateCli, ThreeControllersAPictureAndAReplay) {
   const std::string picture = in.dir.file("nav.svg"), replay = in.dir.file("mission.json");
   const CommandResult r =
       usv(in.navigate("--controller all --policy " + in.policy + " --picture " + picture +
-                          " --record " + replay + " --record-mission 1",
-                      2));
+                          " --record " + replay + " --record-mission 0",
+                      1));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* line : {"policy controller", "pursuit controller", "switching controller",
-                           "pursuit alone hit an uncharted obstacle", "replay of mission 1"}) {
+                           "pursuit alone hit an uncharted obstacle", "replay of mission 0"}) {
     EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
   }
   EXPECT_GT(std::filesystem::file_size(picture), 2000u);
   const auto json = nlohmann::json::parse(usv::test::file_bytes(replay));
-  EXPECT_EQ(json["world_key"].get<int>(), 1);
+  EXPECT_EQ(json["world_key"].get<int>(), 0);
   EXPECT_EQ(json["controller"].get<std::string>(), "policy");
   EXPECT_GT(json["steps"].size(), 10u);
+}
+
+TEST(NavigateCli, TheViewerReplaysARecordedMission) {
+  USV_REQUIRE_DISPLAY();
+  const Inputs in;
+  const std::string replay = in.dir.file("mission.json"), script = in.dir.file("keys.txt");
+  const std::string shot = in.dir.file("replay.png");
+  ASSERT_EQ(usv(in.navigate("--controller pursuit --record " + replay, 1)).exit_code, 0);
+  std::ofstream(script) << "6 q down\n";  // 60 actions, then quit
+  const CommandResult r = usv("view --replay " + replay + " --fast --script " + script +
+                              " --screenshot " + shot + " --screenshot-at 5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("replayed 60 actions; the replay kept to its recording"),
+            std::string::npos)
+      << r.output;
+  EXPECT_GT(std::filesystem::file_size(shot), 10000u);
+  // a file that is no replay
+  const CommandResult bad = usv("view --replay " + in.map + " --fast --script " + script);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find(in.map + ": not JSON"), std::string::npos) << bad.output;
 }
 
 TEST(NavigateCli, RefusesBadInput) {
