@@ -1,6 +1,8 @@
 #pragma once
 // Helpers shared by the subcommands.
 
+#include "usvrl/eval/statistics.hpp"
+
 #include "usv/model.hpp"
 #include "usv/trials.hpp"
 #include "usv/vessel.hpp"
@@ -26,6 +28,12 @@ Model calm_model(const VesselSpec& vessel);
 
 /// Prints JSON with a trailing newline.
 void print_json(const nlohmann::json& value);
+
+/// The outcome table of usv eval and usv navigate: a header naming what is counted
+/// ("episodes", "missions"), then a row per outcome with its count, share of `total` and Wilson
+/// interval.
+void print_outcome_header(const char* counted);
+void print_outcome_row(const char* outcome, int count, int total, const rl::Interval& ci);
 
 }  // namespace usv::cli
 

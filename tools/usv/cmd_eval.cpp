@@ -70,16 +70,11 @@ void print_json(const std::string& method, const rl::EvalResult& r) {
 }
 
 void print_table(const rl::EvalResult& r, double seconds) {
-  const double n = r.episodes;
-  std::printf("%-10s %9s %8s   %s\n", "outcome", "episodes", "share", "95 % CI (Wilson)");
-  const auto row = [n](const char* name, int count, const rl::Interval& ci) {
-    std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
-                100 * ci.low, 100 * ci.high);
-  };
-  row("success", r.success, r.success_ci);
-  row("collision", r.collision, r.collision_ci);
-  row("lost", r.lost, r.lost_ci);
-  row("diverged", r.diverged, r.diverged_ci);
+  print_outcome_header("episodes");
+  print_outcome_row("success", r.success, r.episodes, r.success_ci);
+  print_outcome_row("collision", r.collision, r.episodes, r.collision_ci);
+  print_outcome_row("lost", r.lost, r.episodes, r.lost_ci);
+  print_outcome_row("diverged", r.diverged, r.episodes, r.diverged_ci);
   std::printf("collisions by obstacle: %d buoy, %d drum, %d reef\n", r.collisions_by_kind[0],
               r.collisions_by_kind[1], r.collisions_by_kind[2]);
   std::printf("%-10s %9d\n", "total", r.episodes);

@@ -1,6 +1,8 @@
 // usv navigate's table and JSON (navigate_report.hpp).
 #include "navigate_report.hpp"
 
+#include "cli_support.hpp"
+
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -79,15 +81,10 @@ ordered_json navigation_json(const rl::nav::NavigationSummary& s,
 
 void print_navigation_table(const rl::nav::NavigationSummary& s, const rl::nav::NavigationRun& run,
                             double seconds) {
-  const double n = s.missions;
-  std::printf("%-10s %9s %8s   %s\n", "outcome", "missions", "share", "95 % CI (Wilson)");
-  const auto row = [n](const char* name, int count, const rl::Interval& ci) {
-    std::printf("%-10s %9d %7.1f %%   [%.1f, %.1f] %%\n", name, count, 100 * count / n,
-                100 * ci.low, 100 * ci.high);
-  };
-  row("success", s.success, s.success_ci);
-  row("collision", s.collision, s.collision_ci);
-  row("lost", s.lost, s.lost_ci);
+  print_outcome_header("missions");
+  print_outcome_row("success", s.success, s.missions, s.success_ci);
+  print_outcome_row("collision", s.collision, s.missions, s.collision_ci);
+  print_outcome_row("lost", s.lost, s.missions, s.lost_ci);
   if (s.diverged > 0) std::printf("%-10s %9d\n", "diverged", s.diverged);
   std::printf("collisions: %d with charted obstacles%s, %d with uncharted ones%s\n",
               s.collision_charted, kinds_text(s.charted_by_kind).c_str(), s.collision_uncharted,

@@ -138,23 +138,22 @@ StaticScene compile_scene(const ChartSpec& chart, Real cell, Real query_radius) 
   }
   std::vector<ItemBox> boxes;
   for (const SceneElement& e : s.elements) boxes.push_back(box_of(e));
-  s.grid = UniformGrid<SceneListing>(boxes, chart.width, chart.height, cell,
-                                     [](int) { return SceneListing{}; });
-  for (std::size_t i = 0; i < s.elements.size(); ++i) {
+  const auto listing_of = [&s](int i, bool spans) {
     const SceneElement& e = s.elements[i];
-    s.listing.push_back(SceneListing{e.x, e.y, e.footprint.bound_radius, e.footprint.height,
-                                     static_cast<std::int32_t>(i), e.shape,
-                                     s.grid.spans(boxes[i])});
+    return SceneListing{e.x, e.y, e.footprint.bound_radius, e.footprint.height, i, e.shape, spans};
+  };
+  s.grid = UniformGrid<SceneListing>(boxes, chart.width, chart.height, cell, listing_of);
+  // the brute-force reference lists every element once: none spans anything
+  for (int i = 0; i < static_cast<int>(s.elements.size()); ++i) {
+    s.listing.push_back(listing_of(i, false));
   }
-  s.grid = UniformGrid<SceneListing>(boxes, chart.width, chart.height, cell,
-                                     [&s](int i) { return s.listing[i]; });
   std::vector<ItemBox> drum_boxes;
   for (const SceneDrum& d : s.drums) {
     const Real r = d.footprint.bound_radius;
     drum_boxes.push_back(ItemBox{d.x - r, d.y - r, d.x + r, d.y + r});
   }
   s.drum_grid =
-      UniformGrid<int>(drum_boxes, chart.width, chart.height, cell, [](int i) { return i; });
+      UniformGrid<int>(drum_boxes, chart.width, chart.height, cell, [](int i, bool) { return i; });
   s.drum_words = static_cast<int>((s.drums.size() + 63) / 64);
   s.max_candidates =
       std::min(static_cast<int>(s.elements.size()), s.grid.max_listings(query_radius + Real(1)));
@@ -163,9 +162,8 @@ StaticScene compile_scene(const ChartSpec& chart, Real cell, Real query_radius) 
 
 SceneQuery make_scene_query(const StaticScene& scene) {
   SceneQuery q;
-  const std::size_t most = std::max(scene.elements.size(), scene.drums.size());
-  q.candidates.reserve(most);
-  q.stamp.assign(most, 0);
+  q.candidates.reserve(scene.elements.size());
+  q.stamp.assign(scene.elements.size(), 0);
   return q;
 }
 

@@ -65,7 +65,7 @@ struct StaticScene {
   // FCL: a cylinder, box or convex prism per element, centred center_z [m] above the water
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;  // (elements)
   std::vector<double> center_z;                                    // (elements)
-  std::vector<SceneListing> listing;  // (elements) each element's listing
+  std::vector<SceneListing> listing;  // (elements) each element once, for brute force
   UniformGrid<SceneListing> grid;     // elements by their bounding circles' boxes
 
   std::vector<SceneDrum> drums;

@@ -23,7 +23,8 @@ class UniformGrid {
  public:
   UniformGrid() = default;
   /// Cells of side `cell` [m] over [0, width] x [0, height]; items outside are clamped to the
-  /// border cells; listing(i) is item i's entry.
+  /// border cells; listing(i, spans) is item i's entry, `spans` whether its box covers more
+  /// than one cell (a query may then meet it twice).
   template <class MakeListing>
   UniformGrid(const std::vector<ItemBox>& boxes, double width, double height, Real cell,
               MakeListing&& listing)
@@ -44,7 +45,7 @@ class UniformGrid {
             if (pass == 0) {
               ++cell_start_[index + 1];
             } else {
-              items_[next[index]++] = listing(static_cast<int>(i));
+              items_[next[index]++] = listing(static_cast<int>(i), i0 != i1 || j0 != j1);
             }
           }
         }
@@ -66,11 +67,6 @@ class UniformGrid {
       const Listing* last = items_.data() + cell_start_[j * nx_ + i1 + 1];
       for (const Listing* it = first; it != last; ++it) visit(*it);
     }
-  }
-
-  /// Whether the box spans more than one cell (a query may then meet it twice).
-  bool spans(const ItemBox& b) const {
-    return column(b.min_x) != column(b.max_x) || row(b.min_y) != row(b.max_y);
   }
 
   /// The most listings a square of half-side `radius` [m] can visit (scratch capacity).
