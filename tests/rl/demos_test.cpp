@@ -165,5 +165,27 @@ TEST(Expert, SolvesGeneratedOpenSea) {
       << stats.lost << " lost";
 }
 
+// A channel fence square across the course, its 4 m gap anywhere along 40 m: the expert's field,
+// built over the box around boat and goal, must reach round to a gap beyond that box.
+TEST(Expert, FindsTheGapOfAFenceBeyondItsWindow) {
+  const ScenarioSpec s = load_scenario_file(
+      resolve_scenario_path("open-sea"),
+      {"generator.arena_width_m = 40", "generator.arena_height_m = 40", "generator.wave_level = 1",
+       "generator.current_speed_mps = 0", "generator.wind_speed_mps = 0",
+       "generator.buoys = {count = 0}", "generator.drums = {count = 0}",
+       "generator.reefs = {count = 0}", "generator.moored = {count = 0}",
+       "generator.lines = {count = 0}", "generator.clusters = {count = 0}",
+       "generator.reef_fields = {count = 0}",
+       "generator.barriers = {count = 1, buoys = 41, gaps = 1, spacing_m = 1.0, gap_m = 4.0, "
+       "at = 0.5, skew_deg = 0}",
+       "episode.min_goal_distance_m = 12", "episode.max_goal_distance_m = 16",
+       "episode.max_steps = 500"});
+  ExpertStats stats;
+  generate_expert_demos(s, 40, 3, false, 8, &stats);
+  EXPECT_GE(stats.success_rate(), 0.9)
+      << stats.successes << " of " << stats.episodes << ", " << stats.collisions << " collisions, "
+      << stats.lost << " lost";
+}
+
 }  // namespace
 }  // namespace usv::rl

@@ -76,6 +76,7 @@ void add_scenario_command(CLI::App& app) {
         {"cruise_speed_mps", options->speed},
         {"feasible_fraction", f.feasible},
         {"mean_detour", f.mean_detour},
+        {"detoured_fraction", f.detoured},
         {"fallback_fraction", f.fallback},
         {"generator", spec.generator.has_value()}};
     nlohmann::json extended = report;
@@ -109,19 +110,20 @@ void add_scenario_command(CLI::App& app) {
     if (!spec.generator) {
       std::printf(
           "resets: %.1f %% of %d draws reachable within %d steps at %.2f m/s (mean path "
-          "%.2f x the straight line), %.1f %% fell back to the file's layout\n",
+          "%.2f x the straight line, %.1f %% over 1.25 x), %.1f %% fell back to the file's "
+          "layout\n",
           100 * f.feasible, options->samples, spec.episode.max_steps, options->speed, f.mean_detour,
-          100 * f.fallback);
+          100 * f.detoured, 100 * f.fallback);
     } else {
       std::printf(
           "generator: %d obstacle slots per world, %.1f in use on average; over %d resets %.1f %% "
           "of the layouts drawn "
           "were solvable (start and goal within %d steps at 1 m/s), %.1f %% of resets redrew "
           "their first layout, %.2f layouts per reset, %.1f %% fell back to the file's layout; "
-          "mean path %.2f x the straight line\n",
+          "mean path %.2f x the straight line, %.1f %% of resets over 1.25 x\n",
           env.num_obstacles(), f.mean_obstacles, options->samples, 100 * f.feasible,
-          spec.episode.max_steps, 100 * f.redrawn, f.mean_attempts, 100 * f.fallback,
-          f.mean_detour);
+          spec.episode.max_steps, 100 * f.redrawn, f.mean_attempts, 100 * f.fallback, f.mean_detour,
+          100 * f.detoured);
     }
     if (!options->picture.empty()) std::printf("picture: %s\n", options->picture.c_str());
   });

@@ -193,8 +193,11 @@ class BatchEnv {
   /// fell back to the file's layout after 256 rejections.
   /// With a generator, `feasible` is the share of all layouts drawn that were solvable, and
   /// `redrawn` the share of resets whose first layout was not (docs/scenario-format.md#generator).
+  /// `detoured`: the share of draws whose shortest path is over 1.25 x the straight line (the
+  /// layout makes the boat go around, e.g. through a line's gap).
   struct ResetFeasibility {
     double feasible = 0, mean_detour = 0, fallback = 0;
+    double detoured = 0;
     double redrawn = 0, mean_attempts = 1;
     double mean_obstacles = 0;  // per accepted layout
   };

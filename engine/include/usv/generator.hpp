@@ -39,6 +39,17 @@ struct LineSpec {
   Range height{0.5, 0.5};   // [m]
 };
 
+/// Lines of buoys laid across the course, between the start and the goal: the channel fences,
+/// gates and breakwaters a boat must find the gap of. Each crosses the straight course at a
+/// uniform fraction `at` of it, turned from square to the course by up to `skew` either way, and
+/// is centred on the course (its gaps are uniform along it, so they may lie well off the course).
+/// Drawn after the start and goal, which keep their clearance from its buoys.
+struct BarrierSpec {
+  LineSpec line;                     // count, buoys, gaps, spacing and sizes as for lines
+  Range at{0.3, 0.7};                // [-] where along the course, from the start
+  double skew = 0.5235987755982988;  // [rad] most turn from square to the course (30 deg)
+};
+
 /// Groups of obstacles scattered uniformly over a disc of radius `spread`: clusters of buoys, or
 /// reef fields (the member sizes of `piece`, its count unused).
 struct GroupSpec {
@@ -60,6 +71,7 @@ struct GeneratorSpec {
   std::optional<Range> noise_variance;     // [m^2] lidar noise
   PieceSpec buoys, drums, reefs, moored;
   LineSpec lines;
+  BarrierSpec barriers;   // lines across the course
   GroupSpec clusters;     // of buoys
   GroupSpec reef_fields;  // of reefs
   int attempts = 16;      // [-] layout draws per reset before the fallback layout
@@ -67,7 +79,8 @@ struct GeneratorSpec {
   /// Most obstacles one layout can hold (its maxima), the fixed obstacles not counted.
   int capacity() const {
     return buoys.count.max + drums.count.max + reefs.count.max + moored.count.max +
-           lines.count.max * lines.buoys.max + clusters.count.max * clusters.members.max +
+           lines.count.max * lines.buoys.max + barriers.line.count.max * barriers.line.buoys.max +
+           clusters.count.max * clusters.members.max +
            reef_fields.count.max * reef_fields.members.max;
   }
 };

@@ -129,7 +129,7 @@ BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples
     grid.reserve(g.max_width, g.max_height);
     LocalSlots slots(m.env.dims.num_obstacles);
     long long attempts = 0;
-    int redrawn = 0, fallbacks = 0;
+    int redrawn = 0, fallbacks = 0, detoured = 0;
     double detour = 0, obstacles = 0;
     for (int s = 0; s < samples; ++s) {
       const detail::DrawnLayout d = detail::draw_layout(
@@ -145,10 +145,12 @@ BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples
                                              e.start_x, e.start_y, e.goal_x, e.goal_y, 1e9);
       const double straight = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
       if (path >= 0) detour += path / std::max(straight, 1e-9);
+      detoured += path > detail::kDetoured * straight;
     }
     ResetFeasibility f;
     f.feasible = static_cast<double>(samples - fallbacks) / static_cast<double>(attempts);
     f.mean_detour = detour / samples;
+    f.detoured = static_cast<double>(detoured) / samples;
     f.fallback = static_cast<double>(fallbacks) / samples;
     f.redrawn = static_cast<double>(redrawn) / samples;
     f.mean_attempts = static_cast<double>(attempts) / samples;
@@ -157,12 +159,13 @@ BatchEnv::ResetFeasibility BatchEnv::reset_feasibility(double speed, int samples
   }
   const detail::Feasibility f = detail::reset_feasibility(
       m.reset_context(), speed, m.env.spec.action_period, samples, m.env.seed);
-  return ResetFeasibility{f.feasible_fraction,
-                          f.mean_detour,
-                          f.fallback_fraction,
-                          0,
-                          1,
-                          static_cast<double>(m.env.dims.num_fixed)};
+  ResetFeasibility out;
+  out.feasible = f.feasible_fraction;
+  out.mean_detour = f.mean_detour;
+  out.detoured = f.detoured_fraction;
+  out.fallback = f.fallback_fraction;
+  out.mean_obstacles = static_cast<double>(m.env.dims.num_fixed);
+  return out;
 }
 
 std::vector<float> BatchEnv::ring_reach() const { return impl_->env.spec.ring_reach; }

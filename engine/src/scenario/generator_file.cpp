@@ -52,7 +52,7 @@ void read_piece(TomlFields t, ObstacleKind kind, PieceSpec& p, double max_radius
   t.finish();
 }
 
-void read_lines(TomlFields t, LineSpec& l) {
+void read_line_keys(TomlFields& t, LineSpec& l) {
   l.count = count(t, "count", l.count, kMaxWorldObstacles);
   l.buoys = count(t, "buoys", l.buoys, kMaxWorldObstacles);
   l.gaps = count(t, "gaps", l.gaps, 16);
@@ -61,6 +61,17 @@ void read_lines(TomlFields t, LineSpec& l) {
   l.radius = range(t, "radius_m", l.radius, 0.02, 2.5);
   l.height = range(t, "height_m", l.height, 0.01, 20.0);
   if (l.buoys.min < 1 && l.count.max > 0) t.fail("buoys", "a line needs at least 1 buoy");
+}
+
+void read_lines(TomlFields t, LineSpec& l) {
+  read_line_keys(t, l);
+  t.finish();
+}
+
+void read_barriers(TomlFields t, BarrierSpec& b) {
+  read_line_keys(t, b.line);
+  b.at = range(t, "at", b.at, 0.0, 1.0);
+  b.skew = t.number_or("skew_deg", b.skew / kDegree, 0.0, 90.0) * kDegree;
   t.finish();
 }
 
@@ -102,6 +113,7 @@ GeneratorSpec read_generator(TomlFields t, const ScenarioSpec& s) {
   g.moored.height = Range{1.0, 1.0};
   if (t.has_table("moored")) read_piece(t.table("moored"), ObstacleKind::kBuoy, g.moored, 2.5);
   if (t.has_table("lines")) read_lines(t.table("lines"), g.lines);
+  if (t.has_table("barriers")) read_barriers(t.table("barriers"), g.barriers);
   if (t.has_table("clusters")) read_group(t.table("clusters"), ObstacleKind::kBuoy, g.clusters);
   if (t.has_table("reef_fields")) {
     read_group(t.table("reef_fields"), ObstacleKind::kReef, g.reef_fields);

@@ -65,27 +65,43 @@ void add_pieces(Rng& rng, SlotWriter& out, ObstacleKind kind, const PieceSpec& p
   }
 }
 
+// One line of `l`'s buoys centred on (cx, cy) along `angle` [rad], with its gaps.
+void lay_line(Rng& rng, SlotWriter& out, const LineSpec& l, double cx, double cy, double angle) {
+  const int buoys = draw(rng, l.buoys), gaps = draw(rng, l.gaps);
+  const double spacing = draw(rng, l.spacing), radius = draw(rng, l.radius);
+  const double height = draw(rng, l.height);
+  const double half = 0.5 * (buoys - 1) * spacing;
+  double gap_centre[16], gap_half[16];
+  for (int g = 0; g < gaps; ++g) {
+    gap_centre[g] = rng.uniform(-half, half);
+    gap_half[g] = 0.5 * draw(rng, l.gap);
+  }
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (int b = 0; b < buoys; ++b) {
+    const double t = -half + b * spacing;
+    bool in_gap = false;
+    for (int g = 0; g < gaps; ++g) in_gap |= std::fabs(t - gap_centre[g]) < gap_half[g];
+    if (!in_gap) out.add(ObstacleKind::kBuoy, cx + t * c, cy + t * s, 0, radius, 0, 0, height);
+  }
+}
+
 void add_lines(Rng& rng, SlotWriter& out, const LineSpec& l, double w, double h) {
   const int lines = draw(rng, l.count);
   for (int k = 0; k < lines; ++k) {
     const double cx = rng.uniform(0.0, w), cy = rng.uniform(0.0, h);
     const double angle = rng.uniform(0.0, kPi);
-    const int buoys = draw(rng, l.buoys), gaps = draw(rng, l.gaps);
-    const double spacing = draw(rng, l.spacing), radius = draw(rng, l.radius);
-    const double height = draw(rng, l.height);
-    const double half = 0.5 * (buoys - 1) * spacing;
-    double gap_centre[16], gap_half[16];
-    for (int g = 0; g < gaps; ++g) {
-      gap_centre[g] = rng.uniform(-half, half);
-      gap_half[g] = 0.5 * draw(rng, l.gap);
-    }
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (int b = 0; b < buoys; ++b) {
-      const double t = -half + b * spacing;
-      bool in_gap = false;
-      for (int g = 0; g < gaps; ++g) in_gap |= std::fabs(t - gap_centre[g]) < gap_half[g];
-      if (!in_gap) out.add(ObstacleKind::kBuoy, cx + t * c, cy + t * s, 0, radius, 0, 0, height);
-    }
+    lay_line(rng, out, l, cx, cy, angle);
+  }
+}
+
+void add_barriers(Rng& rng, SlotWriter& out, const BarrierSpec& b, const EpisodeStart& e) {
+  const int lines = draw(rng, b.line.count);
+  const double dx = e.goal_x - e.start_x, dy = e.goal_y - e.start_y;
+  const double square = std::atan2(dy, dx) + 0.5 * kPi;
+  for (int k = 0; k < lines; ++k) {
+    const double at = draw(rng, b.at);
+    const double angle = square + (b.skew > 0 ? rng.uniform(-b.skew, b.skew) : 0.0);
+    lay_line(rng, out, b.line, e.start_x + at * dx, e.start_y + at * dy, angle);
   }
 }
 
@@ -134,7 +150,7 @@ GeneratorModel compile_generator(const ScenarioSpec& scenario, double action_per
   g.capacity = g.num_fixed + g.spec.capacity();
   g.max_width = std::max(g.spec.arena_width.max, scenario.arena_width);
   g.max_height = std::max(g.spec.arena_height.max, scenario.arena_height);
-  g.inflate = 0.5 * scenario.vessel.hull.beam;
+  g.inflate = passage_clearance(scenario);
   g.max_path =
       kCruiseSpeed * action_period * scenario.episode.max_steps + scenario.reward.goal_radius;
   return g;
@@ -192,10 +208,16 @@ DrawnLayout draw_layout(const GeneratorModel& g, const ResetContext& base, std::
     add_lines(rng, out, s.lines, w, h);
     add_groups(rng, out, ObstacleKind::kBuoy, s.clusters, w, h);
     add_groups(rng, out, ObstacleKind::kReef, s.reef_fields, w, h);
-    const ObstacleView view{slots.shapes, slots.x, slots.y, slots.yaw, out.count()};
+    ObstacleView view{slots.shapes, slots.x, slots.y, slots.yaw, out.count()};
     Rng pair(seed, world, episode, step, RngStream::kGoal);
     EpisodeStart start{};
     if (!draw_start_goal(base.rules, w, h, view, pair, start)) continue;
+    if (s.barriers.line.count.max > 0) {
+      // drawn last, so that the other obstacles of a draw are those of a generator without them
+      add_barriers(rng, out, s.barriers, start);
+      view.count = out.count();
+      if (!start_goal_clear(base.rules, view, start)) continue;
+    }
     if (grid.shortest_path(view, w, h, g.inflate, start.start_x, start.start_y, start.goal_x,
                            start.goal_y, g.max_path) < 0) {
       continue;

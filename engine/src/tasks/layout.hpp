@@ -23,7 +23,7 @@ struct GeneratorModel {
   int num_fixed = 0;                     // the file's obstacles, slots [0, num_fixed)
   int capacity = 0;                      // slots per world: file's + generator's maxima
   double max_width = 0, max_height = 0;  // [m] largest arena
-  double inflate = 0;                    // [m] half the beam: the grid's clearance
+  double inflate = 0;                    // [m] the grid's clearance: passage_clearance
   double max_path = 0;  // [m] cruise speed x action period x step limit + goal radius
 };
 

@@ -17,10 +17,16 @@ ResetRules compile_reset_rules(const ScenarioSpec& scenario) {
   r.arena_width = scenario.arena_width;
   r.arena_height = scenario.arena_height;
   r.half_hull = 0.5 * scenario.vessel.hull.length;
-  r.half_beam = 0.5 * scenario.vessel.hull.beam;
+  r.path_clearance = passage_clearance(scenario);
   r.goal_radius = scenario.reward.goal_radius;
   r.source = scenario.source;
   return r;
+}
+
+double passage_clearance(const ScenarioSpec& scenario) {
+  const double half_beam = 0.5 * scenario.vessel.hull.beam;
+  if (scenario.episode.collision != CollisionRule::kHullOrLidar) return half_beam;
+  return std::max(half_beam, scenario.reward.collision_range);
 }
 
 namespace {
@@ -31,7 +37,6 @@ bool clear_of(const ObstacleView& layout, Real px, Real py, Real gap);
 bool draw_start_goal(const ResetRules& rules, double w, double h, const ObstacleView& layout,
                      Rng& rng, EpisodeStart& out) {
   const EpisodeSpec& e = rules.episode;
-  const double half_hull = rules.half_hull;
   const double m = e.margin;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     if (e.start == StartRule::kFixed) {
@@ -47,13 +52,17 @@ bool draw_start_goal(const ResetRules& rules, double w, double h, const Obstacle
     out.goal_y = static_cast<Real>(rng.uniform(m, h - m));
     const double distance = std::hypot(out.goal_x - out.start_x, out.goal_y - out.start_y);
     if (distance < e.min_goal_distance || distance > e.max_goal_distance) continue;
-    if (!clear_of(layout, out.start_x, out.start_y, static_cast<Real>(e.clearance + half_hull))) {
-      continue;
-    }
-    if (!clear_of(layout, out.goal_x, out.goal_y, static_cast<Real>(e.clearance))) continue;
-    return true;
+    if (start_goal_clear(rules, layout, out)) return true;
   }
   return false;
+}
+
+bool start_goal_clear(const ResetRules& rules, const ObstacleView& layout,
+                      const EpisodeStart& start) {
+  const double clearance = rules.episode.clearance;
+  return clear_of(layout, start.start_x, start.start_y,
+                  static_cast<Real>(clearance + rules.half_hull)) &&
+         clear_of(layout, start.goal_x, start.goal_y, static_cast<Real>(clearance));
 }
 
 namespace {
@@ -112,7 +121,7 @@ Feasibility reset_feasibility(const ResetContext& c, double speed, double action
   const double reach = speed * action_period * c.rules.episode.max_steps;
   std::vector<float> free(static_cast<std::size_t>(nx) * ny);
   std::vector<double> cost;
-  int feasible = 0, fallbacks = 0;
+  int feasible = 0, fallbacks = 0, detoured = 0;
   double detour = 0;
   for (int s = 0; s < samples; ++s) {
     const EpisodeStart e =
@@ -124,7 +133,7 @@ Feasibility reset_feasibility(const ResetContext& c, double speed, double action
         const Real px = static_cast<Real>((i + 0.5) * cell),
                    py = static_cast<Real>((j + 0.5) * cell);
         free[j * nx + i] = clear_of(c, x.data(), y.data(), yaw.data(), px, py,
-                                    static_cast<Real>(c.rules.half_beam))
+                                    static_cast<Real>(c.rules.path_clearance))
                                ? 1.0f
                                : 0.0f;
       }
@@ -141,9 +150,11 @@ Feasibility reset_feasibility(const ResetContext& c, double speed, double action
     const double straight = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
     if (path >= 0 && path - c.rules.goal_radius <= reach) ++feasible;
     if (path >= 0) detour += path / std::max(straight, 1e-9);
+    detoured += path > kDetoured * straight;
   }
   f.feasible_fraction = static_cast<double>(feasible) / samples;
   f.mean_detour = detour / samples;
+  f.detoured_fraction = static_cast<double>(detoured) / samples;
   f.fallback_fraction = static_cast<double>(fallbacks) / samples;
   return f;
 }

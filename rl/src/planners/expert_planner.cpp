@@ -61,6 +61,32 @@ void GoalField::build(double arena_width, double arena_height,
   const double x1 = std::min(arena_width + kBorder, std::max(boat_x, goal_x) + kWindow);
   const double y0 = std::max(-kBorder, std::min(boat_y, goal_y) - kWindow);
   const double y1 = std::min(arena_height + kBorder, std::max(boat_y, goal_y) + kWindow);
+  build_over(x0, x1, y0, y1, obstacles, goal_x, goal_y);
+  // a line of buoys whose gap lies beyond the window cuts the boat off inside it: the whole
+  // arena then (a channel fence 15 m long, its gap at one end)
+  const bool whole = x0 == -kBorder && y0 == -kBorder && x1 == arena_width + kBorder &&
+                     y1 == arena_height + kBorder;
+  if (!whole && cut_off(boat_x, boat_y)) {
+    build_over(-kBorder, arena_width + kBorder, -kBorder, arena_height + kBorder, obstacles, goal_x,
+               goal_y);
+  }
+}
+
+bool GoalField::cut_off(double x, double y) const {
+  const int i = std::clamp(static_cast<int>((x - origin_x_) / kCell), 0, nx_ - 1);
+  const int j = std::clamp(static_cast<int>((y - origin_y_) / kCell), 0, ny_ - 1);
+  // the boat's cell may lie inside an inflated footprint: any reachable neighbour will do
+  for (int dj = -2; dj <= 2; ++dj) {
+    for (int di = -2; di <= 2; ++di) {
+      const int a = std::clamp(i + di, 0, nx_ - 1), b = std::clamp(j + dj, 0, ny_ - 1);
+      if (cost_[static_cast<std::size_t>(b) * nx_ + a] != kInfinity) return false;
+    }
+  }
+  return true;
+}
+
+void GoalField::build_over(double x0, double x1, double y0, double y1,
+                           const std::vector<Footprint>& obstacles, double goal_x, double goal_y) {
   origin_x_ = x0;
   origin_y_ = y0;
   nx_ = std::max(2, static_cast<int>(std::ceil((x1 - x0) / kCell)));

@@ -25,16 +25,22 @@ double footprint_gap(const Footprint& f, double x, double y, double px, double p
 
 /// Shortest-path distance to the goal [m] over a grid around the obstacles inflated by the
 /// collision clearance, with a surcharge close to them. The grid covers the box around the boat
-/// and the goal, widened by a few metres and clipped to the arena plus a border: a detour never
-/// needs more, and the Dijkstra pass is the expert's largest cost.
+/// and the goal, widened by a few metres and clipped to the arena plus a border: a detour seldom
+/// needs more, and the Dijkstra pass is the expert's largest cost; when a line of buoys cuts the
+/// boat off inside that box, the grid covers the whole arena plus the border.
 class GoalField {
  public:
   void build(double arena_width, double arena_height, const std::vector<Footprint>& obstacles,
              double boat_x, double boat_y, double goal_x, double goal_y);
   /// Bilinear cost-to-go at (x, y) [m]; large inside the inflated obstacles.
   double at(double x, double y) const;
+  /// Whether no cell within 0.5 m of (x, y) [m] reaches the goal.
+  bool cut_off(double x, double y) const;
 
  private:
+  void build_over(double x0, double x1, double y0, double y1,
+                  const std::vector<Footprint>& obstacles, double goal_x, double goal_y);
+
   double origin_x_ = 0, origin_y_ = 0;
   int nx_ = 0, ny_ = 0;
   std::vector<float> cost_;   // (ny x nx) [m], infinity where blocked or unreachable

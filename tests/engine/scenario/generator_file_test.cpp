@@ -72,6 +72,41 @@ TEST(GeneratorFile, BadRangesNameFileLineAndKey) {
   }
 }
 
+// [generator.barriers] reads the keys of lines and its own two; bad ones name file, line and key.
+TEST(GeneratorFile, BarriersReadTheirKeysAndRefuseBadOnes) {
+  const std::string section =
+      "[generator.barriers]\ncount = [0, 2]\nbuoys = [8, 20]\ngaps = 1\nspacing_m = 1.2\n"
+      "gap_m = [3, 4]\nat = [0.25, 0.75]\nskew_deg = 15\n\n[generator.clusters]\n";
+  const std::string text = replaced(open_sea_text(), "[generator.clusters]\n", section);
+  const ScenarioSpec s = parse_scenario(text, "barriers.toml", USV_SCENARIO_DIR);
+  const BarrierSpec& b = s.generator->barriers;
+  EXPECT_EQ(b.line.count.max, 2);
+  EXPECT_EQ(b.line.buoys.min, 8);
+  EXPECT_EQ(b.line.gap.max, 4);
+  EXPECT_EQ(b.at.min, 0.25);
+  EXPECT_NEAR(b.skew, 15 * kPi / 180, 1e-12);
+  // two barriers of 20 buoys join the capacity
+  EXPECT_EQ(s.generator->capacity(),
+            load_scenario_file(resolve_scenario_path("open-sea")).generator->capacity() + 40);
+  struct Case {
+    std::string from, to, key, rule;
+  };
+  const Case cases[] = {
+      {"skew_deg = 15", "skew_deg = 120", "generator.barriers.skew_deg", "out of range"},
+      {"at = [0.25, 0.75]", "at = [0.25, 1.5]", "generator.barriers.at", "out of range"},
+      {"skew_deg = 15", "skew_deg = 15\nside = \"left\"", "generator.barriers.side", "unknown key"},
+      {"buoys = [8, 20]", "buoys = [0, 20]", "generator.barriers.buoys", "at least 1 buoy"},
+  };
+  for (const Case& c : cases) {
+    const std::string bad = replaced(text, c.from, c.to);
+    const std::string error = error_of(bad);
+    const std::string last_line = c.to.substr(c.to.rfind('\n') + 1);
+    const std::string where = "bad.toml:" + std::to_string(line_of(bad, last_line)) + ": " + c.key;
+    EXPECT_NE(error.find(where), std::string::npos) << error << "\nexpected " << where;
+    EXPECT_NE(error.find(c.rule), std::string::npos) << error;
+  }
+}
+
 TEST(GeneratorFile, UnknownKeysAreRefused) {
   const std::string base = open_sea_text();
   std::string text = replaced(base, "attempts = 16", "attempts = 16\nislands = 3");

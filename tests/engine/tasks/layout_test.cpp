@@ -98,7 +98,7 @@ TEST(Layout, UnsolvableDrawsAreRedrawn) {
        "generator.reefs = {count = 0}", "generator.moored = {count = 0}",
        "generator.clusters = {count = 0}", "generator.reef_fields = {count = 0}",
        "generator.lines = {count = 1, buoys = 80, gaps = 0, spacing_m = 0.4, radius_m = 0.2}",
-       "episode.min_goal_distance_m = 4"});
+       "generator.barriers = {count = 0}", "episode.min_goal_distance_m = 4"});
   Drawer d(s);
   int redrawn = 0;
   for (std::uint32_t world = 0; world < 100; ++world) {
@@ -111,6 +111,99 @@ TEST(Layout, UnsolvableDrawsAreRedrawn) {
     EXPECT_GE(path, 0) << "world " << world;
   }
   EXPECT_GT(redrawn, 10);
+}
+
+// Barriers are laid across the course: start and goal on either side of the line, crossing it
+// within `at` of the course, within `skew` of square to it, clear of its buoys, and in the way.
+TEST(Layout, BarriersLieAcrossTheCourse) {
+  const ScenarioSpec s = open_sea(
+      {"generator.buoys = {count = 0}", "generator.drums = {count = 0}",
+       "generator.reefs = {count = 0}", "generator.moored = {count = 0}",
+       "generator.clusters = {count = 0}", "generator.reef_fields = {count = 0}",
+       "generator.lines = {count = 0}",
+       "generator.barriers = {count = 1, buoys = 30, gaps = 1, spacing_m = 1.0, gap_m = 3.0, "
+       "at = [0.4, 0.6], skew_deg = 20}"});
+  Drawer d(s);
+  int blocked = 0, drawn = 0;
+  for (std::uint32_t world = 0; world < 100; ++world) {
+    const detail::DrawnLayout l = d.draw(world, 1);
+    if (l.start.fallback) continue;
+    ++drawn;
+    ASSERT_GE(l.count, 26) << "world " << world;  // 30 buoys, a 3 m gap removes 2 to 4
+    ASSERT_LE(l.count, 28) << "world " << world;
+    // the line through its two end buoys (a gap may take an end: they are still on the line)
+    const double ax = d.x[0], ay = d.y[0], bx = d.x[l.count - 1], by = d.y[l.count - 1];
+    const double ux = bx - ax, uy = by - ay;
+    const double sx = l.start.start_x, sy = l.start.start_y;
+    const double gx = l.start.goal_x, gy = l.start.goal_y;
+    const double side_start = ux * (sy - ay) - uy * (sx - ax);
+    const double side_goal = ux * (gy - ay) - uy * (gx - ax);
+    EXPECT_LT(side_start * side_goal, 0) << "world " << world;
+    // where the course crosses the line, as a fraction of the course
+    const double at = side_start / (side_start - side_goal);
+    EXPECT_GT(at, 0.4 - 1e-4) << "world " << world;
+    EXPECT_LT(at, 0.6 + 1e-4) << "world " << world;
+    const double cx = gx - sx, cy = gy - sy;
+    const double cosine = std::fabs(ux * cx + uy * cy) / (std::hypot(ux, uy) * std::hypot(cx, cy));
+    EXPECT_LT(cosine, std::sin(20 * kPi / 180) + 1e-4) << "world " << world;
+    EXPECT_TRUE(detail::start_goal_clear(d.rules, d.view(l.count), l.start)) << "world " << world;
+    const double path = d.grid.shortest_path(d.view(l.count), l.arena_width, l.arena_height,
+                                             d.generator.inflate, sx, sy, gx, gy, 1e9);
+    ASSERT_GE(path, 0) << "world " << world;
+    // shortest_path is the straight line itself when that is clear
+    blocked += path > std::hypot(cx, cy) + 1e-3;
+  }
+  EXPECT_GT(drawn, 90);
+  // the straight course is blocked unless the gap (3 m of 29) happens to lie on it
+  EXPECT_GT(blocked, 70);
+}
+
+// A generator without barriers draws the same layouts, bit for bit, as before they existed:
+// barriers are drawn last, from the same stream.
+TEST(Layout, BarriersLeaveTheOtherObstaclesAsTheyWere) {
+  const ScenarioSpec without = open_sea({"generator.barriers = {count = 0}"});
+  const ScenarioSpec with =
+      open_sea({"generator.barriers = {count = 1, buoys = 6, gaps = 1, gap_m = 0.5}"});
+  Drawer a(without), b(with);
+  int compared = 0;
+  for (std::uint32_t world = 0; world < 50; ++world) {
+    const detail::DrawnLayout la = a.draw(world, 1), lb = b.draw(world, 1);
+    if (la.attempts != 1 || lb.attempts != 1) continue;  // a redraw draws anew
+    ++compared;
+    EXPECT_EQ(la.start.start_x, lb.start.start_x) << "world " << world;
+    EXPECT_EQ(la.start.goal_y, lb.start.goal_y) << "world " << world;
+    ASSERT_GT(lb.count, la.count) << "world " << world;
+    for (int i = 0; i < la.count; ++i) {
+      EXPECT_EQ(a.x[i], b.x[i]) << "world " << world;
+      EXPECT_EQ(a.y[i], b.y[i]) << "world " << world;
+    }
+  }
+  EXPECT_GT(compared, 25);
+}
+
+// Under hull_or_lidar a path keeps the lidar's collision range off every obstacle, not only
+// half the beam: a gapless fence of buoys whose surfaces are 0.6 m apart lets the hull through
+// but ends every episode that tries, so no draw behind it is solvable.
+TEST(Layout, APathKeepsTheLidarsCollisionRange) {
+  const std::vector<std::string> fence = {
+      "generator.buoys = {count = 0}",
+      "generator.drums = {count = 0}",
+      "generator.reefs = {count = 0}",
+      "generator.moored = {count = 0}",
+      "generator.lines = {count = 0}",
+      "generator.clusters = {count = 0}",
+      "generator.reef_fields = {count = 0}",
+      "generator.attempts = 4",
+      "generator.barriers = {count = 1, buoys = 60, gaps = 0, spacing_m = 1.0, radius_m = 0.2}"};
+  const ScenarioSpec lidar = open_sea(fence);
+  EXPECT_EQ(detail::passage_clearance(lidar), 0.5);
+  Drawer d(lidar);
+  for (std::uint32_t world = 0; world < 20; ++world) {
+    EXPECT_TRUE(d.draw(world, 1).start.fallback) << "world " << world;
+  }
+  std::vector<std::string> hull = fence;
+  hull.push_back("episode.collision = \"hull\"");
+  EXPECT_EQ(detail::passage_clearance(open_sea(hull)), 0.225);
 }
 
 TEST(Layout, NoSolvableDrawFallsBackToTheFileLayout) {
