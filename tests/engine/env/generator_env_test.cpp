@@ -117,6 +117,15 @@ TEST(GeneratorEnv, ResetFeasibilityCountsRedraws) {
   EXPECT_GE(f.mean_attempts, 1.0);
   EXPECT_LT(f.fallback, 0.02);
   EXPECT_GT(f.mean_obstacles, 5.0);
+  // open sea's lines seldom stand between start and goal (3 % of 500 draws over 1.25 x); lines
+  // laid across every course make the boat go round far more often
+  EXPECT_LT(f.detoured, 0.1);
+  const BatchEnv fenced(
+      open_sea({"generator.barriers = {count = 1, buoys = 30, gaps = 1, gap_m = 3.0}"}),
+      config(1, 1));
+  const BatchEnv::ResetFeasibility g = fenced.reset_feasibility(1.0, 200);
+  EXPECT_GT(g.detoured, 2 * f.detoured + 0.05);
+  EXPECT_GT(g.redrawn, f.redrawn);
 }
 
 }  // namespace
