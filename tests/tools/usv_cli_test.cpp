@@ -154,6 +154,8 @@ TEST(UsvCli, ScenarioCheckOfAGeneratorReportsRedrawsAndDrawsASheet) {
   EXPECT_GT(json["feasible_fraction"].get<double>(), 0.9);
   EXPECT_GE(json["mean_attempts"].get<double>(), 1.0);
   EXPECT_GE(json["redrawn_fraction"].get<double>(), 0.0);
+  // open sea's lines seldom stand between start and goal
+  EXPECT_LT(json["detoured_fraction"].get<double>(), 0.2);
   EXPECT_GT(json["mean_obstacles"].get<double>(), 3.0);
   const std::string svg = usv::test::file_bytes(sheet.string());
   EXPECT_NE(svg.find("<svg"), std::string::npos);

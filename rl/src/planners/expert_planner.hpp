@@ -34,10 +34,10 @@ class GoalField {
              double boat_x, double boat_y, double goal_x, double goal_y);
   /// Bilinear cost-to-go at (x, y) [m]; large inside the inflated obstacles.
   double at(double x, double y) const;
-  /// Whether no cell within 0.5 m of (x, y) [m] reaches the goal.
-  bool cut_off(double x, double y) const;
 
  private:
+  /// Whether no cell within 0.5 m of (x, y) [m] reaches the goal.
+  bool cut_off(double x, double y) const;
   void build_over(double x0, double x1, double y0, double y1,
                   const std::vector<Footprint>& obstacles, double goal_x, double goal_y);
 
