@@ -8,6 +8,7 @@ add_library(usv_rl
   src/ppo/trainer.cpp
   src/ppo/trainer_collect.cpp
   src/ppo/trainer_demos.cpp
+  src/ppo/trainer_labels.cpp
   src/ppo/ppo_trace.cpp
   src/ppo/trace_csv.cpp
   src/ppo/checkpoint.cpp

@@ -38,6 +38,7 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
     last_wall = m.wall_seconds;
     sum.env_seconds += m.times.env_seconds;
     sum.inference_seconds += m.times.inference_seconds;
+    sum.label_seconds += m.times.label_seconds;
     sum.update_seconds += m.times.update_seconds;
     flops += rl::ppo_update_flops(trainer.model(), static_cast<int>(per_update), m.ppo.epochs_run);
   });
@@ -56,6 +57,7 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
   r.steps_per_s = static_cast<double>(per_update) * updates / wall;
   r.env_share = sum.env_seconds / wall;
   r.inference_share = sum.inference_seconds / wall;
+  r.label_share = sum.label_seconds / wall;
   r.update_share = sum.update_seconds / wall;
   r.update_gflops = flops / sum.update_seconds / 1e9;
   r.gemm_ceiling_gflops = gemm_ceiling_gflops(threads);

@@ -16,6 +16,7 @@ struct TrainingShares {
   double steps_per_s = 0;      // env steps of the timed updates over their wall time
   double env_share = 0;        // stepping the worlds
   double inference_share = 0;  // the rollout's actor and critic passes
+  double label_share = 0;      // the expert's labels (docs/learner.md#expert-labels)
   double update_share = 0;     // returns, demonstrations and the PPO epochs
   double update_gflops = 0;    // of the update's forward and backward passes
   double gemm_ceiling_gflops = 0;

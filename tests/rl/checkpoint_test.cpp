@@ -125,6 +125,42 @@ TEST_F(Checkpoint, RefusesCorruptTruncatedAndForeignFilesAndChangesNothing) {
   refused(path("run.usvckpt"), "cfg", "actor", &c);
 }
 
+// The expert's labels (docs/learner.md#expert-labels) are learner state: a checkpoint holds the
+// ring, wrapped here (3 updates x 32 steps x 4 labelled worlds into 100 columns), so that a
+// checkpoint of the loaded trainer is the same bytes; a run keeping another count is refused.
+TEST_F(Checkpoint, KeepsTheExpertsLabels) {
+  const ScenarioSpec s = scenario("phase1");
+  const auto labelled = [](int capacity) {
+    TrainSpec spec = small_spec(3 * 8 * 32);
+    spec.demo_mode = DemoMode::kBc;
+    spec.demo_fraction = 0.25;
+    spec.label_worlds = 4;
+    spec.label_capacity = capacity;
+    return spec;
+  };
+  Trainer a(s, labelled(100));
+  a.run([](const UpdateMetrics&) {});
+  a.save_checkpoint(path("a.usvckpt"), "cfg");
+  Trainer b(s, labelled(100));
+  b.load_checkpoint(path("a.usvckpt"), "cfg");
+  b.save_checkpoint(path("b.usvckpt"), "cfg");
+  const auto bytes = [&](const std::string& name) {
+    std::ifstream in(path(name), std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes("a.usvckpt"), bytes("b.usvckpt"));
+  Trainer unlabelled(s, small_spec(3 * 8 * 32));
+  unlabelled.save_checkpoint(path("c.usvckpt"), "cfg");
+  EXPECT_GT(bytes("a.usvckpt").size(), bytes("c.usvckpt").size() + 100 * 94 * 4);
+  Trainer other(s, labelled(50));
+  try {
+    other.load_checkpoint(path("a.usvckpt"), "cfg");
+    ADD_FAILURE() << "a checkpoint of 100 label columns loaded into a run of 50";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("labels"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Curriculum, NextPhaseKeepsTheNetworksAndCountsOn) {
   Trainer t(scenario("phase1"), small_spec(8 * 32));
   t.run([](const UpdateMetrics& m) { EXPECT_EQ(m.phase, 0); });

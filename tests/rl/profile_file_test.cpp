@@ -84,6 +84,13 @@ TEST(ProfileFile, RefusesUnknownMissingAndOutOfRangeKeys) {
   refused(no_rollout, "rollout");
   refused(good + "\n[demos]\nmode = \"dagger\"\nfraction = 0.2\nbc_weight = 1\nbc_decay = 0.9\n",
           "demos.mode");
+  const std::string bc =
+      "\n[demos]\nmode = \"bc\"\nfraction = 0.2\nbc_weight = 1\nbc_decay = 0.9\n";
+  refused(good + bc + "label_worlds = -1\n", "demos.label_worlds");
+  refused(good + bc + "label_worlds = 8\nlabel_capacity = 0\n", "demos.label_capacity");
+  std::string paper_labels = good + bc + "label_worlds = 8\n";
+  paper_labels.replace(paper_labels.find("mode = \"bc\""), 11, "mode = \"paper\"");
+  refused(paper_labels, "expert labels need mode = \"bc\"");
   std::string widths = good;
   widths.replace(widths.find("[rollout]"), 9, "critic_hidden = [64.5]\n[rollout]");
   refused(widths, "ppo.critic_hidden");
@@ -97,6 +104,8 @@ TEST(ProfileFile, OpenSeaTrainsAtScaleWithItsOwnCriticAndDemoSchedule) {
   EXPECT_EQ(open_sea.ppo.critic_hidden, (std::vector<int>{256, 256}));
   ASSERT_TRUE(open_sea.demos.has_value());
   EXPECT_EQ(open_sea.demos->mode, DemoMode::kBc);
+  EXPECT_EQ(open_sea.demos->label_worlds, 512);  // docs/learner.md#expert-labels
+  EXPECT_EQ(open_sea.demos->bc_decay, 1.0);
   // the shipped small-scale profiles keep the 3,000 samples of Table 3's update_timestep
   for (const char* name : {"paper", "modern", "paper-kl"}) {
     const LearnerProfile p = load_profile_file(resolve_profile_path(name));
@@ -104,6 +113,25 @@ TEST(ProfileFile, OpenSeaTrainsAtScaleWithItsOwnCriticAndDemoSchedule) {
     EXPECT_EQ(p.ppo.critic_hidden, (std::vector<int>{512, 256})) << name;
     EXPECT_FALSE(p.demos.has_value()) << name;
   }
+}
+
+TEST(ProfileFile, ExpertLabelsAreOptionalDemoKeys) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "usv_profile_test_labels.toml").string();
+  const std::string demos =
+      read_text_file(resolve_profile_path("modern")) +
+      "\n[demos]\nmode = \"bc\"\nfraction = 0.2\nbc_weight = 1\nbc_decay = 0.9\n";
+  std::ofstream(path) << demos;
+  const LearnerProfile plain = load_profile_file(path);
+  EXPECT_EQ(plain.demos->label_worlds, 0);  // none unless asked for
+  EXPECT_EQ(train_spec_of(plain).label_worlds, 0);
+  std::ofstream(path) << demos << "label_worlds = 64\nlabel_capacity = 5000\n";
+  const TrainSpec labelled = train_spec_of(load_profile_file(path));
+  EXPECT_EQ(labelled.label_worlds, 64);
+  EXPECT_EQ(labelled.label_capacity, 5000);
+  std::ofstream(path) << demos << "label_worlds = 64\n";
+  EXPECT_EQ(load_profile_file(path).demos->label_capacity, 131072);  // the default ring
+  std::filesystem::remove(path);
 }
 
 }  // namespace

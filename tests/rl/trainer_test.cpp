@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace usv::rl {
@@ -158,6 +159,40 @@ TEST(Trainer, BehaviourCloningModeBeatsPlainPpoEarly) {
   EXPECT_EQ(curve.back().demo_weight, defaults.bc_weight * std::pow(defaults.bc_decay, 9));
   EXPECT_GT(cloned, plain + 0.3) << "ppo " << plain << ", ppo-demo bc " << cloned;
   EXPECT_GT(cloned, 0.6);
+}
+
+// Expert labels (DAgger): with no demonstration at all, the expert's answers in the states the
+// policy visits teach it as the demonstrations do (BehaviourCloningModeBeatsPlainPpoEarly).
+// Measured at 30,000 steps, last four updates, seed 1: success 1.00 with 10 of the 30 worlds
+// labelled against 0.13 without.
+TEST(Trainer, ExpertLabelsTeachWithoutDemonstrations) {
+  const auto run = [](int label_worlds, int threads) {
+    TrainSpec spec;
+    spec.ppo = modern_profile();
+    spec.worlds = 30;
+    spec.rollout_steps = 100;
+    spec.total_steps = 30000;
+    spec.seed = 1;
+    spec.threads = threads;
+    spec.demo_mode = DemoMode::kBc;
+    spec.demo_fraction = 0.25;
+    spec.label_worlds = label_worlds;
+    spec.label_capacity = 20000;
+    Trainer trainer(phase1(), spec);
+    std::vector<UpdateMetrics> curve;
+    trainer.run([&](const UpdateMetrics& m) { curve.push_back(m); });
+    double sum = 0;
+    for (std::size_t i = curve.size() - 4; i < curve.size(); ++i) sum += curve[i].success_rate;
+    return std::make_pair(sum / 4, trainer.model().actor.parameters());
+  };
+  const auto [plain, plain_actor] = run(0, 2);
+  const auto [labelled, labelled_actor] = run(10, 2);
+  EXPECT_GT(labelled, plain + 0.4) << "ppo " << plain << ", expert labels " << labelled;
+  EXPECT_GT(labelled, 0.7);
+  // the labels are the same for any thread count
+  const Vector one_thread = run(10, 1).second;
+  EXPECT_EQ(
+      std::memcmp(one_thread.data(), labelled_actor.data(), sizeof(float) * one_thread.size()), 0);
 }
 
 }  // namespace

@@ -70,7 +70,8 @@ TEST(TrainingAtScale, TheCriticTakesTheProfilesHiddenLayers) {
 }
 
 // The open-sea learning regression test: the open-sea profile at 1,024 worlds (16,384 samples
-// per update) on generated water, from scratch, with the expert's demonstrations in bc mode.
+// per update) on generated water, from scratch, with the expert's demonstrations in bc mode and
+// its labels of 512 of the worlds.
 // Each world draws its own layout and water at every episode, so the success rate of the worlds'
 // episodes is already a measure over many layouts. Returns the success of the last three of
 // twelve updates.
@@ -94,10 +95,12 @@ TEST(TrainingAtScale, OpenSeaProfileLearnsGeneratedWaterFromDemonstrations) {
   std::vector<UpdateMetrics> curve;
   const double success = open_sea_success(1, curve);
   ASSERT_EQ(curve.size(), 12u);
-  // measured (seeds 1, 2, 3): success of the last three updates 0.71, 0.80, 0.82 from 0 at the
-  // second update; collisions from 1.0 at the second update to 0.15, 0.17, 0.19
-  EXPECT_GT(success, 0.6);
-  EXPECT_GT(success, curve[1].success_rate + 0.3);
+  // measured (seeds 1, 2, 3) with the profile's expert labels: success of the last three updates
+  // 0.96, 0.97, 0.98 from 0 at the second update; collisions from 1.0 at the second update to
+  // 0.03, 0.02, 0.03 (without labels: 0.71, 0.80, 0.82 and 0.15, 0.17, 0.19)
+  EXPECT_GT(success, 0.85);
+  EXPECT_GT(success, curve[1].success_rate + 0.5);
+  EXPECT_LT(curve.back().collision_rate, 0.1);
   EXPECT_LT(curve.back().collision_rate, 0.5 * curve[1].collision_rate + 0.05);
 }
 

@@ -188,7 +188,7 @@ TEST(UsvCli, BenchTrainReportsItsSharesAndTheProfilesShape) {
   EXPECT_EQ(json["minibatches"].get<int>(), 2);  // 256 x 16 samples in minibatches of 2,048
   EXPECT_TRUE(json["demos"].get<bool>());
   double shares = 0;
-  for (const char* key : {"env_share", "inference_share", "update_share"}) {
+  for (const char* key : {"env_share", "inference_share", "label_share", "update_share"}) {
     EXPECT_GT(json[key].get<double>(), 0.0) << key;
     shares += json[key].get<double>();
   }

@@ -80,6 +80,16 @@ steps = 100
 initial_std = 0.5
 learn_std = true
 )";
+  // the modern one with the expert labelling every third world (docs/learner.md#expert-labels)
+  std::ofstream(dir / "short_labels.toml")
+      << usv::test::file_bytes((dir / "short_modern.toml").string()) << R"([demos]
+mode = "bc"
+fraction = 0.25
+bc_weight = 3.0
+bc_decay = 0.97
+label_worlds = 10
+label_capacity = 4000
+)";
   std::ofstream(dir / "short_sac.toml") << R"([sac]
 gamma = 0.99
 tau = 0.005
@@ -131,7 +141,9 @@ std::vector<Case> ppo_cases(const fs::path& dir) {
       {"paper", "--steps 6000" + paper},
       {"modern", "--steps 6000" + modern},
       {"demo_paper", "--steps 6000 --algo ppo-demo --demo-mode paper --demo-episodes 3" + paper},
-      {"demo_bc", "--steps 6000 --algo ppo-demo --demo-mode bc --demo-episodes 3" + modern}};
+      {"demo_bc", "--steps 6000 --algo ppo-demo --demo-mode bc --demo-episodes 3" + modern},
+      {"demo_labels", "--steps 6000 --algo ppo-demo --demo-episodes 3 --profile " +
+                          (dir / "short_labels.toml").string()}};
 }
 
 TEST(Distributed, TrainGivesTheSamePolicyForOneAndTwoThreads) {
@@ -171,7 +183,7 @@ const std::string kMpirun =
 TEST(Distributed, MpiRanksTrainTheSamePolicyAsOneProcess) {
   const fs::path dir = write_profiles(scratch("mpi"));
   std::vector<Case> cases = ppo_cases(dir);
-  for (const Case& c : {cases[0], cases[1], cases[2], cases[3]}) {
+  for (const Case& c : cases) {
     const std::string arguments = c.arguments + " --shards 2 --threads 1";
     const std::string name = c.name;
     const std::string alone = train("", arguments, dir / (name + "_alone"));

@@ -54,6 +54,7 @@ void add_bench_train_command(CLI::App& bench) {
                   {"steps_per_s", r.steps_per_s},
                   {"env_share", r.env_share},
                   {"inference_share", r.inference_share},
+                  {"label_share", r.label_share},
                   {"update_share", r.update_share},
                   {"update_gflops", r.update_gflops},
                   {"gemm_ceiling_gflops", r.gemm_ceiling_gflops},
@@ -63,11 +64,12 @@ void add_bench_train_command(CLI::App& bench) {
     std::printf(
         "%s\n%s, profile %s: %d worlds x %d steps per update, %d epochs x %d minibatches, %d "
         "threads%s\n%.4g env-steps/s end to end over %d updates\nshares: env %.0f %%, inference "
-        "%.0f %%, update %.0f %% (%.1f GFLOP/s of a %.1f GFLOP/s GEMM ceiling)\n",
+        "%.0f %%, expert labels %.0f %%, update %.0f %% (%.1f GFLOP/s of a %.1f GFLOP/s GEMM "
+        "ceiling)\n",
         bench::machine_description().c_str(), r.scenario.c_str(), r.profile.c_str(), r.worlds,
         r.rollout_steps, r.epochs, r.minibatches, r.threads, r.demos ? ", with demonstrations" : "",
-        r.steps_per_s, r.updates, 100 * r.env_share, 100 * r.inference_share, 100 * r.update_share,
-        r.update_gflops, r.gemm_ceiling_gflops);
+        r.steps_per_s, r.updates, 100 * r.env_share, 100 * r.inference_share, 100 * r.label_share,
+        100 * r.update_share, r.update_gflops, r.gemm_ceiling_gflops);
   });
 }
 

@@ -211,6 +211,8 @@ void add_train_command(CLI::App& app) {
       }
       if (use_flag("--bc-weight")) spec.bc_weight = o->bc_weight;
       if (use_flag("--bc-decay")) spec.bc_decay = o->bc_decay;
+    } else {
+      spec.label_worlds = 0;  // the expert labels only for ppo-demo
     }
     if (run.algo == TrainAlgo::kSac) {
       const std::string name = train->count("--profile") > 0 ? o->profile : "default";

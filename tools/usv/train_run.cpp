@@ -47,6 +47,9 @@ std::string run_config(const TrainRunOptions& o, const std::vector<ScenarioSpec>
     c << ";demo_mode=" << (o.spec.demo_mode == rl::DemoMode::kBc ? "bc" : "paper")
       << ";rho=" << o.spec.demo_fraction << ";bc_weight=" << o.spec.bc_weight
       << ";bc_decay=" << o.spec.bc_decay;
+    if (o.spec.label_worlds > 0) {
+      c << ";labels=" << o.spec.label_worlds << "x" << o.spec.label_capacity;
+    }
   }
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     c << ";phase" << i << "=" << scenarios[i].name;

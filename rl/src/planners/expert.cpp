@@ -2,6 +2,8 @@
 // every obstacle's true position and drives the same actuators with the same 0.1 s action period
 // as a policy. It runs at full push, and picks each turn command by predictive rollouts scored on
 // a cost-to-go field of the map (expert_planner.hpp), rebuilt as the drums drift.
+#include "usvrl/planners/expert.hpp"
+
 #include "planners/expert_planner.hpp"
 #include "usvrl/demos/demos.hpp"
 
@@ -29,65 +31,33 @@ struct WorldPlan {
   expert::GoalField field;
   double turn = 0;                           // last command
   double arena_width = 0, arena_height = 0;  // [m] of this episode
+  std::vector<expert::Footprint> near;       // scratch: the obstacles a rollout can reach
 };
 
-class Expert {
- public:
-  Expert(const BatchEnv& env, const ScenarioSpec& scenario) : env_(env), scenario_(scenario) {
-    plans_.resize(env.num_worlds());
-    spec_.period = env.spec().action_period;
-    spec_.top_speed = env.spec().top_speed;
-    spec_.goal_radius = scenario.reward.goal_radius;
+}  // namespace
+
+struct ExpertPilot::Plans {
+  Plans(const BatchEnv& env, const ScenarioSpec& s) : scenario(s) {
+    worlds.resize(env.num_worlds());
+    spec.period = env.spec().action_period;
+    spec.top_speed = env.spec().top_speed;
+    spec.goal_radius = scenario.reward.goal_radius;
   }
 
-  // The turn for world w now; push is always full (expert_planner.hpp).
-  double turn(int w) {
-    WorldPlan& p = plans_[w];
-    const State& s = env_.state();
-    if (!p.started || p.episode != s.world_episode[w]) begin(w);
-    const int n = env_.num_obstacles();  // slots per world, of which the plan's are in use
-    bool drifted = false;  // only drums move; reefs keep the yaw read at the episode start
-    for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
-      expert::Footprint& f = p.obstacles[i];
-      const double x = env_.obstacle_x()[w * n + i], y = env_.obstacle_y()[w * n + i];
-      f.vx += kVelocityBlend * ((x - f.x) / spec_.period - f.vx);
-      f.vy += kVelocityBlend * ((y - f.y) / spec_.period - f.vy);
-      f.x = x;
-      f.y = y;
-      const double moved_sq =
-          (x - p.built_x[i]) * (x - p.built_x[i]) + (y - p.built_y[i]) * (y - p.built_y[i]);
-      drifted |= moved_sq > kRebuildDrift * kRebuildDrift;
-    }
-    if (drifted) build(w);
-    const expert::Pose pose{s.hull_x[w], s.hull_y[w], s.hull_psi[w], s.hull_u[w], s.hull_r[w]};
-    const double reach = expert::kHorizon * spec_.period * spec_.top_speed + kNearSlack;
-    near_.clear();
-    for (const expert::Footprint& f : p.obstacles) {
-      const double r = reach + f.bound;
-      if ((f.x - pose.x) * (f.x - pose.x) + (f.y - pose.y) * (f.y - pose.y) < r * r) {
-        near_.push_back(f);
-      }
-    }
-    p.turn = expert::choose_turn(spec_, p.field, near_, pose, env_.goal_x()[w], env_.goal_y()[w],
-                                 p.turn);
-    return p.turn;
-  }
-
- private:
-  void begin(int w) {
-    WorldPlan& p = plans_[w];
+  void begin(const BatchEnv& env, int w) {
+    WorldPlan& p = worlds[w];
     p.started = true;
-    p.episode = env_.state().world_episode[w];
+    p.episode = env.state().world_episode[w];
     p.turn = 0;
     p.obstacles.clear();
     // the world's own layout: a generator draws one per episode
-    const BatchEnv::WorldLayout layout = env_.layout(w);
+    const BatchEnv::WorldLayout layout = env.layout(w);
     p.arena_width = layout.arena_width;
     p.arena_height = layout.arena_height;
     for (std::size_t i = 0; i < layout.obstacles.size(); ++i) {
       // the file's obstacles keep their sizes as written (the layout's are rounded to Real)
-      const bool file = i < scenario_.obstacles.size();
-      ObstacleSpec o = file ? scenario_.obstacles[i] : layout.obstacles[i];
+      const bool file = i < scenario.obstacles.size();
+      ObstacleSpec o = file ? scenario.obstacles[i] : layout.obstacles[i];
       o.x = layout.obstacles[i].x, o.y = layout.obstacles[i].y, o.yaw = layout.obstacles[i].yaw;
       expert::Footprint f;
       f.kind = o.kind;
@@ -102,30 +72,65 @@ class Expert {
       f.bound = o.kind == ObstacleKind::kReef ? std::hypot(f.half_length, f.half_width) : o.radius;
       p.obstacles.push_back(f);
     }
-    build(w);
+    build(env, w);
   }
 
-  void build(int w) {
-    WorldPlan& p = plans_[w];
+  void build(const BatchEnv& env, int w) {
+    WorldPlan& p = worlds[w];
     p.built_x.clear();
     p.built_y.clear();
     for (const expert::Footprint& f : p.obstacles) {
       p.built_x.push_back(f.x);
       p.built_y.push_back(f.y);
     }
-    const State& s = env_.state();
+    const State& s = env.state();
     p.field.build(p.arena_width, p.arena_height, p.obstacles, s.hull_x[w], s.hull_y[w],
-                  env_.goal_x()[w], env_.goal_y()[w]);
+                  env.goal_x()[w], env.goal_y()[w]);
   }
 
-  const BatchEnv& env_;
-  const ScenarioSpec& scenario_;
-  expert::PilotSpec spec_;
-  std::vector<WorldPlan> plans_;
-  std::vector<expert::Footprint> near_;  // scratch
+  const ScenarioSpec scenario;
+  expert::PilotSpec spec;
+  std::vector<WorldPlan> worlds;
 };
 
-}  // namespace
+ExpertPilot::ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario)
+    : plans_(std::make_unique<Plans>(env, scenario)) {}
+
+ExpertPilot::~ExpertPilot() = default;
+
+double ExpertPilot::turn(const BatchEnv& env, int w) {
+  Plans& all = *plans_;
+  const expert::PilotSpec& spec = all.spec;
+  WorldPlan& p = all.worlds[w];
+  const State& s = env.state();
+  if (!p.started || p.episode != s.world_episode[w]) all.begin(env, w);
+  const int n = env.num_obstacles();  // slots per world, of which the plan's are in use
+  bool drifted = false;  // only drums move; reefs keep the yaw read at the episode start
+  for (int i = 0; i < static_cast<int>(p.obstacles.size()); ++i) {
+    expert::Footprint& f = p.obstacles[i];
+    const double x = env.obstacle_x()[w * n + i], y = env.obstacle_y()[w * n + i];
+    f.vx += kVelocityBlend * ((x - f.x) / spec.period - f.vx);
+    f.vy += kVelocityBlend * ((y - f.y) / spec.period - f.vy);
+    f.x = x;
+    f.y = y;
+    const double moved_sq =
+        (x - p.built_x[i]) * (x - p.built_x[i]) + (y - p.built_y[i]) * (y - p.built_y[i]);
+    drifted |= moved_sq > kRebuildDrift * kRebuildDrift;
+  }
+  if (drifted) all.build(env, w);
+  const expert::Pose pose{s.hull_x[w], s.hull_y[w], s.hull_psi[w], s.hull_u[w], s.hull_r[w]};
+  const double reach = expert::kHorizon * spec.period * spec.top_speed + kNearSlack;
+  p.near.clear();
+  for (const expert::Footprint& f : p.obstacles) {
+    const double r = reach + f.bound;
+    if ((f.x - pose.x) * (f.x - pose.x) + (f.y - pose.y) * (f.y - pose.y) < r * r) {
+      p.near.push_back(f);
+    }
+  }
+  p.turn =
+      expert::choose_turn(spec, p.field, p.near, pose, env.goal_x()[w], env.goal_y()[w], p.turn);
+  return p.turn;
+}
 
 DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::uint64_t seed,
                               bool successes_only, int worlds, ExpertStats* stats) {
@@ -134,7 +139,7 @@ DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::u
   config.num_worlds = worlds;
   config.seed = seed;
   BatchEnv env(scenario, config);
-  Expert expert(env, scenario);
+  ExpertPilot expert(env, scenario);
   DemoSet set;
   set.scenario = scenario.name;
   set.obs_dim = env.obs_dim();
@@ -147,7 +152,7 @@ DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::u
     for (int w = 0; w < worlds; ++w) {
       float* env_action = &actions[2 * w];
       env_action[0] = 1.0f;  // full push
-      env_action[1] = static_cast<float>(expert.turn(w));
+      env_action[1] = static_cast<float>(expert.turn(env, w));
       DemoEpisode& e = current[w];
       const float* obs = env.observations() + static_cast<std::size_t>(w) * set.obs_dim;
       e.observations.insert(e.observations.end(), obs, obs + set.obs_dim);

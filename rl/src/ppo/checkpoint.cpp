@@ -6,6 +6,7 @@
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,7 +15,8 @@ namespace usv::rl {
 namespace {
 
 constexpr char kMagic[8] = {'U', 'S', 'V', 'C', 'K', 'P', 'T', '1'};
-constexpr std::uint32_t kVersion = 1;
+// 2 adds the expert's labels; a version-1 file (none) still loads
+constexpr std::uint32_t kVersion = 2;
 
 template <class V>
 void put_vector(std::string& out, const V& v) {
@@ -83,6 +85,12 @@ void Trainer::save_checkpoint(const std::string& path, const std::string& config
   binary::put(out, norm.count);
   put_vector(out, norm.mean);
   put_vector(out, norm.variance);
+  // the expert's labels, so that a resumed run's bc term has them (the ring's filled columns)
+  const Eigen::Index kept = std::min<Eigen::Index>(labels_written_, label_observations_raw_.cols());
+  binary::put(out, static_cast<std::int64_t>(labels_written_));
+  binary::put(out, static_cast<std::int64_t>(label_observations_raw_.cols()));
+  binary::put_array(out, label_observations_raw_.data(), static_cast<std::size_t>(kept * obs_dim_));
+  binary::put_array(out, label_actions_.data(), static_cast<std::size_t>(kept * kActionDim));
   binary::seal(out);
   write_file_atomic(path, out);
 }
@@ -96,8 +104,9 @@ void Trainer::load_checkpoint(const std::string& path, const std::string& config
   binary::Reader r(bytes, body, path);
   r.get<std::uint64_t>("magic");
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kVersion) {
-    throw InputError(path + ": version: " + std::to_string(version) + " unsupported (expected 1)");
+  if (version != 1 && version != kVersion) {
+    throw InputError(path + ": version: " + std::to_string(version) +
+                     " unsupported (expected 1 or 2)");
   }
   const std::string stored_config = r.get_string("config");
   if (stored_config != config) {
@@ -126,6 +135,26 @@ void Trainer::load_checkpoint(const std::string& path, const std::string& config
   norm.count = r.get<double>("obs_norm.count");
   get_vector(r, norm.mean, obs_dim_, "obs_norm.mean");
   get_vector(r, norm.variance, obs_dim_, "obs_norm.variance");
+  long long labels_written = 0;
+  Matrix label_observations = label_observations_raw_, label_actions = label_actions_;
+  if (version >= 2) {
+    labels_written = r.get<std::int64_t>("labels.written");
+    const auto capacity = r.get<std::int64_t>("labels.capacity");
+    if (labels_written < 0 || capacity != label_observations_raw_.cols()) {
+      throw InputError(path + ": labels: " + std::to_string(labels_written) + " written into " +
+                       std::to_string(capacity) + " columns; this run keeps " +
+                       std::to_string(label_observations_raw_.cols()));
+    }
+    const Eigen::Index kept = std::min<Eigen::Index>(labels_written, capacity);
+    r.get_array(label_observations.data(), static_cast<std::size_t>(kept * obs_dim_),
+                "labels.observations");
+    r.get_array(label_actions.data(), static_cast<std::size_t>(kept * kActionDim),
+                "labels.actions");
+    if (!label_observations.leftCols(kept).allFinite() ||
+        !label_actions.leftCols(kept).allFinite()) {
+      throw InputError(path + ": labels: non-finite value");
+    }
+  }
   if (r.offset() != body) throw InputError(path + ": trailing bytes after the last field");
 
   phase_ = phase;
@@ -141,6 +170,9 @@ void Trainer::load_checkpoint(const std::string& path, const std::string& config
   restore(model_.critic_optimiser, critic_adam);
   restore(model_.log_std_optimiser, log_std_adam);
   model_.obs_norm = std::move(norm);
+  labels_written_ = labels_written;
+  label_observations_raw_ = std::move(label_observations);
+  label_actions_ = std::move(label_actions);
   resumed_ = true;
 }
 

@@ -80,6 +80,16 @@ LearnerProfile load_profile_file(const std::string& path) {
     d.fraction = t.number("fraction", 0.0, 0.9);
     d.bc_weight = t.number("bc_weight", 0.0, 1000.0);
     d.bc_decay = t.number("bc_decay", 0.0, 1.0);
+    // optional: the expert's labels of the policy's own states (docs/learner.md#expert-labels)
+    d.label_worlds = static_cast<int>(t.integer_or("label_worlds", 0, 0, 1 << 20));
+    d.label_capacity = static_cast<int>(
+        t.integer_or("label_capacity", d.label_worlds > 0 ? 131072 : 0, 0, 1 << 24));
+    if (d.label_worlds > 0 && d.mode != DemoMode::kBc) {
+      t.fail("label_worlds", "expert labels need mode = \"bc\"");
+    }
+    if (d.label_worlds > 0 && d.label_capacity < 1) {
+      t.fail("label_capacity", "must be at least 1 when label_worlds is set");
+    }
     t.finish();
     p.demos = d;
   }
@@ -99,6 +109,8 @@ TrainSpec train_spec_of(const LearnerProfile& profile) {
     spec.demo_fraction = profile.demos->fraction;
     spec.bc_weight = profile.demos->bc_weight;
     spec.bc_decay = profile.demos->bc_decay;
+    spec.label_worlds = profile.demos->label_worlds;
+    spec.label_capacity = profile.demos->label_capacity;
   }
   return spec;
 }

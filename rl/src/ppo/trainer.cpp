@@ -4,6 +4,7 @@
 
 #include "ppo_trace.hpp"
 #include "usvrl/dist/tree_sum.hpp"
+#include "usvrl/planners/expert.hpp"
 
 #include "usv/error.hpp"
 
@@ -71,10 +72,16 @@ Trainer::Trainer(const ScenarioSpec& scenario, const TrainSpec& spec)
     r.last_values.resize(shard_worlds_);
   }
   attach_demos(spec.demos);
+  start_labeller(scenario);
 }
+
+Trainer::~Trainer() = default;
+Trainer::Trainer(Trainer&&) = default;
+Trainer& Trainer::operator=(Trainer&&) = default;
 
 void Trainer::restart_worlds(const ScenarioSpec& scenario) {
   collector_.restart(scenario, phase_world_seed(spec_.seed, phase_, updates_));
+  start_labeller(scenario);
 }
 
 void Trainer::begin_phase(int phase, const ScenarioSpec& scenario, const DemoSet* demos,
@@ -137,7 +144,9 @@ void Trainer::run(const std::function<void(const UpdateMetrics&)>& on_update) {
       for (const ShardBatch& b : batches) traced.push_back(b.rollout);
       before = trace::snapshot(model_, traced);
     }
-    if (demos_ != nullptr && !mixed) {
+    const bool cloning =
+        spec_.demo_mode == DemoMode::kBc && (demos_ != nullptr || labels_written_ > 0);
+    if (cloning) {
       const DemoTerm term = bc_term();
       metrics.demo_weight = term.weight;
       metrics.ppo = ppo_update(spec_.ppo, model_, batches, placement, update_seed, &term);

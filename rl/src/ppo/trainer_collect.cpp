@@ -78,6 +78,11 @@ void Trainer::collect(UpdateMetrics& metrics) {
         seen.nearest_range_mean += obs.col(w).tail(D - kObsLidar).minCoeff();
       }
     }
+    if (labeller_) {
+      const auto labelled = Clock::now();
+      label_states(obs);
+      metrics.times.label_seconds += seconds_since(labelled);
+    }
     update_normalizer(obs);
     model_.obs_norm.apply(obs);
     // exploration noise keyed by (seed, global world, update, step): the same for any threads

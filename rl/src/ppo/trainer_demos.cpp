@@ -5,6 +5,7 @@
 
 #include "usv/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace usv::rl {
@@ -34,11 +35,22 @@ void Trainer::attach_demos(const DemoSet* demos) {
 }
 
 DemoTerm Trainer::bc_term() {
-  demo_observations_ = demo_observations_raw_;
-  model_.obs_norm.apply(demo_observations_);
+  const Eigen::Index demos = demos_ != nullptr ? demo_observations_raw_.cols() : 0;
+  const Eigen::Index labels = std::min<long long>(labels_written_, label_observations_raw_.cols());
+  bc_observations_.resize(obs_dim_, demos + labels);
+  bc_actions_.resize(kActionDim, demos + labels);
+  if (demos > 0) {
+    bc_observations_.leftCols(demos) = demo_observations_raw_;
+    bc_actions_.leftCols(demos) = demo_actions_;
+  }
+  if (labels > 0) {
+    bc_observations_.rightCols(labels) = label_observations_raw_.leftCols(labels);
+    bc_actions_.rightCols(labels) = label_actions_.leftCols(labels);
+  }
+  model_.obs_norm.apply(bc_observations_);
   DemoTerm term;
-  term.observations = &demo_observations_;
-  term.actions = &demo_actions_;
+  term.observations = &bc_observations_;
+  term.actions = &bc_actions_;
   term.weight = spec_.bc_weight * std::pow(spec_.bc_decay, phase_updates_);
   const double on_policy =
       static_cast<double>(spec_.rollout_steps) * spec_.worlds / spec_.ppo.minibatches;

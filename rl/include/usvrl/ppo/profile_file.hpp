@@ -17,6 +17,8 @@ struct DemoSchedule {
   double fraction = 0.25;  // rho
   double bc_weight = 3.0;  // lambda_0
   double bc_decay = 0.97;  // lambda_1 per update
+  int label_worlds = 0;    // worlds whose visited states the expert labels (0: none)
+  int label_capacity = 0;  // [transitions] the newest labels the bc term keeps
 };
 
 struct LearnerProfile {

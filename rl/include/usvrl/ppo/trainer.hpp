@@ -12,10 +12,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace usv::rl {
+
+class ExpertPilot;
 
 /// How demonstrations enter the update (../shared/reference/learner.md §2.7, §2.8).
 enum class DemoMode {
@@ -42,6 +45,13 @@ struct TrainSpec {
   DemoMode demo_mode = DemoMode::kPaper;
   double bc_weight = 3.0;  // lambda_0 (bc mode)
   double bc_decay = 0.97;  // lambda_1, per update since the demonstrations were attached
+  /// Expert labels (bc mode; docs/learner.md#expert-labels): at every step, the scripted expert,
+  /// which knows the map, labels the state of `label_worlds` of the worlds (every W /
+  /// label_worlds-th) with the action it would take there, and the newest `label_capacity` of
+  /// these (observation, action) pairs join the demonstrations in the bc term: the policy learns
+  /// the expert's answer in the states its own driving reaches (DAgger, Ross et al. 2011).
+  int label_worlds = 0;
+  int label_capacity = 0;
   /// Steps of the whole run, over which the learning rate anneals (0: total_steps); a
   /// curriculum sets it to the sum of its phases.
   long long schedule_steps = 0;
@@ -60,10 +70,11 @@ struct ObservationTrace {
 };
 
 /// Where an update's wall time went (`usv bench train`): stepping the worlds, the networks'
-/// inference during the rollout (actions, values), and the update (returns, demonstrations and
-/// the PPO epochs); the rest of the wall time is bookkeeping (normaliser, copies, metrics).
+/// inference during the rollout (actions, values), the expert's labels, and the update
+/// (returns, demonstrations and the PPO epochs); the rest of the wall time is bookkeeping
+/// (normaliser, copies, metrics).
 struct UpdateTimes {
-  double env_seconds = 0, inference_seconds = 0, update_seconds = 0;
+  double env_seconds = 0, inference_seconds = 0, label_seconds = 0, update_seconds = 0;
 };
 
 /// One row of metrics.csv: the episodes since the last update and this update's statistics.
@@ -79,6 +90,9 @@ class Trainer {
   /// Starts phase 0 on `scenario` with spec.demos. Refuses (InputError) worlds that do not split
   /// into spec.ppo.shards shards, or shards that the ranks cannot share (dist/tree_sum.hpp).
   Trainer(const ScenarioSpec& scenario, const TrainSpec& spec);
+  ~Trainer();
+  Trainer(Trainer&&);
+  Trainer& operator=(Trainer&&);
   /// Moves training to curriculum phase `phase` on `scenario` (same observation size): networks,
   /// optimisers and the normaliser carry over, the worlds start fresh episodes, `demos` (may be
   /// null) replace the previous set, and run() then trains until `total_steps` in all. Entering
@@ -121,8 +135,14 @@ class Trainer {
   /// Joins the next demo transitions (whole episodes, cycling through the set) to the shards'
   /// batches, shard s taking the s-th of S equal slices.
   void mix_demos();
-  /// The bc term of this update: the demo set normalised with the current statistics.
+  /// The bc term of this update: the demo set and the expert's labels, normalised with the
+  /// current statistics.
   DemoTerm bc_term();
+  /// A new expert for the labelled worlds of `scenario` (none unless spec_.label_worlds).
+  void start_labeller(const ScenarioSpec& scenario);
+  /// The expert's actions in the labelled worlds' states now (`raw`: this rank's observations
+  /// before the normaliser), gathered over the ranks into the newest labels.
+  void label_states(const Matrix& raw);
   /// Sets the optimisers' rates for the coming update (anneal_learning_rate).
   void anneal_learning_rates();
   int ranks() const { return spec_.comm != nullptr ? spec_.comm->size() : 1; }
@@ -135,12 +155,18 @@ class Trainer {
   int obs_dim_;
   std::vector<Shard> shards_;  // this rank's
   const DemoSet* demos_ = nullptr;
-  Matrix demo_observations_raw_, demo_observations_, demo_actions_;  // (dim x transitions)
+  Matrix demo_observations_raw_, demo_actions_;  // (dim x transitions)
   long long steps_ = 0;
   int updates_ = 0;
   int phase_ = 0;
   int phase_updates_ = 0;  // updates since this phase's demonstrations were attached
   std::size_t next_demo_ = 0;
+  std::unique_ptr<ExpertPilot> labeller_;
+  int label_stride_ = 1;                           // every label_stride_-th world is labelled
+  Matrix label_observations_raw_, label_actions_;  // (dim x label_capacity) ring
+  long long labels_written_ = 0;                   // since the run began
+  Matrix label_rows_, label_gathered_;   // (dim + 2 x labelled worlds) this step's, this rank's/all
+  Matrix bc_observations_, bc_actions_;  // the bc term's: demos, then labels
   double wall_offset_ = 0;  // [s] spent before this run() (earlier phases, before a resume)
   bool resumed_ = false;
 };

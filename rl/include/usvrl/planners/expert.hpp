@@ -1,0 +1,34 @@
+#pragma once
+/// @file expert.hpp
+/// The scripted expert (docs/demos.md) as a pilot of a BatchEnv's worlds: it knows each world's
+/// layout and goal, and picks the turn command that its predictive rollouts score best on a
+/// cost-to-go field of the map (push is always full). It drives the expert demonstrations, and
+/// labels the states a policy visits for the learner (docs/learner.md#expert-labels).
+
+#include "usv/env.hpp"
+#include "usv/scenario.hpp"
+
+#include <memory>
+
+namespace usv::rl {
+
+class ExpertPilot {
+ public:
+  /// Plans for every world of `env`, a BatchEnv of `scenario` (copied).
+  ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario);
+  ~ExpertPilot();
+  ExpertPilot(const ExpertPilot&) = delete;
+  ExpertPilot& operator=(const ExpertPilot&) = delete;
+
+  /// The turn command in [-1, 1] for world w of `env` (the pilot's env, or one it was moved
+  /// with) in its state now. A world must be asked at every
+  /// step of its episodes (the pilot estimates the drums' drift from successive positions); a
+  /// new episode of the world starts a new plan. Distinct worlds may be asked concurrently.
+  double turn(const BatchEnv& env, int w);
+
+ private:
+  struct Plans;
+  std::unique_ptr<Plans> plans_;
+};
+
+}  // namespace usv::rl
