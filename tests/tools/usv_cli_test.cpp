@@ -332,6 +332,12 @@ TEST(UsvCli, TrainRefusesBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("2 phases"), std::string::npos) << r.output;
   EXPECT_NE(usv("train --demo-mode dagger" + out).exit_code, 0);
+  // the open-sea profile's expert labels enter the bc term only, never silently dropped
+  r = usv("train --curriculum open-sea --demo-mode paper" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("label_worlds (expert labels) needs --demo-mode bc"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "metrics.csv"));
   std::filesystem::remove_all(dir);
 }
 

@@ -211,6 +211,10 @@ void add_train_command(CLI::App& app) {
       }
       if (use_flag("--bc-weight")) spec.bc_weight = o->bc_weight;
       if (use_flag("--bc-decay")) spec.bc_decay = o->bc_decay;
+      if (spec.label_worlds > 0 && spec.demo_mode != rl::DemoMode::kBc) {
+        throw InputError("train: profile " + o->profile +
+                         ": [demos] label_worlds (expert labels) needs --demo-mode bc");
+      }
     } else {
       spec.label_worlds = 0;  // the expert labels only for ppo-demo
     }
