@@ -82,6 +82,7 @@ target_link_libraries(environment_test PRIVATE fcl box2d::box2d)
 set(rl_long_tests "Trainer.*Learns*:Trainer.*Beat*:Trainer.Bitwise*:Trainer.ZeroDemoFraction*")
 string(APPEND rl_long_tests ":Checkpoint.HoldsTheLearnerStateBitwise:Checkpoint.ResumedRuns*")
 string(APPEND rl_long_tests ":TrainingAtScale.EightThousand*:TrainingAtScale.AMinibatch*:TrainingAtScale.OpenSea*")
+string(APPEND rl_long_tests ":Trainer.ExpertLabelsTeach*:Checkpoint.KeepsTheExpertsLabels")
 usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
   rl/training_at_scale_test.cpp
   rl/demos_test.cpp rl/checkpoint_test.cpp

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -126,8 +127,9 @@ TEST_F(Checkpoint, RefusesCorruptTruncatedAndForeignFilesAndChangesNothing) {
 }
 
 // The expert's labels (docs/learner.md#expert-labels) are learner state: a checkpoint holds the
-// ring, wrapped here (3 updates x 32 steps x 4 labelled worlds into 100 columns), so that a
-// checkpoint of the loaded trainer is the same bytes; a run keeping another count is refused.
+// ring, wrapped here (3 updates x 32 steps x 4 labelled worlds = 384 labels into 300 columns),
+// a checkpoint of the loaded trainer is the same bytes, the loaded labels reach the resumed run's
+// bc term (the next update overwrites 128 of the 300), and a run keeping another count is refused.
 TEST_F(Checkpoint, KeepsTheExpertsLabels) {
   const ScenarioSpec s = scenario("phase1");
   const auto labelled = [](int capacity) {
@@ -138,24 +140,53 @@ TEST_F(Checkpoint, KeepsTheExpertsLabels) {
     spec.label_capacity = capacity;
     return spec;
   };
-  Trainer a(s, labelled(100));
-  a.run([](const UpdateMetrics&) {});
-  a.save_checkpoint(path("a.usvckpt"), "cfg");
-  Trainer b(s, labelled(100));
-  b.load_checkpoint(path("a.usvckpt"), "cfg");
-  b.save_checkpoint(path("b.usvckpt"), "cfg");
   const auto bytes = [&](const std::string& name) {
     std::ifstream in(path(name), std::ios::binary);
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
+  Trainer a(s, labelled(300));
+  a.run([](const UpdateMetrics&) {});
+  a.save_checkpoint(path("a.usvckpt"), "cfg");
+  Trainer b(s, labelled(300));
+  b.load_checkpoint(path("a.usvckpt"), "cfg");
+  b.save_checkpoint(path("b.usvckpt"), "cfg");
   EXPECT_EQ(bytes("a.usvckpt"), bytes("b.usvckpt"));
   Trainer unlabelled(s, small_spec(3 * 8 * 32));
   unlabelled.save_checkpoint(path("c.usvckpt"), "cfg");
-  EXPECT_GT(bytes("a.usvckpt").size(), bytes("c.usvckpt").size() + 100 * 94 * 4);
+  EXPECT_GT(bytes("a.usvckpt").size(), bytes("c.usvckpt").size() + 300 * 94 * 4);
+
+  // the same checkpoint with every label's action negated (the ring's last field, before the
+  // FNV-1a checksum), resealed
+  std::string flipped = bytes("a.usvckpt");
+  const std::size_t actions = 300 * 2 * sizeof(float), end = flipped.size() - 8;
+  for (std::size_t at = end - actions; at < end; at += sizeof(float)) {
+    float v;
+    std::memcpy(&v, flipped.data() + at, sizeof v);
+    v = -v;
+    std::memcpy(flipped.data() + at, &v, sizeof v);
+  }
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i < end; ++i) {
+    h ^= static_cast<unsigned char>(flipped[i]);
+    h *= 1099511628211ull;
+  }
+  std::memcpy(flipped.data() + end, &h, sizeof h);
+  std::ofstream(path("flipped.usvckpt"), std::ios::binary) << flipped;
+  const auto resumed = [&](const std::string& name) {
+    Trainer t(s, labelled(300));
+    t.load_checkpoint(path(name), "cfg");
+    t.begin_phase(0, s, nullptr, 4 * 8 * 32);
+    t.run([](const UpdateMetrics& m) { EXPECT_GT(m.demo_weight, 0.0); });
+    return t.model().actor.parameters();
+  };
+  const Vector kept = resumed("a.usvckpt");
+  EXPECT_TRUE(same(kept, resumed("a.usvckpt")));
+  EXPECT_FALSE(same(kept, resumed("flipped.usvckpt")));
+
   Trainer other(s, labelled(50));
   try {
     other.load_checkpoint(path("a.usvckpt"), "cfg");
-    ADD_FAILURE() << "a checkpoint of 100 label columns loaded into a run of 50";
+    ADD_FAILURE() << "a checkpoint of 300 label columns loaded into a run of 50";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("labels"), std::string::npos) << e.what();
   }

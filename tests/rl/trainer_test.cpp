@@ -2,6 +2,8 @@
 // test with margins), and training is bitwise reproducible for a seed.
 #include "usvrl/ppo/trainer.hpp"
 
+#include "usv/error.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -193,6 +195,37 @@ TEST(Trainer, ExpertLabelsTeachWithoutDemonstrations) {
   const Vector one_thread = run(10, 1).second;
   EXPECT_EQ(
       std::memcmp(one_thread.data(), labelled_actor.data(), sizeof(float) * one_thread.size()), 0);
+}
+
+// Labels are refused where they could not act (paper mode, an empty ring), and with rho = 0 there
+// is no bc term: the run is bitwise plain PPO, the expert never asked.
+TEST(Trainer, ExpertLabelsNeedTheBcTerm) {
+  const ScenarioSpec s = phase1();
+  TrainSpec spec;
+  spec.ppo = modern_profile();
+  spec.worlds = 8;
+  spec.rollout_steps = 64;
+  spec.total_steps = 2 * 8 * 64;
+  const Vector plain = [&] {
+    Trainer t(s, spec);
+    t.run([](const UpdateMetrics&) {});
+    return t.model().actor.parameters();
+  }();
+  spec.label_worlds = 4;
+  spec.label_capacity = 1000;
+  spec.demo_mode = DemoMode::kPaper;
+  spec.demo_fraction = 0.25;
+  EXPECT_THROW(Trainer(s, spec), InputError);
+  spec.demo_mode = DemoMode::kBc;
+  spec.label_capacity = 0;
+  EXPECT_THROW(Trainer(s, spec), InputError);
+  spec.label_capacity = 1000;
+  spec.demo_fraction = 0.0;
+  Trainer off(s, spec);
+  off.run([](const UpdateMetrics& m) { EXPECT_EQ(m.times.label_seconds, 0.0); });
+  EXPECT_EQ(std::memcmp(plain.data(), off.model().actor.parameters().data(),
+                        sizeof(float) * plain.size()),
+            0);
 }
 
 }  // namespace

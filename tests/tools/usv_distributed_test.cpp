@@ -80,7 +80,8 @@ steps = 100
 initial_std = 0.5
 learn_std = true
 )";
-  // the modern one with the expert labelling every third world (docs/learner.md#expert-labels)
+  // the modern one with the expert labelling every third world (docs/learner.md#expert-labels),
+  // its ring wrapping in the second update (2 x 1,000 labels into 1,500)
   std::ofstream(dir / "short_labels.toml")
       << usv::test::file_bytes((dir / "short_modern.toml").string()) << R"([demos]
 mode = "bc"
@@ -88,7 +89,7 @@ fraction = 0.25
 bc_weight = 3.0
 bc_decay = 0.97
 label_worlds = 10
-label_capacity = 4000
+label_capacity = 1500
 )";
   std::ofstream(dir / "short_sac.toml") << R"([sac]
 gamma = 0.99

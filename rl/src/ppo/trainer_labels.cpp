@@ -18,7 +18,15 @@ namespace usv::rl {
 
 void Trainer::start_labeller(const ScenarioSpec& scenario) {
   labeller_.reset();
-  if (spec_.label_worlds <= 0 || spec_.demo_mode != DemoMode::kBc) return;
+  if (spec_.label_worlds <= 0) return;
+  if (spec_.demo_mode != DemoMode::kBc) {
+    throw InputError("train: expert labels (label_worlds) enter the bc term: they need bc mode");
+  }
+  if (spec_.label_capacity < 1) {
+    throw InputError("train: expert labels need a label_capacity of at least 1");
+  }
+  // with rho = 0 or lambda_0 = 0 there is no bc term, and the run stays bitwise plain PPO
+  if (spec_.demo_fraction <= 0 || spec_.bc_weight <= 0) return;
   const int W = spec_.worlds, local = collector_.worlds();
   label_stride_ = std::max(1, W / spec_.label_worlds);
   if (ranks() > 1 && local % label_stride_ != 0) {

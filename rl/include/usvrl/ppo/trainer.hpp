@@ -50,6 +50,9 @@ struct TrainSpec {
   /// label_worlds-th) with the action it would take there, and the newest `label_capacity` of
   /// these (observation, action) pairs join the demonstrations in the bc term: the policy learns
   /// the expert's answer in the states its own driving reaches (DAgger, Ross et al. 2011).
+  /// label_worlds is a count: W = 1,024 and label_worlds = 512 label every second world. Labels
+  /// need bc mode and label_capacity >= 1 (InputError otherwise); rho = 0 or lambda_0 = 0 turns
+  /// them off with the bc term.
   int label_worlds = 0;
   int label_capacity = 0;
   /// Steps of the whole run, over which the learning rate anneals (0: total_steps); a
