@@ -26,6 +26,7 @@ add_library(usv_engine
   src/traffic/traffic_draw.cpp
   src/traffic/traffic_motion.cpp
   src/env/env_traffic.cpp
+  src/env/env_pilots.cpp
   src/collision/shapes.cpp
   src/sensors/lidar.cpp
   src/sensors/lidar_box2d.cpp

@@ -38,6 +38,8 @@ target_link_libraries(usv_rl PUBLIC usv::engine Eigen3::Eigen PRIVATE usv::build
 target_sources(usv_rl PRIVATE src/policy/policy_act.cpp src/policy/policy_file.cpp
                               src/policy/policy_binary.cpp src/policy/policy_json.cpp
                               src/policy/observation_contract.cpp src/policy/policy_controller.cpp
+                              src/policy/traffic_pilots.cpp
+                              deploy/src/policy_image.cpp
                               src/eval/evaluate.cpp src/eval/evaluate_ranks.cpp)
 # The dynamic window and velocity-obstacle baselines (docs/dwa.md, docs/vo.md).
 target_sources(usv_rl PRIVATE src/planners/dwa.cpp src/planners/dwa_file.cpp

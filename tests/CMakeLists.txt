@@ -142,13 +142,15 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp rl/dwa_traffi
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp rl/vo_allocation_test.cpp
              support/counting_allocator.cpp LIBS usv::rl)
 # COLREG figures of an evaluation and the expert among traffic (docs/traffic.md).
-usv_add_test(traffic_rl_test SOURCES rl/encounters_test.cpp rl/expert_traffic_test.cpp LIBS usv::rl)
+usv_add_test(traffic_rl_test SOURCES rl/encounters_test.cpp rl/expert_traffic_test.cpp
+             rl/traffic_pilots_test.cpp LIBS usv::rl)
 # The velocity-obstacle baseline (docs/vo.md).
 usv_add_test(vo_test SOURCES rl/vo_test.cpp rl/vo_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
 
 # ---- issue 15: libusvpolicy (docs/deployment.md) ----
 usv_add_test(deploy_test SOURCES deploy/policy_library_test.cpp deploy/point_cloud_test.cpp
+             deploy/targets_test.cpp
              support/counting_allocator.cpp LIBS usv::rl usv::usvpolicy)
 if(USV_BUILD_TOOLS)
   # `cmake --install` of this build, then the example C program built out of tree against it

@@ -1,6 +1,7 @@
 #include "support/env_throughput.hpp"
 
 #include "support/timed_repeats.hpp"
+#include "usvrl/policy/traffic_pilots.hpp"
 
 #include "usv/rng.hpp"
 
@@ -14,6 +15,7 @@ namespace {
 EnvThroughput measure(const ScenarioSpec& scenario, const EnvConfig& config, double min_seconds,
                       long long fixed_steps, int repeats) {
   BatchEnv env(scenario, config);
+  rl::attach_traffic_pilots(env, config.num_threads);
   const int worlds = config.num_worlds;
   // seeded random actions, precomputed so that drawing them is not timed
   constexpr int kActionSets = 8;

@@ -4,7 +4,8 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-add_library(usvpolicy SHARED src/policy_image.cpp src/usv_policy.cpp src/point_cloud.cpp)
+add_library(usvpolicy SHARED src/policy_image.cpp src/usv_policy.cpp src/point_cloud.cpp
+                             src/targets.cpp)
 add_library(usv::usvpolicy ALIAS usvpolicy)
 set_target_properties(usvpolicy PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION 0

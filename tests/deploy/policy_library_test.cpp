@@ -197,8 +197,8 @@ TEST(PolicyLibrary, BadFilesGiveAnErrorStringAndNoHandle) {
   magic[3] = 'X';
   expect_refused(magic, "magic");
   std::string version = bytes;
-  version[8] = 3;
-  expect_refused(version, "version: 3 unsupported");
+  version[8] = 4;
+  expect_refused(version, "version: 4 unsupported");
   std::string checksum = bytes;
   checksum.back() ^= 0x01;
   expect_refused(checksum, "checksum");

@@ -219,7 +219,7 @@ TEST(PolicyFile, CorruptionsAreRefusedNamingTheFileAndField) {
   magic[3] = 'X';
   expect_refused(bad, magic, "magic");
   std::string version = bytes;
-  version[8] = 3;
+  version[8] = 4;
   expect_refused(bad, version, "version");
   expect_refused(bad, bytes + '\0', "trailing");
   expect_refused(bad, bytes, "obs_dim", 90);

@@ -45,8 +45,9 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   const auto rows = read_csv(dir.file("sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 1u + 6u);  // header, then level-major cells
   EXPECT_EQ(rows[0][0], "wave_level");
-  ASSERT_EQ(rows[0].size(), 25u);
+  ASSERT_EQ(rows[0].size(), 27u);
   EXPECT_EQ(rows[0][21], "diverged");
+  EXPECT_EQ(rows[0][25], "vessels");  // no traffic: 0 vessels per world
   const std::vector<std::pair<std::string, std::string>> cells = {
       {"calm", "0"}, {"calm", "1"}, {"I", "0"}, {"I", "1"}, {"III", "0"}, {"III", "1"}};
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -115,7 +116,15 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "| expert (map known) |",
         " channel |",
         " shoal |",
-        " pooled |"}) {
+        " pooled |",
+        "## Traffic and the rules of the road",
+        "usv train --curriculum traffic --seed 1 --phase-steps 3000,3000,3000,3000",
+        "| ppo-demo traffic |",
+        "| vo |",
+        "| dwa (traffic) |",
+        "| case01 |",
+        "| head-on |",
+        "--algo dwa --dwa-config traffic --episodes 10 --seed 1"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
   // the compared methods are ranked, each once
@@ -138,7 +147,8 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
   for (const char* picture :
        {"curves_mean_return.svg", "curves_success_rate.svg", "lidar_curves.svg",
         "test_outcomes.svg", "trajectories_test.svg", "noise/outcomes_by_noise.svg",
-        "noise/success_heatmap.svg", "generalization.svg"}) {
+        "noise/success_heatmap.svg", "generalization.svg", "traffic_outcomes.svg",
+        "traffic_encounters.svg"}) {
     EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
   }
   // the paper recipe's table: both scenarios, both seeds, 30 episodes each

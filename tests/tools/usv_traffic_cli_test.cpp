@@ -11,7 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -77,6 +79,39 @@ TEST(UsvTrafficCli, APolicyWithoutAChannelReadsThePrefixAndOneWithAChannelNeedsI
                                       " --episodes 4 --set 'observation.targets.count = 4'",
                                   false);
   EXPECT_EQ(added.exit_code, 0) << added.output;
+}
+
+// usv sweep --vessels: a density axis whose cells hold the first vessels of the same draws.
+TEST(UsvTrafficCli, SweepOverTrafficDensityWritesARowAndABarPerCount) {
+  const usv::test::ScratchDir scratch;
+  const std::string out = (scratch.path() / "sweep").string();
+  const CommandResult r =
+      usv("sweep --scenario traffic/random --algo expert --levels II --noise 0 --vessels 0,2,4 "
+          "--episodes 10 --seed 2 --out " +
+              out,
+          false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream csv(out + "/sweep.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_NE(header.find(",vessels,collision_vessel"), std::string::npos) << header;
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  // no vessels, no vessel collisions: the row's last two fields
+  EXPECT_EQ(rows[0].substr(rows[0].size() - 4), ",0,0") << rows[0];
+  EXPECT_NE(rows[2].find(",4,"), std::string::npos) << rows[2];
+  EXPECT_TRUE(fs::exists(out + "/outcomes_by_vessels.svg"));
+  const CommandResult refused =
+      usv("sweep --scenario traffic/random --algo expert --levels II --noise 0 --vessels 5 "
+          "--episodes 4 --out " +
+          out);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("at most 4"), std::string::npos) << refused.output;
+  const CommandResult bad =
+      usv("sweep --scenario traffic/random --algo expert --vessels two --episodes 4 --out " + out);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.output.find("--vessels: 'two'"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "vector_env.hpp"
 
 #include "arrays.hpp"
+#include "usvrl/policy/traffic_pilots.hpp"
 
 #include "usv/state.hpp"
 
@@ -43,7 +44,9 @@ void mark_ended(Engine& e) {
 }  // namespace
 
 Engine::Engine(const ScenarioSpec& scenario, const EnvConfig& config)
-    : env(scenario, config), ended(static_cast<std::size_t>(config.num_worlds), 0) {}
+    : env(scenario, config), ended(static_cast<std::size_t>(config.num_worlds), 0) {
+  rl::attach_traffic_pilots(env, config.num_threads);
+}
 
 py::dtype episode_dtype() {
   static_assert(std::is_standard_layout_v<EpisodeRecord>);

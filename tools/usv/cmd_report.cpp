@@ -2,7 +2,8 @@
 // documented commands: Tables 1 and 2, the curriculum's reward curves of ppo, ppo-demo and sac
 // over seeds (Fig. 12, 14), the 100-episode test of every method (Fig. 15, Table 5), noise
 // robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), trajectories
-// (Fig. 16), and generalization to held-out layouts (issue 13, report_generalization.cpp).
+// (Fig. 16), generalization to held-out layouts (issue 13, report_generalization.cpp), and
+// traffic under the COLREGs (issue 27, report_traffic.cpp).
 // `--quick` runs the same steps at a CI-sized budget.
 #include "cli_options.hpp"
 #include "command_runner.hpp"
@@ -10,6 +11,7 @@
 #include "report_document.hpp"
 #include "report_generalization.hpp"
 #include "report_progress.hpp"
+#include "report_traffic.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
 #include "usvrl/dist/communicator.hpp"
@@ -247,6 +249,21 @@ void run_report(const ReportOptions& o) {
     held_out.demo_episodes = budget.demo_episodes;
   }
   const GeneralizationSection generalization = run_generalization(usv, comm, held_out, progress);
+  TrafficPlan traffic_plan;
+  traffic_plan.runs = o.runs;
+  traffic_plan.out = o.out;
+  traffic_plan.open_sea_policy = (fs::path(o.runs) / "open-sea-1" / "policy.usvpol").string();
+  traffic_plan.episodes = o.quick ? budget.episodes : 100;
+  traffic_plan.quick = o.quick;
+  traffic_plan.threads = threads;
+  traffic_plan.jobs = o.jobs;
+  traffic_plan.resume = o.resume;
+  if (o.quick) {
+    traffic_plan.phase_steps = "3000,3000,3000,3000";
+    traffic_plan.worlds = 64;
+    traffic_plan.demo_episodes = budget.demo_episodes;
+  }
+  const TrafficSection traffic = run_traffic(usv, comm, traffic_plan, progress);
   if (!comm.root()) return;
 
   // Tables 1 and 2
@@ -308,7 +325,8 @@ void run_report(const ReportOptions& o) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.seconds = seconds;
   write_file_atomic((fs::path(o.out) / "report.md").string(),
-                    report_markdown(summary) + generalization_markdown(generalization));
+                    report_markdown(summary) + generalization_markdown(generalization) +
+                        traffic_markdown(traffic));
   std::printf("wrote %s/report.md and its pictures in %.0f s\n", o.out.c_str(), seconds);
 }
 
@@ -320,7 +338,8 @@ void add_report_command(CLI::App& app) {
       "report",
       "regenerate the reproduction of the paper: Tables 1-2, curriculum curves of ppo, ppo-demo "
       "and sac over seeds, the test of every method, noise sweeps, single-line vs 3-ring "
-      "lidar; writes OUT/report.md with its pictures (docs/results.md)");
+      "lidar, held-out layouts, traffic under the COLREGs; writes OUT/report.md with its "
+      "pictures (docs/results.md)");
   report->add_option("--out", o->out, "folder of report.md and its pictures")
       ->capture_default_str();
   report->add_option("--runs", o->runs, "folder of the training runs (policies, metrics)")

@@ -2,6 +2,7 @@
 #include "report_generalization.hpp"
 
 #include "report_document.hpp"
+#include "report_training.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
 #include "usvrl/eval/statistics.hpp"
@@ -104,22 +105,10 @@ void save_picture(const GeneralizationSection& s, const std::string& path) {
 GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Communicator& comm,
                                          const GeneralizationPlan& plan, Progress& progress) {
   const std::string dir = (fs::path(plan.runs) / "open-sea-1").string();
-  const std::string train =
-      "train --curriculum open-sea --seed 1" +
-      (plan.phase_steps.empty() ? "" : " --phase-steps " + plan.phase_steps) +
-      (plan.demo_episodes > 0 ? " --demo-episodes " + std::to_string(plan.demo_episodes) : "") +
-      (plan.worlds > 0 ? " --worlds " + std::to_string(plan.worlds) : "") + plan.threads +
-      " --out " + dir + " --quiet";
-  if (!(plan.resume && finished_before(dir, train))) {
-    std::error_code error;
-    if (comm.root()) fs::remove_all(dir, error);
-    comm.barrier();
-    progress.begin_stage();
-    usv.run_over_ranks({train}, 1, comm, [&](std::size_t done, std::size_t total) {
-      progress.stage("open-sea training", done, total);
-    });
-    if (comm.root()) write_file_atomic(dir + "/report_command.txt", train + "\n");
-  }
+  train_curriculum(usv, comm,
+                   CurriculumRun{"open-sea", dir, plan.phase_steps, plan.demo_episodes, plan.worlds,
+                                 plan.threads},
+                   plan.resume, progress, "open-sea training");
 
   GeneralizationSection s;
   s.methods = {kOpenSea, kPaper, kDwa, kExpert};

@@ -5,6 +5,7 @@
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"
+#include "usv/traffic.hpp"
 #include "usv/water.hpp"
 
 #include <cmath>
@@ -71,10 +72,32 @@ std::vector<double> parse_noise_list(const std::string& text, const std::string&
   return noise;
 }
 
+std::vector<int> parse_vessel_list(const std::string& text, const std::string& option) {
+  std::vector<int> vessels;
+  for (const std::string& item : split_items(text, option)) {
+    std::size_t used = 0;
+    int value = -1;
+    try {
+      value = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || value < 0 || value > kMaxTrafficVessels) {
+      throw InputError(option + ": '" + item + "' is not a vessel count in [0, " +
+                       std::to_string(kMaxTrafficVessels) + "]");
+    }
+    vessels.push_back(value);
+  }
+  return vessels;
+}
+
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid) {
   std::vector<rl::EvalCell> cells;
   for (const int level : grid.levels) {
-    for (const double variance : grid.noise) cells.push_back(rl::EvalCell{level, variance});
+    for (const double variance : grid.noise) {
+      for (const int vessels : grid.vessels)
+        cells.push_back(rl::EvalCell{level, variance, vessels});
+    }
   }
   return cells;
 }
@@ -91,7 +114,8 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
          "success_rate,success_ci_low,success_ci_high,collision_rate,collision_ci_low,"
          "collision_ci_high,lost_rate,lost_ci_low,lost_ci_high,"
          "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return,"
-         "diverged,diverged_rate,diverged_ci_low,diverged_ci_high\n";  // appended: read by name
+         "diverged,diverged_rate,diverged_ci_low,diverged_ci_high,vessels,"
+         "collision_vessel\n";  // appended: read by name
   for (const rl::EvalResult& r : results) {
     const double n = r.episodes;
     csv << wave_level_name(r.cell.wave_level) << ',' << r.cell.noise_variance << ',' << r.episodes
@@ -101,52 +125,72 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
         << r.lost_ci.low << ',' << r.lost_ci.high << ',' << r.collisions_by_kind[0] << ','
         << r.collisions_by_kind[1] << ',' << r.collisions_by_kind[2] << ',' << r.time_to_goal_s.mean
         << ',' << r.path_length_m.mean << ',' << r.mean_return << ',' << r.diverged << ','
-        << r.diverged / n << ',' << r.diverged_ci.low << ',' << r.diverged_ci.high << '\n';
+        << r.diverged / n << ',' << r.diverged_ci.low << ',' << r.diverged_ci.high << ','
+        << r.cell.vessels << ',' << r.collisions_by_kind[static_cast<int>(ObstacleKind::kVessel)]
+        << '\n';
   }
   return csv.str();
 }
+
+namespace {
+
+// Success, collision and lost bars with their 95 % intervals, one group per category.
+plot::BarChart outcome_bars(const std::string& title, const std::string& x_label,
+                            const std::vector<std::string>& categories,
+                            const std::vector<const rl::EvalResult*>& cells) {
+  const char* outcome_names[3] = {"success", "collision", "lost"};
+  const plot::Color outcome_colors[3] = {{0.2, 0.6, 0.3}, {0.8, 0.25, 0.2}, {0.55, 0.55, 0.6}};
+  plot::BarChart chart;
+  chart.title = title;
+  chart.x_label = x_label;
+  chart.y_label = "episodes (%)";
+  chart.categories = categories;
+  chart.y_limits = {0.0, 100.0};
+  for (int k = 0; k < 3; ++k) {
+    plot::BarSeries series;
+    series.label = outcome_names[k];
+    series.color = outcome_colors[k];
+    for (const rl::EvalResult* r : cells) {
+      const int count = k == 0 ? r->success : k == 1 ? r->collision : r->lost;
+      const rl::Interval ci = k == 0 ? r->success_ci : k == 1 ? r->collision_ci : r->lost_ci;
+      series.values.push_back(100.0 * count / r->episodes);
+      series.lower.push_back(100.0 * ci.low);
+      series.upper.push_back(100.0 * ci.high);
+    }
+    chart.series.push_back(series);
+  }
+  return chart;
+}
+
+}  // namespace
 
 void write_sweep(const std::string& dir, const SweepGrid& grid,
                  const std::vector<rl::EvalResult>& results, const std::string& method) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the folder: " + error.message());
-  const std::size_t columns = grid.noise.size();
+  const std::size_t columns = grid.noise.size(), depth = grid.vessels.size();
+  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k) {
+    return &results[(i * columns + j) * depth + k];
+  };
   std::vector<std::string> noise_names;
   for (const double v : grid.noise) noise_names.push_back(noise_label(v));
+  const std::string on = method + " on " + results.front().scenario;
+  const std::string per_bar =
+      " (" + std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)";
 
   plot::Figure bars;
-  bars.title = method + " on " + results.front().scenario + ": outcomes by lidar noise (" +
-               std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)";
+  bars.title = on + ": outcomes by lidar noise" + per_bar;
   bars.columns = grid.levels.size() > 2 ? 2 : 0;
-  const char* outcome_names[3] = {"success", "collision", "lost"};
-  const plot::Color outcome_colors[3] = {{0.2, 0.6, 0.3}, {0.8, 0.25, 0.2}, {0.55, 0.55, 0.6}};
   for (std::size_t i = 0; i < grid.levels.size(); ++i) {
-    plot::BarChart chart;
-    chart.title = level_label(grid.levels[i]);
-    chart.x_label = "lidar noise variance (m^2)";
-    chart.y_label = "episodes (%)";
-    chart.categories = noise_names;
-    chart.y_limits = {0.0, 100.0};
-    for (int k = 0; k < 3; ++k) {
-      plot::BarSeries series;
-      series.label = outcome_names[k];
-      series.color = outcome_colors[k];
-      for (std::size_t j = 0; j < columns; ++j) {
-        const rl::EvalResult& r = results[i * columns + j];
-        const int count = k == 0 ? r.success : k == 1 ? r.collision : r.lost;
-        const rl::Interval ci = k == 0 ? r.success_ci : k == 1 ? r.collision_ci : r.lost_ci;
-        series.values.push_back(100.0 * count / r.episodes);
-        series.lower.push_back(100.0 * ci.low);
-        series.upper.push_back(100.0 * ci.high);
-      }
-      chart.series.push_back(series);
-    }
-    bars.panels.push_back(chart);
+    std::vector<const rl::EvalResult*> row;
+    for (std::size_t j = 0; j < columns; ++j) row.push_back(cell(i, j, 0));
+    bars.panels.push_back(
+        outcome_bars(level_label(grid.levels[i]), "lidar noise variance (m^2)", noise_names, row));
   }
 
   plot::HeatMap map;
-  map.title = method + " on " + results.front().scenario + ": success rate (%)";
+  map.title = on + ": success rate (%)";
   map.x_label = "lidar noise variance (m^2)";
   map.y_label = "wave level";
   map.colorbar_label = "success (%)";
@@ -157,13 +201,28 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
     map.row_labels.push_back(level_label(grid.levels[i]));
     std::vector<double> row;
     for (std::size_t j = 0; j < columns; ++j) {
-      const rl::EvalResult& r = results[i * columns + j];
-      row.push_back(100.0 * r.success / r.episodes);
+      row.push_back(100.0 * cell(i, j, 0)->success / cell(i, j, 0)->episodes);
     }
     map.values.push_back(row);
   }
 
   const std::filesystem::path out(dir);
+  if (depth > 1) {
+    plot::Figure by_vessels;
+    by_vessels.title = on + ": outcomes by traffic vessels per world" + per_bar;
+    by_vessels.columns = grid.levels.size() > 2 ? 2 : 0;
+    std::vector<std::string> counts;
+    for (std::size_t k = 0; k < depth; ++k)
+      counts.push_back(std::to_string(cell(0, 0, k)->cell.vessels));
+    for (std::size_t i = 0; i < grid.levels.size(); ++i) {
+      std::vector<const rl::EvalResult*> row;
+      for (std::size_t k = 0; k < depth; ++k) row.push_back(cell(i, 0, k));
+      by_vessels.panels.push_back(
+          outcome_bars(level_label(grid.levels[i]) + ", lidar noise " + noise_names[0] + " m^2",
+                       "traffic vessels per world", counts, row));
+    }
+    plot::save_figure(by_vessels, (out / "outcomes_by_vessels.svg").string());
+  }
   plot::save_figure(bars, (out / "outcomes_by_noise.svg").string());
   plot::save_chart(map, (out / "success_heatmap.svg").string());
   write_file_atomic((out / "sweep.csv").string(), sweep_csv(results));

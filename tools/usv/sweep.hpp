@@ -13,16 +13,19 @@
 namespace usv::cli {
 
 struct SweepGrid {
-  std::vector<int> levels;    // wave levels 0..3
-  std::vector<double> noise;  // lidar noise variances [m^2]
+  std::vector<int> levels;       // wave levels 0..3
+  std::vector<double> noise;     // lidar noise variances [m^2]
+  std::vector<int> vessels{-1};  // traffic vessels per world at most (-1: the scenario's)
 };
 
 /// Parses "I,II,III" (any form parse_wave_level takes) and "0,0.05,0.5,1.0"; InputError naming
 /// `option` and the bad item.
 std::vector<int> parse_level_list(const std::string& text, const std::string& option);
 std::vector<double> parse_noise_list(const std::string& text, const std::string& option);
+/// Parses "0,1,2,4": vessel counts in [0, kMaxTrafficVessels].
+std::vector<int> parse_vessel_list(const std::string& text, const std::string& option);
 
-/// The grid's cells, level-major: cell (i, j) is levels[i] with noise[j].
+/// The grid's cells, level-major: cell (i, j, k) is levels[i] with noise[j] and vessels[k].
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid);
 
 /// Every cell of the grid, evaluated as one batch (rl::evaluate_cells), in sweep_cells order.
@@ -33,8 +36,10 @@ std::vector<rl::EvalResult> run_sweep(const ScenarioSpec& scenario, rl::Controll
 std::string sweep_csv(const std::vector<rl::EvalResult>& results);
 
 /// DIR/sweep.csv, DIR/outcomes_by_noise.svg (one panel of success, collision and lost bars with
-/// their 95 % intervals per wave level, like Fig. 18) and DIR/success_heatmap.svg, each written
-/// atomically. `method` titles the pictures.
+/// their 95 % intervals per wave level, like Fig. 18) and DIR/success_heatmap.svg, both at the
+/// first vessel count, and with several vessel counts DIR/outcomes_by_vessels.svg (the same bars
+/// by vessel count, at the first noise variance), each written atomically. `method` titles the
+/// pictures.
 void write_sweep(const std::string& dir, const SweepGrid& grid,
                  const std::vector<rl::EvalResult>& results, const std::string& method);
 

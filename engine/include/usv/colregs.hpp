@@ -15,6 +15,7 @@
 
 #include "usv/real.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -42,7 +43,16 @@ struct Cpa {
 };
 
 /// CPA of `target` relative to `own`. With no relative motion: tcpa = 0 and dcpa = the range.
-Cpa closest_approach(const Ship& own, const Ship& target);
+/// Inline: libusvpolicy builds the target channel with it too.
+inline Cpa closest_approach(const Ship& own, const Ship& target) {
+  const double rx = target.x - own.x, ry = target.y - own.y;
+  const double wx = target.vx - own.vx, wy = target.vy - own.vy;
+  const double w2 = wx * wx + wy * wy;
+  if (w2 == 0) return Cpa{std::sqrt(rx * rx + ry * ry), 0};
+  const double tcpa = -(rx * wx + ry * wy) / w2;
+  const double cx = rx + wx * tcpa, cy = ry + wy * tcpa;
+  return Cpa{std::sqrt(cx * cx + cy * cy), tcpa};
+}
 
 /// The own ship's role in an encounter.
 enum class Encounter : std::uint8_t {

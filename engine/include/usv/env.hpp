@@ -7,6 +7,7 @@
 #include "usv/env_spec.hpp"
 #include "usv/scenario.hpp"
 #include "usv/state.hpp"
+#include "usv/traffic_pilot.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -54,6 +55,10 @@ struct EnvConfig {
   /// Every episode of world w starts at world_mission[w] instead of a drawn start and goal
   /// (the obstacles are drawn as usual).
   std::vector<WorldMission> world_mission;
+  /// At most this many of the scenario's traffic vessels in each world (-1: all it draws): a
+  /// density axis (usv sweep --vessels). A world draws its first vessels as it would without the
+  /// limit, so densities of one key nest: 2 vessels are the first 2 of 4. No traffic, no limit.
+  std::vector<int> world_traffic_limit;
 };
 
 /// kDiverged: the world's state went non-finite or physically absurd, or its action was NaN/inf
@@ -172,6 +177,18 @@ class BatchEnv {
   /// encounter_counts()[w] entries of world w are that episode's.
   const colregs::Result* encounter_results() const;
   const std::int32_t* encounter_counts() const;  // [num_worlds]
+
+  /// Policy traffic (usv/traffic_pilot.hpp, docs/traffic.md#policy-vessels): `pilot` steers
+  /// the vessels of [[traffic.vessels]] entry `entry` (one of motion "policy") from the next
+  /// step on; step() refuses to run while such an entry has none. Throws InputError for another
+  /// entry or a null pilot.
+  void set_traffic_pilot(int entry, std::shared_ptr<TrafficPilot> pilot);
+  /// Policy vessels per world at most: world w's are lanes [w * pilot_lanes(), (w + 1) *
+  /// pilot_lanes()) of pilot_state(), their observations [num_worlds x pilot_lanes() x
+  /// obs_dim()] in pilot_observations() (zeros for a lane without a steering vessel).
+  int pilot_lanes() const;
+  const State& pilot_state() const;
+  const float* pilot_observations() const;
 
   /// One world's water and obstacles as a file would write them: its arena, its obstacles
   /// with their poses now, and for draw_layout the start; for planners, viewers and tools

@@ -20,6 +20,7 @@ enum class RngStream : std::uint32_t {
   kPolicy = 7,
   kTraffic = 8,
   kTargetNoise = 9,
+  kPilotSensors = 10,  // a policy traffic vessel's lidar noise and target channel
 };
 
 /// Four 32-bit words of Philox-4x32-10 output.

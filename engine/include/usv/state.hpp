@@ -96,6 +96,13 @@ struct WorldStart {
 /// never reset has no current and no wind.
 void reset_world(const Model& model, State& state, int w, const WorldStart& start);
 
+/// Begins a new episode of lane `a` of `state` as a second boat in world w of `world` (a policy
+/// traffic vessel, usv/traffic_pilot.hpp): start pose, velocity and settled actuators as
+/// reset_world sets them, and world w's waves, current and wind, so that both boats are in the
+/// same sea. Call after world w's own reset_world.
+void reset_companion(const Model& model, State& state, int a, const WorldStart& start,
+                     const State& world, int w);
+
 /// FNV-1a hash over every field of every world, in field-table order (determinism tests).
 std::uint64_t hash_state(const State& state);
 

@@ -56,8 +56,11 @@ struct TrafficVesselSpec {
   // kRuleFollowing
   double turn_rate = 0.2617993877991494;      // [rad/s] most rate of turn (15 deg/s)
   double give_way_turn = 0.6108652381980153;  // [rad] starboard alteration as give-way (35 deg)
-  // kPolicy: a policy file (resolved relative to the scenario file), read by the learner
-  std::string policy;
+  // kPolicy: another boat of the scenario's own vessel model, steered by a frozen policy
+  // (usv/traffic_pilot.hpp); its hull box is the model's, its goal on its start heading
+  std::string policy;        // the policy file, resolved relative to the scenario file
+  std::string policy_where;  // "<file>:<line>: traffic.vessels.policy", for a reader's refusal
+  double goal_distance = 0;  // [m] to its goal; 0: twice its way to the meeting point
 };
 
 /// A scenario's `[traffic]` section.

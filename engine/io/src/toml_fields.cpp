@@ -25,8 +25,12 @@ std::string TomlFields::key_path(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
+std::string TomlFields::locate(std::string_view key) const {
+  return where(table_.get(key)) + key_path(key);
+}
+
 void TomlFields::fail(std::string_view key, const std::string& rule) const {
-  throw InputError(where(table_.get(key)) + key_path(key) + ": " + rule);
+  throw InputError(locate(key) + ": " + rule);
 }
 
 const toml::node* TomlFields::get(std::string_view key) {

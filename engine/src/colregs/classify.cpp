@@ -50,15 +50,6 @@ double course_intersection(const Ship& own, const Ship& target) {
   return wrap_two_pi(own.heading - target.heading);
 }
 
-Cpa closest_approach(const Ship& own, const Ship& target) {
-  const double rx = target.x - own.x, ry = target.y - own.y;
-  const double wx = target.vx - own.vx, wy = target.vy - own.vy;
-  const double w2 = wx * wx + wy * wy;
-  if (w2 == 0) return Cpa{detail::norm(rx, ry), 0};
-  const double tcpa = -(rx * wx + ry * wy) / w2;
-  return Cpa{detail::norm(rx + wx * tcpa, ry + wy * tcpa), tcpa};
-}
-
 Encounter classify(const Ship& own, const Ship& target) {
   const double beta = degrees(relative_bearing(own, target));
   const double crossing = degrees(course_intersection(own, target));

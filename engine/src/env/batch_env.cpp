@@ -56,6 +56,7 @@ void BatchEnv::Impl::drift_block(const detail::LaneBlock& block) {
 
 void BatchEnv::step(const float* actions) {
   Impl& m = *impl_;
+  if (m.env.dims.pilot_lanes > 0) m.drive_pilots();
   detail::step_lane_blocks(m.env.model, m.state, actions, m.config.num_threads,
                            [&m, actions](const detail::LaneBlock& block) {
                              m.drift_block(block);
@@ -94,6 +95,10 @@ std::uint64_t BatchEnv::state_hash() const {
 #undef USV_HASH_ENV_FIELD
   for (const EpisodeRecord& r : m.records) hash_record(h, r);
   for (const EpisodeRecord& r : m.running) hash_record(h, r);
+  if (m.env.dims.pilot_lanes > 0) {
+    const std::uint64_t lanes = hash_state(m.pilots);
+    detail::fnv1a(h, &lanes, sizeof lanes);
+  }
   return h;
 }
 
@@ -108,6 +113,10 @@ std::uint64_t BatchEnv::world_hash(int w) const {
 #undef USV_HASH_ENV_WORLD
   hash_record(h, m.records[w]);
   hash_record(h, m.running[w]);
+  for (int j = 0; j < dims.pilot_lanes; ++j) {
+    const std::uint64_t lane = hash_world(m.pilots, w * dims.pilot_lanes + j);
+    detail::fnv1a(h, &lane, sizeof lane);
+  }
   return h;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace usv {
@@ -142,6 +143,7 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
     refuse_box2d(scenario, config, "traffic");
     m.traffic = detail::compile_traffic(scenario, period);
     m.dims.max_traffic = m.traffic->capacity;
+    m.dims.pilot_lanes = m.traffic->pilot_lanes;
     m.dims.num_obstacles += m.dims.max_traffic;
   }
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
@@ -175,6 +177,23 @@ void BatchEnv::Impl::allocate() {
     near_x.assign(n, 0), near_y.assign(n, 0);
   }
   running.assign(n, EpisodeRecord{});
+  if (dims.pilot_lanes > 0) {
+    const std::size_t lanes = n * static_cast<std::size_t>(dims.pilot_lanes);
+    if (lanes > static_cast<std::size_t>(std::numeric_limits<int>::max() / 2)) {
+      throw InputError(scenario.source + ": traffic: " + std::to_string(n) + " worlds x " +
+                       std::to_string(dims.pilot_lanes) + " policy vessels is more boats than a " +
+                       "batch holds");
+    }
+    pilots = make_state(static_cast<int>(lanes), config.seed);
+    pilot_of_entry.assign(env.traffic->spec.vessels.size(), nullptr);
+    int widest = 0;  // an entry's lanes per world
+    for (const TrafficVesselSpec& v : env.traffic->spec.vessels) {
+      if (v.motion == TrafficMotion::kPolicy) widest = std::max(widest, v.count.max);
+    }
+    pilot_rows.assign(n * widest * dims.obs_dim, 0.0f);
+    pilot_entry_actions.assign(n * widest * 2, 0.0f);
+    pilot_actions.assign(lanes * 2, 0.0f);
+  }
   // every world starts as the file says: its obstacles, arena and wind
   const int stride = dims.num_obstacles;
   for (std::size_t w = 0; w < n; ++w) {
@@ -198,6 +217,14 @@ void BatchEnv::Impl::compile_world_variants() {
   check_per_world(config.world_key, n, "world_key");
   check_per_world(config.world_wave_level, n, "world_wave_level");
   check_per_world(config.world_noise_variance, n, "world_noise_variance");
+  check_per_world(config.world_traffic_limit, n, "world_traffic_limit");
+  for (std::size_t w = 0; w < config.world_traffic_limit.size(); ++w) {
+    if (config.world_traffic_limit[w] < -1) {
+      throw InputError(
+          "env: world_traffic_limit: " + std::to_string(config.world_traffic_limit[w]) +
+          " of world " + std::to_string(w) + " is not a vessel count (or -1: all)");
+    }
+  }
   for (int w = 0; w < n; ++w) {
     state.world_key[w] = config.world_key.empty()
                              ? config.first_world + static_cast<std::uint32_t>(w)
@@ -286,6 +313,12 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
     s.scan = detail::make_scan(m.env.lidar, m.env.scene ? m.env.scene->max_candidates : 0);
     if (m.env.scene) s.query = detail::make_scene_query(*m.env.scene);
     s.noisy_features.assign(m.env.dims.num_features, 0);
+    if (m.env.dims.pilot_lanes > 0) {
+      const auto slots = static_cast<std::size_t>(m.env.dims.num_obstacles);
+      s.view_shape.assign(slots, detail::ObstacleShape{});
+      s.view_x.assign(slots, 0), s.view_y.assign(slots, 0), s.view_yaw.assign(slots, 0);
+      s.view_features.assign(m.env.dims.num_features, 0);
+    }
     if (m.env.generator) s.grid.reserve(m.env.generator->max_width, m.env.generator->max_height);
     if (config.lidar == LidarBackend::kBox2D) {
       s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes, m.env.scene.get());

@@ -16,6 +16,8 @@
 #include "traffic/traffic.hpp"
 
 #include "usv/env.hpp"
+#include "usv/rng.hpp"
+#include "usv/traffic_pilot.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -36,6 +38,7 @@ struct EnvDims {
   int max_drums = 0;      // generated (or woken) drums per world at most
   int drum_words = 0;     // 64-bit words of a world's awake-drum bitset (chart scenes)
   int max_traffic = 0;    // traffic vessels per world at most, after the layout's slots
+  int pilot_lanes = 0;    // policy vessels per world at most (docs/traffic.md#policy-vessels)
 };
 
 /// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
@@ -122,7 +125,8 @@ struct EnvModel {
   X(traffic_vessel, detail::TrafficVessel, dims.max_traffic) /* motion states */           \
   X(encounter, colregs::Tracker, dims.max_traffic) /* the boat's, one per vessel */         \
   X(encounter_result, colregs::Result, dims.max_traffic) /* of the last ended episode */    \
-  X(encounter_count, std::int32_t, 1)       /* [-] vessels of the last ended episode */
+  X(encounter_count, std::int32_t, 1)       /* [-] vessels of the last ended episode */  \
+  X(pilot_obs, float, dims.pilot_lanes * dims.obs_dim) /* [-] policy vessels' observations */
 // clang-format on
 
 struct BatchEnv::Impl {
@@ -136,6 +140,13 @@ struct BatchEnv::Impl {
   USV_ENV_FIELDS(USV_DECLARE_ENV_FIELD)
 #undef USV_DECLARE_ENV_FIELD
   std::vector<EpisodeRecord> records, running;  // (nworld) finished, current
+  // Policy vessels (docs/traffic.md#policy-vessels): their boats, lane w * pilot_lanes + j, in a
+  // State of their own that the same dynamics step; the pilots that steer each entry's.
+  State pilots;
+  std::vector<std::shared_ptr<TrafficPilot>> pilot_of_entry;  // (traffic entries)
+  AlignedVector<float> pilot_rows;           // (nworld x entry lanes x obs_dim) an entry's rows
+  AlignedVector<float> pilot_actions;        // (nworld x pilot_lanes x 2) (push, turn)
+  AlignedVector<float> pilot_entry_actions;  // (nworld x entry lanes x 2) an entry's actions
   // Chart scenes: each world's near list, the scene's listings within the lidar's range plus
   // kNearSkin of where it was gathered, regathered once the hull has gone kNearSkin from there.
   // A cache of the static scene, not state (not hashed): the casts and contacts it serves are
@@ -154,6 +165,10 @@ struct BatchEnv::Impl {
     detail::FeasibilityGrid grid;  // the generator's reset check
     detail::SceneQuery query;      // chart scenes: elements near the boat
     std::unique_ptr<detail::Box2dLidar> box2d;
+    // a policy vessel's view: the world's obstacles with its own slot holding the boat
+    AlignedVector<detail::ObstacleShape> view_shape;  // (num_obstacles)
+    AlignedVector<Real> view_x, view_y, view_yaw;     // (num_obstacles) [m], [m], [rad]
+    AlignedVector<Real> view_features;                // (rings x sectors) [m] its pooled ranges
   };
   std::vector<Scratch> scratch;
 
@@ -193,6 +208,18 @@ struct BatchEnv::Impl {
   void step_traffic(int w);                                  // env_traffic.cpp
   void close_encounters(int w);                              // env_traffic.cpp
   void observe_targets(int w, float* out) const;             // env_traffic.cpp
+  void begin_pilots(int w);                                  // env_pilots.cpp
+  void place_piloted(int w);                                 // env_pilots.cpp
+  void observe_pilots(int w, Scratch& s);                    // env_pilots.cpp
+  bool pilots_diverged(int w) const;                         // env_pilots.cpp
+  void drive_pilots();                                       // env_pilots.cpp
+  // the target channel of `own`, leaving out vessel `skip` (-1: none) and listing the boat too
+  // where `with_boat` (a policy vessel's view)
+  void fill_targets(int w, const colregs::Ship& own, Real psi, int skip, bool with_boat, Rng& rng,
+                    float* out) const;  // env_traffic.cpp
+  // the navigation entries and the pooled ranges of an observation, scaled per the spec
+  void write_observation(float* out, Real x, Real y, Real psi, Real u, Real r, Real to_x, Real to_y,
+                         const float* ranges) const;  // observe.cpp
 };
 
 inline constexpr int kNearCapacity = 32;  // listings of a world's near list

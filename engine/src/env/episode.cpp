@@ -76,6 +76,7 @@ void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
     start.push = 1;
   }
   reset_world(env.sea_models[world_sea[w]], state, w, start);
+  if (env.dims.pilot_lanes > 0) begin_pilots(w);
   goal_x[w] = e.goal_x;
   goal_y[w] = e.goal_y;
   goal_distance[w] = std::hypot(e.goal_x - e.start_x, e.goal_y - e.start_y);
@@ -202,7 +203,7 @@ bool BatchEnv::Impl::diverged(int w) const {
   for (int j = 0; j < drum_count[w]; ++j) {
     if (!finite(drum_first[w] + j)) return true;
   }
-  return false;
+  return env.dims.pilot_lanes > 0 && pilots_diverged(w);
 }
 
 // Nothing of the diverged state reaches the outputs: reward 0, terminated (a learner must not

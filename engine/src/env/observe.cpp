@@ -63,14 +63,20 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
   }
   detail::clear_scan(lidar, s.scan);
   float* out = obs.data() + static_cast<std::size_t>(w) * env.dims.obs_dim;
-  const Real dx = goal_x[w] - x, dy = goal_y[w] - y;
+  write_observation(out, x, y, psi, state.hull_u[w], state.hull_r[w], goal_x[w], goal_y[w], seen);
+  if (env.spec.targets > 0) observe_targets(w, out + env.spec.target_offset);
+  if (env.dims.pilot_lanes > 0) observe_pilots(w, s);
+}
+
+void BatchEnv::Impl::write_observation(float* out, Real x, Real y, Real psi, Real u, Real r,
+                                       Real to_x, Real to_y, const float* ranges) const {
+  const Real dx = to_x - x, dy = to_y - y;
   const ObservationScale& scale = env.spec.scale;
   out[kObsGoalDistance] = std::sqrt(dx * dx + dy * dy) * scale.goal_distance;
   out[kObsGoalBearing] = math::wrap_angle<Real>(math::atan2(dy, dx) - psi) * scale.goal_bearing;
-  out[kObsSurge] = state.hull_u[w] * scale.surge;
-  out[kObsYawRate] = state.hull_r[w] * scale.yaw_rate;
-  for (int f = 0; f < num_features; ++f) out[kObsLidar + f] = seen[f] * scale.range;
-  if (env.spec.targets > 0) observe_targets(w, out + env.spec.target_offset);
+  out[kObsSurge] = u * scale.surge;
+  out[kObsYawRate] = r * scale.yaw_rate;
+  for (int f = 0; f < env.dims.num_features; ++f) out[kObsLidar + f] = ranges[f] * scale.range;
 }
 
 }  // namespace usv

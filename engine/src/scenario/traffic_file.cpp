@@ -92,14 +92,45 @@ void check_clear_start(TomlFields& t, const ScenarioSpec& s, const TrafficVessel
   }
 }
 
+// A policy vessel is a second boat of the scenario's vessel model: its hull is the model's.
+void refuse_hull_keys(const TomlFields& t) {
+  for (const char* key : {"length_m", "beam_m", "height_m"}) {
+    if (t.has(key)) {
+      t.fail(key,
+             "a policy vessel is a boat of the scenario's vessel model: its hull is the "
+             "model's ([vessel])");
+    }
+  }
+}
+
+void read_policy_vessel(TomlFields& t, const std::string& base_dir, TrafficVesselSpec& v) {
+  const std::string file = t.string("policy");
+  v.policy_where = t.locate("policy");
+  v.policy = std::filesystem::path(file).is_absolute()
+                 ? file
+                 : (std::filesystem::path(base_dir) / file).string();
+  if (v.placement == TrafficPlacement::kWaypoints) {
+    t.fail("waypoints", "a policy vessel steers itself: it takes a start, not waypoints");
+  }
+  if (v.placement == TrafficPlacement::kAbsolute && !t.has("goal_distance_m")) {
+    t.fail("goal_distance_m",
+           "missing: a policy vessel placed by its pose needs the distance to its goal ahead");
+  }
+  v.goal_distance = t.number_or("goal_distance_m", 0.0, 0.0, 1e4);
+}
+
 TrafficVesselSpec read_vessel(TomlFields t, const ScenarioSpec& s, const std::string& base_dir) {
   TrafficVesselSpec v;
   v.motion = read_motion(t);
   const auto [lo, hi] = t.integer_range_or("count", {1, 1}, 0, kMaxTrafficVessels);
   v.count = CountRange{static_cast<int>(lo), static_cast<int>(hi)};
-  v.length = read_range(t, "length_m", v.length, 0.1, 400.0);
-  v.beam = read_range(t, "beam_m", v.beam, 0.05, 100.0);
-  v.height = read_range(t, "height_m", v.height, 0.05, 50.0);
+  if (v.motion == TrafficMotion::kPolicy) {
+    refuse_hull_keys(t);
+  } else {
+    v.length = read_range(t, "length_m", v.length, 0.1, 400.0);
+    v.beam = read_range(t, "beam_m", v.beam, 0.05, 100.0);
+    v.height = read_range(t, "height_m", v.height, 0.05, 50.0);
+  }
   v.speed = read_range(t, "speed_mps", v.speed, 0.0, 20.0);
   v.drift = t.boolean_or("drift", false);
   read_placement(t, s, v);
@@ -111,15 +142,7 @@ TrafficVesselSpec read_vessel(TomlFields t, const ScenarioSpec& s, const std::st
     v.give_way_turn =
         t.number_or("give_way_turn_deg", v.give_way_turn / kDegree, 30.0, 90.0) * kDegree;
   }
-  if (v.motion == TrafficMotion::kPolicy) {
-    const std::string file = t.string("policy");
-    v.policy = std::filesystem::path(file).is_absolute()
-                   ? file
-                   : (std::filesystem::path(base_dir) / file).string();
-    if (v.placement == TrafficPlacement::kWaypoints) {
-      t.fail("waypoints", "a policy vessel steers itself: it takes a start, not waypoints");
-    }
-  }
+  if (v.motion == TrafficMotion::kPolicy) read_policy_vessel(t, base_dir, v);
   if (v.placement == TrafficPlacement::kWaypoints && t.has("speed_mps")) {
     t.fail("speed_mps", "a waypoint track's speed is its waypoints'");
   }

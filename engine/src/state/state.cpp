@@ -8,6 +8,7 @@
 
 #include "usv/assert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -27,7 +28,10 @@ State make_state(int num_worlds, std::uint64_t seed) {
   return s;
 }
 
-void reset_world(const Model& model, State& state, int w, const WorldStart& start) {
+namespace {
+
+// The episode counter, the clock, the pose and velocity, and actuators settled on the command.
+void begin_motion(const Model& model, State& state, int w, const WorldStart& start) {
   USV_ASSERT(w >= 0 && w < state.num_worlds, "reset_world: world index out of range");
   USV_ASSERT(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.psi) &&
                  std::isfinite(start.u) && std::isfinite(start.v) && std::isfinite(start.r) &&
@@ -49,12 +53,39 @@ void reset_world(const Model& model, State& state, int w, const WorldStart& star
   state.jet_thrust_port[w] = jets.thrust_port;
   state.jet_thrust_starboard[w] = jets.thrust_starboard;
   state.jet_nozzle_angle[w] = jets.nozzle_angle;
+}
+
+}  // namespace
+
+void reset_world(const Model& model, State& state, int w, const WorldStart& start) {
+  begin_motion(model, state, w, start);
   state.water_current_x[w] = start.own_water ? start.current_x : model.current_x;
   state.water_current_y[w] = start.own_water ? start.current_y : model.current_y;
   state.air_wind_x[w] = start.own_water ? start.wind_x : model.wind_x;
   state.air_wind_y[w] = start.own_water ? start.wind_y : model.wind_y;
   detail::sample_waves(model, state, w,
                        start.own_water ? start.wave_direction : model.water.waves.direction);
+}
+
+void reset_companion(const Model& model, State& state, int a, const WorldStart& start,
+                     const State& world, int w) {
+  begin_motion(model, state, a, start);
+  const auto copy = [&](auto& to, const auto& from, std::size_t width) {
+    std::copy_n(from.data() + w * width, width, to.data() + a * width);
+  };
+  copy(state.wave_omega, world.wave_omega, kMaxWaveComponents);
+  copy(state.wave_number, world.wave_number, kMaxWaveComponents);
+  copy(state.wave_dir_cos, world.wave_dir_cos, kMaxWaveComponents);
+  copy(state.wave_dir_sin, world.wave_dir_sin, kMaxWaveComponents);
+  copy(state.wave_phase, world.wave_phase, kMaxWaveComponents);
+  copy(state.wave_force, world.wave_force, kMaxWaveComponents);
+  copy(state.wave_orbital, world.wave_orbital, kMaxWaveComponents);
+  copy(state.wave_stokes_x, world.wave_stokes_x, 1);
+  copy(state.wave_stokes_y, world.wave_stokes_y, 1);
+  copy(state.water_current_x, world.water_current_x, 1);
+  copy(state.water_current_y, world.water_current_y, 1);
+  copy(state.air_wind_x, world.air_wind_x, 1);
+  copy(state.air_wind_y, world.air_wind_y, 1);
 }
 
 using detail::fnv1a;

@@ -22,16 +22,19 @@ enum class TrafficMode : std::uint8_t {
   kDone,
 };
 
-/// One vessel's motion state besides its pose, which lives in the world's obstacle slot.
+/// One vessel's motion state besides its pose, which lives in the world's obstacle slot (a
+/// policy vessel's dynamics state lives in its pilot lane, docs/traffic.md#policy-vessels).
 struct TrafficVessel {
   Real speed;               // [m/s] through the water, along the heading
   Real course;              // [rad] its own course, CCW from +x
   Real steer;               // [rad] the course it turns toward now
+  Real goal_x, goal_y;      // [m] a policy vessel's goal
   std::int32_t entry;       // its [[traffic.vessels]] entry
   TrafficMotion motion;     // of the entry
-  TrafficMode mode;         // rule-following only
+  TrafficMode mode;         // rule-following; a policy vessel kDone once arrived or collided
   colregs::Encounter role;  // rule-following: its own role, latched at detection
-  std::uint8_t pad[2];      // zeroed: the struct is hashed bytewise
+  std::int8_t lane;         // a policy vessel's pilot lane in its world, else -1
+  std::uint8_t pad;         // zeroed: the struct is hashed bytewise
 };
 
 /// The compiled `[traffic]` section: the spec and the step's constants.
@@ -40,6 +43,9 @@ struct TrafficModel {
   int capacity = 0;       // vessel slots per world
   Real dt = 0;            // [s] action period
   colregs::Params rules;  // the boat's encounter scoring (its hull length)
+  ObstacleShape boat{};   // the boat's hull box: a policy vessel's, and the boat as one sees it
+  int pilot_lanes = 0;    // policy vessels per world at most
+  std::vector<int> first_lane;  // (entries) an entry's first pilot lane in a world
 };
 
 /// Compiles the scenario's traffic; throws InputError for what the engine cannot drive.
@@ -61,17 +67,19 @@ struct TrafficSlots {
 };
 
 /// Draws the vessels of `episode` of the world of RNG key `key`; each starts clear of
-/// `layout` and min_start_range from the boat, or is left out after 16 draws. Returns how many.
+/// `layout` and min_start_range from the boat, or is left out after 16 draws. Stops once
+/// `limit` are placed (-1: no limit), so a limit keeps the first vessels of the full draw.
+/// Returns how many.
 int draw_traffic(const TrafficModel& m, std::uint64_t seed, std::uint32_t key,
                  std::uint32_t episode, const TrafficFrame& frame, const ObstacleView& layout,
-                 const TrafficSlots& out);
+                 int limit, const TrafficSlots& out);
 
 /// The boat as the traffic and the scoring see it.
 colregs::Ship own_ship(Real x, Real y, Real psi, Real u, Real v);
 
 /// Advances `count` vessels over one action period ending at episode time `time` [s]:
 /// rule-following ones decide and steer against `own`, then each moves, with the current
-/// (cx, cy) [m/s] where its entry drifts.
+/// (cx, cy) [m/s] where its entry drifts. Policy vessels are left to their pilot lanes.
 void move_traffic(const TrafficModel& m, Real time, const colregs::Ship& own, Real cx, Real cy,
                   int count, const TrafficSlots& slots);
 

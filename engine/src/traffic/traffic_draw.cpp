@@ -22,6 +22,7 @@ int draw_count(Rng& rng, const CountRange& c) {
 
 struct Placed {
   double x, y, heading, speed;
+  double ahead;  // [m] a policy vessel's way to its goal by default: twice its way to the meeting
 };
 
 // The Imazu construction: on their courses the boat (at own_speed) and the target would both be
@@ -35,18 +36,28 @@ Placed place_encounter(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rn
   const double meet_x = f.x + t.own_speed * time * std::cos(c) + offset * std::sin(c);
   const double meet_y = f.y + t.own_speed * time * std::sin(c) - offset * std::cos(c);
   return Placed{meet_x - speed * time * std::cos(course), meet_y - speed * time * std::sin(course),
-                course, speed};
+                course, speed, 2 * speed * time};
 }
 
 Placed place(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rng, const TrafficFrame& f) {
   if (v.placement == TrafficPlacement::kWaypoints) {
     const TrafficWaypoint& a = v.waypoints[0];
     const TrafficWaypoint& b = v.waypoints[1];
-    return Placed{a.x, a.y, v.heading, std::hypot(b.x - a.x, b.y - a.y) / (b.t - a.t)};
+    return Placed{a.x, a.y, v.heading, std::hypot(b.x - a.x, b.y - a.y) / (b.t - a.t), 0};
   }
   const double speed = draw(rng, v.speed);
-  if (v.placement == TrafficPlacement::kAbsolute) return Placed{v.x, v.y, v.heading, speed};
+  if (v.placement == TrafficPlacement::kAbsolute) return Placed{v.x, v.y, v.heading, speed, 0};
   return place_encounter(t, v, rng, f, speed);
+}
+
+ObstacleShape draw_hull(Rng& rng, const TrafficVesselSpec& v) {
+  const double length = draw(rng, v.length), beam = draw(rng, v.beam);
+  return ObstacleShape{ObstacleKind::kVessel,
+                       0,
+                       static_cast<Real>(0.5 * length),
+                       static_cast<Real>(0.5 * beam),
+                       static_cast<Real>(draw(rng, v.height)),
+                       static_cast<Real>(0.5 * std::hypot(length, beam))};
 }
 
 bool clear_of(const ObstacleView& obstacles, const ObstacleShape& hull, Real x, Real y) {
@@ -75,12 +86,16 @@ TrafficModel compile_traffic(const ScenarioSpec& scenario, double action_period)
   m.dt = static_cast<Real>(action_period);
   m.rules.own_length = scenario.vessel.hull.length;
   m.rules.detection_range = m.spec.detection_range;
+  const HullSpec& hull = scenario.vessel.hull;
+  m.boat = ObstacleShape{ObstacleKind::kVessel,
+                         0,
+                         static_cast<Real>(0.5 * hull.length),
+                         static_cast<Real>(0.5 * hull.beam),
+                         static_cast<Real>(hull.height),
+                         static_cast<Real>(0.5 * std::hypot(hull.length, hull.beam))};
   for (const TrafficVesselSpec& v : m.spec.vessels) {
-    if (v.motion == TrafficMotion::kPolicy) {
-      throw InputError(scenario.source +
-                       ": traffic.vessels: motion = \"policy\" is driven by the learner, which "
-                       "this env has no policy for; use track or rule_following");
-    }
+    m.first_lane.push_back(m.pilot_lanes);
+    if (v.motion == TrafficMotion::kPolicy) m.pilot_lanes += v.count.max;
   }
   if (scenario.obstacles.size() + m.capacity +
           (scenario.generator ? scenario.generator->capacity() : 0) >
@@ -94,20 +109,16 @@ TrafficModel compile_traffic(const ScenarioSpec& scenario, double action_period)
 
 int draw_traffic(const TrafficModel& m, std::uint64_t seed, std::uint32_t key,
                  std::uint32_t episode, const TrafficFrame& frame, const ObstacleView& layout,
-                 const TrafficSlots& out) {
+                 int limit, const TrafficSlots& out) {
   Rng rng(seed, key, episode, 0, RngStream::kTraffic);
   int n = 0;
   for (std::size_t e = 0; e < m.spec.vessels.size(); ++e) {
     const TrafficVesselSpec& v = m.spec.vessels[e];
     const int count = draw_count(rng, v.count);
+    const bool piloted = v.motion == TrafficMotion::kPolicy;
     for (int j = 0; j < count; ++j) {
-      const double length = draw(rng, v.length), beam = draw(rng, v.beam);
-      ObstacleShape hull{ObstacleKind::kVessel,
-                         0,
-                         static_cast<Real>(0.5 * length),
-                         static_cast<Real>(0.5 * beam),
-                         static_cast<Real>(draw(rng, v.height)),
-                         static_cast<Real>(0.5 * std::hypot(length, beam))};
+      if (n == limit) return n;
+      const ObstacleShape hull = piloted ? m.boat : draw_hull(rng, v);
       bool placed = false;
       Placed p{};
       for (int attempt = 0; attempt < kPlacementDraws && !placed; ++attempt) {
@@ -124,9 +135,18 @@ int draw_traffic(const TrafficModel& m, std::uint64_t seed, std::uint32_t key,
       const Real heading = out.obstacles.yaw[n];
       out.vx[n] = static_cast<Real>(p.speed) * std::cos(heading);
       out.vy[n] = static_cast<Real>(p.speed) * std::sin(heading);
-      out.vessels[n] = TrafficVessel{static_cast<Real>(p.speed),   heading,  heading,
-                                     static_cast<std::int32_t>(e), v.motion, TrafficMode::kCruise,
-                                     colregs::Encounter::kNone,    {0, 0}};
+      const double ahead = v.goal_distance > 0 ? v.goal_distance : p.ahead;
+      out.vessels[n] = TrafficVessel{static_cast<Real>(p.speed),
+                                     heading,
+                                     heading,
+                                     static_cast<Real>(p.x + ahead * std::cos(p.heading)),
+                                     static_cast<Real>(p.y + ahead * std::sin(p.heading)),
+                                     static_cast<std::int32_t>(e),
+                                     v.motion,
+                                     TrafficMode::kCruise,
+                                     colregs::Encounter::kNone,
+                                     static_cast<std::int8_t>(piloted ? m.first_lane[e] + j : -1),
+                                     0};
       ++n;
     }
   }

@@ -78,6 +78,7 @@ void move_traffic(const TrafficModel& m, Real time, const colregs::Ship& own, Re
     Real& x = slots.obstacles.x[k];
     Real& y = slots.obstacles.y[k];
     Real& yaw = slots.obstacles.yaw[k];
+    if (v.motion == TrafficMotion::kPolicy) continue;
     if (spec.placement == TrafficPlacement::kWaypoints) {
       follow_waypoints(spec, time, x, y, slots.vx[k], slots.vy[k]);
       // a vessel that holds still on a leg keeps its heading

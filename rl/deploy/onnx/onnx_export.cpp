@@ -58,6 +58,11 @@ std::string contract_text(const ObservationContract& c) {
     << "; action_period " << c.action_period << "; scale " << c.scale.goal_distance << ' '
     << c.scale.goal_bearing << ' ' << c.scale.surge << ' ' << c.scale.yaw_rate << ' '
     << c.scale.range;
+  if (c.target_count > 0) {
+    s << "; targets " << c.target_count << "; target_range " << c.target_range << "; tcpa_horizon "
+      << c.target_tcpa_horizon << "; target_scale " << c.target_scale.range << ' '
+      << c.target_scale.velocity << ' ' << c.target_scale.time;
+  }
   return s.str();
 }
 

@@ -107,6 +107,8 @@ extern "C" int usv_policy_observe(usv_policy* p, const usv_policy_point_cloud* c
   observation[3] = static_cast<Real>(nav->yaw_rate) * scale[3];
   const int n = c.rings * c.sectors;
   for (int f = 0; f < n; ++f) observation[4 + f] = features[f] * scale[4];
+  // a traffic policy's channel: no targets until usv_policy_observe_targets lists them
+  std::fill(observation + 4 + n, observation + p->image.net.obs_dim, 0.0f);
   p->error[0] = '\0';
   return 0;
 }

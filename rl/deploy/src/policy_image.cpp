@@ -1,7 +1,6 @@
-// Reading a binary policy file for libusvpolicy (docs/policy-format.md), with the rules of
-// rl::load_policy: every field bounds-checked and named, every float finite, the checksum right,
-// nothing after it. The reader is the library's own so the library needs neither Eigen nor the
-// engine; tests/deploy compares what it loads with rl::load_policy's actions bitwise.
+// Reading a binary policy file (docs/policy-format.md): every field bounds-checked and named,
+// every float finite, the checksum right, nothing after it. It needs neither Eigen nor the
+// engine, so libusvpolicy reads files as rl::load_policy does, by the same code.
 #include "policy_image.hpp"
 
 #include <cmath>
@@ -83,7 +82,25 @@ class Reader {
   const std::string& name_;
 };
 
-void read_contract(Reader& r, int obs_dim, Contract& c) {
+// Version 3's target channel: as many targets as obs_dim leaves room for after the lidar.
+void read_targets(Reader& r, int channel, Contract& c) {
+  c.targets = static_cast<int>(r.bounded("contract.targets.count", 1, kMaxSize));
+  if (c.targets * kTargetFeatures != channel) {
+    r.fail("contract.targets.count", std::to_string(c.targets) + " targets, but obs_dim leaves " +
+                                         std::to_string(channel) + " entries after the lidar");
+  }
+  c.target_range = r.get<double>("contract.targets.range");
+  c.tcpa_horizon = r.get<double>("contract.targets.tcpa_horizon");
+  for (const double v : {c.target_range, c.tcpa_horizon}) {
+    if (!std::isfinite(v) || !(v > 0)) r.fail("contract.targets", "range and horizon not > 0");
+  }
+  for (float& s : c.target_scale) {
+    s = r.get<float>("contract.targets.scale");
+    if (!std::isfinite(s) || !(s > 0)) r.fail("contract.targets.scale", "not > 0");
+  }
+}
+
+void read_contract(Reader& r, int obs_dim, std::uint32_t version, Contract& c) {
   const auto present = r.bounded("contract.present", 0, 1);
   if (present == 0) return;
   c.present = true;
@@ -91,10 +108,13 @@ void read_contract(Reader& r, int obs_dim, Contract& c) {
   c.sectors = static_cast<int>(r.bounded("contract.sectors", 1, kMaxSize));
   c.beams = static_cast<int>(r.bounded("contract.beams", 1, kMaxSize));
   if (c.beams < c.sectors) r.fail("contract.beams", "fewer beams than sectors");
-  if (4 + c.rings * c.sectors != obs_dim) {
+  // a traffic policy's target channel follows the lidar (docs/traffic.md#target-channel)
+  const int channel = obs_dim - (4 + c.rings * c.sectors);
+  if (channel < 0 || channel % kTargetFeatures != 0) {
     r.fail("contract.sectors", std::to_string(c.rings) + " x " + std::to_string(c.sectors) +
-                                   " lidar features do not make obs_dim " +
-                                   std::to_string(obs_dim));
+                                   " lidar features and whole targets of " +
+                                   std::to_string(kTargetFeatures) +
+                                   " entries do not make obs_dim " + std::to_string(obs_dim));
   }
   double v[5];
   const char* names[5] = {"fan", "beam_spacing", "max_range", "mount_height", "action_period"};
@@ -102,6 +122,7 @@ void read_contract(Reader& r, int obs_dim, Contract& c) {
     v[i] = r.get<double>(std::string("contract.") + names[i]);
     if (!std::isfinite(v[i]) || !(v[i] > 0)) r.fail(std::string("contract.") + names[i], "not > 0");
   }
+  c.fan = v[0], c.beam_spacing = v[1], c.range = v[2], c.mount = v[3];
   c.beams_per_sector = c.beams / c.sectors;
   // the engine's own float roundings (sensors/lidar.cpp compile_lidar)
   c.fan_edge = static_cast<float>(-0.5 * v[0]);
@@ -127,6 +148,7 @@ void read_contract(Reader& r, int obs_dim, Contract& c) {
     s = r.get<float>("contract.scale");
     if (!std::isfinite(s) || !(s > 0)) r.fail("contract.scale", "not > 0");
   }
+  if (version >= 3) read_targets(r, channel, c);
 }
 
 }  // namespace
@@ -147,8 +169,8 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   }
   r.get<std::uint64_t>("magic");
   const auto version = r.get<std::uint32_t>("version");
-  if (version != 1 && version != 2) {
-    r.fail("version", std::to_string(version) + " unsupported (this build reads 1 and 2)");
+  if (version < 1 || version > 3) {
+    r.fail("version", std::to_string(version) + " unsupported (this build reads versions 1 to 3)");
   }
   const int obs_dim = static_cast<int>(r.bounded("obs_dim", 1, kMaxSize));
   const int action_dim = static_cast<int>(r.bounded("action_dim", 2, 2));
@@ -196,7 +218,10 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
     layer.bias = floats + r.floats(layer.out, field + ".bias") / 4;
     image.parameters += static_cast<std::int64_t>(weights) + layer.out;
   }
-  if (version >= 2) read_contract(r, obs_dim, image.contract);
+  if (version >= 2) read_contract(r, obs_dim, version, image.contract);
+  if (version >= 3 && !image.contract.present) {
+    r.fail("contract.present", "a version-3 file carries the observation contract");
+  }
   image.transposed.resize(static_cast<std::size_t>(image.parameters));
   float* t = image.transposed.data();
   for (int l = 0; l < layers; ++l) {

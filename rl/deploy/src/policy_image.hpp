@@ -1,7 +1,8 @@
 #pragma once
-// libusvpolicy's view of a policy file (docs/policy-format.md): the file's words kept as they
-// are, the actor as kernel pointers into them, and the observation contract. Everything is
-// allocated and validated by load_image; acting and observing only read it.
+// The one reader of the binary policy file (docs/policy-format.md), libusvpolicy's and
+// rl::load_policy's: the file's words kept as they are, the actor as kernel pointers into them,
+// and the observation contract. Everything is allocated and validated by load_image; acting and
+// observing only read it, and rl copies it into its own Policy.
 
 #include "policy_kernel.hpp"
 
@@ -15,6 +16,7 @@ namespace usv::deploy {
 struct Contract {
   bool present = false;
   int rings = 0, sectors = 0, beams = 0;
+  double fan = 0, beam_spacing = 0, range = 0, mount = 0;  // [rad], [rad], [m], [m] as stored
   int beams_per_sector = 0;                  // beams / sectors, as the engine pools them
   float fan_edge = 0;                        // [rad] -fan / 2, the starboard edge of beam 0
   float spacing = 0;                         // [rad] beam spacing
@@ -24,6 +26,10 @@ struct Contract {
   std::vector<float> reach;                  // [m] per ring
   std::vector<float> slope_low, slope_high;  // tan(elevation -+ tolerance) per ring
   float scale[5] = {1, 1, 1, 1, 1};          // goal distance, bearing, surge, yaw rate, range
+  // version 3: the target channel (0 targets: none, or a version-2 file that leaves it out)
+  int targets = 0;
+  double target_range = 0, tcpa_horizon = 0;  // [m], [s]
+  float target_scale[3] = {1, 1, 1};          // position and DCPA, velocity, TCPA
 };
 
 struct Image {
@@ -39,6 +45,9 @@ struct Image {
   std::string scenario, layout;
   Contract contract;
 };
+
+/// Entries of one target of a traffic policy's channel, after the lidar (docs/traffic.md).
+inline constexpr int kTargetFeatures = 7;
 
 /// Elevation tolerance of ring selection: half the VLP-16's 2-degree ring spacing, less margin.
 inline constexpr double kRingTolerance = 0.5 * 3.14159265358979323846 / 180;

@@ -40,6 +40,11 @@ usv_policy* make_handle(const unsigned char* bytes, std::size_t size, const std:
     p->raw.assign(static_cast<std::size_t>(net.action_dim) * usv::kernel::kBlock, 0.0f);
     const usv::deploy::Contract& c = p->image.contract;
     p->features.assign(static_cast<std::size_t>(c.rings) * c.sectors, 0.0f);
+    if (c.targets > 0) {
+      p->ships.assign(kMaxTargets, usv::colregs::Ship{});
+      p->order.assign(kMaxTargets, 0);
+      p->distance.assign(kMaxTargets, 0);
+    }
     write_error(error, error_size, "");
     return p;
   } catch (const std::bad_alloc&) {

@@ -1,6 +1,7 @@
 // Evaluation (usv eval, usv sweep): first episodes of independent worlds, counted by outcome.
 #include "usvrl/eval/evaluate.hpp"
 
+#include "usvrl/policy/traffic_pilots.hpp"
 #include "world_outcomes.hpp"
 
 #include "usv/env.hpp"
@@ -24,8 +25,14 @@ EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
   if (!std::isfinite(cell.noise_variance) || cell.noise_variance > 100.0) {
     throw InputError("evaluate: noise_variance: must be in [0, 100] m^2");
   }
+  const int capacity = scenario.traffic ? scenario.traffic->capacity() : 0;
+  if (cell.vessels < -1 || cell.vessels > capacity) {
+    throw InputError("evaluate: vessels: " + std::to_string(cell.vessels) + " per world, but " +
+                     scenario.source + "'s [traffic] draws at most " + std::to_string(capacity));
+  }
   EvalCell resolved = cell;
   if (cell.noise_variance < 0) resolved.noise_variance = scenario.lidar.noise_variance;
+  if (cell.vessels < 0) resolved.vessels = capacity;
   return resolved;
 }
 
@@ -39,12 +46,14 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
   config.world_key.resize(n);
   config.world_wave_level.resize(n);
   config.world_noise_variance.resize(n);
+  config.world_traffic_limit.resize(n);
   for (int w = 0; w < n; ++w) {
     const int g = first + w;
     const EvalCell& cell = cells[g / spec.episodes];
     config.world_key[w] = static_cast<std::uint32_t>(g % spec.episodes);
     config.world_wave_level[w] = cell.wave_level;
     config.world_noise_variance[w] = cell.noise_variance;
+    config.world_traffic_limit[w] = cell.vessels;
   }
   return config;
 }
@@ -199,6 +208,7 @@ std::vector<WorldOutcome> run_worlds(const ScenarioSpec& scenario, Controller& c
     const int n = std::min(spec.chunk_worlds, count - begin);
     BatchEnv env(scenario, chunk_config(resolved, spec, first + begin, n));
     controller.check(env);
+    attach_traffic_pilots(env, spec.threads);
     const int chunk_traced = std::clamp(range_traced - begin, 0, n);
     run_chunk(env, controller, first + begin, chunk_traced > 0 ? traces->data() + begin : nullptr,
               chunk_traced, outcomes.data() + begin);

@@ -7,6 +7,7 @@
 #include "planners/expert_planner.hpp"
 #include "planners/expert_traffic.hpp"
 #include "usvrl/demos/demos.hpp"
+#include "usvrl/policy/traffic_pilots.hpp"
 
 #include "usv/env.hpp"
 #include "usv/error.hpp"
@@ -207,6 +208,7 @@ DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::u
   config.num_worlds = worlds;
   config.seed = seed;
   BatchEnv env(scenario, config);
+  attach_traffic_pilots(env, 1);
   ExpertPilot expert(env, scenario);
   DemoSet set;
   set.scenario = scenario.name;

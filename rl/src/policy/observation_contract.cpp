@@ -19,6 +19,13 @@ ObservationContract observation_contract(const ScenarioSpec& scenario) {
   c.action_period = env.action_period;
   c.ring_reach = env.ring_reach;
   c.scale = env.scale;
+  const TargetChannelSpec& targets = scenario.observation.targets;
+  if (targets.count > 0) {
+    c.target_count = targets.count;
+    c.target_range = targets.range;
+    c.target_tcpa_horizon = targets.tcpa_horizon;
+    c.target_scale = env.target_scale;
+  }
   return c;
 }
 

@@ -2,10 +2,12 @@
 // mapping, texts, row-major layers, FNV-1a checksum; every float stays 4-byte aligned.
 #include "io/binary_io.hpp"
 #include "policy/policy_codec.hpp"
+#include "policy_image.hpp"
 
 #include "usv/error.hpp"
 
 #include <cstring>
+#include <stdexcept>
 
 namespace usv::rl::policy_codec {
 namespace {
@@ -17,15 +19,6 @@ using binary::fnv1a;
 using binary::put;
 using binary::put_array;
 using binary::put_padded_string;
-using binary::Reader;
-
-// Checked before the vector is allocated, so a corrupted count cannot ask for gigabytes.
-Eigen::VectorXf floats(Reader& r, std::size_t count, const std::string& field) {
-  r.check(count, 4, field);
-  Eigen::VectorXf v(static_cast<Eigen::Index>(count));
-  r.get_array(v.data(), count, field);
-  return v;
-}
 
 void put_contract(std::string& out, const ObservationContract& c) {
   put(out, static_cast<std::uint32_t>(c.present ? 1 : 0));
@@ -42,43 +35,45 @@ void put_contract(std::string& out, const ObservationContract& c) {
                         c.scale.yaw_rate, c.scale.range}) {
     put(out, v);
   }
+  if (c.target_count == 0) return;  // version 2
+  put(out, static_cast<std::uint32_t>(c.target_count));
+  put(out, c.target_range);
+  put(out, c.target_tcpa_horizon);
+  for (const float v : {c.target_scale.range, c.target_scale.velocity, c.target_scale.time}) {
+    put(out, v);
+  }
 }
 
-ObservationContract get_contract(Reader& r, const std::string& source) {
-  ObservationContract c;
-  const auto present = r.get<std::uint32_t>("contract.present");
-  if (present > 1) {
-    throw InputError(source + ": contract.present: " + std::to_string(present) +
-                     " (must be 0 or 1)");
-  }
-  if (present == 0) return c;
-  c.present = true;
-  const auto rings = r.get<std::uint32_t>("contract.num_rings");
-  if (rings < 1 || rings > kMaxLayers) {
-    throw InputError(source + ": contract.num_rings: " + std::to_string(rings) + " out of [1, 64]");
-  }
-  c.sectors = static_cast<int>(r.get<std::uint32_t>("contract.sectors"));
-  c.beams = static_cast<int>(r.get<std::uint32_t>("contract.beams"));
-  c.fan = r.get<double>("contract.fan");
-  c.beam_spacing = r.get<double>("contract.beam_spacing");
-  c.max_range = r.get<double>("contract.max_range");
-  c.mount_height = r.get<double>("contract.mount_height");
-  c.action_period = r.get<double>("contract.action_period");
-  r.get_array(c.ring_elevations, rings, "contract.ring_elevations");
-  r.get_array(c.ring_reach, rings, "contract.ring_reach");
-  c.scale.goal_distance = r.get<float>("contract.scale");
-  c.scale.goal_bearing = r.get<float>("contract.scale");
-  c.scale.surge = r.get<float>("contract.scale");
-  c.scale.yaw_rate = r.get<float>("contract.scale");
-  c.scale.range = r.get<float>("contract.scale");
-  return c;
+// The contract as the reader holds it, in the stored doubles (deploy::Contract's floats are what
+// observing rounds them to).
+ObservationContract contract_of(const deploy::Contract& c) {
+  ObservationContract out;
+  if (!c.present) return out;
+  out.present = true;
+  out.ring_elevations = c.elevation;
+  out.sectors = c.sectors;
+  out.beams = c.beams;
+  out.fan = c.fan;
+  out.beam_spacing = c.beam_spacing;
+  out.max_range = c.range;
+  out.mount_height = c.mount;
+  out.action_period = c.action_period;
+  out.ring_reach = c.reach;
+  out.scale = ObservationScale{c.scale[0], c.scale[1], c.scale[2], c.scale[3], c.scale[4]};
+  out.target_count = c.targets;
+  out.target_range = c.target_range;
+  out.target_tcpa_horizon = c.tcpa_horizon;
+  out.target_scale = TargetScale{c.target_scale[0], c.target_scale[1], c.target_scale[2]};
+  return out;
 }
+
+Eigen::VectorXf vector_of(const float* v, int n) { return Eigen::Map<const Eigen::VectorXf>(v, n); }
 
 }  // namespace
 
 std::string to_binary(const Policy& p) {
   std::string out(kMagic, sizeof kMagic);
-  put(out, kVersion);
+  put(out, version_of(p));
   put(out, static_cast<std::uint32_t>(p.obs_dim()));
   put(out, static_cast<std::uint32_t>(p.action_dim()));
   put(out, static_cast<std::uint32_t>(p.layers.size()));
@@ -104,89 +99,42 @@ std::string to_binary(const Policy& p) {
   return out;
 }
 
+// The one reader (rl/deploy/src/policy_image.cpp) reads and checks the file; this copies what
+// it holds into a Policy.
 Policy from_binary(const std::string& bytes, const std::string& source) {
-  Reader r(bytes, bytes.size(), source);
-  r.get<std::uint64_t>("magic");  // checked by the caller
-  const auto version = r.get<std::uint32_t>("version");
-  if (version != 1 && version != kVersion) throw InputError(unsupported_version(source, version));
-  const auto obs_dim = r.get<std::uint32_t>("obs_dim");
-  const auto action_dim = r.get<std::uint32_t>("action_dim");
-  const auto layers = r.get<std::uint32_t>("num_layers");
-  if (obs_dim < 1 || obs_dim > kMaxSize) {
-    throw InputError(source + ": obs_dim: " + std::to_string(obs_dim) + " out of [1, 100000]");
+  deploy::Image image;
+  try {
+    image = deploy::load_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                               source);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& error) {
+    throw InputError(error.what());
   }
-  if (action_dim < 1 || action_dim > kMaxSize) {
-    throw InputError(source + ": action_dim: " + std::to_string(action_dim) +
-                     " out of [1, 100000]");
-  }
-  if (layers < 1 || layers > kMaxLayers) {
-    throw InputError(source + ": num_layers: " + std::to_string(layers) + " out of [1, 64]");
-  }
+  const kernel::Network& net = image.net;
   Policy p;
-  for (std::uint32_t l = 0; l <= layers; ++l) {
-    const auto size = r.get<std::uint32_t>("sizes[" + std::to_string(l) + "]");
-    if (size < 1 || size > kMaxSize) {
-      throw InputError(source + ": sizes[" + std::to_string(l) + "]: " + std::to_string(size) +
-                       " out of [1, 100000]");
-    }
-    p.spec.sizes.push_back(static_cast<int>(size));
-  }
-  if (p.spec.sizes.front() != static_cast<int>(obs_dim) ||
-      p.spec.sizes.back() != static_cast<int>(action_dim)) {
-    throw InputError(source + ": sizes: the first must be obs_dim and the last action_dim");
-  }
-  for (std::uint32_t l = 0; l < layers; ++l) {
-    const std::string field = "activations[" + std::to_string(l) + "]";
-    const auto code = r.get<std::uint32_t>(field);
-    const bool last = l + 1 == layers;
-    if (!last && code != kRelu) {
-      throw InputError(source + ": " + field + ": " + std::to_string(code) + " (" +
-                       activation_name(code) + "): hidden layers must be ReLU (1)");
-    }
-    if (last && code != kTanh && code != kLinear) {
-      throw InputError(source + ": " + field + ": " + std::to_string(code) + " (" +
-                       activation_name(code) + "): the output must be tanh (2) or linear (0)");
-    }
-    if (last) p.spec.output = code == kTanh ? OutputActivation::kTanh : OutputActivation::kLinear;
-  }
-  const auto enabled = r.get<std::uint32_t>("normalizer.enabled");
-  if (enabled > 1) {
-    throw InputError(source + ": normalizer.enabled: " + std::to_string(enabled) +
-                     " (must be 0 or 1)");
-  }
-  p.normalizer.enabled = enabled == 1;
-  p.normalizer.clip = r.get<float>("normalizer.clip");
-  p.normalizer.mean = floats(r, obs_dim, "normalizer.mean");
-  p.normalizer.inv_std = floats(r, obs_dim, "normalizer.inv_std");
-  p.log_std = floats(r, action_dim, "log_std");
-  p.action_scale = floats(r, action_dim, "action_scale");
-  p.action_offset = floats(r, action_dim, "action_offset");
-  p.scenario = r.get_padded_string("scenario", kMaxText);
-  p.observation_layout = r.get_padded_string("observation_layout", kMaxText);
-  for (std::uint32_t l = 0; l < layers; ++l) {
-    const std::string field = "layers[" + std::to_string(l) + "]";
-    const int out = p.spec.sizes[l + 1], in = p.spec.sizes[l];
-    PolicyLayer layer;
-    const Eigen::VectorXf w = floats(r, static_cast<std::size_t>(out) * in, field + ".weight");
-    layer.weight =
+  p.spec.sizes.push_back(net.obs_dim);
+  for (int l = 0; l < net.num_layers; ++l) p.spec.sizes.push_back(net.layers[l].out);
+  p.spec.output = net.tanh_output ? OutputActivation::kTanh : OutputActivation::kLinear;
+  p.normalizer.enabled = net.normalize;
+  p.normalizer.clip = net.clip;
+  p.normalizer.mean = vector_of(net.mean, net.obs_dim);
+  p.normalizer.inv_std = vector_of(net.inv_std, net.obs_dim);
+  p.log_std = vector_of(image.log_std, net.action_dim);
+  p.action_scale = vector_of(image.action_scale, net.action_dim);
+  p.action_offset = vector_of(image.action_offset, net.action_dim);
+  p.scenario = image.scenario;
+  p.observation_layout = image.layout;
+  for (int l = 0; l < net.num_layers; ++l) {
+    const kernel::Layer& layer = net.layers[l];
+    PolicyLayer copy;
+    copy.weight =
         Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            w.data(), out, in);
-    layer.bias = floats(r, static_cast<std::size_t>(out), field + ".bias");
-    p.layers.push_back(std::move(layer));
+            layer.weight, layer.out, layer.in);
+    copy.bias = vector_of(layer.bias, layer.out);
+    p.layers.push_back(std::move(copy));
   }
-  if (version >= 2) p.contract = get_contract(r, source);
-  const std::size_t body = r.offset();
-  r.get<std::uint64_t>("checksum");
-  if (r.remaining() != 0) {
-    throw InputError(source + ": " + std::to_string(r.remaining()) +
-                     " trailing bytes after the checksum (file is " + std::to_string(bytes.size()) +
-                     " bytes, the header describes " + std::to_string(body + 8) + ")");
-  }
-  std::uint64_t stored;
-  std::memcpy(&stored, bytes.data() + body, 8);
-  if (stored != fnv1a(bytes, body)) {
-    throw InputError(source + ": checksum: mismatch (the file is corrupted)");
-  }
+  p.contract = contract_of(image.contract);
   return p;
 }
 

@@ -11,8 +11,14 @@
 namespace usv::rl::policy_codec {
 
 inline constexpr char kMagic[8] = {'U', 'S', 'V', 'P', 'O', 'L', '1', '\0'};
-// Version 2 appends the observation contract after the last bias; version 1 files still load.
-inline constexpr std::uint32_t kVersion = 2;
+// Version 2 appends the observation contract after the last bias, version 3 the contract's
+// target channel after it; a file is written in the oldest version that holds it, so a policy
+// without a channel is the version-2 file it always was. Versions 1 and 2 still load.
+inline constexpr std::uint32_t kVersion = 3;
+
+inline std::uint32_t version_of(const Policy& p) {
+  return p.contract.present && p.contract.target_count > 0 ? 3 : 2;
+}
 // Activation codes of the file (docs/policy-format.md).
 inline constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
 // Bounds that keep a corrupted header from asking for absurd allocations.
@@ -20,7 +26,7 @@ inline constexpr std::uint32_t kMaxSize = 100000, kMaxLayers = 64, kMaxText = 65
 
 inline std::string unsupported_version(const std::string& source, std::uint32_t version) {
   return source + ": version: " + std::to_string(version) +
-         " unsupported (this build reads versions 1 and " + std::to_string(kVersion) + ")";
+         " unsupported (this build reads versions 1 to " + std::to_string(kVersion) + ")";
 }
 
 inline std::string activation_name(std::uint32_t code) {

@@ -57,8 +57,8 @@ void validate_contract(const ObservationContract& c, int obs_dim, const std::str
     if (!std::isfinite(v) || !(v > 0)) throw InputError(where + name + ": must be positive");
   }
   for (const double e : c.ring_elevations) {
-    if (!std::isfinite(e) || std::fabs(e) >= 0.5 * kPi) {
-      throw InputError(where + "ring_elevations: must be finite and within (-pi/2, pi/2)");
+    if (!std::isfinite(e) || std::fabs(e) >= 1.5) {  // the reader's bound
+      throw InputError(where + "ring_elevations: must be finite and within (-1.5, 1.5) rad");
     }
   }
   require_size(static_cast<Eigen::Index>(c.ring_reach.size()), rings, where + "ring_reach");
@@ -68,6 +68,18 @@ void validate_contract(const ObservationContract& c, int obs_dim, const std::str
   for (const float v : {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
                         c.scale.yaw_rate, c.scale.range}) {
     if (!std::isfinite(v) || !(v > 0)) throw InputError(where + "scale: must be positive");
+  }
+  if (c.target_count == 0) return;
+  if (c.target_count * kTargetFeatures != channel) {
+    throw InputError(where + "targets.count: " + std::to_string(c.target_count) +
+                     " targets, but obs_dim leaves " + std::to_string(channel) +
+                     " entries after the lidar");
+  }
+  for (const double v : {c.target_range, c.target_tcpa_horizon}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + "targets: must be positive");
+  }
+  for (const float v : {c.target_scale.range, c.target_scale.velocity, c.target_scale.time}) {
+    if (!std::isfinite(v) || !(v > 0)) throw InputError(where + "targets.scale: must be positive");
   }
 }
 

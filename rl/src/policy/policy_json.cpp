@@ -34,7 +34,7 @@ std::string to_json(const Policy& p) {
                       {"bias", floats_json(layer.bias)}});
   }
   nlohmann::json root = {{"format", "usv-policy"},
-                         {"version", kVersion},
+                         {"version", version_of(p)},
                          {"obs_dim", p.obs_dim()},
                          {"action_dim", p.action_dim()},
                          {"scenario", p.scenario},
@@ -62,6 +62,13 @@ std::string to_json(const Policy& p) {
                                     {"scale",
                                      {c.scale.goal_distance, c.scale.goal_bearing, c.scale.surge,
                                       c.scale.yaw_rate, c.scale.range}}};
+    if (c.target_count > 0) {
+      root["observation_contract"]["targets"] = {
+          {"count", c.target_count},
+          {"range", c.target_range},
+          {"tcpa_horizon", c.target_tcpa_horizon},
+          {"scale", {c.target_scale.range, c.target_scale.velocity, c.target_scale.time}}};
+    }
   }
   // doubles print with round-trip precision, and every float is exactly a double: bitwise
   return root.dump();
@@ -88,7 +95,7 @@ Policy from_json(const std::string& text, const std::string& source) {
       throw InputError(source + ": format: expected \"usv-policy\"");
     }
     const auto version = field(root, "version", "").get<std::uint32_t>();
-    if (version != 1 && version != kVersion) throw InputError(unsupported_version(source, version));
+    if (version < 1 || version > kVersion) throw InputError(unsupported_version(source, version));
     Policy p;
     if (root.contains("observation_contract")) {
       const nlohmann::json& jc = field(root, "observation_contract", "");
@@ -107,6 +114,16 @@ Policy from_json(const std::string& text, const std::string& source) {
       const auto scale = field(jc, "scale", prefix).get<std::vector<float>>();
       if (scale.size() != 5) throw InputError(source + ": " + path + ": needs 5 values");
       c.scale = ObservationScale{scale[0], scale[1], scale[2], scale[3], scale[4]};
+      if (jc.contains("targets")) {
+        const nlohmann::json& jt = field(jc, "targets", prefix);
+        const std::string at = prefix + "targets.";
+        c.target_count = field(jt, "count", at).get<int>();
+        c.target_range = field(jt, "range", at).get<double>();
+        c.target_tcpa_horizon = field(jt, "tcpa_horizon", at).get<double>();
+        const auto ts = field(jt, "scale", at).get<std::vector<float>>();
+        if (ts.size() != 3) throw InputError(source + ": " + path + ": needs 3 values");
+        c.target_scale = TargetScale{ts[0], ts[1], ts[2]};
+      }
     }
     p.scenario = field(root, "scenario", "").get<std::string>();
     p.observation_layout = field(root, "observation_layout", "").get<std::string>();

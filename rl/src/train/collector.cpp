@@ -1,6 +1,8 @@
 // The env side of both trainers (usvrl/train/collector.hpp).
 #include "usvrl/train/collector.hpp"
 
+#include "usvrl/policy/traffic_pilots.hpp"
+
 #include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/rng.hpp"
@@ -32,10 +34,13 @@ Collector::Collector(const ScenarioSpec& scenario, int worlds, int threads, std:
       threads_(threads),
       first_world_(first_world),
       env_(scenario, env_config(worlds, threads, env_seed, first_world)),
-      env_actions_(static_cast<std::size_t>(kActionDim) * worlds) {}
+      env_actions_(static_cast<std::size_t>(kActionDim) * worlds) {
+  attach_traffic_pilots(env_, threads_);
+}
 
 void Collector::restart(const ScenarioSpec& scenario, std::uint64_t env_seed) {
   BatchEnv env(scenario, env_config(worlds_, threads_, env_seed, first_world_));
+  attach_traffic_pilots(env, threads_);
   if (env.obs_dim() != env_.obs_dim()) {
     throw InputError(scenario.name + ": observation size " + std::to_string(env.obs_dim()) +
                      " differs from the policy's " + std::to_string(env_.obs_dim()));

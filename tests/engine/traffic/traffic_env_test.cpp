@@ -4,11 +4,13 @@
 #include "support/scenes.hpp"
 
 #include "usv/colregs.hpp"
+#include "usv/traffic_pilot.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -243,16 +245,193 @@ TEST(TrafficEnv, TargetDropoutAndNoiseChangeOnlyTheChannel) {
   EXPECT_EQ(moved, 64 - dropped);
 }
 
-TEST(TrafficEnv, PolicyTrafficIsRefusedByTheEngine) {
-  TrafficVesselSpec v = absolute(30, 30, 0, 0);
-  v.motion = TrafficMotion::kPolicy;
-  v.policy = "p.usvpol";
-  try {
-    BatchEnv env(with_vessel(v), north());
-    FAIL() << "built";
-  } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("policy"), std::string::npos) << error.what();
+// A density limit keeps the first vessels of the world's own draw (usv sweep --vessels).
+TEST(TrafficEnv, ATrafficLimitKeepsTheFirstVesselsOfTheDraw) {
+  const ScenarioSpec s = load_scenario_file(kDir + "/random.toml");
+  EnvConfig full = config(8), some = config(8);
+  some.world_traffic_limit.assign(8, 2);
+  some.world_traffic_limit[3] = 0;
+  const BatchEnv all(s, full), two(s, some);
+  for (int w = 0; w < 8; ++w) {
+    ASSERT_EQ(all.traffic_counts()[w], 4);
+    ASSERT_EQ(two.traffic_counts()[w], w == 3 ? 0 : 2);
+    for (int k = 0; k < two.traffic_counts()[w]; ++k) {
+      EXPECT_EQ(two.obstacle_x()[slot(two, w, k)], all.obstacle_x()[slot(all, w, k)]);
+      EXPECT_EQ(two.obstacle_vy()[slot(two, w, k)], all.obstacle_vy()[slot(all, w, k)]);
+    }
   }
+  some.world_traffic_limit[0] = -2;
+  EXPECT_THROW(BatchEnv(s, some), InputError);
+}
+
+// A pilot that holds one command, and one that steers by its observation (the goal bearing),
+// so that a world's result depends on what its vessel observed.
+class HoldPilot final : public TrafficPilot {
+ public:
+  HoldPilot(float push, float turn) : push_(push), turn_(turn) {}
+  void act(const float*, int rows, int, float* actions) override {
+    for (int i = 0; i < rows; ++i) actions[2 * i] = push_, actions[2 * i + 1] = turn_;
+    calls += 1;
+  }
+  int calls = 0;
+
+ private:
+  float push_, turn_;
+};
+
+class HomingPilot final : public TrafficPilot {
+ public:
+  void act(const float* obs, int rows, int stride, float* actions) override {
+    for (int i = 0; i < rows; ++i) {
+      const float* o = obs + static_cast<std::size_t>(i) * stride;
+      actions[2 * i] = 0.8f;
+      actions[2 * i + 1] = std::clamp(2.0f * o[kObsGoalBearing], -1.0f, 1.0f);
+    }
+  }
+};
+
+TrafficVesselSpec piloted(double x, double y, double heading_deg, double speed, double goal_m) {
+  TrafficVesselSpec v = absolute(x, y, heading_deg, speed);
+  v.motion = TrafficMotion::kPolicy;
+  v.policy = "pilot.usvpol";
+  v.policy_where = "test.toml:7: traffic.vessels[0].policy";
+  v.goal_distance = goal_m;
+  return v;
+}
+
+TEST(TrafficEnv, APolicyVesselIsABoatOfTheModelMovedByItsPilot) {
+  // the boat alone, underway east at top speed at (10, 20), full push for 3 s
+  ScenarioSpec alone = with_vessel(absolute(35, 35, 0, 0));
+  alone.episode.start_underway = true;
+  EnvConfig c = config(1);
+  c.world_mission.assign(1, WorldMission{10, 20, 0, 40, 20});
+  BatchEnv boat(alone, c);
+  step_n(boat, 30, 1.0f);
+  // a policy vessel there, its pilot holding full push: the same boat in the same water
+  const ScenarioSpec s = with_vessel(piloted(10, 20, 0, boat.model().top_speed, 30));
+  BatchEnv env(s, north());
+  ASSERT_EQ(env.pilot_lanes(), 1);
+  const int o = slot(env, 0, 0);
+  const BatchEnv::WorldLayout layout = env.layout(0);
+  ASSERT_EQ(layout.obstacles.size(), 1u);
+  EXPECT_FLOAT_EQ(layout.obstacles[0].length, s.vessel.hull.length);  // the model's hull box
+  EXPECT_FLOAT_EQ(layout.obstacles[0].width, s.vessel.hull.beam);
+  auto pilot = std::make_shared<HoldPilot>(1.0f, 0.0f);
+  env.set_traffic_pilot(0, pilot);
+  step_n(env, 30, 0);
+  EXPECT_EQ(pilot->calls, 30);
+  const State& boats = env.pilot_state();
+  EXPECT_FLOAT_EQ(env.obstacle_x()[o], boats.hull_x[0]);
+  EXPECT_FLOAT_EQ(env.obstacle_y()[o], boats.hull_y[0]);
+  EXPECT_GT(boats.hull_x[0], 10 + 3.0);
+  EXPECT_NEAR(boats.hull_x[0], boat.state().hull_x[0], 1e-4);
+  EXPECT_NEAR(boats.hull_y[0], boat.state().hull_y[0], 1e-4);
+  EXPECT_NEAR(env.obstacle_vx()[o], boat.state().hull_u[0], 1e-4);
+}
+
+TEST(TrafficEnv, APolicyVesselObservesTheBoatAsAnObstacleAndATarget) {
+  // 2.5 m ahead of the boat, facing it: its lidar, 0.35 m up, sees the boat's 0.28 m hull only
+  // this near, through the -7 deg ring (docs/traffic.md#policy-vessels)
+  ScenarioSpec s = with_vessel(piloted(20, 7.5, -90, 0.0, 30));
+  s.traffic->min_start_range = 0;
+  BatchEnv env(s, north());
+  const float* seen = env.pilot_observations();
+  const float range_scale = env.spec().scale.range;
+  float nearest = 1e9f;
+  for (int f = 0; f < env.spec().num_rings * env.spec().sectors; ++f) {
+    nearest = std::min(nearest, seen[kObsLidar + f] / range_scale);
+  }
+  EXPECT_NEAR(nearest, 2.5f - 0.5f * static_cast<float>(env.scenario().vessel.hull.length), 0.1f);
+  const int t = env.spec().target_offset;
+  EXPECT_EQ(seen[t], 1.0f);  // the boat in its target channel, dead ahead
+  EXPECT_NEAR(seen[t + 1] / env.spec().target_scale.range, 2.5, 0.01);
+  EXPECT_NEAR(seen[t + 2] / env.spec().target_scale.range, 0.0, 0.01);
+  // its goal 30 m ahead of it
+  EXPECT_NEAR(seen[kObsGoalDistance] / env.spec().scale.goal_distance, 30.0, 1e-3);
+  EXPECT_NEAR(seen[kObsGoalBearing], 0.0, 1e-5);
+  // the boat's own observation lists the vessel
+  const float* own = env.observations();
+  EXPECT_EQ(own[t], 1.0f);
+  EXPECT_NEAR(own[t + 1] / env.spec().target_scale.range, 2.5, 0.01);
+}
+
+TEST(TrafficEnv, APolicyVesselStopsAtItsGoal) {
+  BatchEnv env(with_vessel(piloted(10, 25, 0, 1.0, 3.0)), north());
+  env.set_traffic_pilot(0, std::make_shared<HomingPilot>());
+  step_n(env, 60, 0);
+  const int o = slot(env, 0, 0);
+  const float x = env.obstacle_x()[o];
+  EXPECT_NEAR(x, 13.0, 1.2);  // within the goal radius of (13, 25), then anchored
+  EXPECT_EQ(env.obstacle_vx()[o], 0.0f);
+  step_n(env, 20, 0);
+  EXPECT_EQ(env.obstacle_x()[o], x);
+}
+
+TEST(TrafficEnv, StepWithoutAPilotIsRefusedNamingTheKey) {
+  BatchEnv env(with_vessel(piloted(10, 20, 0, 1.0, 30)), north());  // builds and resets
+  try {
+    step_n(env, 1, 0);
+    FAIL() << "stepped";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("test.toml:7: traffic.vessels[0].policy"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_THROW(env.set_traffic_pilot(1, std::make_shared<HomingPilot>()), InputError);
+  EXPECT_THROW(env.set_traffic_pilot(0, nullptr), InputError);
+  BatchEnv tracks(with_vessel(absolute(35, 10, 90, 0.8)), north());
+  EXPECT_THROW(tracks.set_traffic_pilot(0, std::make_shared<HomingPilot>()), InputError);
+}
+
+// All three motions at once, stepped through resets: bitwise the same on 1 and 2 threads, and
+// each world the same alone as in the batch.
+TEST(TrafficEnv, PolicyTrafficIsBitwiseTheSameForAnyThreadCount) {
+  ScenarioSpec s = load_scenario_file(kDir + "/random.toml");
+  TrafficVesselSpec p = piloted(0, 0, 0, 1.0, 0);
+  p.placement = TrafficPlacement::kEncounter;
+  p.count = CountRange{1, 2};
+  p.speed = Range{0.8, 1.4};
+  p.relative_course = Range{2.6, 3.6};
+  p.meet_time = Range{8, 14};
+  p.meet_offset = Range{-1, 1};
+  TrafficVesselSpec rules = p;
+  rules.motion = TrafficMotion::kRuleFollowing;
+  rules.count = CountRange{1, 1};
+  rules.relative_course = Range{-2.0, -1.2};
+  s.traffic->vessels.push_back(p);
+  s.traffic->vessels.push_back(rules);
+  const auto run = [&](int worlds, int threads) {
+    BatchEnv env(s, config(worlds, threads));
+    for (std::size_t e = 0; e < s.traffic->vessels.size(); ++e) {
+      if (s.traffic->vessels[e].motion == TrafficMotion::kPolicy) {
+        env.set_traffic_pilot(static_cast<int>(e), std::make_shared<HomingPilot>());
+      }
+    }
+    std::vector<float> a(2 * static_cast<std::size_t>(worlds));
+    for (int i = 0; i < 400; ++i) {
+      for (int w = 0; w < worlds; ++w) {
+        a[2 * w] = 0.9f, a[2 * w + 1] = std::sin(0.05f * static_cast<float>(i + 7 * w));
+      }
+      env.step(a.data());
+    }
+    return env;
+  };
+  const BatchEnv one = run(24, 1);
+  const BatchEnv two = run(24, 2);
+  EXPECT_EQ(one.state_hash(), two.state_hash());
+  EXPECT_GT(one.pilot_lanes(), 0);
+  int episodes = 0, moved = 0;
+  for (int w = 0; w < 24; ++w) {
+    episodes += static_cast<int>(one.state().world_episode[w]);
+    EXPECT_EQ(one.world_hash(w), two.world_hash(w));
+    for (int j = 0; j < one.pilot_lanes(); ++j) {
+      moved += one.pilot_state().hull_u[w * one.pilot_lanes() + j] > 0.3f;
+    }
+  }
+  EXPECT_GT(episodes, 24);  // resets happened
+  EXPECT_GT(moved, 0);
+  const BatchEnv alone = run(3, 2);
+  for (int w = 0; w < 3; ++w) EXPECT_EQ(alone.world_hash(w), one.world_hash(w));
 }
 
 }  // namespace

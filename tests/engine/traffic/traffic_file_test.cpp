@@ -74,6 +74,13 @@ TEST(TrafficFile, RefusesBadVesselsByLineAndKey) {
       {"speed_mps = 1\n", "relative_course_deg", "missing"},
       {"count = 33\nrelative_course_deg = 180\n", "count", "out of range"},
       {"motion = \"policy\"\nrelative_course_deg = 180\n", "policy", "missing"},
+      {"motion = \"policy\"\npolicy = \"p.usvpol\"\nrelative_course_deg = 180\nlength_m = 2\n",
+       "length_m", "the model's"},
+      {"motion = \"policy\"\npolicy = \"p.usvpol\"\nx_m = 5\ny_m = 5\nheading_deg = 0\n",
+       "goal_distance_m", "missing"},
+      {"motion = \"policy\"\npolicy = \"p.usvpol\"\nwaypoints = [[0, 5, 5], [10, 15, 5]]\n",
+       "waypoints", "steers itself"},
+      {"relative_course_deg = 180\ngoal_distance_m = 20\n", "goal_distance_m", "unknown"},
   };
   for (const Case& c : cases) {
     const std::string text = with_vessel(c.vessel);
@@ -83,6 +90,19 @@ TEST(TrafficFile, RefusesBadVesselsByLineAndKey) {
     EXPECT_NE(error.find(c.says), std::string::npos) << c.vessel << error;
     EXPECT_NE(error.find("bad.toml:"), std::string::npos) << c.vessel << error;
   }
+}
+
+// A policy vessel's file is read by the learner, which names this line when it refuses it.
+TEST(TrafficFile, APolicyVesselRemembersWhereItsPolicyKeyIs) {
+  const std::string text =
+      with_vessel("motion = \"policy\"\npolicy = \"pilots/p.usvpol\"\nrelative_course_deg = 180\n");
+  const ScenarioSpec s = parse_scenario(text, "good.toml", kDir);
+  const TrafficVesselSpec& v = s.traffic->vessels[0];
+  EXPECT_EQ(v.motion, TrafficMotion::kPolicy);
+  EXPECT_EQ(v.policy_where, "good.toml:" + std::to_string(test::line_of(text, "policy = ")) +
+                                ": traffic.vessels[0].policy");
+  EXPECT_NE(v.policy.find("pilots/p.usvpol"), std::string::npos);
+  EXPECT_EQ(v.goal_distance, 0.0);
 }
 
 TEST(TrafficFile, RefusesAVesselStartingInsideAnObstacle) {

@@ -1,6 +1,7 @@
 // usv teleop: the person's episodes, recorded as demonstrations (usvviewer/teleop.hpp).
 #include "usvviewer/teleop.hpp"
 
+#include "usvrl/policy/traffic_pilots.hpp"
 #include "usvviewer/demo_recorder.hpp"
 #include "usvviewer/frame.hpp"
 
@@ -37,6 +38,7 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
   // one world, as in training: the same resets, rewards and same-step auto-reset
   config.seed = summary.seed;
   BatchEnv env(scenario, config);
+  rl::attach_traffic_pilots(env, 1);
   const double action_period = env.spec().action_period;
   Session session(options.session, action_period);
   KeyRamp ramp(options.ramp);

@@ -3,6 +3,7 @@
 
 #include "usvrl/demos/demos.hpp"
 #include "usvrl/policy/policy_file.hpp"
+#include "usvrl/policy/traffic_pilots.hpp"
 #include "usvviewer/frame.hpp"
 
 #include "usv/env.hpp"
@@ -51,6 +52,7 @@ class PolicySource : public ActionSource {
     EnvConfig config;
     config.seed = seed_;
     auto env = std::make_unique<BatchEnv>(scenario, config);
+    rl::attach_traffic_pilots(*env, 1);
     for (int k = 1; k < episode_; ++k) env->reset();
     return env;
   }
@@ -90,6 +92,7 @@ class DemoSource : public ActionSource {
     config.seed = e.seed;
     config.first_world = e.world;
     auto env = std::make_unique<BatchEnv>(scenario, config);
+    rl::attach_traffic_pilots(*env, 1);
     for (std::uint32_t k = 1; k < e.episode; ++k) env->reset();
     return env;
   }

@@ -58,6 +58,9 @@ class TomlFields {
 
   /// "<source>:<line>: " for a node, "<source>: " when the line is unknown.
   std::string where(const toml::node* node) const;
+  /// "<source>:<line>: <path>.<key>", the prefix of fail()'s message, for a check made later
+  /// by a reader of what the key names (a policy file's contract, say).
+  std::string locate(std::string_view key) const;
   /// Throws InputError at `key` (or at the table when the key is absent).
   [[noreturn]] void fail(std::string_view key, const std::string& rule) const;
 

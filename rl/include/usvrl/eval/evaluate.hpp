@@ -33,6 +33,7 @@ struct EvalSpec {
 struct EvalCell {
   int wave_level = -1;         // 0..3 (wave_level())
   double noise_variance = -1;  // [m^2] lidar noise per beam
+  int vessels = -1;            // traffic vessels per world at most (EnvConfig::world_traffic_limit)
 };
 
 struct EvalResult {

@@ -2,11 +2,11 @@
 /// @file policy_file.hpp
 /// The deployable actor: the trained MLP, its observation normaliser, log_std and the action
 /// mapping, as a self-describing little-endian binary file "USVPOL1\0" (version 2 adds the
-/// observation contract) with an FNV-1a checksum (docs/policy-format.md). Loading validates
-/// everything and throws InputError naming the file and the field; nothing is returned half-loaded.
-/// The actor is evaluated by a fixed-order kernel (act()), so an action is a pure function of the
-/// file and the observation: independent of batch size, chunking and thread count, and reproducible
-/// bitwise by a plain C loop.
+/// observation contract, version 3 its target channel) with an FNV-1a checksum
+/// (docs/policy-format.md). Loading validates everything and throws InputError naming the file and
+/// the field; nothing is returned half-loaded. The actor is evaluated by a fixed-order kernel
+/// (act()), so an action is a pure function of the file and the observation: independent of batch
+/// size, chunking and thread count, and reproducible bitwise by a plain C loop.
 
 #include "usvrl/nn/mlp.hpp"
 #include "usvrl/ppo/ppo.hpp"
@@ -54,6 +54,13 @@ struct ObservationContract {
   double action_period = 0;             // [s] one action per period
   std::vector<float> ring_reach;        // [m] EnvSpec::ring_reach: returns beyond are water
   ObservationScale scale;               // observed = physical * scale
+  /// Version 3: the target channel after the lidar (docs/traffic.md#target-channel), so that a
+  /// boat can build it from its AIS/ARPA targets; target_count 0 without one (a version-2 file
+  /// of a traffic policy leaves the channel's settings to the scenario).
+  int target_count = 0;            // [-] K targets, nearest first
+  double target_range = 0;         // [m] targets farther are left out
+  double target_tcpa_horizon = 0;  // [s] TCPA is clipped to [0, horizon]
+  TargetScale target_scale;        // observed = physical * scale
 };
 
 /// The contract of the env `scenario` compiles to (describe(scenario) and its lidar).
