@@ -10,15 +10,18 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace usv::test {
 
 namespace fs = std::filesystem;
 
-// One folder per test, so parallel CTest processes never share a file.
+// One folder per test and process, so parallel CTest processes, and two suites run at once,
+// never share a file.
 inline fs::path deploy_scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("usv_deploy_test_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("usv_deploy_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

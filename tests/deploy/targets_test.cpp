@@ -2,6 +2,7 @@
 // settings carried in the file, read alike by libusvpolicy and rl::load_policy, and the channel
 // a boat builds from its AIS targets bitwise the engine's for the same vessels.
 #include "deploy_support.hpp"
+#include "support/scratch_dir.hpp"
 #include "traffic/traffic.hpp"
 #include "usv_policy.h"
 
@@ -20,7 +21,8 @@ std::string read_bytes(const std::string& path) {
 }
 
 TEST(PolicyTargets, AChannelPolicyIsVersionThreeAndRoundTrips) {
-  const test::fs::path dir = test::deploy_scratch("targets_round_trip");
+  const test::ScratchDir scratch;
+  const test::fs::path dir = scratch.path();
   const ScenarioSpec scenario = test::scenario("traffic/head-on");
   const rl::Policy p = test::spread_policy(scenario, 3);
   ASSERT_EQ(p.obs_dim(), 94 + 4 * kTargetFeatures);
@@ -48,7 +50,8 @@ TEST(PolicyTargets, AChannelPolicyIsVersionThreeAndRoundTrips) {
 }
 
 TEST(PolicyTargets, TheLibraryBuildsTheEnginesChannelBitwise) {
-  const test::fs::path dir = test::deploy_scratch("targets_bitwise");
+  const test::ScratchDir scratch;
+  const test::fs::path dir = scratch.path();
   const ScenarioSpec scenario = test::scenario("traffic/random");
   const std::string path = (dir / "p.usvpol").string();
   rl::save_policy(test::spread_policy(scenario, 5), path);
@@ -91,12 +94,12 @@ TEST(PolicyTargets, TheLibraryBuildsTheEnginesChannelBitwise) {
     env.step(actions.data());
   }
   EXPECT_GT(listed, 100);
-  // a version-2 traffic policy can act, not observe its targets
   usv_policy_free(policy);
 }
 
 TEST(PolicyTargets, ObservingTargetsNeedsTheChannelsSettings) {
-  const test::fs::path dir = test::deploy_scratch("targets_refused");
+  const test::ScratchDir scratch;
+  const test::fs::path dir = scratch.path();
   const std::string path = (dir / "p.usvpol").string();
   rl::save_policy(test::spread_policy(test::scenario("phase2"), 5), path);
   usv_policy* policy = usv_policy_load(path.c_str(), nullptr, 0);
@@ -107,6 +110,20 @@ TEST(PolicyTargets, ObservingTargetsNeedsTheChannelsSettings) {
   EXPECT_EQ(usv_policy_observe_targets(policy, &nav, 0, 0, nullptr, 0, obs.data()), -1);
   EXPECT_NE(std::string(usv_policy_last_error(policy)).find("no target channel"),
             std::string::npos);
+  usv_policy_free(policy);
+  // a traffic policy written before version 3 (no channel settings): it acts, and says why it
+  // cannot observe its targets
+  rl::Policy old = test::spread_policy(test::scenario("traffic/head-on"), 5);
+  old.contract.target_count = 0;
+  rl::save_policy(old, path);
+  policy = usv_policy_load(path.c_str(), nullptr, 0);
+  ASSERT_NE(policy, nullptr);
+  EXPECT_EQ(usv_policy_num_targets(policy), 4);
+  EXPECT_EQ(usv_policy_target_range(policy), 0.0);
+  std::vector<float> channel_obs(old.obs_dim(), 0.0f), action(2);
+  EXPECT_EQ(usv_policy_act(policy, channel_obs.data(), action.data()), 0);
+  EXPECT_EQ(usv_policy_observe_targets(policy, &nav, 0, 0, nullptr, 0, channel_obs.data()), -1);
+  EXPECT_NE(std::string(usv_policy_last_error(policy)).find("version-2"), std::string::npos);
   usv_policy_free(policy);
 }
 

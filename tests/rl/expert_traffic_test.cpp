@@ -16,6 +16,12 @@ namespace {
 // The training generator's water calmed, with one rule-following vessel of the given courses.
 ScenarioSpec one_vessel(double course_min_deg, double course_max_deg) {
   ScenarioSpec s = load_scenario_file(resolve_scenario_path("traffic/train"));
+  // the training generator's water and scattered obstacles, without its lines of buoys, moored
+  // vessel and reef fields: the encounter is what these tests look at
+  s.generator->buoys.count = CountRange{0, 5};
+  s.generator->moored.count = CountRange{0, 0};
+  s.generator->lines.count = CountRange{0, 0};
+  s.generator->reef_fields.count = CountRange{0, 0};
   s.generator->wave_level = CountRange{0, 0};
   s.generator->current_speed = Range{0, 0};
   s.generator->wind_speed = Range{0, 0};

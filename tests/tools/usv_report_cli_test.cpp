@@ -118,7 +118,7 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         " shoal |",
         " pooled |",
         "## Traffic and the rules of the road",
-        "usv train --curriculum traffic --seed 1 --phase-steps 3000,3000,3000,3000",
+        "usv train --curriculum traffic --seed 1 --phase-steps 3000,3000,3000,3000,3000",
         "| ppo-demo traffic |",
         "| vo |",
         "| dwa (traffic) |",

@@ -259,7 +259,7 @@ void run_report(const ReportOptions& o) {
   traffic_plan.jobs = o.jobs;
   traffic_plan.resume = o.resume;
   if (o.quick) {
-    traffic_plan.phase_steps = "3000,3000,3000,3000";
+    traffic_plan.phase_steps = "3000,3000,3000,3000,3000";
     traffic_plan.worlds = 64;
     traffic_plan.demo_episodes = budget.demo_episodes;
   }

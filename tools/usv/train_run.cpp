@@ -153,7 +153,9 @@ std::vector<TrainPhase> traffic_curriculum() {
   const std::vector<std::string> channel = {"observation.targets.count = 4"};
   std::vector<TrainPhase> phases = open_sea_curriculum();
   for (TrainPhase& p : phases) p.overrides = channel;
-  phases.push_back(TrainPhase{"traffic/train", 4000000, "", {}});
+  phases.push_back(TrainPhase{"traffic/train", 3500000, "", {}});
+  // static water last, so that the curriculum does not end on traffic alone (docs/traffic.md)
+  phases.push_back(TrainPhase{"open-sea", 500000, "", channel});
   return phases;
 }
 

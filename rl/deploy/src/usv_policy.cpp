@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <new>
 #include <stdexcept>
 
@@ -27,13 +28,9 @@ void write_error(char* error, std::size_t size, const char* message) {
 usv_policy* make_handle(const unsigned char* bytes, std::size_t size, const std::string& name,
                         char* error, std::size_t error_size) {
   try {
-    auto* p = new usv_policy;
-    try {
-      p->image = usv::deploy::load_image(bytes, size, name);
-    } catch (...) {
-      delete p;
-      throw;
-    }
+    // owned until every buffer is allocated: a failure anywhere frees it
+    auto p = std::make_unique<usv_policy>();
+    p->image = usv::deploy::load_image(bytes, size, name);
     const usv::kernel::Network& net = p->image.net;
     p->scratch_a.assign(static_cast<std::size_t>(net.widest()) * usv::kernel::kBlock, 0.0f);
     p->scratch_b.assign(p->scratch_a.size(), 0.0f);
@@ -46,7 +43,7 @@ usv_policy* make_handle(const unsigned char* bytes, std::size_t size, const std:
       p->distance.assign(kMaxTargets, 0);
     }
     write_error(error, error_size, "");
-    return p;
+    return p.release();
   } catch (const std::bad_alloc&) {
     write_error(error, error_size, (name + ": out of memory").c_str());
   } catch (const std::exception& e) {
