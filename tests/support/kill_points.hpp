@@ -71,6 +71,10 @@ inline Ending kill_in_write(pid_t pid, const std::string& file, int nth) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(file).parent_path();
   const std::string prefix = fs::path(file).filename().string() + ".tmp.";
+  // a fresh run creates its folder only after it starts: watching a folder that does not exist
+  // yet would see none of its writes (and the kill would never land)
+  std::error_code error;
+  fs::create_directories(dir, error);
   const int fd = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   ::inotify_add_watch(fd, dir.c_str(), IN_CREATE);
   int seen = 0, status = 0;

@@ -116,12 +116,12 @@ TEST(CrashSafety, TrainSurvivesKillsAnywhereIncludingCheckpointWrites) {
   std::mt19937 rng(16);
   int kills = 0, in_write = 0, finished = 0;
   // A life whose delay outlasts the run (a resume near the end takes well under a second) lands
-  // no kill: one clean-clone CI run landed only 23 in 80 lives, so the cap leaves room. The
+  // no kill, so the cap leaves room (runs stuck at 23 kills were a kill inside a write watching
+  // the folder of a fresh run before it existed: kill_in_write now makes the folder). The
   // delays reach 0.7 s: a whole 6-update run takes about 1.4 s since the rollout's inference
-  // runs in blocks (1.2 s delays landed only 19-23 kills in 120 lives; 0.7 s delays landed 23 in
-  // 120 twice on 2026-12-24 while the rest of the suite ran, hence 200)
+  // runs in blocks (1.2 s delays landed only 19-23 kills in 120 lives)
   for (int life = 0; kills < 24 || in_write < 3; ++life) {
-    ASSERT_LT(life, 200) << "too few kills landed: " << kills << " kills, " << in_write
+    ASSERT_LT(life, 120) << "too few kills landed: " << kills << " kills, " << in_write
                          << " inside a checkpoint write\n"
                          << slurp(log);
     if (life == 8) {
