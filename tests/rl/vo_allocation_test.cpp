@@ -1,5 +1,5 @@
 // Tests that rl/src/planners/vo.cpp allocates nothing per act once its scratch has grown to the
-// env (../shared/reference/style.md §8.2 item 9), on traffic: every global operator new is
+// env (no allocation inside a step, docs/architecture.md), on traffic: every global operator new is
 // replaced by a counting one.
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"

@@ -313,12 +313,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
     s.scan = detail::make_scan(m.env.lidar, m.env.scene ? m.env.scene->max_candidates : 0);
     if (m.env.scene) s.query = detail::make_scene_query(*m.env.scene);
     s.noisy_features.assign(m.env.dims.num_features, 0);
-    if (m.env.dims.pilot_lanes > 0) {
-      const auto slots = static_cast<std::size_t>(m.env.dims.num_obstacles);
-      s.view_shape.assign(slots, detail::ObstacleShape{});
-      s.view_x.assign(slots, 0), s.view_y.assign(slots, 0), s.view_yaw.assign(slots, 0);
-      s.view_features.assign(m.env.dims.num_features, 0);
-    }
+    if (m.env.dims.pilot_lanes > 0) s.view_features.assign(m.env.dims.num_features, 0);
     if (m.env.generator) s.grid.reserve(m.env.generator->max_width, m.env.generator->max_height);
     if (config.lidar == LidarBackend::kBox2D) {
       s.box2d = std::make_unique<detail::Box2dLidar>(m.env.lidar, m.env.shapes, m.env.scene.get());

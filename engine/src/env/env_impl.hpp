@@ -165,10 +165,7 @@ struct BatchEnv::Impl {
     detail::FeasibilityGrid grid;  // the generator's reset check
     detail::SceneQuery query;      // chart scenes: elements near the boat
     std::unique_ptr<detail::Box2dLidar> box2d;
-    // a policy vessel's view: the world's obstacles with its own slot holding the boat
-    AlignedVector<detail::ObstacleShape> view_shape;  // (num_obstacles)
-    AlignedVector<Real> view_x, view_y, view_yaw;     // (num_obstacles) [m], [m], [rad]
-    AlignedVector<Real> view_features;                // (rings x sectors) [m] its pooled ranges
+    AlignedVector<Real> view_features;  // (rings x sectors) [m] a policy vessel's pooled ranges
   };
   std::vector<Scratch> scratch;
 

@@ -84,7 +84,6 @@ void BatchEnv::Impl::place_piloted(int w) {
 // noise comes from a key of its own per (world, episode, step), drawn in vessel order.
 void BatchEnv::Impl::observe_pilots(int w, Scratch& s) {
   const int lanes = env.dims.pilot_lanes, obs_dim = env.dims.obs_dim;
-  const int count = obstacle_count[w];
   const std::size_t base = static_cast<std::size_t>(w) * env.dims.num_obstacles;
   detail::TrafficVessel* vessels =
       traffic_vessel.data() + static_cast<std::size_t>(w) * env.dims.max_traffic;
@@ -97,17 +96,16 @@ void BatchEnv::Impl::observe_pilots(int w, Scratch& s) {
     if (!steering(vessel)) continue;
     const int a = w * lanes + vessel.lane;
     const Real x = pilots.hull_x[a], y = pilots.hull_y[a], psi = pilots.hull_psi[a];
-    std::copy_n(obstacle_shape.data() + base, count, s.view_shape.data());
-    std::copy_n(obstacle_x.data() + base, count, s.view_x.data());
-    std::copy_n(obstacle_y.data() + base, count, s.view_y.data());
-    std::copy_n(obstacle_yaw.data() + base, count, s.view_yaw.data());
-    const int own = traffic_first[w] + k;
-    s.view_shape[own] = env.traffic->boat;
-    s.view_x[own] = state.hull_x[w], s.view_y[own] = state.hull_y[w];
-    s.view_yaw[own] = state.hull_psi[w];
-    const detail::ObstacleView view{s.view_shape.data(), s.view_x.data(), s.view_y.data(),
-                                    s.view_yaw.data(), count};
-    detail::cast_lidar(lidar, view, x, y, psi, s.scan);
+    // its own slot holds the boat for the cast, then itself again: the world is this thread's
+    const std::size_t own = base + traffic_first[w] + k;
+    const detail::ObstacleShape own_shape = obstacle_shape[own];
+    const Real own_x = obstacle_x[own], own_y = obstacle_y[own], own_yaw = obstacle_yaw[own];
+    obstacle_shape[own] = env.traffic->boat;
+    obstacle_x[own] = state.hull_x[w], obstacle_y[own] = state.hull_y[w];
+    obstacle_yaw[own] = state.hull_psi[w];
+    detail::cast_lidar(lidar, obstacles_of(w), x, y, psi, s.scan);
+    obstacle_shape[own] = own_shape;
+    obstacle_x[own] = own_x, obstacle_y[own] = own_y, obstacle_yaw[own] = own_yaw;
     detail::pool_sectors(lidar, s.scan, s.scan.ranges.data(), s.view_features.data());
     const Real nearest =
         *std::min_element(s.view_features.data(), s.view_features.data() + num_features);
