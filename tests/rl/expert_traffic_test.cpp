@@ -1,6 +1,7 @@
 // Tests rl/src/planners/expert_traffic.cpp through the expert as a Controller: among
 // rule-following vessels it gives way to starboard, passes head-on port to port and astern of a
-// crossing vessel from starboard, and keeps clear, in calm water on the training generator.
+// crossing vessel from starboard, and keeps clear, in calm water on the training generator;
+// and releases its roles in busy water.
 #include "usvrl/eval/evaluate.hpp"
 #include "usvrl/planners/expert.hpp"
 
@@ -68,6 +69,22 @@ TEST(ExpertTraffic, GivesWayAsternOfACrossingVesselFromStarboard) {
   EXPECT_LE(violations_of(r, colregs::kRule15CrossedAhead), give_way / 6);
   EXPECT_GE(r.encounters.tally.compliant, r.encounters.tally.total * 3 / 4);
   EXPECT_GE(r.encounters.cpa_min, 1.5);
+}
+
+// Among several vessels (the training generator as it is: up to seven, with its full layout)
+// roles held until the vessels have passed carry the boat off its way: the expert releases a
+// give-way once the run to the goal passes clear, and a stand-on once its track would. Measured
+// at this seed: 266 successes and 67.5 % compliant with the releases, 252 and 63.3 % without.
+TEST(ExpertTraffic, ReleasesItsRolesSoThatBusyWaterStaysWithinTheStepLimit) {
+  const ScenarioSpec s = load_scenario_file(resolve_scenario_path("traffic/train"));
+  ExpertController expert(s);
+  EvalSpec spec;
+  spec.episodes = 300;
+  spec.seed = 4242;
+  spec.threads = 2;
+  const EvalResult r = evaluate(s, expert, spec);
+  EXPECT_GE(r.success, 259) << r.collision << " collisions, " << r.lost << " lost";
+  EXPECT_GE(r.encounters.tally.compliant, r.encounters.tally.total * 65 / 100);
 }
 
 }  // namespace

@@ -162,10 +162,8 @@ void add_train_command(CLI::App& app) {
                      ? traffic_curriculum()
                      : std::vector<TrainPhase>{TrainPhase{o->scenario, o->steps, "", {}}};
     // the open-sea and traffic curricula train at scale unless a profile is named
-    if ((o->curriculum == "open-sea" || o->curriculum == "traffic") &&
-        train->count("--profile") == 0) {
-      o->profile = "open-sea";
-    }
+    if (o->curriculum == "open-sea" && train->count("--profile") == 0) o->profile = "open-sea";
+    if (o->curriculum == "traffic" && train->count("--profile") == 0) o->profile = "traffic";
     if (!o->phase_steps.empty()) {
       if (o->curriculum.empty()) throw InputError("train: --phase-steps needs --curriculum");
       if (o->phase_steps.size() != run.phases.size()) {

@@ -26,17 +26,6 @@ const char* const kPaper = "ppo-demo paper curriculum";
 const char* const kDwa = "dwa";
 const char* const kExpert = "expert (map known)";
 
-// The held-out layouts (scenarios/eval/README.md), by file name.
-std::vector<fs::path> held_out_layouts() {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(USV_SCENARIO_DIR) / "eval")) {
-    if (entry.path().extension() == ".toml") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(std::string(USV_SCENARIO_DIR) + "/eval: no layouts");
-  return files;
-}
-
 LayoutOutcome outcome_of(const std::string& method, const std::string& layout,
                          const nlohmann::json& j) {
   return {method,
@@ -102,6 +91,18 @@ void save_picture(const GeneralizationSection& s, const std::string& path) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> static_layouts() {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(fs::path(USV_SCENARIO_DIR) / "eval")) {
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(std::string(USV_SCENARIO_DIR) + "/eval: no layouts");
+  std::vector<std::pair<std::string, std::string>> layouts{{"test", "test"}};
+  for (const fs::path& f : files) layouts.emplace_back(f.stem().string(), f.string());
+  return layouts;
+}
+
 GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Communicator& comm,
                                          const GeneralizationPlan& plan, Progress& progress) {
   const std::string dir = (fs::path(plan.runs) / "open-sea-1").string();
@@ -113,10 +114,7 @@ GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Com
   GeneralizationSection s;
   s.methods = {kOpenSea, kPaper, kDwa, kExpert};
   s.episodes = plan.episodes;
-  std::vector<std::pair<std::string, std::string>> scenarios{{"test", "test"}};
-  for (const fs::path& f : held_out_layouts()) {
-    scenarios.emplace_back(f.stem().string(), f.string());
-  }
+  const std::vector<std::pair<std::string, std::string>> scenarios = static_layouts();
   std::vector<std::string> commands;
   std::vector<std::pair<std::string, std::string>> labels;  // method, layout of each command
   const std::string common = " --episodes " + std::to_string(plan.episodes) + " --seed 77";

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace usv::cli {
@@ -39,6 +40,9 @@ struct GeneralizationSection {
   std::string picture;  // file name in the report folder
   int episodes = 0;
 };
+
+/// `test` and the held-out layouts of scenarios/eval/ (its README), by name: (name, scenario).
+std::vector<std::pair<std::string, std::string>> static_layouts();
 
 /// Trains the open-sea curriculum (seed 1) and evaluates every method on every layout; every
 /// rank takes its share of the commands, every rank returns the section.

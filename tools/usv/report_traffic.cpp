@@ -162,6 +162,14 @@ TrafficSection run_traffic(CommandRunner& usv, const rl::dist::Communicator& com
     commands.push_back(eval + " --algo expert" + common);
     for (const std::string& m : s.methods) labels.emplace_back(m, f);
   }
+  // static water, as the generalization section measures the open-sea policy there; the channel
+  // is added to files without traffic (empty there: the policy reads what it was trained on)
+  const std::vector<std::pair<std::string, std::string>> layouts = static_layouts();
+  for (const auto& [layout, scenario] : layouts) {
+    commands.push_back("eval --scenario " + scenario + " --policy " + policy + " --episodes " +
+                       std::to_string(plan.static_episodes) + " --seed 77" + plan.threads +
+                       " --set 'observation.targets.count = 4' --json");
+  }
   const File& shown = files.size() > 12 ? files[12] : files.front();  // Imazu case 13: three ships
   s.encounters = "traffic_encounters.svg";
   commands.push_back("eval --scenario " + shown.path + " --policy " + policy +
@@ -176,6 +184,13 @@ TrafficSection run_traffic(CommandRunner& usv, const rl::dist::Communicator& com
     s.outcomes.push_back(
         outcome_of(labels[i].first, labels[i].second, nlohmann::json::parse(outputs[i])));
   }
+  for (std::size_t i = 0; i < layouts.size(); ++i) {
+    const nlohmann::json j = nlohmann::json::parse(outputs[labels.size() + i]);
+    s.traffic_static.push_back({kTrafficPolicy, layouts[i].first, j.at("episodes").get<int>(),
+                                j.at("success").get<int>(), j.at("collision").get<int>(),
+                                j.at("lost").get<int>()});
+  }
+  s.open_sea_static = plan.open_sea_static;
   const plot::CsvTable metrics = plot::read_csv_table(dir + "/metrics.csv");
   s.train_seconds = metrics.rows.back()[metrics.column("wall_s")];
   s.bars = "traffic_outcomes.svg";
@@ -226,6 +241,24 @@ std::string traffic_markdown(const TrafficSection& s) {
       }
     }
     md << "\n";
+  }
+  md << "\nStatic water (test and scenarios/eval/, seed 77, the target channel added and empty): "
+     << "the traffic policy beside the open-sea policy of the generalization section, success "
+     << "with its 95 % interval.\n\n| layout | traffic policy | open-sea policy | difference "
+        "(points) |\n| --- | --- | --- | --- |\n";
+  for (const LayoutOutcome& t : s.traffic_static) {
+    const auto open_sea =
+        std::find_if(s.open_sea_static.begin(), s.open_sea_static.end(),
+                     [&](const LayoutOutcome& o) { return o.layout == t.layout; });
+    md << "| " << t.layout << " | " << with_interval(t.success, t.episodes) << " | ";
+    if (open_sea == s.open_sea_static.end()) {
+      md << "- | - |\n";
+      continue;
+    }
+    md << with_interval(open_sea->success, open_sea->episodes) << " | " << std::showpos
+       << std::setprecision(1)
+       << 100.0 * t.success / t.episodes - 100.0 * open_sea->success / open_sea->episodes
+       << std::noshowpos << " |\n";
   }
   md << "\n![traffic outcomes](" << s.bars << ")\n\n![the traffic policy's encounters]("
      << s.encounters << ")\n";

@@ -5,6 +5,7 @@
 // COLREG compliance, a table and pictures.
 
 #include "command_runner.hpp"
+#include "report_generalization.hpp"
 #include "report_progress.hpp"
 #include "usvrl/dist/communicator.hpp"
 
@@ -24,6 +25,10 @@ struct TrafficPlan {
   std::string threads;          // " --threads T"
   int jobs = 2;
   bool resume = false;
+  // static water: the traffic policy on test and scenarios/eval/ beside the open-sea policy's
+  // outcomes there (the generalization section's, at its episodes and seed 77)
+  int static_episodes = 300;
+  std::vector<LayoutOutcome> open_sea_static;
 };
 
 /// One method on one scenario file: a `usv eval --json`'s counts and encounters.
@@ -40,6 +45,8 @@ struct TrafficSection {
   double train_seconds = 0;
   std::string bars, encounters;  // picture file names in the report folder
   int episodes = 0;
+  // static water, by layout: the traffic policy's outcomes and the open-sea policy's
+  std::vector<LayoutOutcome> traffic_static, open_sea_static;
 };
 
 /// Trains the traffic curriculum (seed 1) and evaluates every method on every file (seed 1);

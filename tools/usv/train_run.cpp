@@ -153,7 +153,7 @@ std::vector<TrainPhase> traffic_curriculum() {
   const std::vector<std::string> channel = {"observation.targets.count = 4"};
   std::vector<TrainPhase> phases = open_sea_curriculum();
   for (TrainPhase& p : phases) p.overrides = channel;
-  phases.push_back(TrainPhase{"traffic/train", 3500000, "", {}});
+  phases.push_back(TrainPhase{"traffic/train", 7000000, "", {}});
   // static water last, so that the curriculum does not end on traffic alone (docs/traffic.md)
   phases.push_back(TrainPhase{"open-sea", 500000, "", channel});
   return phases;
@@ -214,7 +214,8 @@ void run_training(const TrainRunOptions& o) {
     }
   }
 
-  // the policy as it stands, for success-against-steps curves (docs/learner.md#open-sea)
+  // the policy as it stands, for success-against-steps curves
+  // (docs/learner.md#training-at-scale-the-open-sea-profile)
   const fs::path snapshots = fs::path(o.out) / "snapshots";
   long long next_snapshot = o.snapshot_every;
   if (root && o.snapshot_every > 0) {
@@ -246,7 +247,7 @@ void run_training(const TrainRunOptions& o) {
         while (next_snapshot <= m.env_steps) next_snapshot += o.snapshot_every;
       }
       if (!quiet) {
-        const double eta = (total - m.env_steps) / m.steps_per_second;
+        const double eta = eta_seconds(m.env_steps, total, m.steps_per_second);
         std::printf(
             "\rphase %d %9lld steps  %7.0f steps/s  return %8.2f  success %4.0f %%  ETA %5.0f s",
             p + 1, m.env_steps, m.steps_per_second, m.mean_return, 100 * m.success_rate, eta);

@@ -49,8 +49,9 @@ struct TrainRunOptions {
 /// 200,000.
 std::vector<TrainPhase> paper_curriculum();
 
-/// The open-sea curriculum (docs/learner.md#open-sea): the paper's two phases, then generated
-/// water (scenarios/open-sea.toml), at the scale of the open-sea profile.
+/// The open-sea curriculum (docs/learner.md#training-at-scale-the-open-sea-profile): the paper's
+/// two phases, then generated water (scenarios/open-sea.toml), at the scale of the open-sea
+/// profile.
 std::vector<TrainPhase> open_sea_curriculum();
 
 /// The traffic curriculum (docs/traffic.md#training): the open-sea curriculum with the target
@@ -59,6 +60,12 @@ std::vector<TrainPhase> traffic_curriculum();
 
 /// The scenario of every phase, with the run's --set overrides, then the phase's own.
 std::vector<ScenarioSpec> load_phases(const TrainRunOptions& options);
+
+/// The progress line's ETA [s] of `total` steps with `done` taken at `per_second`: 0 once done
+/// (the last update of a run steps past its total).
+inline double eta_seconds(long long done, long long total, double per_second) {
+  return done < total && per_second > 0 ? static_cast<double>(total - done) / per_second : 0.0;
+}
 
 /// Runs (or resumes) the whole run; throws InputError on bad input.
 void run_training(const TrainRunOptions& options);

@@ -40,7 +40,7 @@ void run_sac_training(const TrainRunOptions& o) {
     trainer.run([&](const rl::SacMetrics& m) {
       csv << rl::metrics_row(m) << "\n" << std::flush;
       if (!quiet) {
-        const double eta = (total - m.env_steps) / m.steps_per_second;
+        const double eta = eta_seconds(m.env_steps, total, m.steps_per_second);
         std::printf(
             "\rphase %zu %9lld steps  %6.0f steps/s  return %8.2f  success %4.0f %%  alpha %.4f  "
             "ETA %5.0f s",

@@ -221,6 +221,10 @@ struct Result {
 static_assert(std::is_trivially_copyable_v<Result>);
 static_assert(sizeof(Result) == 14 * sizeof(double) + 8, "Result must have no padding");
 
+/// The violation flags `t` has committed so far: Result::violations of finish() now (0 before
+/// detection). A flag once set stays set; the COLREG reward counts each as it appears.
+std::uint32_t committed_violations(const Tracker& t, const Params& p);
+
 /// The result of `t` at episode end. An encounter the episode cut short (detected, not passed)
 /// reports the violations already committed (all but Rule 14's passing side, which needs the
 /// pass) and scores that take the closest approach so far as the CPA (docs/colregs.md).

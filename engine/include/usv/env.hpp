@@ -31,7 +31,7 @@ struct WorldMission {
   double goal_x = 0, goal_y = 0;    // [m]
 };
 
-/// Run-time settings, separate from the scenario (../shared/reference/style.md §8.9).
+/// Run-time settings, separate from the scenario (docs/style.md#scenarios-and-run-time-settings).
 struct EnvConfig {
   int num_worlds = 1;
   int num_threads = 1;
@@ -71,7 +71,8 @@ enum class Outcome : std::uint8_t {
   kDiverged = 4
 };
 
-/// Reward terms of Eqs. 13-18, in this order everywhere (records, metrics).
+/// Reward terms of Eqs. 13-18 and the optional COLREG term (docs/traffic.md#colreg-reward; 0
+/// unless the scenario weights it), in this order everywhere (records, metrics).
 enum RewardTerm {
   kGoalTerm,
   kCollisionTerm,
@@ -79,10 +80,11 @@ enum RewardTerm {
   kHeadingTerm,
   kDistanceTerm,
   kTimeTerm,
+  kColregsTerm,
   kNumRewardTerms
 };
 inline constexpr const char* kRewardTermNames[kNumRewardTerms] = {
-    "goal", "collision", "avoidance", "heading", "distance", "time"};
+    "goal", "collision", "avoidance", "heading", "distance", "time", "colregs"};
 
 /// A finished episode of one world.
 struct EpisodeRecord {
@@ -230,9 +232,10 @@ class BatchEnv {
   /// obstacles; the mean ratio of that path to the straight line; and the share of draws that
   /// fell back to the file's layout after 256 rejections.
   /// With a generator, `feasible` is the share of all layouts drawn that were solvable, and
-  /// `redrawn` the share of resets whose first layout was not (docs/scenario-format.md#generator).
-  /// `detoured`: the share of draws whose shortest path is over 1.25 x the straight line (the
-  /// layout makes the boat go around, e.g. through a line's gap).
+  /// `redrawn` the share of resets whose first layout was not
+  /// (docs/scenario-format.md#generator-optional). `detoured`: the share of draws whose shortest
+  /// path is over 1.25 x the straight line (the layout makes the boat go around, e.g. through a
+  /// line's gap).
   struct ResetFeasibility {
     double feasible = 0, mean_detour = 0, fallback = 0;
     double detoured = 0;

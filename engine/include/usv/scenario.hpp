@@ -63,6 +63,12 @@ struct RewardSpec {
   double heading_reward = 0.5;         // Eq. 16 (its negative outside the window)
   double distance_coefficient = -0.5;  // Cr, Eq. 17, times the change of goal distance [m]
   double time_reward = -0.1;           // Eq. 18, per step
+  // The COLREG term (docs/traffic.md#colreg-reward), off at 0: a reward for each violation flag
+  // as it is committed, and per step a reward per unit of the approaching vessels' closeness,
+  // exp(-range / length), the length longer in the starboard sector.
+  double colregs_violation_reward = 0.0;  // per violation flag (usv/colregs.hpp)
+  double colregs_closeness_reward = 0.0;  // per step and unit of closeness
+  double colregs_closeness_length = 2.0;  // [m] decay length outside the starboard sector
 };
 
 enum class CollisionRule {
@@ -89,7 +95,7 @@ struct EpisodeSpec {
 };
 
 /// Drifting drums: first-order relaxation toward the local water velocity plus windage
-/// (../shared/reference/usv_physics.md §3.6).
+/// (docs/physics.md#drifting-drums).
 struct DrumSpec {
   double windage = 0.035;      // [-] drift speed / wind speed (drag balance, ~3 %)
   double time_constant = 2.0;  // [s] relaxation of the drum's velocity
@@ -107,7 +113,7 @@ struct TargetChannelSpec {
   double tcpa_horizon = 60.0;  // [s] TCPA is clipped to [0, horizon]; the observed scale
 };
 
-/// Observation scaling (docs/scenario-format.md#observation).
+/// Observation scaling (docs/scenario-format.md#observation-optional).
 struct ObservationSpec {
   bool normalize = true;  // d / arena diagonal, theta / pi, u / 1.5 m/s, r / 1 rad/s, range / max
   double goal_distance_scale = 0;  // [m] d is divided by this when > 0, else by the diagonal

@@ -165,6 +165,10 @@ void fill_scores(const Tracker& t, const Params& p, std::uint32_t v, double* sco
 
 }  // namespace
 
+std::uint32_t committed_violations(const Tracker& t, const Params& p) {
+  return t.phase == Phase::kIdle ? 0 : violations(t, p);
+}
+
 Result finish(const Tracker& t, const Params& p) {
   Result r;
   const bool seen = (t.flags & kTrackerSeen) != 0;

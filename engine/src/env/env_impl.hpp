@@ -202,7 +202,7 @@ struct BatchEnv::Impl {
   void drift_block(const detail::LaneBlock& block);          // batch_env.cpp
   detail::TrafficSlots traffic_slots(int w);                 // env_traffic.cpp
   void begin_traffic(int w, const detail::EpisodeStart& e);  // env_traffic.cpp
-  void step_traffic(int w);                                  // env_traffic.cpp
+  detail::ColregsStep step_traffic(int w);                   // env_traffic.cpp
   void close_encounters(int w);                              // env_traffic.cpp
   void observe_targets(int w, float* out) const;             // env_traffic.cpp
   void begin_pilots(int w);                                  // env_pilots.cpp

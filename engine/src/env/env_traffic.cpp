@@ -8,6 +8,7 @@
 #include "usv/rng.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace usv {
@@ -42,7 +43,25 @@ void BatchEnv::Impl::begin_traffic(int w, const detail::EpisodeStart& e) {
   std::fill_n(encounter.data() + t, env.dims.max_traffic, colregs::Tracker{});
 }
 
-void BatchEnv::Impl::step_traffic(int w) {
+namespace {
+
+// gym-auv's COLREG closeness (Meyer et al., IEEE Access 8:165344, 2020) decays by gamma = 0.07
+// per unit of range in the starboard sector (0 to 112.5 deg, where the boat gives way) and 0.09
+// elsewhere: the starboard length is 0.09 / 0.07 times the other.
+constexpr double kStarboardSector = 112.5 * kPi / 180;  // [rad] clockwise from the bow
+constexpr double kStarboardLength = 0.09 / 0.07;        // [-] of colregs_closeness_length
+
+double closeness(const RewardSpec& r, const colregs::Ship& own, const colregs::Ship& target) {
+  if (colregs::closest_approach(own, target).tcpa <= 0) return 0;  // opening: no threat
+  const double bearing = colregs::relative_bearing(own, target);
+  const double length =
+      r.colregs_closeness_length * (bearing <= kStarboardSector ? kStarboardLength : 1.0);
+  return std::exp(-std::hypot(target.x - own.x, target.y - own.y) / length);
+}
+
+}  // namespace
+
+detail::ColregsStep BatchEnv::Impl::step_traffic(int w) {
   const colregs::Ship own = detail::own_ship(state.hull_x[w], state.hull_y[w], state.hull_psi[w],
                                              state.hull_u[w], state.hull_v[w]);
   const Real time = static_cast<Real>(steps[w]) * env.traffic->dt;
@@ -52,9 +71,20 @@ void BatchEnv::Impl::step_traffic(int w) {
                        traffic_count[w], slots);
   colregs::Tracker* trackers =
       encounter.data() + static_cast<std::size_t>(w) * env.dims.max_traffic;
+  const RewardSpec& r = env.reward;
+  const bool scored = r.colregs_violation_reward != 0 || r.colregs_closeness_reward != 0;
+  detail::ColregsStep out;
   for (int k = 0; k < traffic_count[w]; ++k) {
-    colregs::track(trackers[k], env.traffic->rules, time, own, detail::vessel_ship(slots, k));
+    const colregs::Ship target = detail::vessel_ship(slots, k);
+    const colregs::Params& rules = env.traffic->rules;
+    const std::uint32_t before = scored ? colregs::committed_violations(trackers[k], rules) : 0;
+    colregs::track(trackers[k], rules, time, own, target);
+    if (!scored) continue;
+    const std::uint32_t fresh = colregs::committed_violations(trackers[k], rules) & ~before;
+    out.violations += std::popcount(fresh);
+    out.closeness += closeness(r, own, target);
   }
+  return out;
 }
 
 void BatchEnv::Impl::close_encounters(int w) {

@@ -234,7 +234,7 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
     return;
   }
   if (env.scene) wake_drums(w);
-  if (env.traffic) step_traffic(w);
+  const detail::ColregsStep colregs = env.traffic ? step_traffic(w) : detail::ColregsStep{};
   observe(w, s);
 
   // Eqs. 13-18 on the noise-free ranges and the true geometry
@@ -248,6 +248,8 @@ void BatchEnv::Impl::step_world(int w, bool valid_action, Scratch& s) {
   facts.min_range = *std::min_element(truth, truth + num_features);
   const int contact = obstacle_in_contact(w, s);
   facts.hull_contact = contact >= 0;
+  facts.colregs_closeness = colregs.closeness;
+  facts.colregs_violations = colregs.violations;
   detail::StepReward r = detail::compute_reward(env.reward, env.collision_rule, facts);
   if (r.success && !goal_terminal[w]) {  // a waypoint (set_goal): passed, not reached
     r.total -= r.terms[kGoalTerm];

@@ -67,6 +67,12 @@ void read_reward(TomlFields t, RewardSpec& r) {
   r.heading_reward = t.number_or("heading_reward", r.heading_reward, -1e6, 1e6);
   r.distance_coefficient = t.number_or("distance_coefficient", r.distance_coefficient, -1e6, 1e6);
   r.time_reward = t.number_or("time_reward", r.time_reward, -1e6, 1e6);
+  r.colregs_violation_reward =
+      t.number_or("colregs_violation_reward", r.colregs_violation_reward, -1e6, 1e6);
+  r.colregs_closeness_reward =
+      t.number_or("colregs_closeness_reward", r.colregs_closeness_reward, -1e6, 1e6);
+  r.colregs_closeness_length =
+      t.number_or("colregs_closeness_length_m", r.colregs_closeness_length, 0.01, 1000.0);
   if (r.avoid_inner >= r.avoid_outer) t.fail("avoid_inner_m", "must be below avoid_outer_m");
   t.finish();
 }
@@ -243,6 +249,13 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   if (top.has_table("traffic")) {
     if (chart) top.fail("traffic", "traffic on a [chart] scenario is not supported yet");
     s.traffic = detail::read_traffic(top.table("traffic"), s, base_dir);
+  }
+  if (!s.traffic && top.has_table("reward")) {
+    // the COLREG term scores encounters: without traffic it would silently stay 0
+    TomlFields reward = top.table("reward");
+    for (const char* key : {"colregs_violation_reward", "colregs_closeness_reward"}) {
+      if (reward.number_or(key, 0.0, -1e6, 1e6) != 0) reward.fail(key, "needs a [traffic] section");
+    }
   }
   if (chart) {
     // a policy's goal distances must read alike on any chart: the scale is the file's to say

@@ -9,11 +9,13 @@
 namespace usv::detail {
 
 struct StepFacts {
-  double goal_distance;      // [m] d_t
-  double previous_distance;  // [m] d_(t-1)
-  double goal_bearing;       // [rad] theta_t, goal direction relative to the heading
-  double min_range;          // [m] noise-free min(laser_data_t)
-  bool hull_contact;         // FCL contact of the hull with an obstacle
+  double goal_distance;          // [m] d_t
+  double previous_distance;      // [m] d_(t-1)
+  double goal_bearing;           // [rad] theta_t, goal direction relative to the heading
+  double min_range;              // [m] noise-free min(laser_data_t)
+  bool hull_contact;             // FCL contact of the hull with an obstacle
+  double colregs_closeness = 0;  // [-] sum over approaching vessels (env_traffic.cpp)
+  int colregs_violations = 0;    // violation flags committed this step
 };
 
 struct StepReward {
@@ -44,6 +46,8 @@ inline StepReward compute_reward(const RewardSpec& r, CollisionRule rule, const 
   out.terms[kDistanceTerm] =
       static_cast<float>(r.distance_coefficient * (f.goal_distance - f.previous_distance));
   out.terms[kTimeTerm] = static_cast<float>(r.time_reward);
+  out.terms[kColregsTerm] = static_cast<float>(r.colregs_violation_reward * f.colregs_violations +
+                                               r.colregs_closeness_reward * f.colregs_closeness);
   out.total = 0;
   for (const float term : out.terms) out.total += term;
   return out;

@@ -13,7 +13,7 @@
 
 namespace usv::detail {
 
-/// A rule-following vessel's state machine (docs/traffic.md#rule-following).
+/// A rule-following vessel's state machine (docs/traffic.md#motion-models).
 enum class TrafficMode : std::uint8_t {
   kCruise,   // on its course, the boat not yet met
   kStandOn,  // keeps course and speed until the boat has passed
@@ -55,6 +55,12 @@ TrafficModel compile_traffic(const ScenarioSpec& scenario, double action_period)
 struct TrafficFrame {
   Real x, y;    // [m] start
   Real course;  // [rad] start to goal, CCW from +x
+};
+
+/// What one step's encounters give the COLREG reward term (tasks/reward.hpp).
+struct ColregsStep {
+  double closeness = 0;  // [-] sum over the approaching vessels
+  int violations = 0;    // violation flags committed this step
 };
 
 /// Where a world's vessels go: obstacle slots from `first`, their motion states and ground

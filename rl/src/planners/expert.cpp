@@ -38,6 +38,7 @@ struct WorldPlan {
   int traffic_first = 0;
   std::vector<expert::Vessel> vessels;
   std::vector<std::uint8_t> passed;  // the encounter with the vessel is over
+  int steps = 0;                     // turns chosen this episode: the expert's clock
 };
 
 expert::Footprint footprint_of(const ObstacleSpec& o) {
@@ -72,6 +73,7 @@ struct ExpertPilot::Plans {
     p.started = true;
     p.episode = env.state().world_episode[w];
     p.turn = 0;
+    p.steps = 0;
     p.obstacles.clear();
     // the world's own layout: a generator draws one per episode
     const BatchEnv::WorldLayout layout = env.layout(w);
@@ -116,6 +118,8 @@ struct ExpertPilot::Plans {
     WorldPlan& p = worlds[w];
     const State& s = env.state();
     const colregs::Ship own = own_ship(s, w);
+    const expert::Pose boat{s.hull_x[w], s.hull_y[w], s.hull_psi[w], s.hull_u[w], s.hull_r[w]};
+    const double time = p.steps * spec.period;
     const int n = env.num_obstacles();
     for (std::size_t k = 0; k < p.vessels.size(); ++k) {
       expert::Vessel& v = p.vessels[k];
@@ -130,10 +134,16 @@ struct ExpertPilot::Plans {
       if (v.role == colregs::Encounter::kNone) {
         v.role = colregs::detect(own, target, rules);
         v.hold_heading = s.hull_psi[w];
+        v.x0 = own.x, v.y0 = own.y, v.vx0 = own.vx, v.vy0 = own.vy, v.t0 = time;
       } else if (colregs::closest_approach(own, target).tcpa < 0) {
+        // past the closest approach: waiting for the scoring's pass (a margin more) measured as
+        // many step-limit losses on the training generator as it saved violations
         v.role = colregs::Encounter::kNone;
         p.passed[k] = 1;
+        continue;
       }
+      v.binds = expert::role_binds(v, boat, env.goal_x()[w], env.goal_y()[w], spec.top_speed, time,
+                                   rules.stand_on_dcpa_lengths * rules.own_length);
     }
   }
 
@@ -186,6 +196,7 @@ double ExpertPilot::turn(const BatchEnv& env, int w) {
   }
   p.turn = expert::choose_turn(spec, p.field, p.near, p.vessels, pose, env.goal_x()[w],
                                env.goal_y()[w], p.turn);
+  p.steps += 1;
   return p.turn;
 }
 

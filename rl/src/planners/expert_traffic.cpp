@@ -26,6 +26,17 @@ constexpr double kHoldWeight = 8.0;  // [m of path per rad] off the course the r
 constexpr double kGiveWayTurn = 35.0 * kPi / 180;  // [rad]
 // Rule 17(b): a stand-on acts on its own once this close (the scoring's immediate danger).
 constexpr double kCloseQuarters = 5.0;  // [m]
+// A give-way is released once the run to the goal passes this clear (centre to centre): the
+// scoring's safe range and a metre for the boat's turn back onto it.
+constexpr double kReleaseCpa = kSafeCpa + 1.0;  // [m]
+// Rule 13 asks an overtaking vessel only to keep clear until past: it is released at the
+// scoring's overtaking clearance (2 hull lengths) and a margin.
+constexpr double kReleaseOvertaking = 3.5;  // [m]
+// A stand-on is released this far outside the scoring's stand-on DCPA: the two estimate the
+// vessel's motion alike but not to the centimetre.
+constexpr double kReleaseMargin = 1.0;  // [m]
+// A released crossing stand-on may still not turn to port beyond the scoring's limit (15 deg).
+constexpr double kPortAllowance = 12.0 * kPi / 180;  // [rad]
 
 struct Approach {
   double dcpa, tcpa;  // [m], [s]
@@ -76,6 +87,26 @@ bool wrong_side(const Vessel& v, const RolloutEnd& e, const Approach& a, double 
 
 }  // namespace
 
+bool role_binds(const Vessel& v, const Pose& boat, double goal_x, double goal_y, double top_speed,
+                double t, double stand_on_dcpa) {
+  if (colregs::gives_way(v.role)) {
+    const RolloutEnd run{boat.x, boat.y, std::atan2(goal_y - boat.y, goal_x - boat.x), top_speed,
+                         0};
+    const Approach a = approach(v.hull, run);
+    // an overtaking run may cut ahead of a slow vessel bound the same way: its track often
+    // leads past the goal
+    const double clear =
+        v.role == colregs::Encounter::kOvertaking ? kReleaseOvertaking : kReleaseCpa;
+    return a.tcpa > 0 && (a.dcpa < clear || wrong_side(v, run, a, boat.x, boat.y));
+  }
+  if (!colregs::stands_on(v.role)) return false;
+  const double dt = t - v.t0;
+  const colregs::Ship track{v.x0 + v.vx0 * dt, v.y0 + v.vy0 * dt, 0, v.vx0, v.vy0};
+  const colregs::Ship target{v.hull.x, v.hull.y, v.hull.yaw, v.hull.vx, v.hull.vy};
+  const colregs::Cpa cpa = colregs::closest_approach(track, target);
+  return cpa.tcpa >= 0 && cpa.dcpa <= stand_on_dcpa + kReleaseMargin;
+}
+
 VesselStep vessel_step(const std::vector<Vessel>& vessels, double x, double y, double t) {
   VesselStep out;
   for (const Vessel& v : vessels) {
@@ -106,17 +137,25 @@ double vessel_end_cost(const std::vector<Vessel>& vessels, const RolloutEnd& end
     if (stand_on) {
       // Rule 17: hold course; in close quarters act, but not by turning to port (17(c))
       const double off = std::remainder(end.psi - v.hold_heading, 2 * kPi);  // > 0: to port
-      if (range > kCloseQuarters) {
+      if (v.binds && range > kCloseQuarters) {
         cost += kHoldWeight * std::fabs(off);
         continue;
       }
-      cost += kHoldWeight * std::max(0.0, off);
+      // in close quarters, or released: free to act, but a crossing stand-on never to port
+      if (v.binds) {
+        cost += kHoldWeight * std::max(0.0, off);
+      } else if (v.role == colregs::Encounter::kCrossingStandOn) {
+        cost += kHoldWeight * std::max(0.0, off - kPortAllowance);
+      }
     }
     if (a.dcpa < kSafeCpa) cost += kCpaWeight * (kSafeCpa - a.dcpa) * (kSafeCpa - a.dcpa);
     if (!colregs::gives_way(v.role)) continue;
     if (wrong_side(v, end, a, x0, y0)) cost += kWrongSide;
+    if (!v.binds) continue;
+    // at least the give-way turn to starboard; a wider one is as good (measured on the training
+    // generator: fewer Rule 15 and 16 violations than holding exactly the turn)
     const double off = std::remainder(end.psi - (v.hold_heading - kGiveWayTurn), 2 * kPi);
-    cost += kHoldWeight * std::fabs(off);
+    cost += kHoldWeight * std::max(0.0, off);
   }
   return cost;
 }

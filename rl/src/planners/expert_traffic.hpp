@@ -18,9 +18,23 @@ namespace usv::rl::expert {
 struct Vessel {
   Footprint hull;  // its box, position, heading and ground velocity now
   colregs::Encounter role = colregs::Encounter::kNone;  // the boat's, latched at detection
-  double hold_heading = 0;  // [rad] the boat's heading when it became stand-on
+  double hold_heading = 0;  // [rad] the boat's heading when its role was latched
   bool detected = false;    // within the detection range: its end costs count
+  bool binds = false;       // the role still constrains the course (role_binds)
+  // the boat when its role was latched: the stand-on's track, as the scoring continues it
+  double x0 = 0, y0 = 0, vx0 = 0, vy0 = 0;  // [m], [m/s]
+  double t0 = 0;                            // [s] of the expert's clock
 };
+
+/// Whether the boat's role still constrains its course at time `t` [s]. A give-way is bound
+/// until the straight run to the goal at `top_speed` passes the vessel clear and on the side the
+/// rule asks for: then nothing is left to give way to, and holding the turn on only loses time
+/// (an overtaking of a slow vessel would hold it for most of the episode). A stand-on is bound
+/// while its latched track, continued, would still pass within `stand_on_dcpa` [m] of the vessel,
+/// the scoring's own test (colregs::track: Rule 17 binds while standing on leads into the risk);
+/// a crossing stand-on stays barred from turning to port either way (Rule 17(c)).
+bool role_binds(const Vessel& v, const Pose& boat, double goal_x, double goal_y, double top_speed,
+                double t, double stand_on_dcpa);
 
 /// What the vessels make of one rollout state at time t [s] from now.
 struct VesselStep {

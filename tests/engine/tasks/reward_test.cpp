@@ -79,5 +79,20 @@ TEST(Reward, CoefficientsComeFromTheSpec) {
   EXPECT_FLOAT_EQ(s.terms[kHeadingTerm], 0.3f);
 }
 
+TEST(Reward, ColregsTermIsOffByDefaultAndWeighsViolationsAndCloseness) {
+  StepFacts f = cruising();
+  f.colregs_violations = 2;
+  f.colregs_closeness = 0.4;
+  const StepReward off = compute_reward(RewardSpec{}, CollisionRule::kHull, f);
+  EXPECT_EQ(off.terms[kColregsTerm], 0.0f);
+  EXPECT_FLOAT_EQ(off.total, 0.5f + 0.05f - 0.1f);
+  RewardSpec r;
+  r.colregs_violation_reward = -10;
+  r.colregs_closeness_reward = -0.5;
+  const StepReward on = compute_reward(r, CollisionRule::kHull, f);
+  EXPECT_FLOAT_EQ(on.terms[kColregsTerm], float(-10 * 2 - 0.5 * 0.4));
+  EXPECT_FLOAT_EQ(on.total, 0.5f + 0.05f - 0.1f + float(-20.2));
+}
+
 }  // namespace
 }  // namespace usv::detail

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -199,6 +200,40 @@ TEST(TrafficEnv, EncountersAreScoredWhenTheEpisodeEnds) {
     }
   }
   EXPECT_GT(scored, 8);
+}
+
+// The COLREG reward term: each violation flag once, as it is committed, so that an episode's
+// term is the reward times the flags its encounters end with; closeness only while approaching.
+TEST(TrafficEnv, TheColregsRewardCountsEachViolationOnceAndCloseness) {
+  ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");
+  s.reward.colregs_violation_reward = -7;
+  BatchEnv env(s, config(16, 2));
+  ScenarioSpec near = s;
+  near.reward.colregs_violation_reward = 0;
+  near.reward.colregs_closeness_reward = -1;
+  BatchEnv closeness(near, config(16, 2));
+  int flags = 0, ended = 0;
+  std::vector<float> a(32);
+  for (int i = 0; i < 300 && ended < 16; ++i) {
+    for (int w = 0; w < 16; ++w) {
+      // straight at the goal at full push: no give-way manoeuvre, so flags are committed
+      const float* obs = env.observations() + w * env.obs_dim();
+      a[2 * w] = 1.0f, a[2 * w + 1] = std::clamp(2.0f * obs[kObsGoalBearing], -1.0f, 1.0f);
+    }
+    env.step(a.data());
+    closeness.step(a.data());
+    for (int w = 0; w < 16; ++w) {
+      if (!env.terminated()[w] && !env.truncated()[w]) continue;
+      ASSERT_EQ(env.encounter_counts()[w], 1);
+      const int n = std::popcount(env.encounter_results()[w].violations);
+      EXPECT_EQ(env.episode_records()[w].terms[kColregsTerm], -7.0f * n) << "world " << w;
+      EXPECT_LT(closeness.episode_records()[w].terms[kColregsTerm], 0.0f) << "world " << w;
+      flags += n;
+      ++ended;
+    }
+  }
+  EXPECT_EQ(ended, 16);
+  EXPECT_GT(flags, 0);  // the test would pass vacuously without a violation
 }
 
 TEST(TrafficEnv, TheTargetChannelReportsTheNearestVesselsInTheBodyFrame) {

@@ -93,6 +93,20 @@ TEST(TrafficFile, RefusesBadVesselsByLineAndKey) {
 }
 
 // A policy vessel's file is read by the learner, which names this line when it refuses it.
+TEST(TrafficFile, RefusesAColregsRewardWithoutTrafficByLineAndKey) {
+  const std::string text = test::replaced(test::shipped_text("phase1"), "[episode]",
+                                          "[reward]\ncolregs_closeness_reward = -1\n\n[episode]");
+  const std::string error = test::error_of(text);  // phase1's folder
+  const std::string where =
+      "bad.toml:" + std::to_string(test::line_of(text, "colregs_closeness_reward")) +
+      ": reward.colregs_closeness_reward: needs a [traffic] section";
+  EXPECT_NE(error.find(where), std::string::npos) << error;
+  // with traffic, the same key is read
+  EXPECT_EQ(error_of(test::replaced(head_on_text(), "[traffic]",
+                                    "[reward]\ncolregs_closeness_reward = -1\n\n[traffic]")),
+            "");
+}
+
 TEST(TrafficFile, APolicyVesselRemembersWhereItsPolicyKeyIs) {
   const std::string text =
       with_vessel("motion = \"policy\"\npolicy = \"pilots/p.usvpol\"\nrelative_course_deg = 180\n");

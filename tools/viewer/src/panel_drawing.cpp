@@ -53,7 +53,7 @@ double draw_step_panel(cairo_t* cr, const Frame& f, double x, double y) {
            format("%+.0f deg", f.goal_bearing * 180 / kPi));
   y += 28;
   set_font(cr, kFont, true);
-  text(cr, x, y, "reward terms of the step (Eqs. 13-18)");
+  text(cr, x, y, "reward terms of the step (Eqs. 13-18, COLREGs)");
   y += 20;
   set_font(cr, kFont);
   for (int t = 0; t < kNumRewardTerms; ++t) {
