@@ -61,7 +61,7 @@ target_include_directories(usv_engine
 target_link_libraries(usv_engine
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE usv::build_flags usv::io fcl box2d::box2d)
-# Tests reach the private headers, as Box2D's do (../shared/reference/style.md §8.1).
+# Tests reach the private headers, as Box2D's do (docs/style.md#layout).
 add_library(usv_engine_private INTERFACE)
 target_include_directories(usv_engine_private INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(usv_engine_private INTERFACE usv::engine usv::io)

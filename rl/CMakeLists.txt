@@ -1,4 +1,4 @@
-# The learner. It sees the engine only through engine/include/usv (../shared/reference/style.md §8.1).
+# The learner. It sees the engine only through engine/include/usv (docs/style.md#layout).
 add_library(usv_rl
   src/ppo/returns.cpp
   src/ppo/ppo_model.cpp

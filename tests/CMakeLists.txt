@@ -1,4 +1,4 @@
-# GoogleTest suites via CTest. Sources mirror the tree they test (style.md 8.7).
+# GoogleTest suites via CTest. Sources mirror the tree they test (docs/style.md#tests).
 include(GoogleTest)
 
 # usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>])

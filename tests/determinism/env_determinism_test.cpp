@@ -1,6 +1,6 @@
 // Determinism of the whole env state (vessel State and every per-world env field, BatchEnv::
 // state_hash): bitwise the same for any thread count, and each world the same for any batch size
-// (../shared/reference/style.md §8.7). Compared within the run, so the suite holds on any ISA.
+// (docs/style.md#tests). Compared within the run, so the suite holds on any ISA.
 #include "support/scenes.hpp"
 
 #include "usv/env.hpp"

@@ -1,6 +1,6 @@
 // Determinism suite: a world's trajectory is bitwise the same for any thread count and any batch
-// size (style.md 8.7). Hashes are compared within the run, not against committed goldens, so the
-// suite holds on any ISA.
+// size (docs/style.md#tests). Hashes are compared within the run, not against committed goldens,
+// so the suite holds on any ISA.
 #include "support/scenes.hpp"
 
 #include "usv/rng.hpp"

@@ -1,5 +1,5 @@
 // Tests that rl/src/planners/dwa.cpp allocates nothing per act once its scratch has grown to the
-// batch (../shared/reference/style.md §8.2 item 9): every global operator new is replaced by a
+// batch (docs/style.md#no-allocation-in-a-step): every global operator new is replaced by a
 // counting one.
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"

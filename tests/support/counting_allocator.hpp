@@ -1,6 +1,6 @@
 #pragma once
-// The allocation tests (style.md 8.2 item 9) link counting_allocator.cpp, which replaces every
-// global operator new and delete of the test program with a counting one.
+// The allocation tests (docs/style.md#no-allocation-in-a-step) link counting_allocator.cpp, which
+// replaces every global operator new and delete of the test program with a counting one.
 
 namespace usv::test {
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -92,6 +93,27 @@ TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
   for (const char* word : {"dwa", "default.toml", "success", "collision", "lost"}) {
     EXPECT_NE(table.output.find(word), std::string::npos) << table.output;
   }
+  fs::remove_all(dir);
+}
+
+// On a chart what a boat hits is named by the chart (a coastline or a pier has no ObstacleKind):
+// every collision is counted under one chart kind.
+TEST(UsvEvalCli, ChartCollisionsAreCountedByChartKind) {
+  const fs::path dir = scratch("chart_kinds_" + std::to_string(::getpid()));
+  const fs::path policy = write_policy(dir, 94);  // untrained: it hits things
+  const CommandResult r = usv("eval --scenario harbour --policy " + policy.string() +
+                              " --episodes 40 --seed 1 --threads 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  int counted = 0;
+  for (const auto& [kind, count] : j.at("collision_by_chart_kind").items()) {
+    counted += count.get<int>();
+  }
+  EXPECT_GT(j.at("collision").get<int>(), 0);
+  EXPECT_EQ(counted, j.at("collision").get<int>());
+  const CommandResult table = usv("eval --scenario harbour --policy " + policy.string() +
+                                  " --episodes 8 --seed 1 --threads 1");
+  EXPECT_NE(table.output.find("collisions by chart kind:"), std::string::npos) << table.output;
   fs::remove_all(dir);
 }
 

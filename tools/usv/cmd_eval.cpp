@@ -44,8 +44,9 @@ struct Options {
 };
 
 // With traffic, collision_by_kind counts vessels too and an `encounters` object follows the
-// outcomes; without, the output is as it was before traffic existed.
-void print_json(const std::string& method, const rl::EvalResult& r, bool traffic) {
+// outcomes; on a chart, collision_by_chart_kind counts by chart kind (a coastline or a pier has no
+// ObstacleKind); without either, the output is as it was before.
+void print_json(const std::string& method, const rl::EvalResult& r, bool traffic, bool chart) {
   // ordered: the documented key order (docs/cli.md)
   nlohmann::ordered_json out = {{"method", method},
                                 {"episodes", r.episodes},
@@ -74,10 +75,17 @@ void print_json(const std::string& method, const rl::EvalResult& r, bool traffic
         r.collisions_by_kind[static_cast<int>(ObstacleKind::kVessel)];
     out["encounters"] = encounters_json(r.encounters);
   }
+  if (chart) {
+    nlohmann::ordered_json kinds;
+    for (int k = 0; k < kChartKinds; ++k) {
+      kinds[chart_kind_name(static_cast<ChartKind>(k))] = r.collisions_by_chart_kind[k];
+    }
+    out["collision_by_chart_kind"] = kinds;
+  }
   std::printf("%s\n", out.dump().c_str());
 }
 
-void print_table(const rl::EvalResult& r, double seconds, bool traffic) {
+void print_table(const rl::EvalResult& r, double seconds, bool traffic, bool chart) {
   print_outcome_header("episodes");
   print_outcome_row("success", r.success, r.episodes, r.success_ci);
   print_outcome_row("collision", r.collision, r.episodes, r.collision_ci);
@@ -88,6 +96,16 @@ void print_table(const rl::EvalResult& r, double seconds, bool traffic) {
   if (traffic) {
     std::printf("collisions with vessels: %d\n",
                 r.collisions_by_kind[static_cast<int>(ObstacleKind::kVessel)]);
+  }
+  if (chart) {
+    std::printf("collisions by chart kind:");
+    int listed = 0;
+    for (int k = 0; k < kChartKinds; ++k) {
+      if (r.collisions_by_chart_kind[k] == 0) continue;
+      std::printf("%s %d %s", listed++ > 0 ? "," : "", r.collisions_by_chart_kind[k],
+                  chart_kind_name(static_cast<ChartKind>(k)));
+    }
+    std::printf("%s\n", listed == 0 ? " none" : "");
   }
   std::printf("%-10s %9d\n", "total", r.episodes);
   std::printf("mean return %.3f, mean steps %.1f\n", r.mean_return, r.mean_steps);
@@ -121,12 +139,12 @@ void run_eval(const Options& o) {
   if (!comm.root()) return;
   if (!o.picture.empty()) save_trajectory_picture(scenario, traces, o.picture);
   if (o.json) {
-    print_json(method.name, r, scenario.traffic.has_value());
+    print_json(method.name, r, scenario.traffic.has_value(), scenario.chart != nullptr);
     return;
   }
   std::printf("%s on %s, seed %llu\n", method.description.c_str(), r.scenario.c_str(),
               static_cast<unsigned long long>(o.seed));
-  print_table(r, seconds, scenario.traffic.has_value());
+  print_table(r, seconds, scenario.traffic.has_value(), scenario.chart != nullptr);
 }
 
 }  // namespace

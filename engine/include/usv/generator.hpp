@@ -1,8 +1,8 @@
 #pragma once
 /// @file generator.hpp
-/// Scenario generators (docs/scenario-format.md#generator): ranges from which every world draws a
-/// fresh layout and water at each episode, from the counter-based RNG keyed by (seed, world,
-/// episode), so runs stay bitwise identical for any thread count.
+/// Scenario generators (docs/scenario-format.md#generator-optional): ranges from which every world
+/// draws a fresh layout and water at each episode, from the counter-based RNG keyed by (seed,
+/// world, episode), so runs stay bitwise identical for any thread count.
 
 #include <optional>
 

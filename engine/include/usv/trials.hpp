@@ -40,8 +40,8 @@ struct TrialData {
   double top_speed = 1.5;  // [m/s] straight-line speed at full push (Sec. 2.2.1, "1.5")
 };
 
-/// Tables 1 and 2 of the paper, and its stated top speed (read as m/s,
-/// ../shared/reference/usv_physics.md §2.4).
+/// Tables 1 and 2 of the paper, and its stated top speed ("1.5 mph", read as m/s: its own trials
+/// run at 1.2 m/s and faster; docs/maneuvering.md#calibration-usv-calibrate).
 TrialData paper_trial_data();
 
 /// Reads trial data from CSV (docs/maneuvering.md#csv); throws InputError naming file and line.
@@ -105,8 +105,8 @@ double speed_for_push(const Model& model, double push);
 /// jet and trial-protocol terms the identification may use. Every law also identifies the sway,
 /// yaw and jet parameters and the turning trials' push law.
 enum class BrakingLaw {
-  LinearQuadraticTail,  // d1, d2 and the low-speed tail u* (usv_physics.md 2.5 piecewise tail)
-  LinearTail,           // d1 and u*, d2 = 0: glide affine in speed above u* (2.5 affine row)
+  LinearQuadraticTail,  // d1, d2 and the low-speed tail u*
+  LinearTail,           // d1 and u*, d2 = 0: glide affine in speed above u*
   LinearTailSpinDown,   // LinearTail plus the impeller spin-down time constant
   LinearQuadraticStop,  // d1 and d2 without a tail, the trial's stop speed identified
 };

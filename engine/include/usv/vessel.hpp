@@ -19,10 +19,10 @@ struct HullSpec {
   double bow_beam = 0.15;          // [m] waterline beam at the stem
   int strips = 10;                 // [-] strips of the strip-theory hull, midpoint rule
   double mass = 15.0;              // [kg] m
-  double inertia_z = 0.94;  // [kg m^2] I_z, R66 = 0.25 L (../shared/reference/usv_physics.md §2.3)
-  double added_mass_surge = 2.5;  // [kg] m_u = -X_udot (Soeding)
-  double added_mass_sway = 5.8;   // [kg] m_v = -Y_vdot (strip theory, rho pi T^2 L / 2)
-  double added_inertia_z = 0.48;  // [kg m^2] J_z = -N_rdot (m_v L^2 / 12)
+  double inertia_z = 0.94;         // [kg m^2] I_z = m (0.25 L)^2 (the Otter's R66, MSS otter.m)
+  double added_mass_surge = 2.5;   // [kg] m_u = -X_udot (Soeding)
+  double added_mass_sway = 5.8;    // [kg] m_v = -Y_vdot (strip theory, rho pi T^2 L / 2)
+  double added_inertia_z = 0.48;   // [kg m^2] J_z = -N_rdot (m_v L^2 / 12)
 };
 
 /// Hydrodynamic damping. The linear part is lumped, as the MMG derivatives of Eq. (3)'s hull
@@ -53,7 +53,9 @@ struct JetSpec {
   double spin_down_time_constant = 0.0;
 };
 
-/// Above-water area for wind loads (VRX USVWind form, ../shared/reference/usv_physics.md §3.8).
+/// Above-water area for wind loads, in the form of VRX's USVWind plugin
+/// (docs/physics.md#current-and-wind; the USV100 areas:
+/// docs/maneuvering.md#fixed-parameters-geometry-mass-and-added-masses).
 struct WindageSpec {
   double frontal_area = 0.10;     // [m^2]
   double lateral_area = 0.22;     // [m^2]

@@ -11,7 +11,8 @@ enum class WaveSpectrum { kNone, kPiersonMoskowitz, kJonswap };
 
 /// A short-crested irregular sea by single summation: each component has its own frequency,
 /// drawn inside an equal-width bin, and its own direction, drawn from the spreading function,
-/// so the record neither repeats nor phase-locks (../shared/reference/usv_physics.md §3.1).
+/// so the record neither repeats nor phase-locks (docs/physics.md#wave-field; MSS
+/// waveDirectionalSpectrum.m draws its frequencies the same way).
 struct WaveSpec {
   WaveSpectrum spectrum = WaveSpectrum::kNone;
   double significant_height = 0.0;   // [m] Hs

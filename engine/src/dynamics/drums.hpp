@@ -1,5 +1,5 @@
 #pragma once
-// Drifting oil drums (../shared/reference/usv_physics.md §3.6): each drum's velocity relaxes toward
+// Drifting oil drums (docs/physics.md#drifting-drums): each drum's velocity relaxes toward
 // the local water velocity (current, Stokes drift, wave orbital velocity at the drum) plus windage.
 // Stepped per lane block, one drum of 16 worlds at a time, once per action period.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Calm-water hull forces: surge resistance, linear manoeuvring derivatives and strip-wise
-// cross-flow drag (../shared/reference/usv_physics.md §2.5, 2.6).
+// cross-flow drag (docs/physics.md#hull-forces-simplified-strip-theory).
 
 #include "util/fast_math.hpp"
 
@@ -10,8 +10,8 @@ namespace usv {
 
 /// Surge resistance law fitted to the braking trials: X = -(d1 phi(u) + d2 u|u|), where
 /// phi(u) = u above the tail speed u* and u|u|/u* below it. The weak low-speed tail is what
-/// reproduces the ~1.1 m intercept of the paper's glide distances
-/// (../shared/reference/usv_physics.md §2.5).
+/// reproduces the ~1.1 m intercept of the paper's glide distances (Table 1;
+/// docs/maneuvering.md#braking-mechanisms).
 template <class T>
 inline T surge_damping(const Model& m, T u) {
   const T au = math::abs(u);

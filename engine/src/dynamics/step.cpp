@@ -34,7 +34,8 @@ void substep_block(const Model& m, LaneBlock& b) {
   const Lanes current_v = -current_x * sin_psi + current_y * cos_psi;
 
   // The hull damps against the water's velocity, including the waves' orbital velocity at its
-  // centre (a Morison drag term, ../shared/reference/usv_physics.md §3.4 step 6).
+  // centre, as the drag term of Morison's equation acts on the relative velocity (Morison et al.
+  // 1950; docs/physics.md#hull-forces-simplified-strip-theory).
   const WaveLoad waves = wave_load(m, b, cos_psi, sin_psi);
   const Lanes u_rel = b.u - current_u;
   const Lanes v_rel = b.v - current_v;

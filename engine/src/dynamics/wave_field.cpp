@@ -1,6 +1,6 @@
 // The random wave field of a world, drawn at each episode start from the counter-based RNG keyed
 // by (seed, world, episode): single summation over the spectrum's frequency bins
-// (docs/physics.md#waves, ../shared/reference/usv_physics.md §3.1, §3.4).
+// (docs/physics.md#waves).
 #include "dynamics/wave_field.hpp"
 
 #include "usv/rng.hpp"
@@ -46,16 +46,15 @@ void sample_waves(const Model& model, State& state, int w, double direction) {
     state.wave_dir_sin[base + i] = static_cast<Real>(std::sin(dir));
     state.wave_phase[base + i] = static_cast<Real>(phase);
     // Froude-Krylov on a flat-bottomed B x T section: rho g a B (1 - e^-kT) / k per unit
-    // length and beam (../shared/reference/usv_physics.md §3.4, step 3); the long-wave limit of the
-    // bracket is T.
+    // length and beam, the dynamic pressure rho g a e^(kz) integrated over z in [-T, 0]; the
+    // long-wave limit of the bracket is T.
     const double depth_factor = k > 0.0 ? (1.0 - std::exp(-k * draft)) / k : draft;
     state.wave_force[base + i] =
         static_cast<Real>(model.density * kGravity * amplitude * depth_factor);
     // Airy orbital speed at mid-draft, z = -T/2.
     state.wave_orbital[base + i] =
         static_cast<Real>(omega * amplitude * std::exp(-0.5 * k * draft));
-    // Stokes drift U_s = sum omega k a^2 e^(2kz) at z = -T/2 (../shared/reference/usv_physics.md
-    // §3.4).
+    // Stokes drift U_s = sum omega k a^2 e^(2kz) at z = -T/2 (Stokes 1847, deep water).
     const double drift = omega * k * amplitude * amplitude * std::exp(-k * draft);
     stokes_x += drift * std::cos(dir);
     stokes_y += drift * std::sin(dir);

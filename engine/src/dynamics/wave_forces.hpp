@@ -1,5 +1,6 @@
 #pragma once
-// Strip-theory Froude-Krylov wave excitation (../shared/reference/usv_physics.md §3.4).
+// Strip-theory Froude-Krylov wave excitation, after Salvesen, Tuck and Faltinsen (1970) in the time
+// domain (docs/physics.md#froudekrylov-force-per-strip).
 
 #include "dynamics/lane_block.hpp"
 

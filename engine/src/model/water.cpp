@@ -1,5 +1,5 @@
-// Wave spectra (../shared/reference/usv_physics.md §3.2, after MSS waveSpectrum.m) and the
-// wave-level presets.
+// Wave spectra (after MSS LIBRARY/environment/waveSpectrum.m; docs/physics.md#wave-field) and the
+// wave-level presets (docs/physics.md#wave-levels).
 #include "usv/water.hpp"
 
 #include "usv/error.hpp"

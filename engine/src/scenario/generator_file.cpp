@@ -1,5 +1,6 @@
-// The [generator] section of a scenario file (docs/scenario-format.md#generator): every range is
-// one number or [min, max] with min <= max, every count within the world's obstacle capacity.
+// The [generator] section of a scenario file (docs/scenario-format.md#generator-optional): every
+// range is one number or [min, max] with min <= max, every count within the world's obstacle
+// capacity.
 #include "scenario/generator_file.hpp"
 
 #include "usv/error.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// Generated worlds (docs/scenario-format.md#generator): at each episode a world draws its water
-// and its layout from the counter-based RNG keyed by (seed, world, episode), and redraws a
+// Generated worlds (docs/scenario-format.md#generator-optional): at each episode a world draws its
+// water and its layout from the counter-based RNG keyed by (seed, world, episode), and redraws a
 // layout whose goal cannot be reached (layout_feasibility.hpp), a bounded number of times.
 
 #include "geometry/shapes.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Whether a drawn layout can be solved, cheaply enough to decide at every reset: the straight
 // line when it is clear, else A* on a coarse grid of the arena, bounded by the distance a boat
-// can cover within the step limit (docs/scenario-format.md#generator).
+// can cover within the step limit (docs/scenario-format.md#generator-optional).
 
 #include "geometry/shapes.hpp"
 

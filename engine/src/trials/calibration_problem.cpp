@@ -1,5 +1,6 @@
 // Free parameters, ranges and literature priors of the identification, and its residuals
-// (docs/maneuvering.md#calibration; priors: usv_physics.md 2.3-2.6).
+// (docs/maneuvering.md#calibration-usv-calibrate; the priors and their sources:
+// docs/maneuvering.md#priors).
 #include "trials/calibration_problem.hpp"
 
 #include "usv/error.hpp"

@@ -124,8 +124,11 @@ void run_chunk(BatchEnv& env, Controller& controller, int first, EpisodeTrace* t
       std::fill_n(&actions[kActionDim * w], kActionDim, 0.0f);
       --remaining;
       outcomes[w] = WorldOutcome{
-          e.outcome, e.episode_return, static_cast<double>(e.length), e.path_length, -1, {}};
-      if (e.collision_obstacle >= 0) outcomes[w].collision_kind = e.collision_kind;
+          e.outcome, e.episode_return, static_cast<double>(e.length), e.path_length, -1, -1, {}};
+      if (e.collision_obstacle >= 0) {
+        outcomes[w].collision_kind = e.collision_kind;
+        outcomes[w].collision_chart_kind = e.collision_chart_kind;
+      }
       if (env.max_traffic() > 0) {
         outcomes[w].encounters = world_encounters(
             env.encounter_results() + static_cast<std::size_t>(w) * env.max_traffic(),
@@ -155,6 +158,9 @@ EvalResult summarize(const ScenarioSpec& scenario, const EvalCell& cell, const W
     r.collision += w[e].outcome == Outcome::kCollision;
     if (w[e].outcome == Outcome::kCollision && w[e].collision_kind >= 0) {
       r.collisions_by_kind[w[e].collision_kind] += 1;
+    }
+    if (w[e].outcome == Outcome::kCollision && w[e].collision_chart_kind >= 0) {
+      r.collisions_by_chart_kind[w[e].collision_chart_kind] += 1;
     }
     r.diverged += w[e].outcome == Outcome::kDiverged;
     // the step limit, and anything the env did not classify, is lost

@@ -15,8 +15,9 @@ namespace usv::rl::detail {
 struct WorldOutcome {
   Outcome outcome = Outcome::kNone;
   double episode_return = 0, steps = 0, path_length = 0;
-  int collision_kind = -1;     // ObstacleKind of the obstacle hit
-  WorldEncounters encounters;  // with traffic: the boat's encounters (usvrl/eval/encounters.hpp)
+  int collision_kind = -1;        // ObstacleKind of the obstacle hit
+  int collision_chart_kind = -1;  // chart scenes: the ChartKind of what was hit
+  WorldEncounters encounters;     // with traffic: the boat's encounters (usvrl/eval/encounters.hpp)
 };
 static_assert(std::is_trivially_copyable_v<WorldOutcome>);  // exchanged as bytes between ranks
 

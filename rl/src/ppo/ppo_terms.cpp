@@ -1,5 +1,5 @@
 // One shard's terms of a PPO minibatch (ppo_terms.hpp), with the paper's and the modern profile's
-// details (../shared/reference/learner.md §1.1, §1.4).
+// details (PPO-PyTorch's PPO.py; Huang et al. 2022; docs/learner.md#profiles).
 #include "ppo_terms.hpp"
 
 #include "usvrl/nn/gaussian.hpp"

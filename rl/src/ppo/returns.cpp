@@ -1,4 +1,5 @@
-// Returns and advantages (../shared/reference/learner.md §1.4 items 5-6; Eq. 9).
+// Returns and advantages: Eq. 9's Monte-Carlo advantage (lambda = 1) or GAE (Schulman et al.
+// 2016), with the bootstraps at timeouts and at the buffer cut of Huang et al. 2022, core detail 5.
 #include "usvrl/ppo/ppo.hpp"
 
 #include "usv/assert.hpp"

@@ -1,5 +1,6 @@
 // Tests that engine/src/dynamics/step.cpp and engine/src/env/batch_env.cpp allocate nothing per
-// step (style.md 8.2 item 9): every global operator new is replaced by a counting one.
+// step (docs/style.md#no-allocation-in-a-step): every global operator new is replaced by a
+// counting one.
 #include "support/counting_allocator.hpp"
 #include "support/scenes.hpp"
 

@@ -12,6 +12,7 @@
 #include "usvrl/eval/statistics.hpp"
 #include "usvrl/policy/controller.hpp"
 
+#include "usv/chart.hpp"
 #include "usv/env.hpp"
 #include "usv/scenario.hpp"
 
@@ -44,6 +45,8 @@ struct EvalResult {
   int diverged = 0;                          // Outcome::kDiverged (docs/environment.md)
   /// collisions by the kind of obstacle hit, indexed by ObstacleKind (buoy, drum, reef, vessel)
   int collisions_by_kind[kNumObstacleKinds] = {};
+  // chart scenes: by what the chart calls it (a coastline or pier has no ObstacleKind)
+  int collisions_by_chart_kind[kChartKinds] = {};
   double mean_return = 0;  // over the episodes
   double mean_steps = 0;
   Interval success_ci, collision_ci, lost_ci, diverged_ci;  // 95 % Wilson intervals of the rates

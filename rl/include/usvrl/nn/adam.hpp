@@ -1,7 +1,8 @@
 #pragma once
 /// @file adam.hpp
 /// Adam (Kingma & Ba 2015) over a flat parameter vector, with optional global gradient-norm
-/// clipping (the modern PPO profile, ../shared/reference/learner.md §1.4).
+/// clipping (the modern PPO profile: Huang et al. 2022, "The 37 implementation details of PPO",
+/// core detail 11; docs/learner.md#sources).
 
 #include "usv/assert.hpp"
 

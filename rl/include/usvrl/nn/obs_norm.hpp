@@ -1,9 +1,10 @@
 #pragma once
 /// @file obs_norm.hpp
-/// Running observation normalisation (the modern profile; ../shared/reference/learner.md §1.4,
-/// CleanRL's NormalizeObservation): o' = clip((o - mean) / sqrt(var + eps), -clip, clip), with mean
-/// and variance over every observation collected so far (Chan et al.'s parallel merge of batches).
-/// Disabled, it is the identity and touches nothing, so the paper profile stays bitwise as is.
+/// Running observation normalisation (the modern profile; Huang et al. 2022, continuous-action
+/// details 6-7, CleanRL's NormalizeObservation):
+/// o' = clip((o - mean) / sqrt(var + eps), -clip, clip), with mean and variance over every
+/// observation collected so far (Chan et al.'s parallel merge of batches). Disabled, it is the
+/// identity and touches nothing, so the paper profile stays bitwise as is.
 
 #include "usv/assert.hpp"
 

@@ -20,9 +20,9 @@ using Matrix = Eigen::MatrixXf;
 using Vector = Eigen::VectorXf;
 using RowVector = Eigen::RowVectorXf;
 
-/// Hyperparameters. `paper` follows Table 3 and the PPO-PyTorch code it comes from
-/// (../shared/reference/learner.md §1.1); `modern` follows CleanRL / the 37 details
-/// (../shared/reference/learner.md §1.2, §1.4).
+/// Hyperparameters. `paper` follows Table 3 and the PPO-PyTorch code whose names and values it
+/// repeats (nikhilbarhate99/PPO-PyTorch); `modern` follows CleanRL's ppo_continuous_action.py and
+/// the 37 implementation details of PPO (Huang et al. 2022). Both: docs/learner.md#profiles.
 struct PpoSpec {
   std::string profile = "paper";
   int epochs = 80;      // K_epochs
@@ -125,10 +125,11 @@ struct ActorCritic {
               std::uint64_t seed);
 };
 
-/// Demonstrations as a separate behaviour-cloning term (../shared/reference/learner.md §2.8, DAPG;
-/// Rajeswaran et al. 2018): every minibatch adds `per_minibatch` demo samples, drawn without
-/// replacement within an epoch, whose loss is -weight * mean(max(log pi(a | s), -max_nlogp)) (the
-/// clamp is SIL's max_nlogp). The surrogate, advantage normalisation, KL and the critic see
+/// Demonstrations as a separate behaviour-cloning term (DAPG, Rajeswaran et al. 2018;
+/// docs/learner.md#demonstrations-two-modes): every minibatch adds `per_minibatch` demo samples,
+/// drawn without replacement within an epoch, whose loss is
+/// -weight * mean(max(log pi(a | s), -max_nlogp)) (the clamp is max_nlogp of the self-imitation
+/// learning code, Oh et al. 2018). The surrogate, advantage normalisation, KL and the critic see
 /// on-policy samples only.
 struct DemoTerm {
   const Matrix* observations = nullptr;  // (obs_dim x N) normalised like the rollout

@@ -20,7 +20,8 @@ namespace usv::rl {
 
 class ExpertPilot;
 
-/// How demonstrations enter the update (../shared/reference/learner.md §2.7, §2.8).
+/// How demonstrations enter the update, and why the two modes differ
+/// (docs/learner.md#demonstrations-two-modes).
 enum class DemoMode {
   kPaper,  // demo transitions are ordinary samples of the clipped surrogate, scored under the
            // old policy (Sec. 3.2); the critic fits their returns too

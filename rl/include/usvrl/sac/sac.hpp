@@ -3,10 +3,10 @@
 /// Soft actor-critic (Haarnoja et al. 2018, "Soft Actor-Critic Algorithms and Applications"):
 /// the hyperparameters, the structure-of-arrays replay buffer, the tanh-squashed Gaussian actor,
 /// twin Q critics with Polyak-averaged targets, automatic entropy tuning, and one gradient step.
-/// Defaults follow CleanRL's sac_continuous_action.py and SB3 (../shared/reference/learner.md
-/// 3.1), adapted to a vectorised env (docs/learner.md#sac). Everything is float, the networks
-/// are the PPO code's Mlp and Adam, and every random draw is a counter-based Rng keyed by the
-/// seed, so a run is bitwise the same for any thread count.
+/// Defaults follow CleanRL's sac_continuous_action.py and SB3's SAC, adapted to a vectorised env
+/// (docs/learner.md#sac). Everything is float, the networks are the PPO code's Mlp and Adam, and
+/// every random draw is a counter-based Rng keyed by the seed, so a run is bitwise the same for
+/// any thread count.
 
 #include "usvrl/nn/adam.hpp"
 #include "usvrl/nn/mlp.hpp"
