@@ -142,8 +142,11 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp rl/dwa_traffi
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp rl/vo_allocation_test.cpp
              support/counting_allocator.cpp LIBS usv::rl)
 # COLREG figures of an evaluation and the expert among traffic (docs/traffic.md).
+# The expert over 300 episodes of the training generator is an evaluation as long as a learning
+# test: left out of the sanitizer run.
 usv_add_test(traffic_rl_test SOURCES rl/encounters_test.cpp rl/expert_traffic_test.cpp
-             rl/traffic_pilots_test.cpp LIBS usv::rl)
+             rl/traffic_pilots_test.cpp LIBS usv::rl
+             LEARNING "ExpertTraffic.ReleasesItsRoles*")
 # The velocity-obstacle baseline (docs/vo.md).
 usv_add_test(vo_test SOURCES rl/vo_test.cpp rl/vo_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
