@@ -259,9 +259,7 @@ void run_report(const ReportOptions& o) {
   traffic_plan.jobs = o.jobs;
   traffic_plan.resume = o.resume;
   traffic_plan.static_episodes = held_out.episodes;
-  for (const LayoutOutcome& r : generalization.outcomes) {
-    if (r.method == generalization.methods.front()) traffic_plan.open_sea_static.push_back(r);
-  }
+  traffic_plan.open_sea_static = outcomes_of(generalization, generalization.methods.front());
   if (o.quick) {
     traffic_plan.phase_steps = "3000,3000,3000,3000,3000";
     traffic_plan.worlds = 64;

@@ -103,6 +103,14 @@ std::vector<std::pair<std::string, std::string>> static_layouts() {
   return layouts;
 }
 
+std::vector<LayoutOutcome> outcomes_of(const GeneralizationSection& s, const std::string& method) {
+  std::vector<LayoutOutcome> out;
+  for (const LayoutOutcome& o : s.outcomes) {
+    if (o.method == method) out.push_back(o);
+  }
+  return out;
+}
+
 GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Communicator& comm,
                                          const GeneralizationPlan& plan, Progress& progress) {
   const std::string dir = (fs::path(plan.runs) / "open-sea-1").string();

@@ -44,6 +44,9 @@ struct GeneralizationSection {
 /// `test` and the held-out layouts of scenarios/eval/ (its README), by name: (name, scenario).
 std::vector<std::pair<std::string, std::string>> static_layouts();
 
+/// The outcomes of `method` in `s`, in layout order.
+std::vector<LayoutOutcome> outcomes_of(const GeneralizationSection& s, const std::string& method);
+
 /// Trains the open-sea curriculum (seed 1) and evaluates every method on every layout; every
 /// rank takes its share of the commands, every rank returns the section.
 GeneralizationSection run_generalization(CommandRunner& usv, const rl::dist::Communicator& comm,

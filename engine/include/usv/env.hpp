@@ -214,7 +214,8 @@ class BatchEnv {
   const State& state() const;
   /// Steps taken in the current episode of each world.
   const std::int32_t* episode_steps() const;
-  /// [num_worlds x kNumRewardTerms]: each reward term of the last step (Eqs. 13-18), in
+  /// [num_worlds x kNumRewardTerms]: each reward term of the last step (Eqs. 13-18 and the
+  /// COLREG term), in
   /// RewardTerm order; they add up to rewards(). Zero after reset().
   const float* step_terms() const;
 

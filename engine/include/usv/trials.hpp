@@ -41,7 +41,8 @@ struct TrialData {
 };
 
 /// Tables 1 and 2 of the paper, and its stated top speed ("1.5 mph", read as m/s: its own trials
-/// run at 1.2 m/s and faster; docs/maneuvering.md#calibration-usv-calibrate).
+/// run up to about 1.2 m/s, well above 1.5 mph = 0.67 m/s;
+/// docs/maneuvering.md#calibration-usv-calibrate).
 TrialData paper_trial_data();
 
 /// Reads trial data from CSV (docs/maneuvering.md#csv); throws InputError naming file and line.

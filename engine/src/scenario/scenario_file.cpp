@@ -77,6 +77,15 @@ void read_reward(TomlFields t, RewardSpec& r) {
   t.finish();
 }
 
+// The COLREG term scores encounters: without traffic it would silently stay 0.
+void refuse_colregs_reward(TomlFields& top) {
+  if (!top.has_table("reward")) return;
+  TomlFields reward = top.table("reward");
+  for (const char* key : {"colregs_violation_reward", "colregs_closeness_reward"}) {
+    if (reward.number_or(key, 0.0, -1e6, 1e6) != 0) reward.fail(key, "needs a [traffic] section");
+  }
+}
+
 void read_episode(TomlFields t, EpisodeSpec& e) {
   e.max_steps = static_cast<int>(t.integer_or("max_steps", e.max_steps, 1, 1000000));
   const std::string collision = t.string_or("collision", "hull_or_lidar");
@@ -250,13 +259,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     if (chart) top.fail("traffic", "traffic on a [chart] scenario is not supported yet");
     s.traffic = detail::read_traffic(top.table("traffic"), s, base_dir);
   }
-  if (!s.traffic && top.has_table("reward")) {
-    // the COLREG term scores encounters: without traffic it would silently stay 0
-    TomlFields reward = top.table("reward");
-    for (const char* key : {"colregs_violation_reward", "colregs_closeness_reward"}) {
-      if (reward.number_or(key, 0.0, -1e6, 1e6) != 0) reward.fail(key, "needs a [traffic] section");
-    }
-  }
+  if (!s.traffic) refuse_colregs_reward(top);
   if (chart) {
     // a policy's goal distances must read alike on any chart: the scale is the file's to say
     if (s.observation.normalize && s.observation.goal_distance_scale <= 0) {

@@ -27,7 +27,7 @@ constexpr double kGiveWayTurn = 35.0 * kPi / 180;  // [rad]
 // Rule 17(b): a stand-on acts on its own once this close (the scoring's immediate danger).
 constexpr double kCloseQuarters = 5.0;  // [m]
 // A give-way is released once the run to the goal passes this clear (centre to centre): the
-// scoring's safe range and a metre for the boat's turn back onto it.
+// expert's own safe approach (kSafeCpa) and a metre for the boat's turn back onto it.
 constexpr double kReleaseCpa = kSafeCpa + 1.0;  // [m]
 // Rule 13 asks an overtaking vessel only to keep clear until past: it is released at the
 // scoring's overtaking clearance (2 hull lengths) and a margin.
@@ -141,7 +141,8 @@ double vessel_end_cost(const std::vector<Vessel>& vessels, const RolloutEnd& end
         cost += kHoldWeight * std::fabs(off);
         continue;
       }
-      // in close quarters, or released: free to act, but a crossing stand-on never to port
+      // in close quarters free to act but not to port (17(c)); released, a crossing stand-on
+      // keeps within the scoring's port limit
       if (v.binds) {
         cost += kHoldWeight * std::max(0.0, off);
       } else if (v.role == colregs::Encounter::kCrossingStandOn) {

@@ -26,13 +26,15 @@ struct Vessel {
   double t0 = 0;                            // [s] of the expert's clock
 };
 
-/// Whether the boat's role still constrains its course at time `t` [s]. A give-way is bound
-/// until the straight run to the goal at `top_speed` passes the vessel clear and on the side the
-/// rule asks for: then nothing is left to give way to, and holding the turn on only loses time
-/// (an overtaking of a slow vessel would hold it for most of the episode). A stand-on is bound
-/// while its latched track, continued, would still pass within `stand_on_dcpa` [m] of the vessel,
-/// the scoring's own test (colregs::track: Rule 17 binds while standing on leads into the risk);
-/// a crossing stand-on stays barred from turning to port either way (Rule 17(c)).
+/// Whether the boat's role still constrains its course at time `t` [s]; asked again every step,
+/// so a released role binds again when the geometry does. A give-way is bound while the straight
+/// run to the goal at `top_speed` would pass the vessel close or on the wrong side within the
+/// end cost's look-ahead (15 s: a closest approach beyond it is judged where the look-ahead ends,
+/// and binds once it comes within): past that, nothing is left to give way to, and holding the
+/// turn on only loses time (an overtaking of a slow vessel would hold it for most of the episode).
+/// A stand-on is bound while its latched track, continued, would still pass within `stand_on_dcpa`
+/// [m] of the vessel, the scoring's own test (colregs::track: Rule 17 binds while standing on leads
+/// into the risk); a crossing stand-on stays barred from turning to port either way (Rule 17(c)).
 bool role_binds(const Vessel& v, const Pose& boat, double goal_x, double goal_y, double top_speed,
                 double t, double stand_on_dcpa);
 

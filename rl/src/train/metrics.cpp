@@ -11,7 +11,8 @@ std::string metrics_header() {
   for (const char* name : kRewardTermNames) h += std::string(",term_") + name;
   return h +
          ",policy_loss,value_loss,approx_kl,clip_fraction,entropy,steps_per_s,phase,demo_loss,"
-         "demo_weight,diverged_rate";  // columns are only ever appended: readers go by name
+         "demo_weight,diverged_rate";  // a column may join (a reward term, at the end): read by
+                                       // name
 }
 
 std::string metrics_row(const EpisodeMetrics& m, const LearnerColumns& learner) {
