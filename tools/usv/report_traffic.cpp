@@ -164,7 +164,8 @@ TrafficSection run_traffic(CommandRunner& usv, const rl::dist::Communicator& com
   }
   // static water, as the generalization section measures the open-sea policy there; the channel
   // is added to files without traffic (empty there: the policy reads what it was trained on)
-  const std::vector<std::pair<std::string, std::string>> layouts = static_layouts();
+  std::vector<std::pair<std::string, std::string>> layouts = static_layouts();
+  if (plan.quick) layouts.resize(1);  // test alone, as the quick traffic files are three
   for (const auto& [layout, scenario] : layouts) {
     commands.push_back("eval --scenario " + scenario + " --policy " + policy + " --episodes " +
                        std::to_string(plan.static_episodes) + " --seed 77" + plan.threads +

@@ -21,7 +21,7 @@ struct TrafficPlan {
   int worlds = 0;               // 0: the curriculum's
   int demo_episodes = 0;        // 0: the curriculum's
   int episodes = 100;           // per method and file
-  bool quick = false;           // three files instead of all 27
+  bool quick = false;           // three files instead of all 27, and `test` alone of static water
   std::string threads;          // " --threads T"
   int jobs = 2;
   bool resume = false;
