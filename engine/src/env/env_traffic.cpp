@@ -72,11 +72,11 @@ detail::ColregsStep BatchEnv::Impl::step_traffic(int w) {
   colregs::Tracker* trackers =
       encounter.data() + static_cast<std::size_t>(w) * env.dims.max_traffic;
   const RewardSpec& r = env.reward;
+  const colregs::Params& rules = env.traffic->rules;
   const bool scored = r.colregs_violation_reward != 0 || r.colregs_closeness_reward != 0;
   detail::ColregsStep out;
   for (int k = 0; k < traffic_count[w]; ++k) {
     const colregs::Ship target = detail::vessel_ship(slots, k);
-    const colregs::Params& rules = env.traffic->rules;
     const std::uint32_t before = scored ? colregs::committed_violations(trackers[k], rules) : 0;
     colregs::track(trackers[k], rules, time, own, target);
     if (!scored) continue;

@@ -136,8 +136,8 @@ struct ExpertPilot::Plans {
         v.hold_heading = s.hull_psi[w];
         v.x0 = own.x, v.y0 = own.y, v.vx0 = own.vx, v.vy0 = own.vy, v.t0 = time;
       } else if (colregs::closest_approach(own, target).tcpa < 0) {
-        // past the closest approach: waiting for the scoring's pass (a margin more) measured as
-        // many step-limit losses on the training generator as it saved violations
+        // over at the closest approach, not at the scoring's pass a margin later: waiting for
+        // that cost as many step-limit losses on the training generator as it saved violations
         v.role = colregs::Encounter::kNone;
         p.passed[k] = 1;
         continue;
