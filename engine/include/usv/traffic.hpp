@@ -71,6 +71,11 @@ struct TrafficSpec {
   double detection_range = 50.0;
   /// [m] a drawn vessel starts at least this far from the boat's start (redrawn otherwise).
   double min_start_range = 3.0;
+  /// [s] with `common_meet_time`, one meeting time drawn per episode for every encounter-placed
+  /// vessel (their own `meet_time` unused): all converge on the boat's course at once, the Imazu
+  /// construction drawn at random.
+  bool common_meet_time = false;
+  Range meet_time{0, 0};
   std::vector<TrafficVesselSpec> vessels;
 
   /// Most vessels of one world.

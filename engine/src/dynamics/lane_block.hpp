@@ -8,6 +8,8 @@
 #include "usv/model.hpp"
 #include "usv/state.hpp"
 
+#include <type_traits>
+
 namespace usv::detail {
 
 // X(block member, State field)
@@ -41,6 +43,50 @@ namespace usv::detail {
   X(wave_force)                                   \
   X(wave_orbital)
 // clang-format on
+
+// The lane table is a second list of the State's per-world Real fields, so the compiler checks
+// it against the State table: every Real field of the State is a lane (a field left out would
+// never be stepped), and nothing else is.
+namespace lane_check {
+struct StateField {
+  const char* name;
+  bool real;
+};
+constexpr StateField kStateFields[] = {
+#define USV_STATE_FIELD(name, type, width) {#name, std::is_same_v<type, Real>},
+    USV_DYNAMICS_FIELDS(USV_STATE_FIELD)
+#undef USV_STATE_FIELD
+};
+constexpr const char* kLaneFields[] = {
+#define USV_LANE_NAME(member, field) #field,
+    USV_LANE_FIELDS(USV_LANE_NAME)
+#undef USV_LANE_NAME
+#define USV_WAVE_LANE_NAME(field) #field,
+        USV_LANE_WAVE_FIELDS(USV_WAVE_LANE_NAME)
+#undef USV_WAVE_LANE_NAME
+};
+constexpr bool same(const char* a, const char* b) {
+  while (*a != 0 && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+constexpr bool is_lane(const char* name) {
+  for (const char* lane : kLaneFields) {
+    if (same(lane, name)) return true;
+  }
+  return false;
+}
+constexpr bool lanes_match_state() {
+  int reals = 0;
+  for (const StateField& f : kStateFields) {
+    if (f.real != is_lane(f.name)) return false;
+    reals += f.real ? 1 : 0;
+  }
+  return reals == static_cast<int>(sizeof(kLaneFields) / sizeof(kLaneFields[0]));
+}
+static_assert(lanes_match_state(),
+              "USV_LANE_FIELDS and USV_LANE_WAVE_FIELDS must list every Real field of "
+              "USV_DYNAMICS_FIELDS (usv/state.hpp) once, and nothing else");
+}  // namespace lane_check
 
 struct LaneBlock {
   int first = 0;  // first world of the block

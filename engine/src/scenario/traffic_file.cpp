@@ -51,7 +51,7 @@ void read_waypoints(TomlFields& t, const ScenarioSpec& s, TrafficVesselSpec& v) 
   v.x = a.x, v.y = a.y, v.heading = std::atan2(b.y - a.y, b.x - a.x);
 }
 
-void read_placement(TomlFields& t, const ScenarioSpec& s, TrafficVesselSpec& v) {
+void read_placement(TomlFields& t, const ScenarioSpec& s, bool common_meet, TrafficVesselSpec& v) {
   const bool waypoints = t.has("waypoints"), absolute = t.has("x_m") || t.has("y_m");
   if (waypoints && absolute) t.fail("x_m", "a vessel has waypoints or a start pose, not both");
   if (waypoints) return read_waypoints(t, s, v);
@@ -69,6 +69,9 @@ void read_placement(TomlFields& t, const ScenarioSpec& s, TrafficVesselSpec& v) 
            "encounter (relative_course_deg, meet_time_s, meet_offset_m)");
   }
   v.relative_course = read_range(t, "relative_course_deg", {}, -360.0, 360.0, kDegree);
+  if (common_meet && t.has("meet_time_s")) {
+    t.fail("meet_time_s", "the section's traffic.meet_time_s is every encounter's meeting time");
+  }
   v.meet_time = read_range(t, "meet_time_s", v.meet_time, 0.0, 1e4);
   v.meet_offset = read_range(t, "meet_offset_m", v.meet_offset, -1e3, 1e3);
 }
@@ -119,7 +122,8 @@ void read_policy_vessel(TomlFields& t, const std::string& base_dir, TrafficVesse
   v.goal_distance = t.number_or("goal_distance_m", 0.0, 0.0, 1e4);
 }
 
-TrafficVesselSpec read_vessel(TomlFields t, const ScenarioSpec& s, const std::string& base_dir) {
+TrafficVesselSpec read_vessel(TomlFields t, const ScenarioSpec& s, const std::string& base_dir,
+                              bool common_meet) {
   TrafficVesselSpec v;
   v.motion = read_motion(t);
   const auto [lo, hi] = t.integer_range_or("count", {1, 1}, 0, kMaxTrafficVessels);
@@ -133,7 +137,7 @@ TrafficVesselSpec read_vessel(TomlFields t, const ScenarioSpec& s, const std::st
   }
   v.speed = read_range(t, "speed_mps", v.speed, 0.0, 20.0);
   v.drift = t.boolean_or("drift", false);
-  read_placement(t, s, v);
+  read_placement(t, s, common_meet, v);
   if (v.motion == TrafficMotion::kRuleFollowing) {
     if (v.placement == TrafficPlacement::kWaypoints) {
       t.fail("waypoints", "a rule_following vessel keeps a course, not waypoints");
@@ -161,8 +165,10 @@ TrafficSpec read_traffic(TomlFields t, const ScenarioSpec& s, const std::string&
   traffic.own_speed = t.number_or("own_speed_mps", traffic.own_speed, 0.05, 20.0);
   traffic.detection_range = t.number_or("detection_range_m", traffic.detection_range, 1.0, 1e4);
   traffic.min_start_range = t.number_or("min_start_range_m", traffic.min_start_range, 0.0, 1e3);
+  traffic.common_meet_time = t.has("meet_time_s");
+  traffic.meet_time = read_range(t, "meet_time_s", traffic.meet_time, 0.0, 1e4);
   for (TomlFields& v : t.table_array("vessels")) {
-    traffic.vessels.push_back(read_vessel(v, s, base_dir));
+    traffic.vessels.push_back(read_vessel(v, s, base_dir, traffic.common_meet_time));
   }
   if (traffic.vessels.empty()) t.fail("vessels", "missing: at least one [[traffic.vessels]]");
   if (traffic.capacity() > kMaxTrafficVessels) {

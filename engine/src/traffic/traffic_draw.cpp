@@ -26,10 +26,11 @@ struct Placed {
 };
 
 // The Imazu construction: on their courses the boat (at own_speed) and the target would both be
-// at the meeting point after meet_time, the target meet_offset to the boat's starboard there.
+// at the meeting point after meet_time, the target meet_offset to the boat's starboard there;
+// `common` >= 0 is the episode's one meeting time of every encounter.
 Placed place_encounter(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rng,
-                       const TrafficFrame& f, double speed) {
-  const double time = draw(rng, v.meet_time);
+                       const TrafficFrame& f, double speed, double common) {
+  const double time = common >= 0 ? common : draw(rng, v.meet_time);
   const double relative = draw(rng, v.relative_course);
   const double offset = draw(rng, v.meet_offset);
   const double c = f.course, course = f.course - relative;  // clockwise to the engine's CCW
@@ -39,7 +40,8 @@ Placed place_encounter(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rn
                 course, speed, 2 * speed * time};
 }
 
-Placed place(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rng, const TrafficFrame& f) {
+Placed place(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rng, const TrafficFrame& f,
+             double common) {
   if (v.placement == TrafficPlacement::kWaypoints) {
     const TrafficWaypoint& a = v.waypoints[0];
     const TrafficWaypoint& b = v.waypoints[1];
@@ -47,7 +49,7 @@ Placed place(const TrafficSpec& t, const TrafficVesselSpec& v, Rng& rng, const T
   }
   const double speed = draw(rng, v.speed);
   if (v.placement == TrafficPlacement::kAbsolute) return Placed{v.x, v.y, v.heading, speed, 0};
-  return place_encounter(t, v, rng, f, speed);
+  return place_encounter(t, v, rng, f, speed, common);
 }
 
 ObstacleShape draw_hull(Rng& rng, const TrafficVesselSpec& v) {
@@ -111,6 +113,8 @@ int draw_traffic(const TrafficModel& m, std::uint64_t seed, std::uint32_t key,
                  std::uint32_t episode, const TrafficFrame& frame, const ObstacleView& layout,
                  int limit, const TrafficSlots& out) {
   Rng rng(seed, key, episode, 0, RngStream::kTraffic);
+  // drawn only where the file asks for it, so that every other file's draws stay as they were
+  const double common = m.spec.common_meet_time ? draw(rng, m.spec.meet_time) : -1.0;
   int n = 0;
   for (std::size_t e = 0; e < m.spec.vessels.size(); ++e) {
     const TrafficVesselSpec& v = m.spec.vessels[e];
@@ -122,7 +126,7 @@ int draw_traffic(const TrafficModel& m, std::uint64_t seed, std::uint32_t key,
       bool placed = false;
       Placed p{};
       for (int attempt = 0; attempt < kPlacementDraws && !placed; ++attempt) {
-        p = place(m.spec, v, rng, frame);
+        p = place(m.spec, v, rng, frame, common);
         const ObstacleView before{out.obstacles.shapes, out.obstacles.x, out.obstacles.y,
                                   out.obstacles.yaw, n};
         placed = clear(m.spec, layout, before, frame, hull, p);

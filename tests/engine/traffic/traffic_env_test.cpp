@@ -171,6 +171,34 @@ TEST(TrafficEnv, EncounterPlacementMeetsTheBoatOnItsCourse) {
   EXPECT_NEAR(env.obstacle_yaw()[o], 0, 1e-6);  // heading east: 90 deg clockwise of north
 }
 
+TEST(TrafficEnv, ACommonMeetingTimeBringsEveryEncounterToTheBoatTogether) {
+  // traffic.meet_time_s: one time per episode for all, their own meet_time_s ignored
+  TrafficVesselSpec a;
+  a.relative_course = Range{kPi / 2, kPi / 2};  // from port
+  a.meet_time = Range{30, 30};
+  a.speed = Range{0.6, 0.6};
+  TrafficVesselSpec b = a;
+  b.relative_course = Range{1.5 * kPi, 1.5 * kPi};  // from starboard
+  b.speed = Range{1.1, 1.1};
+  ScenarioSpec s = with_vessel(a);
+  s.traffic->vessels.push_back(b);
+  s.traffic->min_start_range = 0;
+  s.traffic->common_meet_time = true;
+  s.traffic->meet_time = Range{6, 14};
+  BatchEnv env(s, north(8));
+  const double own = s.traffic->own_speed;
+  for (int w = 0; w < 8; ++w) {
+    // both would be on the boat's course (x = 20) at the same time T, at (20, 5 + own T)
+    const int i = slot(env, w, 0), j = slot(env, w, 1);
+    const double ta = (20 - env.obstacle_x()[i]) / 0.6, tb = (env.obstacle_x()[j] - 20) / 1.1;
+    EXPECT_NEAR(ta, tb, 1e-4) << w;
+    EXPECT_GE(ta, 6 - 1e-4) << w;
+    EXPECT_LE(ta, 14 + 1e-4) << w;
+    EXPECT_NEAR(env.obstacle_y()[i], 5 + own * ta, 1e-3) << w;
+    EXPECT_NEAR(env.obstacle_y()[j], 5 + own * tb, 1e-3) << w;
+  }
+}
+
 TEST(TrafficEnv, EncountersAreScoredWhenTheEpisodeEnds) {
   // calm water, so that the boat holds its course and every draw classifies as head-on
   ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 namespace usv {
@@ -90,6 +91,25 @@ TEST(TrafficFile, RefusesBadVesselsByLineAndKey) {
     EXPECT_NE(error.find(c.says), std::string::npos) << c.vessel << error;
     EXPECT_NE(error.find("bad.toml:"), std::string::npos) << c.vessel << error;
   }
+}
+
+TEST(TrafficFile, ACommonMeetingTimeIsEveryEncountersAndRefusesTheirOwn) {
+  EXPECT_FALSE(load_scenario_file(kDir + "/head-on.toml").traffic->common_meet_time);
+  const std::string common = test::replaced(head_on_text(), "[[traffic.vessels]]",
+                                            "meet_time_s = [8, 15]\n\n[[traffic.vessels]]");
+  // the head-on vessel keeps its own meet_time_s: refused beside the section's, by line
+  const std::string error = error_of(common);
+  const std::size_t own = common.rfind("meet_time_s = [");
+  const std::string line =
+      std::to_string(std::count(common.begin(), common.begin() + own, '\n') + 1);
+  EXPECT_NE(error.find("bad.toml:" + line + ": traffic.vessels[0].meet_time_s"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("every encounter's meeting time"), std::string::npos) << error;
+  const ScenarioSpec s =
+      parse_scenario(common.substr(0, own) + "# " + common.substr(own), "good.toml", kDir);
+  EXPECT_TRUE(s.traffic->common_meet_time);
+  EXPECT_EQ(s.traffic->meet_time.min, 8.0);
+  EXPECT_EQ(s.traffic->meet_time.max, 15.0);
 }
 
 // A policy vessel's file is read by the learner, which names this line when it refuses it.
