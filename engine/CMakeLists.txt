@@ -40,6 +40,8 @@ add_library(usv_engine
   src/env/episode.cpp
   src/env/observe.cpp
   src/geometry/ray.cpp
+  src/util/memory.cpp
+  src/env/env_memory.cpp
 )
 # Chart scenes: a chart's obstacles as one static scene behind a uniform grid, the lidar and hull
 # contact against it, and the worlds on it (docs/environment.md#chart-scenes).

@@ -2,12 +2,14 @@
 // substeps) over N = 1 ... 65,536 worlds, 1 and 2 threads, calm water and Level II waves.
 #include "support/dynamics_throughput.hpp"
 
+#include "usv/memory.hpp"
 #include "usv/usv.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -59,6 +61,9 @@ int main(int argc, char** argv) {
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "bench_dynamics: error: %s\n", error.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    usv::report_out_of_memory("bench_dynamics");
+    return 1;
   }
   return 0;
 }

@@ -4,12 +4,14 @@
 #include "support/dynamics_throughput.hpp"
 #include "support/env_throughput.hpp"
 
+#include "usv/memory.hpp"
 #include "usv/usv.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -60,6 +62,9 @@ int main(int argc, char** argv) {
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "bench_env: error: %s\n", error.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    usv::report_out_of_memory("bench_env");
+    return 1;
   }
   return 0;
 }

@@ -4,15 +4,18 @@
 // sums), timed over many minibatches. Run under mpirun: mpirun -np 2 build/bench_exchange.
 #include "usvrl/dist/communicator.hpp"
 
+#include "usv/memory.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <new>
 #include <vector>
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   CLI::App app{"Time of the learner's per-minibatch exchange (docs/distributed.md)"};
   long long floats = 180482 + 180225 + 2;  // actor, critic, log_std of the paper's networks
   int repeats = 320;                       // the modern profile's minibatches per update
@@ -46,4 +49,7 @@ int main(int argc, char** argv) {
   }
   comm.finalize();
   return 0;
+} catch (const std::bad_alloc&) {
+  usv::report_out_of_memory("bench_exchange");
+  return 1;
 }

@@ -8,6 +8,7 @@
 #include "support/gemm_timing.hpp"
 
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -265,6 +267,9 @@ int main(int argc, char** argv) {
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "bench_gemm: error: %s\n", error.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    usv::report_out_of_memory("bench_gemm");
+    return 1;
   }
   return 0;
 }

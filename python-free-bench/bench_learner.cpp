@@ -6,11 +6,13 @@
 #include "support/training_throughput.hpp"
 
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -64,6 +66,9 @@ int main(int argc, char** argv) {
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "bench_learner: error: %s\n", error.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    usv::report_out_of_memory("bench_learner");
+    return 1;
   }
   return 0;
 }

@@ -4,11 +4,13 @@
 #include "support/policy_latency.hpp"
 
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <new>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -43,6 +45,9 @@ int main(int argc, char** argv) {
   } catch (const usv::InputError& e) {
     std::fprintf(stderr, "bench_policy: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    usv::report_out_of_memory("bench_policy");
+    return 1;
   }
   return 0;
 }

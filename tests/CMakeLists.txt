@@ -50,7 +50,8 @@ usv_add_test(determinism_test SOURCES
   determinism/env_determinism_test.cpp)
 usv_add_test(colregs_test SOURCES engine/colregs/classify_test.cpp engine/colregs/encounter_test.cpp)
 if(USV_BUILD_TOOLS)
-  usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp tools/usv_sizes_cli_test.cpp
+               LIBS nlohmann_json::nlohmann_json)
   add_dependencies(cli_test usv)
   usv_add_test(train_trace_test SOURCES tools/usv_train_trace_test.cpp)
   add_dependencies(train_trace_test usv)
@@ -212,6 +213,14 @@ if(USV_BUILD_TOOLS)
 endif()
 
 usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
+
+# Sizes the machine cannot hold (docs/reliability.md#sizes-the-machine-cannot-hold), atomic
+# writes and their stale temporaries, and the tests' own scratch paths.
+usv_add_test(memory_test SOURCES engine/util/memory_test.cpp engine/env/env_memory_test.cpp
+             LIBS usv::rl)
+usv_add_test(io_test SOURCES engine/io/files_test.cpp)
+usv_add_test(support_test SOURCES support/scratch_dir_test.cpp)
+target_compile_definitions(support_test PRIVATE USV_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 if(USV_BUILD_TOOLS)
   usv_add_test(crash_safety_test SOURCES tools/crash_safety_test.cpp LIBS usv::rl)
   add_dependencies(crash_safety_test usv)

@@ -3,6 +3,7 @@
 // normalisation, saved with a scenario's observation contract, and a scratch folder.
 
 #include "support/scenes.hpp"
+#include "support/scratch_dir.hpp"
 #include "usvrl/policy/policy_file.hpp"
 #include "usvrl/ppo/trainer.hpp"
 
@@ -17,14 +18,10 @@ namespace usv::test {
 
 namespace fs = std::filesystem;
 
-// One folder per test and process, so parallel CTest processes, and two suites run at once,
-// never share a file.
+// One folder per call (support/scratch_dir.hpp), so parallel CTest processes, and two suites
+// run at once, never share a file.
 inline fs::path deploy_scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("usv_deploy_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return scratch_folder("deploy_test_" + name);
 }
 
 /// The policy of a random actor with weights of a trained one's spread (the initialiser's small

@@ -2,6 +2,7 @@
 // example C program built out of tree against the install (pkg-config and find_package), and
 // its actions on the env's observations equal to `usv eval`'s (Policy::act) bit for bit.
 #include "support/scenes.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 #include "usvrl/policy/policy_file.hpp"
 
@@ -29,9 +30,8 @@ std::string run(const std::string& command) {
 }
 
 TEST(OutOfTree, InstalledLibraryActsAsUsvEval) {
-  const fs::path dir = fs::temp_directory_path() / "usv_deploy_out_of_tree";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const usv::test::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   // USV_DEPLOY_POLICY names a policy to check instead, e.g. the full `usv train --curriculum
   // paper` run's (docs/deployment.md); CI trains a short curriculum
   std::string policy_path = (dir / "run" / "policy.usvpol").string();
@@ -91,7 +91,6 @@ TEST(OutOfTree, InstalledLibraryActsAsUsvEval) {
     EXPECT_EQ(std::memcmp(got.data(), expected.data(), expected.size() * sizeof(float)), 0)
         << build << ": the installed library's actions differ from Policy::act's";
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

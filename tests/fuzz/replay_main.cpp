@@ -1,6 +1,8 @@
 // Standalone driver for the fuzz harnesses (docs/reliability.md#fuzzing): feeds every file of
 // the given folders (or the given files) to LLVMFuzzerTestOneInput once, so the committed
 // corpora replay in any build, with or without libFuzzer.
+#include "usv/memory.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -8,12 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <new>
 #include <string>
 #include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   namespace fs = std::filesystem;
   std::vector<fs::path> inputs;
   for (int i = 1; i < argc; ++i) {
@@ -42,4 +45,7 @@ int main(int argc, char** argv) {
   }
   std::printf("replayed %zu inputs\n", inputs.size());
   return 0;
+} catch (const std::bad_alloc&) {
+  usv::report_out_of_memory("fuzz replay");
+  return 1;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Policies and observations the policy tests share (policy_file_test, policy_act_test).
+#include "support/scratch_dir.hpp"
 #include "usvrl/policy/policy_file.hpp"
 #include "usvrl/ppo/trainer.hpp"
 
@@ -22,12 +23,10 @@ namespace usv::rl::test_policy {
 
 namespace fs = std::filesystem;
 
-// One folder per test, so parallel CTest processes never share a file.
+// One folder per call (support/scratch_dir.hpp), so parallel CTest processes, and two suites
+// run at once, never share a file.
 inline fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("usv_policy_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return usv::test::scratch_folder("policy_test_" + name);
 }
 
 inline std::string read_bytes(const fs::path& path) {

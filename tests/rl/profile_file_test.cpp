@@ -2,6 +2,8 @@
 // and a bad file is refused with its line and key.
 #include "usvrl/ppo/profile_file.hpp"
 
+#include "support/scratch_dir.hpp"
+
 #include "usv/error.hpp"
 #include "usv/toml_fields.hpp"
 
@@ -55,8 +57,8 @@ TEST(ProfileFile, PaperKlIsThePaperProfileWithAnEarlyStop) {
 }
 
 TEST(ProfileFile, RefusesUnknownMissingAndOutOfRangeKeys) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "usv_profile_test_bad.toml").string();
+  const usv::test::ScratchDir scratch;
+  const std::string path = scratch.file("bad.toml");
   const std::string good = read_text_file(resolve_profile_path("modern"));
   const auto refused = [&](const std::string& text, const std::string& message) {
     std::ofstream(path) << text;
@@ -116,8 +118,8 @@ TEST(ProfileFile, OpenSeaTrainsAtScaleWithItsOwnCriticAndDemoSchedule) {
 }
 
 TEST(ProfileFile, ExpertLabelsAreOptionalDemoKeys) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "usv_profile_test_labels.toml").string();
+  const usv::test::ScratchDir scratch;
+  const std::string path = scratch.file("labels.toml");
   const std::string demos =
       read_text_file(resolve_profile_path("modern")) +
       "\n[demos]\nmode = \"bc\"\nfraction = 0.2\nbc_weight = 1\nbc_decay = 0.9\n";

@@ -190,6 +190,10 @@ TEST(CrashSafety, DemosGenerateLeavesNoHalfFile) {
   }
   ASSERT_EQ(usv::test::wait_exit(usv::test::spawn_usv(generate, log)), 0) << slurp(log);
   EXPECT_EQ(usv::rl::load_demos(out).episodes.size(), 20u);
+  // the kills inside the write left temporaries of dead processes: the last write removed them
+  for (const std::string& name : dir.entries()) {
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
+  }
   std::printf("usv demos generate: %d kills (%d inside the write)\n", kills, in_write);
 }
 

@@ -1,6 +1,7 @@
 // Tests tools/usv/cmd_chart.cpp, cmd_bench_plan.cpp and cmd_bench_chart.cpp: usv chart check
 // (counts, plans, picture), chart generate (a file that reads back), bench plan --json, bench
 // chart (the env on a chart, the index candidates agreeing), and a bad chart's message.
+#include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 
 #include <gtest/gtest.h>
@@ -17,8 +18,9 @@ using usv::test::usv;
 
 const std::string kHarbour = std::string(USV_SCENARIO_DIR) + "/maps/harbour.toml";
 
+// A file in a folder of its own (support/scratch_dir.hpp).
 std::string scratch(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("usv_chart_cli_" + name)).string();
+  return (usv::test::scratch_folder("chart_cli") / name).string();
 }
 
 TEST(ChartCli, CheckCountsPlansAndDrawsTheHarbour) {

@@ -1,6 +1,8 @@
 // Tests tools/usv: JSON output of the subcommands, --help, and errors with non-zero exits.
 #include "support/usv_cli.hpp"
 
+#include "support/scratch_dir.hpp"
+
 #include "usv/vessel.hpp"
 
 #include <gtest/gtest.h>
@@ -60,13 +62,13 @@ TEST(UsvCli, BenchDynamicsJson) {
 }
 
 TEST(UsvCli, CalibrateWritesALoadableVesselFile) {
-  const auto path = std::filesystem::temp_directory_path() / "usv_cli_calibrated.toml";
+  const usv::test::ScratchDir scratch;
+  const auto path = scratch.path() / "calibrated.toml";
   const CommandResult r = usv("calibrate --out " + path.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("mean relative error"), std::string::npos);
   const usv::VesselSpec v = usv::load_vessel_file(path.string());
   EXPECT_EQ(v.trial_approach_speeds.size(), 3u);
-  std::filesystem::remove(path);
 }
 
 TEST(UsvCli, EverySubcommandHasHelp) {
@@ -92,7 +94,8 @@ TEST(UsvCli, BadInputFailsWithAClearMessage) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("wave level 'IV'"), std::string::npos) << r.output;
 
-  const auto bad = std::filesystem::temp_directory_path() / "usv_cli_bad.toml";
+  const usv::test::ScratchDir scratch;
+  const auto bad = scratch.path() / "bad.toml";
   std::ifstream in(USV_DEFAULT_VESSEL);
   std::string text(std::istreambuf_iterator<char>(in), {});
   text.replace(text.find("mass_kg = 15"), 12, "mass_kg = -15");
@@ -101,7 +104,6 @@ TEST(UsvCli, BadInputFailsWithAClearMessage) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(bad.string() + ":"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("hull.mass_kg"), std::string::npos) << r.output;
-  std::filesystem::remove(bad);
 
   r = usv("maneuver turning --trials /nonexistent.csv");
   EXPECT_EQ(r.exit_code, 2);
@@ -143,8 +145,8 @@ TEST(UsvCli, ScenarioCheckReportsFeasibility) {
 }
 
 TEST(UsvCli, ScenarioCheckOfAGeneratorReportsRedrawsAndDrawsASheet) {
-  const auto sheet = std::filesystem::temp_directory_path() /
-                     ("usv_cli_layouts_" + std::to_string(::getpid()) + ".svg");
+  const usv::test::ScratchDir scratch;
+  const auto sheet = scratch.path() / "layouts.svg";
   const CommandResult r = usv("scenario check " + std::string(USV_SCENARIO_DIR) +
                               "/open-sea.toml --draws 60 --picture " + sheet.string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -159,7 +161,6 @@ TEST(UsvCli, ScenarioCheckOfAGeneratorReportsRedrawsAndDrawsASheet) {
   EXPECT_GT(json["mean_obstacles"].get<double>(), 3.0);
   const std::string svg = usv::test::file_bytes(sheet.string());
   EXPECT_NE(svg.find("<svg"), std::string::npos);
-  std::filesystem::remove(sheet);
 }
 
 TEST(UsvCli, BenchEnvComparesTwoScenariosInOneRun) {
@@ -196,8 +197,9 @@ TEST(UsvCli, BenchTrainReportsItsSharesAndTheProfilesShape) {
   for (const char* key : {"steps_per_s", "update_gflops", "gemm_ceiling_gflops"}) {
     EXPECT_GT(json[key].get<double>(), 0.0) << key;
   }
-  const CommandResult sac = usv("train --algo sac --scenario phase1 --rollout-steps 8 --out " +
-                                (std::filesystem::temp_directory_path() / "usv_never").string());
+  const usv::test::ScratchDir scratch;
+  const CommandResult sac =
+      usv("train --algo sac --scenario phase1 --rollout-steps 8 --out " + scratch.file("never"));
   EXPECT_NE(sac.exit_code, 0);
   EXPECT_NE(sac.output.find("--rollout-steps is a PPO setting"), std::string::npos) << sac.output;
 }
@@ -220,8 +222,8 @@ TEST(UsvCli, BenchLearnerJson) {
 namespace {
 
 TEST(UsvCli, TrainWritesMetricsCsv) {
-  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train";
-  std::filesystem::remove_all(dir);
+  const usv::test::ScratchDir scratch;
+  const auto dir = scratch.path() / "run";
   const CommandResult r = usv(
       "train --scenario phase1 --steps 6000 --worlds 30 --seed 2 --quiet --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -233,7 +235,6 @@ TEST(UsvCli, TrainWritesMetricsCsv) {
   while (std::getline(csv, row)) ++rows;
   EXPECT_EQ(rows, 2);  // 6000 steps / 3000 per update
   EXPECT_NE(usv("train --algo td3 --out " + dir.string()).exit_code, 0);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
@@ -241,7 +242,8 @@ TEST(UsvCli, TrainWritesMetricsCsv) {
 namespace {
 
 TEST(UsvCli, DemosGenerateAndCheck) {
-  const auto file = std::filesystem::temp_directory_path() / "usv_cli_demos.json";
+  const usv::test::ScratchDir scratch;
+  const auto file = scratch.path() / "demos.json";
   CommandResult r = usv("demos generate --scenario phase1 --episodes 4 --out " + file.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = usv("demos check --demos " + file.string() + " --json");
@@ -254,7 +256,6 @@ TEST(UsvCli, DemosGenerateAndCheck) {
   r = usv("demos check --demos " + file.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("malformed JSON"), std::string::npos) << r.output;
-  std::filesystem::remove(file);
 }
 
 }  // namespace
@@ -272,8 +273,8 @@ int csv_rows(const std::filesystem::path& file) {
 // A run writes its artefacts, a resume goes on from the checkpoint without repeating rows, and
 // the final policy evaluates.
 TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
-  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train_resume";
-  std::filesystem::remove_all(dir);
+  const usv::test::ScratchDir scratch;
+  const auto dir = scratch.path() / "run";
   const std::string base =
       "train --scenario phase1 --algo ppo-demo --demo-mode bc --worlds 30 "
       "--demo-episodes 4 --checkpoint-every 1 --quiet --out " +
@@ -315,12 +316,11 @@ TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
           " --policy " + (dir / "policy.usvpol").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "paths.gif"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(UsvCli, TrainRefusesBadInput) {
-  const auto dir = std::filesystem::temp_directory_path() / "usv_cli_train_bad";
-  std::filesystem::remove_all(dir);
+  const usv::test::ScratchDir scratch;
+  const auto dir = scratch.path() / "run";
   const std::string out = " --quiet --out " + dir.string();
   CommandResult r = usv("train --steps 3000 --resume" + out);
   EXPECT_EQ(r.exit_code, 2);
@@ -338,7 +338,6 @@ TEST(UsvCli, TrainRefusesBadInput) {
   EXPECT_NE(r.output.find("label_worlds (expert labels) needs --demo-mode bc"), std::string::npos)
       << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "metrics.csv"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Tests the bitwise claims of docs/distributed.md through the `usv` program: a trained policy is
 // the same file for --threads 1 and 2, and (built with MPI) for mpirun -np 1 and 2 at the same
 // global world count, shards and seed, resumed on another rank count too.
+#include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 
 #include <gtest/gtest.h>
@@ -17,14 +18,9 @@ namespace fs = std::filesystem;
 using usv::test::CommandResult;
 using usv::test::usv;
 
-// A fresh folder under the temporary directory.
+// A fresh folder of its own (support/scratch_dir.hpp).
 fs::path scratch(const std::string& name) {
-  // the process id keeps two checkouts' suites, run at once, out of each other's folders
-  const fs::path dir =
-      fs::temp_directory_path() / ("usv_distributed_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return usv::test::scratch_folder("distributed_" + name);
 }
 
 // Short profiles on the two code paths: the paper's full-batch update with normalised returns,

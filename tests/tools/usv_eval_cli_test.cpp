@@ -1,5 +1,6 @@
 // Tests `usv eval` (a policy or --algo dwa) and `usv policy info`: JSON that parses and adds up,
 // and bad files or option combinations refused with a non-zero exit naming the problem.
+#include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 #include "usvrl/policy/policy_file.hpp"
 #include "usvrl/ppo/ppo.hpp"
@@ -28,12 +29,8 @@ fs::path write_policy(const fs::path& dir, int obs_dim) {
   return path;
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("usv_eval_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh folder of its own (support/scratch_dir.hpp).
+fs::path scratch(const std::string& name) { return usv::test::scratch_folder("eval_cli_" + name); }
 
 TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   const fs::path dir = scratch("json");
@@ -99,7 +96,7 @@ TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
 // On a chart what a boat hits is named by the chart (a coastline or a pier has no ObstacleKind):
 // every collision is counted under one chart kind.
 TEST(UsvEvalCli, ChartCollisionsAreCountedByChartKind) {
-  const fs::path dir = scratch("chart_kinds_" + std::to_string(::getpid()));
+  const fs::path dir = scratch("chart_kinds");
   const fs::path policy = write_policy(dir, 94);  // untrained: it hits things
   const CommandResult r = usv("eval --scenario harbour --policy " + policy.string() +
                               " --episodes 40 --seed 1 --threads 2 --json");

@@ -1,5 +1,6 @@
 // Tests `usv train --trace` (docs/learner.md#traces): trace.csv has a row per update with the
 // demo samples apart, and tracing leaves the trained policy bitwise alone.
+#include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 
 #include <gtest/gtest.h>
@@ -29,8 +30,8 @@ std::vector<std::vector<std::string>> rows_of(const fs::path& csv) {
 }
 
 TEST(UsvTrainCli, TraceLeavesThePolicyBitwiseAlone) {
-  const fs::path dir = fs::temp_directory_path() / "usv_train_trace";
-  fs::remove_all(dir);
+  const usv::test::ScratchDir scratch;
+  const fs::path& dir = scratch.path();
   const std::string run =
       "train --curriculum paper --profile paper --demo-mode paper --phase-steps 3000,3000 "
       "--demo-episodes 10 --threads 1 --quiet --out ";
@@ -65,7 +66,6 @@ TEST(UsvTrainCli, TraceLeavesThePolicyBitwiseAlone) {
     EXPECT_GT(distance, 0.0);
     EXPECT_LE(distance, std::stod(rows[r][column("obs_goal_distance_max")]));
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

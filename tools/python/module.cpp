@@ -3,7 +3,10 @@
 #include "bindings.hpp"
 
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 
+#include <exception>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +19,15 @@ PYBIND11_MODULE(usv, m) {
   // the engine's input errors keep their message (file, line, key); a ValueError to callers
   // that catch those
   py::register_exception<usv::InputError>(m, "InputError", PyExc_ValueError);
+  // an allocation that the estimates (usv/memory.hpp) let through and the machine could not
+  // give: Python's MemoryError, saying what is left, in place of pybind11's bare "std::bad_alloc"
+  py::register_exception_translator([](std::exception_ptr raised) {
+    try {
+      if (raised) std::rethrow_exception(raised);
+    } catch (const std::bad_alloc&) {
+      PyErr_SetString(PyExc_MemoryError, usv::out_of_memory_message().c_str());
+    }
+  });
   try {
     py::module_::import("numpy");
   } catch (py::error_already_set& e) {

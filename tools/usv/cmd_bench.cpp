@@ -5,6 +5,7 @@
 #include "support/env_throughput.hpp"
 #include "support/learner_throughput.hpp"
 
+#include "usv/memory.hpp"
 #include "usv/scenario.hpp"
 #include "usv/water.hpp"
 
@@ -66,6 +67,10 @@ void add_bench_command(CLI::App& app) {
     WaterSpec water;
     water.waves = wave_level(level);
     const Model model = compile_model(load_vessel_file(options->vessel), water);
+    // the batch State and its 8 precomputed action rows (support/dynamics_throughput.cpp)
+    require_memory(MemoryRequest{
+        "--worlds " + std::to_string(options->worlds), static_cast<std::uint64_t>(options->worlds),
+        state_world_bytes() + 8 * 2 * sizeof(Real), 0, "worlds of the vessel dynamics"});
     const bench::DynamicsThroughput r =
         bench::measure_dynamics(model, level, options->worlds, options->threads, options->seconds);
     if (options->json) {
@@ -99,6 +104,8 @@ void bench_env_pair(const ScenarioSpec& base, const std::string& base_path,
   config.num_worlds = worlds;
   config.num_threads = threads;
   config.seed = 2025;
+  require_env_memory(base, config, "--worlds");
+  require_env_memory(other, config, "--worlds");
   std::vector<double> base_rates, other_rates, ratios, base_resets, other_resets;
   for (int r = 0; r < repeats; ++r) {
     const bench::EnvThroughput a = bench::measure_env_steps(base, config, steps);
@@ -192,6 +199,7 @@ void add_bench_env_command(CLI::App& bench) {
     config.num_worlds = options->worlds;
     config.num_threads = options->threads;
     config.seed = 2025;
+    require_env_memory(scenario, config, "--worlds");
     const bench::EnvThroughput fast = bench::measure_env_steps(scenario, config, options->steps);
     config.lidar = LidarBackend::kBox2D;
     const bench::EnvThroughput reference =

@@ -39,6 +39,7 @@ void add_demos_command(CLI::App& app) {
                      "print the expert's outcome counts as one JSON object (usv report)");
   generate->callback([options] {
     const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(options->scenario));
+    rl::require_demo_memory(scenario, options->episodes, options->out, "--episodes");
     rl::ExpertStats stats;
     const rl::DemoSet set = rl::generate_expert_demos(scenario, options->episodes, options->seed,
                                                       !options->all_outcomes, 16, &stats);

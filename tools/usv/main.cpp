@@ -3,10 +3,12 @@
 #include "usvrl/dist/communicator.hpp"
 
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <new>
 
 int main(int argc, char** argv) {
   CLI::App app{"usv: batched USV simulation and collision-avoidance learning"};
@@ -42,6 +44,11 @@ int main(int argc, char** argv) {
     // the other ranks may wait in a collective for this one: end them all
     if (comm.size() > 1) comm.abort(2);
     code = 2;
+  } catch (const std::bad_alloc&) {
+    // what the estimates (usv/memory.hpp) let through and the machine still could not give
+    usv::report_out_of_memory("usv");
+    if (comm.size() > 1) comm.abort(1);
+    code = 1;
   }
   comm.finalize();
   return code;

@@ -8,6 +8,7 @@
 #include "usv/env.hpp"
 #include "usv/env_spec.hpp"
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 #include "usv/model.hpp"
 #include "usv/real.hpp"
 #include "usv/rng.hpp"

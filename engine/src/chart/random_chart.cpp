@@ -3,9 +3,11 @@
 
 #include "usv/chart_generator.hpp"
 #include "usv/error.hpp"
+#include "usv/memory.hpp"
 #include "usv/real.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace usv {
@@ -88,6 +90,16 @@ ChartSpec generate_random_chart(const RandomChartSettings& s) {
   c.width = c.height = s.size;
   const double km2 = s.size * s.size * 1e-6;
   const long long total = std::llround(s.density * km2);
+  // refused before any is placed: push_back's doubling keeps up to twice the obstacles in the
+  // vector's block, and the old block beside the new one while they move (3 x at the peak);
+  // islands hold up to 30 vertices each
+  char asked[96];
+  std::snprintf(asked, sizeof asked, "--size %g m and --density %g per km^2", s.size, s.density);
+  require_memory(
+      MemoryRequest{asked, static_cast<std::uint64_t>(total), 3 * sizeof(ChartObstacle),
+                    memory_product(static_cast<std::uint64_t>(std::llround(kIslandsPerKm2 * km2)),
+                                   30 * sizeof(polygon::Point)),
+                    "obstacles of the random chart"});
   // one key per obstacle slot: the slot's attempts draw in sequence from it
   std::uint32_t slot = 0;
   for (const Share& share : kMix) {

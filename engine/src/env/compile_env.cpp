@@ -163,6 +163,7 @@ void check_per_world(const std::vector<T>& values, int worlds, const char* field
 
 }  // namespace
 
+// What this allocates per world beyond the field tables is counted in env_memory.cpp too.
 void BatchEnv::Impl::allocate() {
   const auto n = static_cast<std::size_t>(config.num_worlds);
   const EnvDims& dims = env.dims;
@@ -305,6 +306,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.scenario = scenario;
   m.config = config;
   m.env = compile_env(scenario, config);
+  require_world_memory(m.env, scenario, config.num_worlds, "env: num_worlds");
   m.state = make_state(config.num_worlds, config.seed);
   m.allocate();
   m.compile_world_variants();

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace usv {
@@ -224,5 +225,11 @@ inline constexpr Real kNearSkin = 3;      // [m]
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config);
+
+/// Bytes [B] per world of the env compiled from `scenario` (env_memory.cpp; usv/env.hpp's
+/// env_world_bytes), and its refusal of `num_worlds` that the machine cannot hold, naming `what`.
+std::uint64_t world_bytes(const EnvModel& env, const ScenarioSpec& scenario);
+std::uint64_t require_world_memory(const EnvModel& env, const ScenarioSpec& scenario,
+                                   int num_worlds, const std::string& what);
 
 }  // namespace usv

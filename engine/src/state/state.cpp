@@ -14,6 +14,7 @@
 
 namespace usv {
 
+// Its bytes per world are counted by state_world_bytes (env/env_memory.cpp).
 State make_state(int num_worlds, std::uint64_t seed) {
   USV_ASSERT(num_worlds >= 0, "make_state: negative world count");
   State s;

@@ -4,8 +4,10 @@
 #include "io/binary_io.hpp"
 #include "io/json_io.hpp"
 
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/files.hpp"
+#include "usv/memory.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,11 @@ namespace {
 
 constexpr char kMagic[8] = {'U', 'S', 'V', 'D', 'E', 'M', 'O', '1'};
 constexpr std::uint32_t kVersion = 1;
+// [B] per number of a set while to_json writes it, beyond the set itself: the tree holds a
+// 16-byte nlohmann::json per number and about 400 B of map nodes per step of 97 numbers (20 B
+// per number), twice (`root["episodes"] = episodes` copies it), beside the dumped text of
+// ~14 characters per number that string growth may double (28 B): 68 B
+constexpr std::uint64_t kJsonBytesPerNumber = 68;
 
 std::string outcome_name(DemoOutcome o) {
   return o == DemoOutcome::kSuccess     ? "success"
@@ -222,10 +229,36 @@ void validate_demos(const DemoSet& d, const std::string& source) {
   }
 }
 
+namespace {
+
+bool is_json_path(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+}  // namespace
+
 void save_demos(const DemoSet& demos, const std::string& path) {
   validate_demos(demos, path);
-  const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  write_file_atomic(path, json ? to_json(demos) : to_binary(demos));
+  write_file_atomic(path, is_json_path(path) ? to_json(demos) : to_binary(demos));
+}
+
+std::uint64_t require_demo_memory(const ScenarioSpec& scenario, int episodes,
+                                  const std::string& file, const std::string& what) {
+  const auto obs_dim = static_cast<std::uint64_t>(describe(scenario).obs_dim);
+  // a step of the set: its observation row, action, reward and done
+  const std::uint64_t step = (obs_dim + kActionDim + 1) * sizeof(float) + 1;
+  std::uint64_t per_step = step;
+  if (!file.empty()) {
+    // to_binary's string holds the same bytes again; to_json's tree, its copy in the root and
+    // its text are alive at once (kJsonBytesPerNumber)
+    per_step += is_json_path(file) ? (obs_dim + kActionDim + 1) * kJsonBytesPerNumber : step;
+  }
+  const auto steps = static_cast<std::uint64_t>(scenario.episode.max_steps);
+  return require_memory(
+      MemoryRequest{what + " " + std::to_string(episodes), static_cast<std::uint64_t>(episodes),
+                    memory_product(steps, per_step, sizeof(DemoEpisode)), 0,
+                    "expert episodes of up to " + std::to_string(steps) + " steps of " +
+                        scenario.name + (file.empty() ? std::string() : " and their file image")});
 }
 
 DemoSet load_demos(const std::string& path, int expected_obs_dim) {

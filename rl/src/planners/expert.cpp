@@ -215,6 +215,7 @@ void ExpertController::act(const BatchEnv& env, const int* worlds, int count, fl
 DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::uint64_t seed,
                               bool successes_only, int worlds, ExpertStats* stats) {
   if (episodes < 1) throw InputError("demos: episodes must be at least 1");
+  require_demo_memory(scenario, episodes, "", "demos: episodes");
   EnvConfig config;
   config.num_worlds = worlds;
   config.seed = seed;

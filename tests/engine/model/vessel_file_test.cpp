@@ -1,5 +1,6 @@
 // Tests engine/src/model/vessel_file.cpp: parsing, validation messages, round trip, atomic write.
 #include "support/scenes.hpp"
+#include "support/scratch_dir.hpp"
 
 #include "usv/error.hpp"
 #include "usv/vessel.hpp"
@@ -105,8 +106,8 @@ TEST(VesselFile, UnreadableFileIsNamed) {
 }
 
 TEST(VesselFile, WriteIsAtomicAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "usv_vessel_write_test";
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch;
+  const std::filesystem::path& dir = scratch.path();
   const std::string path = (dir / "boat.toml").string();
   write_vessel_file(test::usv100(), path);
   EXPECT_EQ(format_vessel(load_vessel_file(path)), format_vessel(test::usv100()));
@@ -118,7 +119,6 @@ TEST(VesselFile, WriteIsAtomicAndLeavesNoTemporary) {
   bad.hull.mass = -1;
   EXPECT_THROW(write_vessel_file(bad, (dir / "bad.toml").string()), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.toml"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(VesselFile, OptionalTermsDefaultToOffAndAreWrittenOnlyWhenOn) {

@@ -1,4 +1,6 @@
 // Tests engine/src/trials/trial_data.cpp: the paper's tables and the trial CSV format.
+#include "support/scratch_dir.hpp"
+
 #include "usv/error.hpp"
 #include "usv/trials.hpp"
 
@@ -12,7 +14,8 @@ namespace usv {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  static const std::filesystem::path folder = test::scratch_folder("trials_test");
+  const auto path = folder / name;
   std::ofstream(path) << text;
   return path.string();
 }

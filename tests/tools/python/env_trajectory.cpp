@@ -6,6 +6,7 @@
 // f32 actions[W x 2], obs[W x D], final_obs[W x D], reward[W], u8 terminated[W], truncated[W],
 // f32 episode return[W], i32 episode length[W], u8 outcome[W]; then u64 hash_state.
 #include "usv/env.hpp"
+#include "usv/memory.hpp"
 #include "usv/rng.hpp"
 #include "usv/state.hpp"
 
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -28,7 +30,7 @@ void put(std::FILE* f, const T* data, std::size_t n) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   if (argc != 7) {
     std::fprintf(stderr, "usage: env_trajectory SCENARIO WORLDS SEED THREADS STEPS OUT\n");
     return 2;
@@ -83,4 +85,7 @@ int main(int argc, char** argv) {
   const std::uint64_t hash = usv::hash_state(env.state());
   put(f, &hash, 1);
   return std::fclose(f) == 0 ? 0 : 1;
+} catch (const std::bad_alloc&) {
+  usv::report_out_of_memory("env_trajectory");
+  return 1;
 }

@@ -59,3 +59,13 @@ def test_bad_policy_file(tmp_path):
     garbage.write_bytes(b"NOTAPOLICY" * 8)
     with pytest.raises(usv.InputError, match="magic"):
         usv.Policy(str(garbage))
+
+
+def test_a_batch_the_machine_cannot_hold_is_refused_before_allocating():
+    # 10**9 worlds of phase 2 take terabytes: refused with the estimate, never OOM-killed
+    with pytest.raises(usv.InputError) as error:
+        usv.VectorEnv("phase2", 10**9, 1, 1)
+    message = str(error.value)
+    assert message.startswith("env: num_worlds 1000000000: 1000000000 worlds of phase2"), message
+    assert "need about" in message and "this process can still allocate" in message, message
+    assert "fit" in message, message

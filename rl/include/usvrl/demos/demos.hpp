@@ -47,6 +47,14 @@ void save_demos(const DemoSet& demos, const std::string& path);
 /// refuses a set of another observation size.
 DemoSet load_demos(const std::string& path, int expected_obs_dim = 0);
 
+/// Refuses `episodes` expert episodes of `scenario` that the machine cannot hold, before any is
+/// run (usv/memory.hpp's require_memory): each counted as long as the scenario's step limit, and
+/// with the file image save_demos makes of the set when `file` is not empty (a ".json" file's
+/// tree and text, the binary bytes otherwise). InputError names `what`, the flag or argument
+/// that asked ("--episodes"), the estimate and what is available. Returns the estimate [B].
+std::uint64_t require_demo_memory(const ScenarioSpec& scenario, int episodes,
+                                  const std::string& file, const std::string& what);
+
 /// How the expert's episodes ended: every episode that finished while generating, kept or not.
 struct ExpertStats {
   int episodes = 0, successes = 0, collisions = 0, lost = 0;
@@ -59,7 +67,8 @@ struct ExpertStats {
 /// the scenario, driving the same actuators with the same 0.1 s action period, and keeps
 /// `episodes` complete episodes (successful ones only when `successes_only`). It plans on a
 /// grid of the map and picks each turn by short rollouts of a model of the boat
-/// (docs/demos.md). `stats`, when given, receives the outcome counts.
+/// (docs/demos.md). `stats`, when given, receives the outcome counts. Refuses a set the machine
+/// cannot hold first (require_demo_memory, naming "demos: episodes").
 DemoSet generate_expert_demos(const ScenarioSpec& scenario, int episodes, std::uint64_t seed,
                               bool successes_only = true, int worlds = 16,
                               ExpertStats* stats = nullptr);
