@@ -1,7 +1,8 @@
-// GEMM backends for the learner, side by side in one run (docs/benchmarks.md#gemm-backends-for-
-// the-learner): Eigen float (the learner's backend), OpenBLAS and BLIS cblas_sgemm loaded with
-// dlopen, OpenBLAS's cblas_sbgemm when exported, and an AVX-512 BF16 kernel fed from float, on
-// every product of the actor's and critic's forward and backward passes.
+// GEMM backends for the learner, side by side in one run
+// (docs/benchmarks.md#gemm-backends-for-the-learner): Eigen float (the learner's backend),
+// OpenBLAS and BLIS cblas_sgemm loaded with dlopen, OpenBLAS's cblas_sbgemm when exported, and an
+// AVX-512 BF16 kernel fed from float, on every product of the actor's and critic's forward and
+// backward passes.
 #include "support/bf16_gemm.hpp"
 #include "support/cblas_library.hpp"
 #include "support/dynamics_throughput.hpp"

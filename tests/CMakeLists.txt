@@ -69,6 +69,19 @@ if(CLANG_FORMAT)
            COMMAND ${CLANG_FORMAT} --dry-run --Werror ${USV_FORMATTED_SOURCES})
 endif()
 
+# Docs that cannot drift (docs/reliability.md#documentation): the checker's own cases on inline
+# trees, then `docs_check` on this checkout's tracked files and the built usv program.
+if(USV_BUILD_TOOLS)
+  usv_add_test(docs_check_test SOURCES tools/docs_check/markdown_test.cpp
+               tools/docs_check/links_test.cpp tools/docs_check/paths_test.cpp
+               tools/docs_check/cli_test.cpp LIBS usv::docs_check)
+  find_program(GIT_EXECUTABLE git)
+  if(GIT_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+    add_test(NAME docs_check
+             COMMAND docs_check --root ${PROJECT_SOURCE_DIR} --usv $<TARGET_FILE:usv>)
+  endif()
+endif()
+
 usv_add_test(environment_test SOURCES
   engine/sensors/lidar_test.cpp
   engine/tasks/reward_test.cpp

@@ -1,6 +1,7 @@
 # The `usv` command-line program: one subcommand per file.
 add_subdirectory(plot)
 add_subdirectory(viewer)
+add_subdirectory(docs_check)
 
 add_executable(usv
   usv/main.cpp

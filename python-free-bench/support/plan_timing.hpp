@@ -1,5 +1,5 @@
 #pragma once
-// The global planner's cost on a chart (`usv bench plan`, docs/benchmarks.md#planning): the
+// The global planner's cost on a chart (`usv bench plan`, docs/benchmarks.md#global-planner): the
 // occupancy grid's build and A* with smoothing between random far-apart free points, one thread.
 
 #include "usvrl/nav/occupancy_grid.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Training at scale, end to end (`usv bench train`): a short Trainer run of a profile on a
 // scenario with its env steps per second and where the time of its updates went, beside the
-// GEMM ceiling of the same threads measured in the same run (docs/benchmarks.md#training).
+// GEMM ceiling of the same threads measured in the same run (docs/benchmarks.md#training-at-scale).
 
 #include "usvrl/ppo/profile_file.hpp"
 

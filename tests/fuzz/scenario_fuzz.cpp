@@ -1,4 +1,4 @@
-// Fuzz harness: scenario files (docs/scenarios.md) through parse_scenario, then the batch env
+// Fuzz harness: scenario files (docs/scenario-format.md) through parse_scenario, then the batch env
 // an accepted scenario builds (what every tool does next).
 #include "fuzz_input.hpp"
 

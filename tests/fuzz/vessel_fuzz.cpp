@@ -1,5 +1,5 @@
-// Fuzz harness: vessel files (docs/vessel.md) through parse_vessel, then the model an accepted
-// vessel compiles to.
+// Fuzz harness: vessel files (docs/vessel-format.md) through parse_vessel, then the model an
+// accepted vessel compiles to.
 #include "fuzz_input.hpp"
 
 #include "usv/model.hpp"

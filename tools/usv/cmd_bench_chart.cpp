@@ -1,6 +1,6 @@
 // usv bench chart: a kilometre chart's cost in the engine (docs/benchmarks.md#chart-scenes). The
 // env on a random map of many obstacles against phase 2 in the same run, and the static scene's
-// index candidates side by side (python-free-bench/support/scene_index_timing).
+// index candidates side by side (python-free-bench/support/scene_index_timing.hpp).
 #include "cli_support.hpp"
 #include "support/dynamics_throughput.hpp"
 #include "support/scene_index_timing.hpp"

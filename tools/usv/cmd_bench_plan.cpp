@@ -1,5 +1,5 @@
 // usv bench plan: the global planner's grid build and planning time on a chart, one thread
-// (python-free-bench/support/plan_timing; docs/benchmarks.md#planning).
+// (python-free-bench/support/plan_timing.hpp; docs/benchmarks.md#global-planner).
 #include "cli_support.hpp"
 #include "support/dynamics_throughput.hpp"
 #include "support/plan_timing.hpp"

@@ -1,5 +1,5 @@
 // usv bench train: training at scale end to end, with the shares of env, inference and update
-// (python-free-bench/support/training_shares; docs/benchmarks.md#training-at-scale).
+// (python-free-bench/support/training_shares.hpp; docs/benchmarks.md#training-at-scale).
 #include "cli_options.hpp"
 #include "cli_support.hpp"
 #include "support/dynamics_throughput.hpp"

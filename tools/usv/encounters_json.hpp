@@ -1,6 +1,6 @@
 #pragma once
 // The COLREG figures of an evaluation (usvrl/eval/encounters.hpp) as usv eval prints them: the
-// `encounters` object of --json (docs/cli.md#usv-eval) and the table's lines.
+// `encounters` object of --json (docs/cli.md#policies-and-evaluation) and the table's lines.
 
 #include "usvrl/eval/encounters.hpp"
 

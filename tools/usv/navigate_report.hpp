@@ -1,6 +1,6 @@
 #pragma once
 // usv navigate's output: the table and the JSON object of one controller's run, and the
-// comparison of the three controllers on the same missions (docs/cli.md#usv-navigate).
+// comparison of the three controllers on the same missions (docs/navigation.md#output).
 
 #include "usvrl/nav/mission_runner.hpp"
 #include "usvrl/nav/navigation_summary.hpp"

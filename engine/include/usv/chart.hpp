@@ -58,7 +58,7 @@ struct ChartMission {
   double goal_x = 0, goal_y = 0;    // [m]
 };
 
-/// Uniform ranges of one randomly drawn kind (docs/chart-format.md#uncharted_random).
+/// Uniform ranges of one randomly drawn kind (docs/chart-format.md#uncharted_random-optional).
 struct UnchartedPieceSpec {
   int count_min = 0, count_max = 0;
   double size_min = 0, size_max = 0;          // [m] radius (cylinders) or length (boxes)

@@ -8,7 +8,7 @@ namespace usv {
 using Real = double;
 #else
 /// Scalar of every State array. float by default: 8 AVX2 lanes per vector and ample precision
-/// for a 1 m boat in arenas up to a few km (docs/physics.md#precision). Build with
+/// for a 1 m boat in arenas up to a few km (docs/physics.md#integration-and-precision). Build with
 /// -DUSV_DOUBLE=ON for double.
 using Real = float;
 #endif

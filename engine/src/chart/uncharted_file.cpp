@@ -1,5 +1,5 @@
-// The [uncharted_random] section of a chart (docs/chart-format.md#uncharted_random): counts
-// and sizes as one number or a range [min, max], as in scenario generators.
+// The [uncharted_random] section of a chart (docs/chart-format.md#uncharted_random-optional):
+// counts and sizes as one number or a range [min, max], as in scenario generators.
 #include "chart/uncharted_file.hpp"
 
 #include <tuple>

@@ -1,5 +1,5 @@
 #pragma once
-// Action -> water-jet commands (docs/physics.md#actuators).
+// Action -> water-jet commands (docs/physics.md#actuators-twin-stern-water-jets).
 
 #include "util/fast_math.hpp"
 

@@ -13,7 +13,7 @@ namespace {
 ObservationScale observation_scale(const ScenarioSpec& scenario, double top_speed) {
   ObservationScale s;
   if (!scenario.observation.normalize) return s;
-  // docs/environment.md#observation: each entry about unit size at its typical extreme; the
+  // docs/environment.md#observation-sec-34: each entry about unit size at its typical extreme; the
   // goal distance by the arena's diagonal unless the scenario fixes the scale (a policy that
   // moves between arenas then reads one distance alike in all of them)
   const double distance_scale = scenario.observation.goal_distance_scale > 0

@@ -1,5 +1,6 @@
-// The observation of one world (docs/environment.md#observation): the lidar cast and pooled into
-// sectors, noise on what the policy sees only, and the navigation entries, scaled per the spec.
+// The observation of one world (docs/environment.md#observation-sec-34): the lidar cast and
+// pooled into sectors, noise on what the policy sees only, and the navigation entries, scaled per
+// the spec.
 #include "env/env_impl.hpp"
 #include "scene/scene_lidar.hpp"
 #include "util/fast_math.hpp"

@@ -1,6 +1,6 @@
-// The [traffic] section of a scenario file (docs/traffic.md#scenario-files). A vessel entry is
-// placed by the keys it has: `waypoints`, or `x_m`/`y_m`/`heading_deg`, or else an encounter
-// relative to the boat (`relative_course_deg`, `meet_time_s`, `meet_offset_m`).
+// The [traffic] section of a scenario file (docs/scenario-format.md#traffic-optional). A vessel
+// entry is placed by the keys it has: `waypoints`, or `x_m`/`y_m`/`heading_deg`, or else an
+// encounter relative to the boat (`relative_course_deg`, `meet_time_s`, `meet_offset_m`).
 #include "scenario/traffic_file.hpp"
 
 #include "scenario/generator_file.hpp"

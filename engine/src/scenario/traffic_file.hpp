@@ -1,5 +1,6 @@
 #pragma once
-// Reading a scenario's [traffic] section (traffic_file.cpp, docs/traffic.md#scenario-files).
+// Reading a scenario's [traffic] section (traffic_file.cpp,
+// docs/scenario-format.md#traffic-optional).
 
 #include "usv/scenario.hpp"
 #include "usv/toml_fields.hpp"

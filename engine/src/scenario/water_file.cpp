@@ -1,5 +1,5 @@
 // The [water] table of scenario files and charts: the wave level preset and its overrides, the
-// current and the wind (docs/scenario-format.md#water).
+// current and the wind (docs/scenario-format.md#water-required).
 #include "scenario/water_file.hpp"
 
 #include "usv/error.hpp"

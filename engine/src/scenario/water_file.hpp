@@ -1,6 +1,6 @@
 #pragma once
-// Reading a [water] table (water_file.cpp): scenario files and charts share it
-// (docs/scenario-format.md#water, docs/chart-format.md#water).
+// Reading a [water] table (water_file.cpp), which scenario files and charts share
+// (docs/scenario-format.md#water-required, docs/chart-format.md#water-optional-calm-when-absent).
 
 #include "usv/toml_fields.hpp"
 #include "usv/water.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // 2D ray casting of each lidar ring against the obstacles' cross-sections with height gating,
-// and the sector pooling of Sec. 3.4 (docs/scenario-format.md#lidar).
+// and the sector pooling of Sec. 3.4 (docs/scenario-format.md#lidar-required).
 
 #include "geometry/ray.hpp"
 #include "geometry/shapes.hpp"

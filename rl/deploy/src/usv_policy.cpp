@@ -174,7 +174,8 @@ int usv_policy_act_batch_sampled(usv_policy* p, const float* observations, size_
     const int n = static_cast<int>(std::min<std::size_t>(usv::kernel::kBlock, count - first));
     forward(p, observations + first * d, n);
     for (int s = 0; s < n; ++s) {
-      // the trainer's exploration (rl/src/trainer.cpp collect): mean + std * N(0, 1) per action
+      // the trainer's exploration: mean + std * N(0, 1) per action (Trainer::collect,
+      // rl/src/ppo/trainer_collect.cpp)
       usv::Rng rng(seed, static_cast<std::uint32_t>(first + s), episode, step,
                    usv::RngStream::kPolicy);
       float* out = actions + (first + s) * m;

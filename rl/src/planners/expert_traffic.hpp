@@ -1,8 +1,8 @@
 #pragma once
-// The scripted expert among moving vessels (docs/demos.md#traffic): what its rollouts
-// (expert_planner.hpp) add for each traffic vessel, predicted at its constant ground velocity.
-// Inside the horizon a vessel is an obstacle that moves; past it, the closest approach the
-// rollout's final course leads to is charged, which makes the expert act early (Rule 16); and
+// The scripted expert among moving vessels (docs/demos.md#where-demonstrations-come-from): what its
+// rollouts (expert_planner.hpp) add for each traffic vessel, predicted at its constant ground
+// velocity. Inside the horizon a vessel is an obstacle that moves; past it, the closest approach
+// the rollout's final course leads to is charged, which makes the expert act early (Rule 16); and
 // the boat's COLREG role, latched as the scoring latches it (usv/colregs.hpp), says which side
 // a give-way passes on (Rules 14, 15) and that a stand-on holds its course (Rule 17).
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file encounters.hpp
-/// COLREG figures of an evaluation (docs/traffic.md#scoring): the boat's encounters with the
+/// COLREG figures of an evaluation (docs/colregs.md#scores): the boat's encounters with the
 /// traffic vessels of every evaluated episode (usv/colregs.hpp), counted by class and violated
 /// rule, their mean 0-1 rule scores, closest approaches and near misses.
 
