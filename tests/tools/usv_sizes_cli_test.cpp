@@ -1,6 +1,7 @@
-// Tests tools/usv with sizes the machine cannot hold (docs/reliability.md#sizes-the-machine-
-// cannot-hold): refused before anything is allocated, naming the flag, the estimate and what is
-// available, with exit 2, under an address-space limit and under the machine's own memory.
+// Tests tools/usv with sizes the machine cannot hold
+// (docs/reliability.md#sizes-the-machine-cannot-hold): refused before anything is allocated,
+// naming the flag, the estimate and what is available, with exit 2, under an address-space
+// limit and under the machine's own memory.
 #include "support/scratch_dir.hpp"
 #include "support/usv_cli.hpp"
 
