@@ -36,6 +36,7 @@ add_library(usv_engine
   src/env/analysis.cpp
   src/env/batch_env.cpp
   src/env/compile_env.cpp
+  src/env/world_variants.cpp
   src/env/env_spec.cpp
   src/env/episode.cpp
   src/env/observe.cpp

@@ -171,97 +171,126 @@ void write_csv(std::ofstream& csv, const std::vector<Result>& rows,
   }
 }
 
+void print_header(const Bench& bench) {
+  std::printf(
+      "GFLOP/s (lower quartile of calls timed one by one), and x = Eigen's time / this "
+      "backend's, same shape and threads; bf16 "
+      "columns: end to end, kernel only, conversion share, max |err| / max |C|\n");
+  std::printf("%-34s thr    Eigen", "network layer product  m x n x k");
+  for (const auto* lib : bench.libraries) {
+    std::printf(" %15s", lib->name().c_str());
+    if (lib->sbgemm() && bench.bf16)
+      std::printf(" %15s %7s %5s %7s", "sbgemm", "kernel", "conv", "error");
+  }
+  if (bench.bf16) std::printf(" %15s %7s %5s %7s", "bf16 AVX-512", "kernel", "conv", "error");
+  std::printf("\n");
+}
+
+struct GemmOptions {
+  std::string csv_path = "gemm.csv";
+  std::vector<int> batches{2048, 4096}, thread_counts{1, 2};
+  // the paper's actor and the open-sea profile's critic (scenarios/ppo/open-sea.toml)
+  std::vector<int> actor{94, 512, 256, 2}, critic{94, 256, 256, 1};
+};
+
+// Every product of both networks at every sample count and thread count, a row each.
+void run_shapes(Bench& bench, const GemmOptions& o) {
+  for (const int samples : o.batches) {
+    for (const auto& [network, sizes] : {std::pair{"actor", o.actor}, {"critic", o.critic}}) {
+      for (const GemmShape& shape : usv::bench::mlp_shapes(network, sizes, samples)) {
+        for (const int threads : o.thread_counts) {
+          const std::size_t first = bench.results.size();
+          bench.run(shape, threads);
+          print_row(bench.results, bench.results, first, bench.results.size(), shape_label(shape));
+        }
+      }
+    }
+  }
+}
+
+void print_sums(const std::vector<Result>& sums) {
+  std::printf("one pass over all products of a network (sum of flops / sum of seconds):\n");
+  for (std::size_t first = 0; first < sums.size();) {
+    std::size_t end = first;
+    while (end < sums.size() && sums[end].shape.network == sums[first].shape.network &&
+           sums[end].shape.samples == sums[first].shape.samples &&
+           sums[end].threads == sums[first].threads) {
+      ++end;
+    }
+    print_row(sums, sums, first, end,
+              sums[first].shape.network + " all, n=" + std::to_string(sums[first].shape.samples));
+    first = end;
+  }
+}
+
+void print_worst_errors(const std::vector<Result>& results) {
+  std::vector<std::pair<std::string, double>> worst;  // per backend, in column order
+  for (const Result& r : results) {
+    if (r.backend == "Eigen") continue;
+    auto it = std::find_if(worst.begin(), worst.end(),
+                           [&](const auto& w) { return w.first == r.backend; });
+    if (it == worst.end()) it = worst.insert(worst.end(), {r.backend, 0.0});
+    it->second = std::max(it->second, r.error);
+  }
+  std::printf("largest max |err| / max |C| against Eigen float over all shapes:");
+  for (const auto& [backend, error] : worst) std::printf(" %s %.1e;", backend.c_str(), error);
+  std::printf("\n");
+}
+
+void save_csv(const std::string& path, const std::string& machine,
+              const std::vector<Result>& results, const std::vector<Result>& sums) {
+  std::ofstream csv(path);
+  csv << "# " << machine << "\n";
+  csv << "network,layer,product,m,n,k,samples,threads,backend,seconds_per_call,gflops,"
+         "ratio_to_eigen,convert_seconds,kernel_seconds,max_rel_error\n";
+  write_csv(csv, results, results);
+  write_csv(csv, sums, sums);
+  if (!csv) throw usv::InputError(path + ": write failed");
+  std::printf("wrote %s\n", path.c_str());
+}
+
+void run_bench(Bench& bench, const GemmOptions& o) {
+  const std::string machine = usv::bench::machine_description();
+  std::printf("machine: %s\n", machine.c_str());
+  const auto openblas = usv::bench::CblasLibrary::openblas();
+  const auto blis = usv::bench::CblasLibrary::blis();
+  for (const auto* lib : {&openblas, &blis}) {
+    std::printf("%s: %s\n", lib->name().c_str(), lib->description().c_str());
+    if (lib->present()) bench.libraries.push_back(lib);
+  }
+  bench.bf16 = usv::bench::bf16_gemm_supported();
+  std::printf("bf16 AVX-512 kernel: %s\n",
+              bench.bf16 ? "AVX-512 BF16 present, runs (inputs rounded from float each call)"
+                         : "absent (the CPU lacks AVX-512 BF16)");
+  print_header(bench);
+  run_shapes(bench, o);
+  const std::vector<Result> sums = learner_sums(bench.results);
+  print_sums(sums);
+  print_worst_errors(bench.results);
+  save_csv(o.csv_path, machine, bench.results, sums);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"GEMM backends at the learner's shapes (docs/benchmarks.md)"};
-  std::string csv_path = "gemm.csv";
+  GemmOptions o;
   Bench bench;
-  std::vector<int> batches{2048, 4096}, thread_counts{1, 2};
-  // the paper's actor and the open-sea profile's critic (scenarios/ppo/open-sea.toml)
-  std::vector<int> actor{94, 512, 256, 2}, critic{94, 256, 256, 1};
-  app.add_option("--csv", csv_path, "CSV output path")->capture_default_str();
+  app.add_option("--csv", o.csv_path, "CSV output path")->capture_default_str();
   app.add_option("--seconds", bench.seconds, "time per one-thread cell (2-thread cells: a quarter)")
       ->check(CLI::Range(0.01, 10.0))
       ->capture_default_str();
-  app.add_option("--batches", batches, "sample counts n (columns of X)")
+  app.add_option("--batches", o.batches, "sample counts n (columns of X)")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
-  app.add_option("--threads", thread_counts, "thread counts")
+  app.add_option("--threads", o.thread_counts, "thread counts")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  app.add_option("--actor", actor, "actor layer sizes")->check(CLI::Range(1, 8192));
-  app.add_option("--critic", critic, "critic layer sizes")->check(CLI::Range(1, 8192));
+  app.add_option("--actor", o.actor, "actor layer sizes")->check(CLI::Range(1, 8192));
+  app.add_option("--critic", o.critic, "critic layer sizes")->check(CLI::Range(1, 8192));
   CLI11_PARSE(app, argc, argv);
   try {
-    const std::string machine = usv::bench::machine_description();
-    std::printf("machine: %s\n", machine.c_str());
-    const auto openblas = usv::bench::CblasLibrary::openblas();
-    const auto blis = usv::bench::CblasLibrary::blis();
-    for (const auto* lib : {&openblas, &blis}) {
-      std::printf("%s: %s\n", lib->name().c_str(), lib->description().c_str());
-      if (lib->present()) bench.libraries.push_back(lib);
-    }
-    bench.bf16 = usv::bench::bf16_gemm_supported();
-    std::printf("bf16 AVX-512 kernel: %s\n",
-                bench.bf16 ? "AVX-512 BF16 present, runs (inputs rounded from float each call)"
-                           : "absent (the CPU lacks AVX-512 BF16)");
-    std::printf(
-        "GFLOP/s (lower quartile of calls timed one by one), and x = Eigen's time / this "
-        "backend's, same shape and threads; bf16 "
-        "columns: end to end, kernel only, conversion share, max |err| / max |C|\n");
-    std::printf("%-34s thr    Eigen", "network layer product  m x n x k");
-    for (const auto* lib : bench.libraries) {
-      std::printf(" %15s", lib->name().c_str());
-      if (lib->sbgemm() && bench.bf16)
-        std::printf(" %15s %7s %5s %7s", "sbgemm", "kernel", "conv", "error");
-    }
-    if (bench.bf16) std::printf(" %15s %7s %5s %7s", "bf16 AVX-512", "kernel", "conv", "error");
-    std::printf("\n");
-    for (const int samples : batches) {
-      for (const auto& [network, sizes] : {std::pair{"actor", actor}, {"critic", critic}}) {
-        for (const GemmShape& shape : usv::bench::mlp_shapes(network, sizes, samples)) {
-          for (const int threads : thread_counts) {
-            const std::size_t first = bench.results.size();
-            bench.run(shape, threads);
-            print_row(bench.results, bench.results, first, bench.results.size(),
-                      shape_label(shape));
-          }
-        }
-      }
-    }
-    const std::vector<Result> sums = learner_sums(bench.results);
-    std::printf("one pass over all products of a network (sum of flops / sum of seconds):\n");
-    for (std::size_t first = 0; first < sums.size();) {
-      std::size_t end = first;
-      while (end < sums.size() && sums[end].shape.network == sums[first].shape.network &&
-             sums[end].shape.samples == sums[first].shape.samples &&
-             sums[end].threads == sums[first].threads) {
-        ++end;
-      }
-      print_row(sums, sums, first, end,
-                sums[first].shape.network + " all, n=" + std::to_string(sums[first].shape.samples));
-      first = end;
-    }
-    std::vector<std::pair<std::string, double>> worst;  // per backend, in column order
-    for (const Result& r : bench.results) {
-      if (r.backend == "Eigen") continue;
-      auto it = std::find_if(worst.begin(), worst.end(),
-                             [&](const auto& w) { return w.first == r.backend; });
-      if (it == worst.end()) it = worst.insert(worst.end(), {r.backend, 0.0});
-      it->second = std::max(it->second, r.error);
-    }
-    std::printf("largest max |err| / max |C| against Eigen float over all shapes:");
-    for (const auto& [backend, error] : worst) std::printf(" %s %.1e;", backend.c_str(), error);
-    std::printf("\n");
-    std::ofstream csv(csv_path);
-    csv << "# " << machine << "\n";
-    csv << "network,layer,product,m,n,k,samples,threads,backend,seconds_per_call,gflops,"
-           "ratio_to_eigen,convert_seconds,kernel_seconds,max_rel_error\n";
-    write_csv(csv, bench.results, bench.results);
-    write_csv(csv, sums, sums);
-    if (!csv) throw usv::InputError(csv_path + ": write failed");
-    std::printf("wrote %s\n", csv_path.c_str());
+    run_bench(bench, o);
   } catch (const usv::InputError& error) {
     std::fprintf(stderr, "bench_gemm: error: %s\n", error.what());
     return 2;

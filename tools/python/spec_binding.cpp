@@ -79,7 +79,9 @@ ScenarioSpec load_scenario(const std::string& name_or_path, const std::vector<st
   return load_scenario_file(resolve_scenario_path(name_or_path), set);
 }
 
-void bind_spec(py::module_& m) {
+namespace {
+
+void bind_box(py::module_& m) {
   py::class_<Box>(m, "Box",
                   "A box space as plain attributes: shape, dtype (float32), low and high (arrays "
                   "of that shape). Gymnasium's Box(low, high, dtype=float32) holds the same.")
@@ -91,7 +93,9 @@ void bind_spec(py::module_& m) {
       .def("__repr__", [](const Box& b) {
         return "usv.Box(shape=" + py::repr(b.shape).cast<std::string>() + ", dtype=float32)";
       });
+}
 
+void bind_observation_field(py::module_& m) {
   py::class_<ObservationField>(m, "ObservationField",
                                "One named block of the observation: observed = physical * scale")
       .def_readonly("name", &ObservationField::name)
@@ -103,7 +107,9 @@ void bind_spec(py::module_& m) {
         return "usv.ObservationField(" + f.name + ", [" + std::to_string(f.offset) + ":" +
                std::to_string(f.offset + f.count) + "], " + f.unit + ")";
       });
+}
 
+void bind_env_spec(py::module_& m) {
   py::class_<EnvSpec>(m, "EnvSpec",
                       "The env's contract (engine/include/usv/env_spec.hpp, "
                       "docs/environment.md#observation)")
@@ -138,7 +144,10 @@ void bind_spec(py::module_& m) {
       .def_property_readonly("policy_action_offset", [](const EnvSpec&) {
         return to_vector(kPolicyActionOffset, kActionDim);
       });
+}
 
+// describe, policy_to_env_action and OUTCOMES
+void bind_functions(py::module_& m) {
   m.def(
       "describe",
       [](const std::string& scenario, const std::vector<std::string>& set) {
@@ -163,6 +172,16 @@ void bind_spec(py::module_& m) {
       "(push, turn) = ((a0 + 1) / 2, a1) for policy outputs a in [-1, 1], float32, last axis 2 "
       "(usv/env_spec.hpp)");
   m.attr("OUTCOMES") = py::make_tuple("none", "success", "collision", "lost", "diverged");
+}
+
+}  // namespace
+
+// In this order: describe's EnvSpec is bound before its signature names it.
+void bind_spec(py::module_& m) {
+  bind_box(m);
+  bind_observation_field(m);
+  bind_env_spec(m);
+  bind_functions(m);
 }
 
 }  // namespace usv::python

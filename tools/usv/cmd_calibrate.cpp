@@ -186,19 +186,128 @@ void print_identifiability(const CalibrationResult& r) {
   }
 }
 
+struct CalibrateOptions {
+  std::string trials = "paper";
+  std::string initial;
+  std::string out;
+  std::string law;
+  bool json = false;
+  bool cross_validate = false;
+  bool no_priors = false;
+};
+
+// Leave-one-trial-out under every braking law (only --law's when given), with a progress line
+// on stderr outside CI.
+std::vector<CrossValidationResult> cross_validate_laws(const VesselSpec& initial,
+                                                       const TrialData& data,
+                                                       CalibrationOptions calibration,
+                                                       const CalibrateOptions& o) {
+  std::vector<BrakingLaw> laws(std::begin(kBrakingLaws), std::end(kBrakingLaws));
+  if (!o.law.empty()) laws = {calibration.law};
+  const bool quiet = std::getenv("CI") != nullptr;
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<CrossValidationResult> results;
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    calibration.law = laws[l];
+    results.push_back(
+        cross_validate(initial, WaterSpec{}, data, calibration, {}, [&](int done, int total) {
+          if (quiet) return;
+          const double spent =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+          const double fraction = (l + double(done) / total) / laws.size();
+          std::fprintf(stderr, "\rcross-validating %s: fit %d/%d, ETA %.0f s   ",
+                       braking_law_name(laws[l]), done, total, spent / fraction - spent);
+        }));
+  }
+  if (!quiet) std::fprintf(stderr, "\n");
+  return results;
+}
+
+// The law of the lowest mean held-out braking error (the first of a tie).
+int selected_law(const std::vector<CrossValidationResult>& results) {
+  int selected = 0;
+  for (std::size_t l = 1; l < results.size(); ++l) {
+    if (results[l].braking_mean < results[selected].braking_mean) selected = static_cast<int>(l);
+  }
+  return selected;
+}
+
+// Writes the fitted vessel file, then its trials as JSON or tables.
+void write_calibrated(CalibrationResult& result, const std::string& command,
+                      const nlohmann::json& cv_report, const TrialData& data,
+                      const CalibrateOptions& o) {
+  result.vessel.provenance = command + " (law " + braking_law_name(result.law) +
+                             "): Levenberg-Marquardt on the relative errors of every trial "
+                             "metric and the top speed, with literature priors "
+                             "(docs/maneuvering.md)";
+  write_vessel_file(result.vessel, o.out);
+  const Model model = calm_model(result.vessel);
+  const nlohmann::json braking = braking_report(model, data);
+  const nlohmann::json turning = turning_report(model, data, result.approach_speeds);
+  if (o.json) {
+    nlohmann::json out = {{"out", o.out},
+                          {"cost", result.cost},
+                          {"evaluations", result.evaluations},
+                          {"top_speed_mps", model.top_speed},
+                          {"fit", fit_json(result)},
+                          {"braking", braking},
+                          {"turning", turning}};
+    if (!cv_report.is_null()) out["laws"] = cv_report;
+    print_json(out);
+    return;
+  }
+  std::printf("\n%s\nwrote %s\n\n", result.report.c_str(), o.out.c_str());
+  std::printf("top speed at full push: %.3f m/s (reference %.2f m/s)\n\n", model.top_speed,
+              data.top_speed);
+  if (!data.braking.empty()) print_braking_table(braking);
+  std::printf("\n");
+  if (!data.turning.empty()) print_turning_table(turning);
+  if (!o.cross_validate) print_identifiability(result);
+}
+
+void run_calibrate(const CalibrateOptions& o) {
+  if (o.out.empty() && !o.cross_validate) {
+    throw InputError("calibrate: --out is required (unless --cross-validate)");
+  }
+  const TrialData data = load_trials(o.trials);
+  const VesselSpec initial = o.initial.empty() ? VesselSpec{} : load_vessel_file(o.initial);
+  CalibrationOptions calibration;
+  calibration.priors = !o.no_priors;
+  if (!o.law.empty()) calibration.law = parse_braking_law(o.law);
+  std::string command =
+      "usv calibrate --trials " + o.trials + (o.initial.empty() ? "" : " --initial " + o.initial);
+  if (!o.law.empty()) command += " --law " + o.law;
+  if (o.no_priors) command += " --no-priors";
+  CalibrationResult result;
+  nlohmann::json cv_report;
+  if (o.cross_validate) {
+    const std::vector<CrossValidationResult> results =
+        cross_validate_laws(initial, data, calibration, o);
+    const int selected = selected_law(results);
+    result = results[selected].full;
+    if (o.law.empty()) command += " --cross-validate";
+    cv_report = nlohmann::json::array();
+    for (const auto& r : results) cv_report.push_back(cv_json(r));
+    if (!o.json) {
+      print_laws(results, selected);
+      print_cv(results[selected]);
+      print_identifiability(result);
+    }
+    if (o.json && o.out.empty()) {
+      print_json({{"laws", cv_report}, {"selected", braking_law_name(results[selected].law)}});
+      return;
+    }
+    if (o.out.empty()) return;
+  } else {
+    result = calibrate_vessel(initial, WaterSpec{}, data, calibration);
+  }
+  write_calibrated(result, command, cv_report, data, o);
+}
+
 }  // namespace
 
 void add_calibrate_command(CLI::App& app) {
-  struct Options {
-    std::string trials = "paper";
-    std::string initial;
-    std::string out;
-    std::string law;
-    bool json = false;
-    bool cross_validate = false;
-    bool no_priors = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<CalibrateOptions>();
   CLI::App* calibrate = app.add_subcommand(
       "calibrate",
       "least-squares identification of damping, jet thrust and nozzle parameters from braking "
@@ -223,91 +332,7 @@ void add_calibrate_command(CLI::App& app) {
   calibrate->add_flag("--no-priors", options->no_priors,
                       "plain least squares, without the literature priors' rows");
   calibrate->add_flag("--json", options->json, "print JSON instead of tables");
-  calibrate->callback([options] {
-    if (options->out.empty() && !options->cross_validate) {
-      throw InputError("calibrate: --out is required (unless --cross-validate)");
-    }
-    const TrialData data = load_trials(options->trials);
-    const VesselSpec initial =
-        options->initial.empty() ? VesselSpec{} : load_vessel_file(options->initial);
-    CalibrationOptions calibration;
-    calibration.priors = !options->no_priors;
-    if (!options->law.empty()) calibration.law = parse_braking_law(options->law);
-    std::string command = "usv calibrate --trials " + options->trials +
-                          (options->initial.empty() ? "" : " --initial " + options->initial);
-    if (!options->law.empty()) command += " --law " + options->law;
-    if (options->no_priors) command += " --no-priors";
-    CalibrationResult result;
-    nlohmann::json cv_report;
-    if (options->cross_validate) {
-      std::vector<BrakingLaw> laws(std::begin(kBrakingLaws), std::end(kBrakingLaws));
-      if (!options->law.empty()) laws = {calibration.law};
-      const bool quiet = std::getenv("CI") != nullptr;
-      const auto started = std::chrono::steady_clock::now();
-      std::vector<CrossValidationResult> results;
-      for (std::size_t l = 0; l < laws.size(); ++l) {
-        calibration.law = laws[l];
-        results.push_back(
-            cross_validate(initial, WaterSpec{}, data, calibration, {}, [&](int done, int total) {
-              if (quiet) return;
-              const double spent =
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-              const double fraction = (l + double(done) / total) / laws.size();
-              std::fprintf(stderr, "\rcross-validating %s: fit %d/%d, ETA %.0f s   ",
-                           braking_law_name(laws[l]), done, total, spent / fraction - spent);
-            }));
-      }
-      if (!quiet) std::fprintf(stderr, "\n");
-      int selected = 0;
-      for (std::size_t l = 1; l < results.size(); ++l) {
-        if (results[l].braking_mean < results[selected].braking_mean)
-          selected = static_cast<int>(l);
-      }
-      result = results[selected].full;
-      if (options->law.empty()) command += " --cross-validate";
-      cv_report = nlohmann::json::array();
-      for (const auto& r : results) cv_report.push_back(cv_json(r));
-      if (!options->json) {
-        print_laws(results, selected);
-        print_cv(results[selected]);
-        print_identifiability(result);
-      }
-      if (options->json && options->out.empty()) {
-        print_json({{"laws", cv_report}, {"selected", braking_law_name(results[selected].law)}});
-        return;
-      }
-      if (options->out.empty()) return;
-    } else {
-      result = calibrate_vessel(initial, WaterSpec{}, data, calibration);
-    }
-    result.vessel.provenance = command + " (law " + braking_law_name(result.law) +
-                               "): Levenberg-Marquardt on the relative errors of every trial "
-                               "metric and the top speed, with literature priors "
-                               "(docs/maneuvering.md)";
-    write_vessel_file(result.vessel, options->out);
-    const Model model = calm_model(result.vessel);
-    const nlohmann::json braking = braking_report(model, data);
-    const nlohmann::json turning = turning_report(model, data, result.approach_speeds);
-    if (options->json) {
-      nlohmann::json out = {{"out", options->out},
-                            {"cost", result.cost},
-                            {"evaluations", result.evaluations},
-                            {"top_speed_mps", model.top_speed},
-                            {"fit", fit_json(result)},
-                            {"braking", braking},
-                            {"turning", turning}};
-      if (!cv_report.is_null()) out["laws"] = cv_report;
-      print_json(out);
-      return;
-    }
-    std::printf("\n%s\nwrote %s\n\n", result.report.c_str(), options->out.c_str());
-    std::printf("top speed at full push: %.3f m/s (reference %.2f m/s)\n\n", model.top_speed,
-                data.top_speed);
-    if (!data.braking.empty()) print_braking_table(braking);
-    std::printf("\n");
-    if (!data.turning.empty()) print_turning_table(turning);
-    if (!options->cross_validate) print_identifiability(result);
-  });
+  calibrate->callback([options] { run_calibrate(*options); });
 }
 
 }  // namespace usv::cli

@@ -77,9 +77,10 @@ std::vector<rl::nav::ControllerKind> controllers_of(const std::string& name) {
   return {*kind};
 }
 
-void run_navigate(const Options& o) {
+// The controllers named, checked against the policy file and the mission to record.
+std::vector<rl::nav::ControllerKind> checked_controllers(const Options& o, bool& needs_policy) {
   const std::vector<rl::nav::ControllerKind> controllers = controllers_of(o.controller);
-  bool needs_policy = false;
+  needs_policy = false;
   for (auto k : controllers) needs_policy |= k != rl::nav::ControllerKind::kPursuit;
   if (needs_policy && o.policy.empty()) {
     throw InputError("--policy: the " + o.controller + " controller needs a policy file");
@@ -88,81 +89,71 @@ void run_navigate(const Options& o) {
     throw InputError("--record-mission: " + std::to_string(o.record_mission) +
                      " is not one of the " + std::to_string(o.missions) + " missions");
   }
-  const ChartSpec chart = load_chart_file(o.map);
-  const std::string scenario_path = resolve_scenario_path(o.scenario);
-  const ScenarioSpec base = load_scenario_file(scenario_path);
-  std::unique_ptr<rl::Policy> policy;
-  std::unique_ptr<rl::PolicyController> controller;
-  if (needs_policy) {
-    policy = std::make_unique<rl::Policy>(rl::load_policy(o.policy, describe(base).obs_dim));
-    controller = std::make_unique<rl::PolicyController>(*policy, o.threads, o.policy);
-  }
+  return controllers;
+}
 
-  // the planner's grid, then the missions: each a pure function of (seed, index)
-  rl::nav::GridSettings grid_settings = o.settings.grid;
-  grid_settings.hull_half_width = 0.5 * base.vessel.hull.beam;
-  const rl::nav::OccupancyGrid grid(chart, grid_settings);
+struct PlannedMissions {
+  std::vector<rl::nav::PlannedMission> missions;
+  double seconds = 0;  // drawing and planning them
+};
+
+// The missions, each a pure function of (seed, index), planned on `grid`.
+PlannedMissions plan_missions(const Options& o, const ChartSpec& chart,
+                              const rl::nav::OccupancyGrid& grid) {
   rl::nav::GlobalPlanner planner(grid);
   rl::nav::MissionSettings mission_settings;
   mission_settings.min_distance = o.min_distance;
-  std::vector<rl::nav::PlannedMission> missions;
-  double first_plans = 0;
+  PlannedMissions planned;
   for (int m = 0; m < o.missions; ++m) {
     const auto t0 = std::chrono::steady_clock::now();
-    missions.push_back(
+    planned.missions.push_back(
         o.from_map ? rl::nav::chart_mission(chart, planner, o.seed, m, mission_settings)
                    : rl::nav::draw_mission(chart, grid, planner, o.seed, m, mission_settings));
-    first_plans += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    planned.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+  return planned;
+}
 
-  nlohmann::ordered_json out = {{"map", o.map},
-                                {"missions", o.missions},
-                                {"source", o.from_map ? "map" : "random"},
-                                {"seed", o.seed},
-                                {"scenario", base.name}};
+// One controller over every mission (`run_options`: all but the controller); its summary joins
+// `out` (and its table is printed, without --json).
+rl::nav::NavigationRun run_controller(const Options& o, rl::nav::ControllerKind kind,
+                                      rl::nav::RunOptions run_options, const ChartSpec& chart,
+                                      const ScenarioSpec& base, const rl::nav::OccupancyGrid& grid,
+                                      const PlannedMissions& planned,
+                                      rl::PolicyController* controller, bool alone,
+                                      nlohmann::ordered_json& out) {
+  run_options.settings.controller = kind;
+  Progress progress(o.quiet || o.json, rl::nav::controller_name(kind));
+  const auto t0 = std::chrono::steady_clock::now();
+  rl::nav::NavigationRun run =
+      rl::nav::run_missions(chart, base, grid, planned.missions,
+                            kind == rl::nav::ControllerKind::kPursuit ? nullptr : controller,
+                            run_options, std::ref(progress));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the first plans were made while drawing: count their time with the run's replans
+  for (std::size_t m = 0; m < run.missions.size(); ++m) {
+    run.missions[m].planning_seconds += planned.seconds / o.missions;
+  }
+  const rl::nav::NavigationSummary summary = rl::nav::summarize(run.missions);
+  if (alone) {
+    out["controller"] = rl::nav::controller_name(kind);
+    out.update(navigation_json(summary, run));
+  } else {
+    out["controllers"][rl::nav::controller_name(kind)] = navigation_json(summary, run);
+  }
   if (!o.json) {
-    std::printf(
-        "%s (%s): %d %s missions, seed %llu, scenario %s; missions drawn and planned in "
-        "%.2f s\n",
-        chart.name.c_str(), o.map.c_str(), o.missions, o.from_map ? "chart" : "random",
-        static_cast<unsigned long long>(o.seed), base.name.c_str(), first_plans);
+    std::printf("\n%s controller%s\n", rl::nav::controller_name(kind),
+                kind == rl::nav::ControllerKind::kPursuit ? "" : (" (" + o.policy + ")").c_str());
+    print_navigation_table(summary, run, seconds);
   }
-  std::vector<rl::nav::NavigationRun> runs;
-  for (const rl::nav::ControllerKind kind : controllers) {
-    rl::nav::RunOptions run_options;
-    run_options.settings = o.settings;
-    run_options.settings.controller = kind;
-    run_options.settings.grid = grid_settings;
-    run_options.seed = o.seed;
-    run_options.threads = o.threads;
-    if (!o.record.empty() && runs.empty()) run_options.record_mission = o.record_mission;
-    Progress progress(o.quiet || o.json, rl::nav::controller_name(kind));
-    const auto t0 = std::chrono::steady_clock::now();
-    runs.push_back(rl::nav::run_missions(
-        chart, base, grid, missions,
-        kind == rl::nav::ControllerKind::kPursuit ? nullptr : controller.get(), run_options,
-        std::ref(progress)));
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    rl::nav::NavigationRun& run = runs.back();
-    // the first plans were made while drawing: count their time with the run's replans
-    for (std::size_t m = 0; m < run.missions.size(); ++m) {
-      run.missions[m].planning_seconds += first_plans / o.missions;
-    }
-    const rl::nav::NavigationSummary summary = rl::nav::summarize(run.missions);
-    if (controllers.size() == 1) {
-      out["controller"] = rl::nav::controller_name(kind);
-      out.update(navigation_json(summary, run));
-    } else {
-      out["controllers"][rl::nav::controller_name(kind)] = navigation_json(summary, run);
-    }
-    if (!o.json) {
-      std::printf("\n%s controller%s\n", rl::nav::controller_name(kind),
-                  kind == rl::nav::ControllerKind::kPursuit ? "" : (" (" + o.policy + ")").c_str());
-      print_navigation_table(summary, run, seconds);
-    }
-  }
-  if (controllers.size() == 3) {
+  return run;
+}
+
+// What follows the controllers' tables: their comparison, the picture and the replay.
+void finish_navigate(const Options& o, const ChartSpec& chart, const std::string& scenario_path,
+                     std::vector<rl::nav::NavigationRun>& runs, nlohmann::ordered_json& out) {
+  if (runs.size() == 3) {
     const int avoided = uncharted_collisions_avoided(runs[1], runs[0]);
     out["pursuit_uncharted_collisions_policy_arrived"] = avoided;
     if (!o.json) {
@@ -187,6 +178,52 @@ void run_navigate(const Options& o) {
     }
   }
   if (o.json) std::printf("%s\n", out.dump().c_str());
+}
+
+void run_navigate(const Options& o) {
+  bool needs_policy = false;
+  const std::vector<rl::nav::ControllerKind> controllers = checked_controllers(o, needs_policy);
+  const ChartSpec chart = load_chart_file(o.map);
+  const std::string scenario_path = resolve_scenario_path(o.scenario);
+  const ScenarioSpec base = load_scenario_file(scenario_path);
+  std::unique_ptr<rl::Policy> policy;
+  std::unique_ptr<rl::PolicyController> controller;
+  if (needs_policy) {
+    policy = std::make_unique<rl::Policy>(rl::load_policy(o.policy, describe(base).obs_dim));
+    controller = std::make_unique<rl::PolicyController>(*policy, o.threads, o.policy);
+  }
+
+  // the planner's grid, then the missions
+  rl::nav::GridSettings grid_settings = o.settings.grid;
+  grid_settings.hull_half_width = 0.5 * base.vessel.hull.beam;
+  const rl::nav::OccupancyGrid grid(chart, grid_settings);
+  const PlannedMissions planned = plan_missions(o, chart, grid);
+
+  nlohmann::ordered_json out = {{"map", o.map},
+                                {"missions", o.missions},
+                                {"source", o.from_map ? "map" : "random"},
+                                {"seed", o.seed},
+                                {"scenario", base.name}};
+  if (!o.json) {
+    std::printf(
+        "%s (%s): %d %s missions, seed %llu, scenario %s; missions drawn and planned in "
+        "%.2f s\n",
+        chart.name.c_str(), o.map.c_str(), o.missions, o.from_map ? "chart" : "random",
+        static_cast<unsigned long long>(o.seed), base.name.c_str(), planned.seconds);
+  }
+  rl::nav::RunOptions run_options;
+  run_options.settings = o.settings;
+  run_options.settings.grid = grid_settings;
+  run_options.seed = o.seed;
+  run_options.threads = o.threads;
+  std::vector<rl::nav::NavigationRun> runs;
+  for (const rl::nav::ControllerKind kind : controllers) {
+    rl::nav::RunOptions options = run_options;
+    if (!o.record.empty() && runs.empty()) options.record_mission = o.record_mission;
+    runs.push_back(run_controller(o, kind, options, chart, base, grid, planned, controller.get(),
+                                  controllers.size() == 1, out));
+  }
+  finish_navigate(o, chart, scenario_path, runs, out);
 }
 
 }  // namespace

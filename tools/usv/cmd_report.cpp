@@ -3,13 +3,15 @@
 // over seeds (Fig. 12, 14), the 100-episode test of every method (Fig. 15, Table 5), noise
 // robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), trajectories
 // (Fig. 16), generalization to held-out layouts (issue 13, report_generalization.cpp), and
-// traffic under the COLREGs (issue 27, report_traffic.cpp).
+// traffic under the COLREGs (issue 27, report_traffic.cpp). The trainings and tests of the
+// paper curriculum's methods are report_methods.cpp.
 // `--quick` runs the same steps at a CI-sized budget.
 #include "cli_options.hpp"
 #include "command_runner.hpp"
 #include "commands.hpp"
 #include "report_document.hpp"
 #include "report_generalization.hpp"
+#include "report_methods.hpp"
 #include "report_progress.hpp"
 #include "report_traffic.hpp"
 #include "usvplot/chart.hpp"
@@ -22,14 +24,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -49,37 +49,25 @@ struct ReportOptions {
   bool resume = false;
 };
 
-// The budget of one report: the paper's in full, a few thousand steps with --quick.
-struct Budget {
-  std::string phase_steps;  // --phase-steps of usv train; empty: the paper's 100k + 200k
-  int demo_episodes = 200;  // expert episodes per phase
-  int episodes = 100;       // evaluation episodes per policy and per sweep cell
-  std::uint64_t eval_seed = 1000;
-};
-
-// A trained method: how `usv train` is called for it, and how its policy is evaluated.
-struct TrainedMethod {
-  std::string name;       // row label and run-folder prefix
-  std::string train;      // usv train options beyond the curriculum, seed and folder
-  std::string overrides;  // --set options shared by train and eval
-};
-
-const std::vector<TrainedMethod>& trained_methods() {
-  static const std::vector<TrainedMethod> methods = {
-      {"ppo", "--algo ppo", ""},
-      {"ppo-demo", "--algo ppo-demo", ""},
-      // Table 3's recipe with the paper's demo mode (docs/learner.md#the-papers-recipe)
-      {"ppo-demo paper recipe", "--algo ppo-demo --profile paper --demo-mode paper", ""},
-      {"sac", "--algo sac", ""},
-      {"ppo-demo single-line", "--algo ppo-demo", "--set 'lidar.rings_deg = [1]'"},
-  };
-  return methods;
+MethodsPlan methods_plan(const ReportOptions& o) {
+  MethodsPlan plan;
+  plan.runs = o.runs;
+  plan.seeds = o.seeds;
+  plan.threads = o.threads;
+  plan.jobs = o.jobs;
+  plan.resume = o.resume;
+  if (o.quick) {
+    plan.budget.phase_steps = "3000,3000";
+    plan.budget.demo_episodes = 10;
+    plan.budget.episodes = 10;
+  }
+  return plan;
 }
 
-std::string folder_name(const std::string& method) {
-  std::string name = method;
-  std::replace(name.begin(), name.end(), ' ', '-');
-  return name;
+void create_folder(const std::string& path) {
+  std::error_code error;
+  fs::create_directories(path, error);
+  if (error) throw InputError(path + ": cannot create the folder: " + error.message());
 }
 
 // Fig. 15: outcome rates of every method over all its seeds, with 95 % Wilson intervals.
@@ -126,99 +114,8 @@ std::string machine_line(int threads) {
          (ranks > 1 ? " per rank, " + std::to_string(ranks) + " MPI ranks" : "");
 }
 
-void run_report(const ReportOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  Budget budget;
-  if (o.quick) {
-    budget.phase_steps = "3000,3000";
-    budget.demo_episodes = 10;
-    budget.episodes = 10;
-  }
-  std::error_code error;
-  fs::create_directories(o.out, error);
-  if (error) throw InputError(o.out + ": cannot create the folder: " + error.message());
-  fs::create_directories(o.runs, error);
-  if (error) throw InputError(o.runs + ": cannot create the folder: " + error.message());
-  CommandRunner usv;
-  Progress progress;
-  // under mpirun the ranks share the trainings and evaluations; rank 0 writes the report
-  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
-  const std::string threads = " --threads " + std::to_string(o.threads);
-  const std::string eval_common = " --episodes " + std::to_string(budget.episodes) + " --seed " +
-                                  std::to_string(budget.eval_seed) + threads;
-
-  // the curriculum of every trained method and seed
-  const std::string curriculum =
-      "train --curriculum paper" +
-      (budget.phase_steps.empty() ? "" : " --phase-steps " + budget.phase_steps);
-  std::map<std::string, std::vector<std::string>> runs;  // method -> run folders
-  std::vector<std::string> trainings, training_dirs, kept;
-  // trainings run `jobs` at a time with their share of the threads (a training's bits do not
-  // depend on its thread count, docs/distributed.md; --resume compares the whole command)
-  const std::string train_threads = " --threads " + std::to_string(std::max(1, o.threads / o.jobs));
-  for (const TrainedMethod& m : trained_methods()) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      const std::string dir =
-          (fs::path(o.runs) / (folder_name(m.name) + "-" + std::to_string(seed))).string();
-      std::string demo = m.train.find("ppo-demo") != std::string::npos
-                             ? " --demo-episodes " + std::to_string(budget.demo_episodes)
-                             : "";
-      const std::string command =
-          curriculum + " " + m.train + demo + (m.overrides.empty() ? "" : " " + m.overrides) +
-          " --seed " + std::to_string(seed) + train_threads + " --out " + dir + " --quiet";
-      runs[m.name].push_back(dir);
-      if (o.resume && finished_before(dir, command)) {
-        kept.push_back("# kept (--resume): usv " + command);
-        continue;
-      }
-      trainings.push_back(command);
-      training_dirs.push_back(dir);
-    }
-  }
-  comm.barrier();  // every rank has seen which folders --resume keeps before any is removed
-  for (std::size_t i = comm.rank(); i < training_dirs.size(); i += comm.size()) {
-    fs::remove_all(training_dirs[i], error);
-  }
-  usv.run_over_ranks(trainings, o.jobs, comm, [&](std::size_t done, std::size_t total) {
-    progress.stage("trainings", done, total);
-  });
-  if (comm.root()) {
-    for (std::size_t i = 0; i < trainings.size(); ++i) {
-      write_file_atomic(training_dirs[i] + "/report_command.txt", trainings[i] + "\n");
-    }
-  }
-
-  // the test of every policy and of the planner on the test scenario, and the paper recipe's
-  // own test (issue 12): 300 episodes of phase 2 and of the test scenario
-  std::vector<Evaluation> evaluations, recipe;
-  std::vector<std::string> eval_commands;
-  for (const TrainedMethod& m : trained_methods()) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      evaluations.push_back({m.name, seed, {}});
-      eval_commands.push_back("eval --scenario test --policy " + runs[m.name][seed - 1] +
-                              "/policy.usvpol" + (m.overrides.empty() ? "" : " " + m.overrides) +
-                              eval_common + " --json");
-    }
-  }
-  evaluations.push_back({"dwa", 0, {}});
-  eval_commands.push_back("eval --scenario test --algo dwa" + eval_common + " --json");
-  for (const char* scenario : {"phase2", "test"}) {
-    for (int seed = 1; seed <= o.seeds; ++seed) {
-      recipe.push_back({"ppo-demo paper recipe", seed, {}, scenario});
-      eval_commands.push_back("eval --scenario " + std::string(scenario) + " --policy " +
-                              runs["ppo-demo paper recipe"][seed - 1] +
-                              "/policy.usvpol --episodes " + std::to_string(3 * budget.episodes) +
-                              " --seed 77" + threads + " --json");
-    }
-  }
-  progress.begin_stage();
-  const std::vector<std::string> outputs = usv.run_over_ranks(
-      eval_commands, o.jobs, comm,
-      [&](std::size_t done, std::size_t total) { progress.stage("evaluations", done, total); });
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    Evaluation& e = i < evaluations.size() ? evaluations[i] : recipe[i - evaluations.size()];
-    e.result = nlohmann::json::parse(outputs[i]);
-  }
+// The ppo-demo seed of the most successes on the test scenario (the first of a tie).
+int best_seed_of(const std::vector<Evaluation>& evaluations) {
   int best_seed = 1, best_success = -1;
   for (const Evaluation& e : evaluations) {
     if (e.method == "ppo-demo" && e.result.at("success").get<int>() > best_success) {
@@ -226,36 +123,51 @@ void run_report(const ReportOptions& o) {
       best_seed = e.seed;
     }
   }
-  const std::string best_policy = runs["ppo-demo"][best_seed - 1] + "/policy.usvpol";
+  return best_seed;
+}
+
+// The best policy's trajectories (Fig. 16) and its noise sweep (Fig. 17, 18).
+void run_best_policy(CommandRunner& usv, const rl::dist::Communicator& comm, const ReportOptions& o,
+                     const MethodsPlan& plan, const std::string& best_policy) {
   usv.run_over_ranks(
-      {"eval --scenario test --policy " + best_policy + eval_common + " --picture " +
+      {"eval --scenario test --policy " + best_policy + eval_options(plan) + " --picture " +
            (fs::path(o.out) / "trajectories_test.svg").string() + " --picture-episodes 4",
        "sweep --scenario test --policy " + best_policy +
            " --levels I,II,III --noise 0,0.05,0.5,1.0 --episodes " +
-           std::to_string(budget.episodes) + " --seed " + std::to_string(budget.eval_seed) +
-           threads + " --out " + (fs::path(o.out) / "noise").string()},
+           std::to_string(plan.budget.episodes) + " --seed " +
+           std::to_string(plan.budget.eval_seed) + threads_option(plan) + " --out " +
+           (fs::path(o.out) / "noise").string()},
       o.jobs, comm);
+}
+
+GeneralizationPlan generalization_plan(const ReportOptions& o, const MethodsPlan& plan,
+                                       const MethodRuns& trained) {
   GeneralizationPlan held_out;
   held_out.runs = o.runs;
   held_out.out = o.out;
-  held_out.paper_policy = runs["ppo-demo"][0] + "/policy.usvpol";
-  held_out.episodes = 3 * budget.episodes;
-  held_out.threads = threads;
+  held_out.paper_policy = trained.runs.at("ppo-demo")[0] + "/policy.usvpol";
+  held_out.episodes = 3 * plan.budget.episodes;
+  held_out.threads = threads_option(plan);
   held_out.jobs = o.jobs;
   held_out.resume = o.resume;
   if (o.quick) {
     held_out.phase_steps = "3000,3000,3000";
     held_out.worlds = 64;
-    held_out.demo_episodes = budget.demo_episodes;
+    held_out.demo_episodes = plan.budget.demo_episodes;
   }
-  const GeneralizationSection generalization = run_generalization(usv, comm, held_out, progress);
+  return held_out;
+}
+
+TrafficPlan traffic_plan(const ReportOptions& o, const MethodsPlan& plan,
+                         const GeneralizationPlan& held_out,
+                         const GeneralizationSection& generalization) {
   TrafficPlan traffic_plan;
   traffic_plan.runs = o.runs;
   traffic_plan.out = o.out;
   traffic_plan.open_sea_policy = (fs::path(o.runs) / "open-sea-1" / "policy.usvpol").string();
-  traffic_plan.episodes = o.quick ? budget.episodes : 100;
+  traffic_plan.episodes = o.quick ? plan.budget.episodes : 100;
   traffic_plan.quick = o.quick;
-  traffic_plan.threads = threads;
+  traffic_plan.threads = threads_option(plan);
   traffic_plan.jobs = o.jobs;
   traffic_plan.resume = o.resume;
   traffic_plan.static_episodes = held_out.episodes;
@@ -263,24 +175,29 @@ void run_report(const ReportOptions& o) {
   if (o.quick) {
     traffic_plan.phase_steps = "3000,3000,3000,3000,3000";
     traffic_plan.worlds = 64;
-    traffic_plan.demo_episodes = budget.demo_episodes;
+    traffic_plan.demo_episodes = plan.budget.demo_episodes;
   }
-  const TrafficSection traffic = run_traffic(usv, comm, traffic_plan, progress);
-  if (!comm.root()) return;
+  return traffic_plan;
+}
 
-  // Tables 1 and 2
-  const nlohmann::json braking = nlohmann::json::parse(usv.run("maneuver braking --json"));
-  const nlohmann::json turning = nlohmann::json::parse(usv.run("maneuver turning --json"));
-  std::map<std::string, double> train_seconds;  // method -> summed wall time of its seeds
+// Per trained method, the wall time of its seeds' trainings summed [s].
+std::map<std::string, double> train_seconds(const MethodRuns& trained) {
+  std::map<std::string, double> seconds;
   for (const TrainedMethod& m : trained_methods()) {
-    for (const std::string& dir : runs[m.name]) {
+    for (const std::string& dir : trained.runs.at(m.name)) {
       const plot::CsvTable metrics = plot::read_csv_table(dir + "/metrics.csv");
-      train_seconds[m.name] += metrics.rows.back()[metrics.column("wall_s")];
+      seconds[m.name] += metrics.rows.back()[metrics.column("wall_s")];
     }
   }
+  return seconds;
+}
+
+// The curriculum's reward curves (Fig. 12, 14) and the 3-ring against the single-line lidar's
+// (Fig. 12(b)).
+void plot_curves(CommandRunner& usv, const ReportOptions& o, const MethodRuns& trained) {
   const auto runs_of = [&](const std::string& method) {
     std::string list;
-    for (const std::string& d : runs[method]) list += (list.empty() ? "" : ",") + d;
+    for (const std::string& d : trained.runs.at(method)) list += (list.empty() ? "" : ",") + d;
     return list;
   };
   for (const char* column : {"mean_return", "success_rate"}) {
@@ -297,39 +214,68 @@ void run_report(const ReportOptions& o) {
           " --label 'single-line lidar' --column mean_return --title 'ppo-demo: 3-ring against "
           "single-line lidar' --out " +
           (fs::path(o.out) / "lidar_curves.svg").string());
-  const std::vector<std::string> compared = {"ppo-demo", "ppo-demo paper recipe", "ppo", "sac",
-                                             "dwa"};
-  save_method_bars(compared, evaluations, (fs::path(o.out) / "test_outcomes.svg").string(),
-                   "Test scenario: " + std::to_string(budget.episodes) +
+}
+
+// Rank 0's part: Tables 1 and 2, the pictures, evaluation.csv and report.md.
+void write_report(CommandRunner& usv, const ReportOptions& o, const MethodsPlan& plan,
+                  const MethodRuns& trained, const MethodTests& tests, int best_seed,
+                  const std::string& sections, std::chrono::steady_clock::time_point start) {
+  ReportSummary summary;
+  // Tables 1 and 2
+  summary.braking = nlohmann::json::parse(usv.run("maneuver braking --json"));
+  summary.turning = nlohmann::json::parse(usv.run("maneuver turning --json"));
+  summary.train_seconds = train_seconds(trained);
+  plot_curves(usv, o, trained);
+  summary.methods = {"ppo-demo", "ppo-demo paper recipe", "ppo", "sac", "dwa"};
+  save_method_bars(summary.methods, tests.evaluations,
+                   (fs::path(o.out) / "test_outcomes.svg").string(),
+                   "Test scenario: " + std::to_string(plan.budget.episodes) +
                        " episodes per policy, all seeds pooled (95 % intervals)");
 
-  write_file_atomic((fs::path(o.out) / "evaluation.csv").string(), evaluation_csv(evaluations));
+  write_file_atomic((fs::path(o.out) / "evaluation.csv").string(),
+                    evaluation_csv(tests.evaluations));
 
-  ReportSummary summary;
   summary.out = o.out;
   summary.machine = machine_line(o.threads);
   summary.quick = o.quick;
   summary.seeds = o.seeds;
   summary.jobs = o.jobs;
-  summary.episodes = budget.episodes;
-  summary.eval_seed = budget.eval_seed;
-  summary.braking = braking;
-  summary.turning = turning;
+  summary.episodes = plan.budget.episodes;
+  summary.eval_seed = plan.budget.eval_seed;
   for (const TrainedMethod& m : trained_methods()) summary.trained.push_back(m.name);
-  summary.train_seconds = train_seconds;
-  summary.methods = compared;
-  summary.evaluations = evaluations;
-  summary.recipe = recipe;
+  summary.evaluations = tests.evaluations;
+  summary.recipe = tests.recipe;
   summary.best_seed = best_seed;
-  summary.commands = kept;
+  summary.commands = trained.kept;
   summary.commands.insert(summary.commands.end(), usv.log().begin(), usv.log().end());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.seconds = seconds;
-  write_file_atomic((fs::path(o.out) / "report.md").string(),
-                    report_markdown(summary) + generalization_markdown(generalization) +
-                        traffic_markdown(traffic));
+  write_file_atomic((fs::path(o.out) / "report.md").string(), report_markdown(summary) + sections);
   std::printf("wrote %s/report.md and its pictures in %.0f s\n", o.out.c_str(), seconds);
+}
+
+void run_report(const ReportOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const MethodsPlan plan = methods_plan(o);
+  create_folder(o.out);
+  create_folder(o.runs);
+  CommandRunner usv;
+  Progress progress;
+  // under mpirun the ranks share the trainings and evaluations; rank 0 writes the report
+  const rl::dist::Communicator& comm = rl::dist::Communicator::world();
+  const MethodRuns trained = train_methods(usv, comm, plan, progress);
+  const MethodTests tests = test_methods(usv, comm, plan, trained, progress);
+  const int best_seed = best_seed_of(tests.evaluations);
+  run_best_policy(usv, comm, o, plan,
+                  trained.runs.at("ppo-demo")[best_seed - 1] + "/policy.usvpol");
+  const GeneralizationPlan held_out = generalization_plan(o, plan, trained);
+  const GeneralizationSection generalization = run_generalization(usv, comm, held_out, progress);
+  const TrafficSection traffic =
+      run_traffic(usv, comm, traffic_plan(o, plan, held_out, generalization), progress);
+  if (!comm.root()) return;
+  write_report(usv, o, plan, trained, tests, best_seed,
+               generalization_markdown(generalization) + traffic_markdown(traffic), start);
 }
 
 }  // namespace

@@ -98,33 +98,34 @@ const char* outcome_word(Outcome o) {
   return o == Outcome::kSuccess ? "arrived" : o == Outcome::kCollision ? "collision" : "lost";
 }
 
-}  // namespace
-
-void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRun& run,
-                             int missions_drawn, const std::string& path) {
-  plot::Figure figure;
+// The whole chart: every mission's plan, the first `missions_drawn` with their tracks and targets.
+plot::Scene overview(const ChartSpec& chart, const rl::nav::NavigationRun& run,
+                     int missions_drawn) {
   const int n = static_cast<int>(run.missions.size());
-  {
-    plot::Scene scene;
-    int arrived = 0;
-    for (const auto& r : run.missions) arrived += r.outcome == Outcome::kSuccess;
-    char title[200];
-    std::snprintf(title, sizeof title, "%s: %d missions, %d arrived (first %d drawn)",
-                  chart.name.c_str(), n, arrived, std::min(n, missions_drawn));
-    scene.title = title;
-    scene.x_limits = {0.0, chart.width};
-    scene.y_limits = {0.0, chart.height};
-    add_chart_obstacles(scene, chart.obstacles, 1.5);
-    for (int m = 0; m < n; ++m) {
-      if (m < missions_drawn) {
-        add_mission(scene, run.missions[m], 4, nullptr);
-      } else {
-        add_polyline(scene, run.missions[m].planned, "planned path", kPlanned, 0.4, false, nullptr);
-      }
+  plot::Scene scene;
+  int arrived = 0;
+  for (const auto& r : run.missions) arrived += r.outcome == Outcome::kSuccess;
+  char title[200];
+  std::snprintf(title, sizeof title, "%s: %d missions, %d arrived (first %d drawn)",
+                chart.name.c_str(), n, arrived, std::min(n, missions_drawn));
+  scene.title = title;
+  scene.x_limits = {0.0, chart.width};
+  scene.y_limits = {0.0, chart.height};
+  add_chart_obstacles(scene, chart.obstacles, 1.5);
+  for (int m = 0; m < n; ++m) {
+    if (m < missions_drawn) {
+      add_mission(scene, run.missions[m], 4, nullptr);
+    } else {
+      add_polyline(scene, run.missions[m].planned, "planned path", kPlanned, 0.4, false, nullptr);
     }
-    figure.panels.push_back(scene);
   }
-  // the encounters: collisions, then the closest passes without one
+  return scene;
+}
+
+// The encounters worth an inset: collisions, then the closest passes without one, at most
+// kInsets.
+std::vector<int> encounters(const rl::nav::NavigationRun& run) {
+  const int n = static_cast<int>(run.missions.size());
   std::vector<int> order;
   for (int m = 0; m < n; ++m) {
     if (run.missions[m].outcome == Outcome::kCollision) order.push_back(m);
@@ -149,35 +150,48 @@ void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRu
   });
   order.insert(order.end(), passes.begin(), passes.end());
   if (order.size() > kInsets) order.resize(kInsets);
-  for (const int m : order) {
-    const rl::nav::MissionRecord& r = run.missions[m];
-    const bool hit = r.outcome == Outcome::kCollision;
-    const rl::nav::Encounter& e = r.uncharted_on_path > 0 ? r.on_path : r.closest_uncharted;
-    const polygon::Point at = hit ? r.track.back() : e.at;
-    const ChartWindow window{at.x - kInsetSide / 2, at.y - kInsetSide / 2, at.x + kInsetSide / 2,
-                             at.y + kInsetSide / 2};
-    plot::Scene scene;
-    char title[200];
-    if (hit) {
-      std::snprintf(title, sizeof title, "mission %d: collision with a%s %s", m,
-                    r.collision_charted == 1 ? " charted" : "n uncharted",
-                    r.collision_chart_kind >= 0
-                        ? chart_kind_name(static_cast<ChartKind>(r.collision_chart_kind))
-                        : "obstacle");
-    } else {
-      std::snprintf(title, sizeof title, "mission %d (%s): %s %s passed at %.1f m%s", m,
-                    outcome_word(r.outcome), chart_kind_name(e.obstacle.kind),
-                    r.uncharted_on_path > 0 ? "on the path" : "near it", e.gap,
-                    e.under_policy ? ", policy" : ", pursuit");
-    }
-    scene.title = title;
-    scene.x_limits = {window.x0, window.x1};
-    scene.y_limits = {window.y0, window.y1};
-    add_chart_obstacles(scene, chart.obstacles, 0, &window);
-    add_chart_obstacles(scene, rl::nav::world_uncharted(chart, run.seed, m), 0, &window);
-    add_mission(scene, r, 1, &window);
-    figure.panels.push_back(scene);
+  return order;
+}
+
+// Mission m's encounter, kInsetSide across, with the chart's and the world's uncharted
+// obstacles.
+plot::Scene inset(const ChartSpec& chart, const rl::nav::NavigationRun& run, int m) {
+  const rl::nav::MissionRecord& r = run.missions[m];
+  const bool hit = r.outcome == Outcome::kCollision;
+  const rl::nav::Encounter& e = r.uncharted_on_path > 0 ? r.on_path : r.closest_uncharted;
+  const polygon::Point at = hit ? r.track.back() : e.at;
+  const ChartWindow window{at.x - kInsetSide / 2, at.y - kInsetSide / 2, at.x + kInsetSide / 2,
+                           at.y + kInsetSide / 2};
+  plot::Scene scene;
+  char title[200];
+  if (hit) {
+    std::snprintf(title, sizeof title, "mission %d: collision with a%s %s", m,
+                  r.collision_charted == 1 ? " charted" : "n uncharted",
+                  r.collision_chart_kind >= 0
+                      ? chart_kind_name(static_cast<ChartKind>(r.collision_chart_kind))
+                      : "obstacle");
+  } else {
+    std::snprintf(title, sizeof title, "mission %d (%s): %s %s passed at %.1f m%s", m,
+                  outcome_word(r.outcome), chart_kind_name(e.obstacle.kind),
+                  r.uncharted_on_path > 0 ? "on the path" : "near it", e.gap,
+                  e.under_policy ? ", policy" : ", pursuit");
   }
+  scene.title = title;
+  scene.x_limits = {window.x0, window.x1};
+  scene.y_limits = {window.y0, window.y1};
+  add_chart_obstacles(scene, chart.obstacles, 0, &window);
+  add_chart_obstacles(scene, rl::nav::world_uncharted(chart, run.seed, m), 0, &window);
+  add_mission(scene, r, 1, &window);
+  return scene;
+}
+
+}  // namespace
+
+void save_navigation_picture(const ChartSpec& chart, const rl::nav::NavigationRun& run,
+                             int missions_drawn, const std::string& path) {
+  plot::Figure figure;
+  figure.panels.push_back(overview(chart, run, missions_drawn));
+  for (const int m : encounters(run)) figure.panels.push_back(inset(chart, run, m));
   figure.columns = figure.panels.size() > 1 ? 3 : 1;
   figure.panel_width = 520;
   figure.panel_height = 470;

@@ -16,6 +16,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 namespace usv::cli {
 namespace {
@@ -123,6 +124,112 @@ void truncate_metrics(const std::string& path, const std::string& header, long l
   write_file_atomic(path, kept);
 }
 
+// What rank 0 writes into the output folder as the run goes: metrics.csv (and trace.csv) row by
+// row, the checkpoints, the policy snapshots, and the progress line.
+struct RunOutput {
+  RunOutput(const TrainRunOptions& options, std::string run_config, bool is_root);
+  // A fresh run's headers, or a resumed run's rows cut back to its checkpoint's `steps`.
+  void open_tables(bool resume, long long steps);
+  // The policy as it stands, for success-against-steps curves
+  // (docs/learner.md#training-at-scale-the-open-sea-profile): the first snapshot after `steps`.
+  void start_snapshots(long long steps);
+  // An update `m` of phase `p`, on `scenario`.
+  void update(rl::Trainer& trainer, const rl::UpdateMetrics& m, int p,
+              const ScenarioSpec& scenario);
+  // The last checkpoint, the policy (with its contract, for libusvpolicy) and the reward curve.
+  void finish(rl::Trainer& trainer, const ScenarioSpec& last);
+
+  const TrainRunOptions& o;
+  const std::string metrics_path, checkpoint_path, trace_path;
+  const fs::path snapshots;
+  const std::string config;
+  const bool root, quiet;
+  std::ofstream csv, trace;
+  long long next_snapshot = o.snapshot_every;
+  long long total = 0;               // steps of all phases
+  std::vector<long long> phase_end;  // each phase's last step
+};
+
+RunOutput::RunOutput(const TrainRunOptions& options, std::string run_config, bool is_root)
+    : o(options),
+      metrics_path((fs::path(o.out) / "metrics.csv").string()),
+      checkpoint_path((fs::path(o.out) / "checkpoint.usvckpt").string()),
+      trace_path((fs::path(o.out) / "trace.csv").string()),
+      snapshots(fs::path(o.out) / "snapshots"),
+      config(std::move(run_config)),
+      root(is_root),
+      quiet(o.quiet || std::getenv("CI") != nullptr || !root) {
+  for (const TrainPhase& p : o.phases) phase_end.push_back(total += p.steps);
+}
+
+void RunOutput::open_tables(bool resume, long long steps) {
+  if (resume) {
+    truncate_metrics(metrics_path, rl::metrics_header(), steps);
+  } else {
+    write_file_atomic(metrics_path, rl::metrics_header() + "\n");
+  }
+  csv.open(metrics_path, std::ios::app);
+  if (!csv) throw InputError(metrics_path + ": cannot open for writing");
+  if (!o.trace) return;
+  // a resumed run continues its trace when it has one
+  if (resume && fs::exists(trace_path)) {
+    truncate_metrics(trace_path, rl::trace_header(), steps);
+  } else {
+    write_file_atomic(trace_path, rl::trace_header() + "\n");
+  }
+  trace.open(trace_path, std::ios::app);
+  if (!trace) throw InputError(trace_path + ": cannot open for writing");
+}
+
+void RunOutput::start_snapshots(long long steps) {
+  std::error_code error;
+  fs::create_directories(snapshots, error);
+  if (error) throw InputError(snapshots.string() + ": cannot create the snapshot folder");
+  while (next_snapshot <= steps) next_snapshot += o.snapshot_every;
+}
+
+void RunOutput::update(rl::Trainer& trainer, const rl::UpdateMetrics& m, int p,
+                       const ScenarioSpec& scenario) {
+  // metrics.csv is appended row by row (a kill loses at most the row being written; a resume
+  // cuts it back to the checkpoint); the checkpoint itself is atomic
+  if (!root) return;
+  csv << rl::metrics_row(m) << "\n" << std::flush;
+  if (o.trace) trace << rl::trace_row(m) << "\n" << std::flush;
+  if (trainer.updates() % o.checkpoint_every == 0) {
+    trainer.save_checkpoint(checkpoint_path, config);
+  }
+  if (o.snapshot_every > 0 && m.env_steps >= next_snapshot) {
+    rl::Policy snapshot = rl::policy_from_model(trainer.model(), scenario.name,
+                                                describe(scenario).observation_layout);
+    snapshot.contract = rl::observation_contract(scenario);
+    rl::save_policy(snapshot,
+                    (snapshots / ("policy_" + std::to_string(m.env_steps) + ".usvpol")).string());
+    while (next_snapshot <= m.env_steps) next_snapshot += o.snapshot_every;
+  }
+  if (!quiet) {
+    const double eta = eta_seconds(m.env_steps, total, m.steps_per_second);
+    std::printf(
+        "\rphase %d %9lld steps  %7.0f steps/s  return %8.2f  success %4.0f %%  ETA %5.0f s", p + 1,
+        m.env_steps, m.steps_per_second, m.mean_return, 100 * m.success_rate, eta);
+    std::fflush(stdout);
+  }
+}
+
+void RunOutput::finish(rl::Trainer& trainer, const ScenarioSpec& last) {
+  csv.close();
+  trainer.save_checkpoint(checkpoint_path, config);
+  const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
+  const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
+  rl::Policy policy =
+      rl::policy_from_model(trainer.model(), last.name, describe(last).observation_layout);
+  policy.contract = rl::observation_contract(last);  // for libusvpolicy
+  rl::save_policy(policy, policy_path);
+  plot::save_reward_curve(metrics_path, curve_path);
+  std::printf("wrote %s, %s, %s and %s (%lld steps, %d updates)\n", metrics_path.c_str(),
+              checkpoint_path.c_str(), policy_path.c_str(), curve_path.c_str(), trainer.steps(),
+              trainer.updates());
+}
+
 }  // namespace
 
 const std::map<std::string, TrainAlgo>& train_algo_names() {
@@ -173,9 +280,7 @@ void run_training(const TrainRunOptions& o) {
   if (root) fs::create_directories(o.out, error);
   if (error) throw InputError(o.out + ": cannot create the output folder");
   comm.barrier();
-  const std::string metrics_path = (fs::path(o.out) / "metrics.csv").string();
-  const std::string checkpoint_path = (fs::path(o.out) / "checkpoint.usvckpt").string();
-  const std::string config = run_config(o, scenarios);
+  RunOutput out(o, run_config(o, scenarios), root);
   const auto demos = phase_demos(o, scenarios);
 
   rl::TrainSpec spec = o.spec;
@@ -187,88 +292,20 @@ void run_training(const TrainRunOptions& o) {
   rl::Trainer trainer(scenarios[0], spec);
   // a run killed before its first checkpoint (its metrics.csv is there, no checkpoint yet) has
   // nothing to resume: it starts over; a folder where no run began is refused (cannot open)
-  const bool resume = o.resume && (fs::exists(checkpoint_path) || !fs::exists(metrics_path));
+  const bool resume =
+      o.resume && (fs::exists(out.checkpoint_path) || !fs::exists(out.metrics_path));
   if (o.resume && !resume && root) {
     std::printf("no checkpoint in %s yet: starting from the beginning\n", o.out.c_str());
   }
-  if (resume) trainer.load_checkpoint(checkpoint_path, config);
-  std::ofstream csv, trace;
-  const std::string trace_path = (fs::path(o.out) / "trace.csv").string();
-  if (root) {
-    if (resume) {
-      truncate_metrics(metrics_path, rl::metrics_header(), trainer.steps());
-    } else {
-      write_file_atomic(metrics_path, rl::metrics_header() + "\n");
-    }
-    csv.open(metrics_path, std::ios::app);
-    if (!csv) throw InputError(metrics_path + ": cannot open for writing");
-    if (o.trace) {
-      // a resumed run continues its trace when it has one
-      if (resume && fs::exists(trace_path)) {
-        truncate_metrics(trace_path, rl::trace_header(), trainer.steps());
-      } else {
-        write_file_atomic(trace_path, rl::trace_header() + "\n");
-      }
-      trace.open(trace_path, std::ios::app);
-      if (!trace) throw InputError(trace_path + ": cannot open for writing");
-    }
-  }
-
-  // the policy as it stands, for success-against-steps curves
-  // (docs/learner.md#training-at-scale-the-open-sea-profile)
-  const fs::path snapshots = fs::path(o.out) / "snapshots";
-  long long next_snapshot = o.snapshot_every;
-  if (root && o.snapshot_every > 0) {
-    fs::create_directories(snapshots, error);
-    if (error) throw InputError(snapshots.string() + ": cannot create the snapshot folder");
-    while (next_snapshot <= trainer.steps()) next_snapshot += o.snapshot_every;
-  }
-  long long total = 0;
-  std::vector<long long> phase_end;
-  for (const TrainPhase& p : o.phases) phase_end.push_back(total += p.steps);
-  const bool quiet = o.quiet || std::getenv("CI") != nullptr || !root;
+  if (resume) trainer.load_checkpoint(out.checkpoint_path, out.config);
+  if (root) out.open_tables(resume, trainer.steps());
+  if (root && o.snapshot_every > 0) out.start_snapshots(trainer.steps());
   for (int p = trainer.phase(); p < static_cast<int>(scenarios.size()); ++p) {
-    trainer.begin_phase(p, scenarios[p], demos[p].get(), phase_end[p]);
-    trainer.run([&](const rl::UpdateMetrics& m) {
-      // metrics.csv is appended row by row (a kill loses at most the row being written; a
-      // resume cuts it back to the checkpoint); the checkpoint itself is atomic
-      if (!root) return;
-      csv << rl::metrics_row(m) << "\n" << std::flush;
-      if (o.trace) trace << rl::trace_row(m) << "\n" << std::flush;
-      if (trainer.updates() % o.checkpoint_every == 0) {
-        trainer.save_checkpoint(checkpoint_path, config);
-      }
-      if (o.snapshot_every > 0 && m.env_steps >= next_snapshot) {
-        rl::Policy snapshot = rl::policy_from_model(trainer.model(), scenarios[p].name,
-                                                    describe(scenarios[p]).observation_layout);
-        snapshot.contract = rl::observation_contract(scenarios[p]);
-        rl::save_policy(
-            snapshot, (snapshots / ("policy_" + std::to_string(m.env_steps) + ".usvpol")).string());
-        while (next_snapshot <= m.env_steps) next_snapshot += o.snapshot_every;
-      }
-      if (!quiet) {
-        const double eta = eta_seconds(m.env_steps, total, m.steps_per_second);
-        std::printf(
-            "\rphase %d %9lld steps  %7.0f steps/s  return %8.2f  success %4.0f %%  ETA %5.0f s",
-            p + 1, m.env_steps, m.steps_per_second, m.mean_return, 100 * m.success_rate, eta);
-        std::fflush(stdout);
-      }
-    });
+    trainer.begin_phase(p, scenarios[p], demos[p].get(), out.phase_end[p]);
+    trainer.run([&](const rl::UpdateMetrics& m) { out.update(trainer, m, p, scenarios[p]); });
   }
-  if (!quiet) std::printf("\n");
-  if (!root) return;
-  csv.close();
-  trainer.save_checkpoint(checkpoint_path, config);
-  const std::string policy_path = (fs::path(o.out) / "policy.usvpol").string();
-  const std::string curve_path = (fs::path(o.out) / "reward_curve.svg").string();
-  rl::Policy policy = rl::policy_from_model(trainer.model(), scenarios.back().name,
-                                            describe(scenarios.back()).observation_layout);
-  policy.contract = rl::observation_contract(scenarios.back());  // for libusvpolicy
-  rl::save_policy(policy, policy_path);
-  plot::save_reward_curve(metrics_path, curve_path);
-  std::printf("wrote %s, %s, %s and %s (%lld steps, %d updates)\n", metrics_path.c_str(),
-              checkpoint_path.c_str(), policy_path.c_str(), curve_path.c_str(), trainer.steps(),
-              trainer.updates());
+  if (!out.quiet) std::printf("\n");
+  if (root) out.finish(trainer, scenarios.back());
 }
 
 }  // namespace usv::cli

@@ -1,5 +1,5 @@
-// Compiling an env: the immutable env model from the scenario, the per-world variants of
-// EnvConfig (RNG keys, sea states, lidar noise), and the allocation of every per-world field.
+// Compiling an env: the immutable env model from the scenario and the allocation of every
+// per-world field; the per-world variants of EnvConfig are world_variants.cpp.
 #include "env/env_impl.hpp"
 #include "scene/scene_episode.hpp"
 
@@ -151,18 +151,6 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   return m;
 }
 
-namespace {
-
-template <class T>
-void check_per_world(const std::vector<T>& values, int worlds, const char* field) {
-  if (!values.empty() && static_cast<int>(values.size()) != worlds) {
-    throw InputError(std::string("env: ") + field + ": has " + std::to_string(values.size()) +
-                     " entries for " + std::to_string(worlds) + " worlds");
-  }
-}
-
-}  // namespace
-
 void BatchEnv::Impl::allocate() {
   const auto n = static_cast<std::size_t>(config.num_worlds);
   const EnvDims& dims = env.dims;
@@ -207,94 +195,6 @@ void BatchEnv::Impl::allocate() {
     goal_terminal[w] = 1;
   }
   std::fill(obstacle_chart.begin(), obstacle_chart.end(), -1);
-}
-
-// The per-world overrides of EnvConfig: RNG keys, sea states (one compiled Model per distinct
-// wave level) and lidar noise. The stepping model keeps the scenario's constants and iterates
-// the wave lanes of the largest sea; a smaller sea's unused lanes hold zero amplitude.
-void BatchEnv::Impl::compile_world_variants() {
-  const int n = config.num_worlds;
-  check_per_world(config.world_key, n, "world_key");
-  check_per_world(config.world_wave_level, n, "world_wave_level");
-  check_per_world(config.world_noise_variance, n, "world_noise_variance");
-  check_per_world(config.world_traffic_limit, n, "world_traffic_limit");
-  for (std::size_t w = 0; w < config.world_traffic_limit.size(); ++w) {
-    if (config.world_traffic_limit[w] < -1) {
-      throw InputError(
-          "env: world_traffic_limit: " + std::to_string(config.world_traffic_limit[w]) +
-          " of world " + std::to_string(w) + " is not a vessel count (or -1: all)");
-    }
-  }
-  for (int w = 0; w < n; ++w) {
-    state.world_key[w] = config.world_key.empty()
-                             ? config.first_world + static_cast<std::uint32_t>(w)
-                             : config.world_key[w];
-  }
-  const GeneratorSpec* generator = env.generator ? &env.generator->spec : nullptr;
-  // where the generator draws a quantity, a world may only keep the scenario's own
-  if (generator != nullptr && generator->wave_level &&
-      std::any_of(config.world_wave_level.begin(), config.world_wave_level.end(),
-                  [](int level) { return level != -1; })) {
-    throw InputError("env: world_wave_level: the scenario's generator draws each world's level");
-  }
-  const double own_noise = scenario.lidar.noise_variance;
-  if (generator != nullptr && generator->noise_variance &&
-      std::any_of(config.world_noise_variance.begin(), config.world_noise_variance.end(),
-                  [own_noise](double v) { return v != own_noise; })) {
-    throw InputError(
-        "env: world_noise_variance: the scenario's generator draws each world's lidar noise");
-  }
-  env.sea_models.assign(1, env.model);
-  std::fill(world_sea.begin(), world_sea.end(), std::uint8_t{0});
-  int* sea_of_level = env.sea_of_level;
-  const auto add_sea = [&](int level) {
-    if (sea_of_level[level] >= 0) return;
-    WaterSpec water = scenario.water;
-    water.waves = wave_level(level);
-    water.waves.direction = scenario.water.waves.direction;
-    sea_of_level[level] = static_cast<int>(env.sea_models.size());
-    env.sea_models.push_back(compile_model(scenario.vessel, water, scenario.step));
-    env.model.num_wave_components =
-        std::max(env.model.num_wave_components, env.sea_models.back().num_wave_components);
-  };
-  if (generator != nullptr && generator->wave_level) {
-    for (int level = generator->wave_level->min; level <= generator->wave_level->max; ++level) {
-      add_sea(level);
-    }
-  }
-  for (std::size_t w = 0; w < config.world_wave_level.size(); ++w) {
-    const int level = config.world_wave_level[w];
-    if (level == -1) continue;
-    if (level < 0 || level > 3) {
-      throw InputError("env: world_wave_level: " + std::to_string(level) + " of world " +
-                       std::to_string(w) + " is not a wave level 0..3 (or -1)");
-    }
-    add_sea(level);
-    world_sea[w] = static_cast<std::uint8_t>(sea_of_level[level]);
-  }
-  check_per_world(config.world_mission, n, "world_mission");
-  for (std::size_t w = 0; w < config.world_mission.size(); ++w) {
-    const WorldMission& g = config.world_mission[w];
-    if (!std::isfinite(g.start_x) || !std::isfinite(g.start_y) || !std::isfinite(g.start_heading) ||
-        !std::isfinite(g.goal_x) || !std::isfinite(g.goal_y)) {
-      throw InputError("env: world_mission: world " + std::to_string(w) +
-                       " has a non-finite start or goal");
-    }
-  }
-  if (env.scene) {
-    env.chart_draws = detail::draw_chart_worlds(
-        *scenario.chart, config.seed,
-        std::vector<std::uint32_t>(state.world_key.begin(), state.world_key.end()));
-  }
-  std::fill(world_noise_sigma.begin(), world_noise_sigma.end(), env.lidar.noise_sigma);
-  for (std::size_t w = 0; w < config.world_noise_variance.size(); ++w) {
-    const double variance = config.world_noise_variance[w];
-    if (!std::isfinite(variance) || variance < 0 || variance > 100.0) {
-      throw InputError("env: world_noise_variance: " + std::to_string(variance) + " of world " +
-                       std::to_string(w) + " is not a variance in [0, 100] m^2");
-    }
-    world_noise_sigma[w] = static_cast<Real>(std::sqrt(variance));
-  }
 }
 
 BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)

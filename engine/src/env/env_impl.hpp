@@ -182,7 +182,7 @@ struct BatchEnv::Impl {
   }
 
   void allocate();                        // compile_env.cpp
-  void compile_world_variants();          // compile_env.cpp
+  void compile_world_variants();          // world_variants.cpp
   void observe(int w, Scratch& s);        // observe.cpp
   void begin_episode(int w, Scratch& s);  // episode.cpp
   detail::EpisodeStart draw_generated(int w, std::uint32_t episode, Scratch& s,

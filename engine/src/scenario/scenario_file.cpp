@@ -141,10 +141,6 @@ double footprint_distance(const ObstacleSpec& o, double x, double y) {
   return outside > 0 ? outside : std::max(lx, ly);
 }
 
-}  // namespace
-
-namespace {
-
 // Merges `over` into `base`: tables key by key, anything else replaced whole. Nodes are moved,
 // since a copied toml++ node forgets its source region, which errors name.
 void merge_table(toml::table& base, toml::table&& over) {
@@ -154,6 +150,101 @@ void merge_table(toml::table& base, toml::table&& over) {
       merge_table(*into, std::move(*node.as_table()));
     } else {
       base.insert_or_assign(key, std::move(node));
+    }
+  }
+}
+
+// A file a scenario names: relative to the scenario's folder unless absolute.
+std::string beside(const std::string& base_dir, const std::string& file) {
+  return std::filesystem::path(file).is_absolute()
+             ? file
+             : (std::filesystem::path(base_dir) / file).string();
+}
+
+void read_scenario_table(TomlFields t, const std::string& base_dir, ScenarioSpec& s) {
+  s.name = t.string("name");
+  const std::string vessel_path = beside(base_dir, t.string("vessel"));
+  try {
+    s.vessel = load_vessel_file(vessel_path);
+  } catch (const InputError& error) {
+    t.fail("vessel", std::string("cannot load the vessel file: ") + error.what());
+  }
+  t.finish();
+}
+
+// [chart]: the area, water and layout are the chart's (usv/chart_scenario.hpp)
+ChartSpec read_chart(TomlFields& top, const std::string& base_dir) {
+  TomlFields t = top.table("chart");
+  const std::string path = beside(base_dir, t.string("file"));
+  ChartSpec chart;
+  try {
+    chart = load_chart_file(path);
+  } catch (const InputError& error) {
+    t.fail("file", std::string("cannot load the chart: ") + error.what());
+  }
+  t.finish();
+  for (const char* table : {"water", "arena", "generator"}) {
+    if (top.has_table(table)) {
+      top.fail(table, "a [chart] scenario takes its water, area and layout from the chart");
+    }
+  }
+  return chart;
+}
+
+void read_step(TomlFields t, StepSpec& step) {
+  step.physics_dt = t.number_or("physics_dt_s", step.physics_dt, 1e-4, 0.1);
+  step.substeps = static_cast<int>(t.integer_or("substeps", step.substeps, 1, 1000));
+  t.finish();
+}
+
+void read_arena(TomlFields t, ScenarioSpec& s) {
+  s.arena_width = t.number("width_m", 1.0, kFar);
+  s.arena_height = t.number("height_m", 1.0, kFar);
+  t.finish();
+}
+
+void read_obstacles(TomlFields& top, bool chart, ScenarioSpec& s) {
+  for (auto& t : top.table_array("buoy"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kBuoy));
+  for (auto& t : top.table_array("drum"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kDrum));
+  for (auto& t : top.table_array("reef"))
+    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
+  if (s.obstacles.size() > 64) top.fail("buoy", "at most 64 obstacles");
+  if (chart && !s.obstacles.empty()) {
+    top.fail("buoy",
+             "a [chart] scenario's obstacles are the chart's: no [[buoy]], [[drum]] or "
+             "[[reef]] of its own");
+  }
+}
+
+void read_drums(TomlFields t, DrumSpec& d) {
+  d.windage = t.number_or("windage", d.windage, 0.0, 1.0);
+  d.time_constant = t.number_or("time_constant_s", d.time_constant, 0.01, 100.0);
+  t.finish();
+}
+
+void read_observation(TomlFields t, ObservationSpec& o) {
+  o.normalize = t.boolean_or("normalize", true);
+  o.goal_distance_scale = t.number_or("goal_distance_scale_m", 0.0, 1.0, 1e6);
+  if (t.has_table("targets")) read_targets(t.table("targets"), o.targets);
+  t.finish();
+}
+
+// Combinations that no single key can check.
+void check_combinations(const ScenarioSpec& s, const std::string& source_name) {
+  const EpisodeSpec& e = s.episode;
+  if (e.margin * 2 >= std::min(s.arena_width, s.arena_height)) {
+    throw InputError(source_name + ": episode.margin_m: leaves no room inside the arena");
+  }
+  if (e.start != StartRule::kFixed) return;
+  for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
+    const double gap = footprint_distance(s.obstacles[i], e.start_x, e.start_y);
+    if (gap < e.clearance + 0.5 * s.vessel.hull.length) {
+      throw InputError(source_name + ": episode.start_x_m: the fixed start (" +
+                       std::to_string(e.start_x) + ", " + std::to_string(e.start_y) +
+                       ") overlaps obstacle " + std::to_string(i) + " (gap " + std::to_string(gap) +
+                       " m < clearance + half hull length)");
     }
   }
 }
@@ -170,82 +261,21 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   TomlFields top(root, source_name, "");
   ScenarioSpec s;
   s.source = source_name;
-  {
-    TomlFields t = top.table("scenario");
-    s.name = t.string("name");
-    const std::string vessel = t.string("vessel");
-    const std::string vessel_path = std::filesystem::path(vessel).is_absolute()
-                                        ? vessel
-                                        : (std::filesystem::path(base_dir) / vessel).string();
-    try {
-      s.vessel = load_vessel_file(vessel_path);
-    } catch (const InputError& error) {
-      t.fail("vessel", std::string("cannot load the vessel file: ") + error.what());
-    }
-    t.finish();
-  }
-  // [chart]: the area, water and layout are the chart's (usv/chart_scenario.hpp)
+  read_scenario_table(top.table("scenario"), base_dir, s);
   std::optional<ChartSpec> chart;
   if (top.has_table("chart")) {
-    TomlFields t = top.table("chart");
-    const std::string file = t.string("file");
-    const std::string path = std::filesystem::path(file).is_absolute()
-                                 ? file
-                                 : (std::filesystem::path(base_dir) / file).string();
-    try {
-      chart = load_chart_file(path);
-    } catch (const InputError& error) {
-      t.fail("file", std::string("cannot load the chart: ") + error.what());
-    }
-    t.finish();
-    for (const char* table : {"water", "arena", "generator"}) {
-      if (top.has_table(table)) {
-        top.fail(table, "a [chart] scenario takes its water, area and layout from the chart");
-      }
-    }
+    chart = read_chart(top, base_dir);
   } else {
     detail::read_water(top.table("water"), s.water);
   }
-  if (top.has_table("step")) {
-    TomlFields t = top.table("step");
-    s.step.physics_dt = t.number_or("physics_dt_s", s.step.physics_dt, 1e-4, 0.1);
-    s.step.substeps = static_cast<int>(t.integer_or("substeps", s.step.substeps, 1, 1000));
-    t.finish();
-  }
-  if (!chart) {
-    TomlFields t = top.table("arena");
-    s.arena_width = t.number("width_m", 1.0, kFar);
-    s.arena_height = t.number("height_m", 1.0, kFar);
-    t.finish();
-  }
-  for (auto& t : top.table_array("buoy"))
-    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kBuoy));
-  for (auto& t : top.table_array("drum"))
-    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kDrum));
-  for (auto& t : top.table_array("reef"))
-    s.obstacles.push_back(read_obstacle(t, ObstacleKind::kReef));
-  if (s.obstacles.size() > 64) top.fail("buoy", "at most 64 obstacles");
-  if (chart && !s.obstacles.empty()) {
-    top.fail("buoy",
-             "a [chart] scenario's obstacles are the chart's: no [[buoy]], [[drum]] or "
-             "[[reef]] of its own");
-  }
+  if (top.has_table("step")) read_step(top.table("step"), s.step);
+  if (!chart) read_arena(top.table("arena"), s);
+  read_obstacles(top, chart.has_value(), s);
   read_lidar(top.table("lidar"), s.lidar);
   if (top.has_table("reward")) read_reward(top.table("reward"), s.reward);
   read_episode(top.table("episode"), s.episode);
-  if (top.has_table("drums")) {
-    TomlFields t = top.table("drums");
-    s.drums.windage = t.number_or("windage", s.drums.windage, 0.0, 1.0);
-    s.drums.time_constant = t.number_or("time_constant_s", s.drums.time_constant, 0.01, 100.0);
-    t.finish();
-  }
-  if (top.has_table("observation")) {
-    TomlFields t = top.table("observation");
-    s.observation.normalize = t.boolean_or("normalize", true);
-    s.observation.goal_distance_scale = t.number_or("goal_distance_scale_m", 0.0, 1.0, 1e6);
-    if (t.has_table("targets")) read_targets(t.table("targets"), s.observation.targets);
-    t.finish();
-  }
+  if (top.has_table("drums")) read_drums(top.table("drums"), s.drums);
+  if (top.has_table("observation")) read_observation(top.table("observation"), s.observation);
   if (top.has_table("generator")) {
     s.generator = detail::read_generator(top.table("generator"), s);
     // worlds of one env may differ in arena: the observation must read a distance alike in all
@@ -271,23 +301,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
     s.source = source_name;
   }
   top.finish();
-
-  // combinations that no single key can check
-  const EpisodeSpec& e = s.episode;
-  if (e.margin * 2 >= std::min(s.arena_width, s.arena_height)) {
-    throw InputError(source_name + ": episode.margin_m: leaves no room inside the arena");
-  }
-  if (e.start == StartRule::kFixed) {
-    for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
-      const double gap = footprint_distance(s.obstacles[i], e.start_x, e.start_y);
-      if (gap < e.clearance + 0.5 * s.vessel.hull.length) {
-        throw InputError(source_name + ": episode.start_x_m: the fixed start (" +
-                         std::to_string(e.start_x) + ", " + std::to_string(e.start_y) +
-                         ") overlaps obstacle " + std::to_string(i) + " (gap " +
-                         std::to_string(gap) + " m < clearance + half hull length)");
-      }
-    }
-  }
+  check_combinations(s, source_name);
   return s;
 }
 

@@ -151,16 +151,8 @@ void read_contract(Reader& r, int obs_dim, std::uint32_t version, Contract& c) {
   if (version >= 3) read_targets(r, channel, c);
 }
 
-}  // namespace
-
-Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name) {
-  Image image;
-  // a copy in 4-byte words: every float of the format is 4-byte aligned from the file start
-  image.words.assign((size + 3) / 4, 0.0f);
-  if (size > 0) std::memcpy(image.words.data(), bytes, size);
-  const auto* data = reinterpret_cast<const unsigned char*>(image.words.data());
-  const float* floats = image.words.data();
-  Reader r(data, size, name);
+// The magic and the version, the first 12 bytes.
+std::uint32_t read_version(Reader& r, const unsigned char* data, std::size_t size) {
   if (size > 0 && data[0] == '{') {
     r.fail("magic", "a JSON policy; libusvpolicy reads the binary form (save it as .usvpol)");
   }
@@ -172,6 +164,11 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   if (version < 1 || version > 3) {
     r.fail("version", std::to_string(version) + " unsupported (this build reads versions 1 to 3)");
   }
+  return version;
+}
+
+// The layer sizes, obs_dim first and action_dim last, then every layer's activation.
+std::vector<int> read_sizes(Reader& r, kernel::Network& net) {
   const int obs_dim = static_cast<int>(r.bounded("obs_dim", 1, kMaxSize));
   const int action_dim = static_cast<int>(r.bounded("action_dim", 2, 2));
   const int layers = static_cast<int>(r.bounded("num_layers", 1, kernel::kMaxLayers));
@@ -182,7 +179,6 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   if (sizes.front() != obs_dim || sizes.back() != action_dim) {
     r.fail("sizes", "the first must be obs_dim and the last action_dim");
   }
-  kernel::Network& net = image.net;
   for (int l = 0; l < layers; ++l) {
     const std::string field = "activations[" + std::to_string(l) + "]";
     const auto code = r.get<std::uint32_t>(field);
@@ -192,6 +188,12 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
     }
     net.tanh_output = code == kTanh;
   }
+  return sizes;
+}
+
+// The normaliser, the action's log_std, scale and offset, and the two texts.
+void read_io(Reader& r, const float* floats, int obs_dim, int action_dim, Image& image) {
+  kernel::Network& net = image.net;
   net.normalize = r.bounded("normalizer.enabled", 0, 1) == 1;
   net.clip = r.get<float>("normalizer.clip");
   if (!std::isfinite(net.clip) || !(net.clip > 0)) r.fail("normalizer.clip", "must be > 0");
@@ -205,10 +207,11 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   image.action_offset = floats + r.floats(action_dim, "action_offset") / 4;
   image.scenario = r.text("scenario");
   image.layout = r.text("observation_layout");
-  net.num_layers = layers;
-  net.obs_dim = obs_dim;
-  net.action_dim = action_dim;
-  for (int l = 0; l < layers; ++l) {
+}
+
+void read_layers(Reader& r, const float* floats, const std::vector<int>& sizes, Image& image) {
+  kernel::Network& net = image.net;
+  for (int l = 0; l < net.num_layers; ++l) {
     const std::string field = "layers[" + std::to_string(l) + "]";
     kernel::Layer& layer = net.layers[l];
     layer.in = sizes[l];
@@ -218,14 +221,14 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
     layer.bias = floats + r.floats(layer.out, field + ".bias") / 4;
     image.parameters += static_cast<std::int64_t>(weights) + layer.out;
   }
-  if (version >= 2) read_contract(r, obs_dim, version, image.contract);
-  if (version >= 3 && !image.contract.present) {
-    r.fail("contract.present", "a version-3 file carries the observation contract");
-  }
+}
+
+// Every layer's weights transposed, for kernel::forward_one.
+void transpose_weights(Image& image) {
   image.transposed.resize(static_cast<std::size_t>(image.parameters));
   float* t = image.transposed.data();
-  for (int l = 0; l < layers; ++l) {
-    kernel::Layer& layer = net.layers[l];
+  for (int l = 0; l < image.net.num_layers; ++l) {
+    kernel::Layer& layer = image.net.layers[l];
     for (int o = 0; o < layer.out; ++o) {
       for (int i = 0; i < layer.in; ++i) {
         t[static_cast<std::size_t>(i) * layer.out + o] =
@@ -235,6 +238,32 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
     layer.weight_t = t;
     t += static_cast<std::size_t>(layer.in) * layer.out;
   }
+}
+
+}  // namespace
+
+Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name) {
+  Image image;
+  // a copy in 4-byte words: every float of the format is 4-byte aligned from the file start
+  image.words.assign((size + 3) / 4, 0.0f);
+  if (size > 0) std::memcpy(image.words.data(), bytes, size);
+  const auto* data = reinterpret_cast<const unsigned char*>(image.words.data());
+  const float* floats = image.words.data();
+  Reader r(data, size, name);
+  const std::uint32_t version = read_version(r, data, size);
+  const std::vector<int> sizes = read_sizes(r, image.net);
+  const int obs_dim = sizes.front(), action_dim = sizes.back();
+  read_io(r, floats, obs_dim, action_dim, image);
+  kernel::Network& net = image.net;
+  net.num_layers = static_cast<int>(sizes.size()) - 1;
+  net.obs_dim = obs_dim;
+  net.action_dim = action_dim;
+  read_layers(r, floats, sizes, image);
+  if (version >= 2) read_contract(r, obs_dim, version, image.contract);
+  if (version >= 3 && !image.contract.present) {
+    r.fail("contract.present", "a version-3 file carries the observation contract");
+  }
+  transpose_weights(image);
   const std::size_t body = r.offset();
   const auto stored = r.get<std::uint64_t>("checksum");
   if (r.remaining() != 0) {

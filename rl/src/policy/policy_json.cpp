@@ -16,6 +16,132 @@ nlohmann::json floats_json(const Eigen::VectorXf& v) {
   return std::vector<float>(v.data(), v.data() + v.size());
 }
 
+// Reads fields by name, remembering the one being read for the messages.
+class FieldReader {
+ public:
+  explicit FieldReader(const std::string& source) : source_(source) {}
+  const nlohmann::json& field(const nlohmann::json& object, const std::string& key,
+                              const std::string& prefix) {
+    path_ = prefix + key;
+    if (!object.is_object() || !object.contains(key)) {
+      throw InputError(source_ + ": " + path_ + ": missing");
+    }
+    return object.at(key);
+  }
+  Eigen::VectorXf floats(const nlohmann::json& object, const std::string& key,
+                         const std::string& prefix) {
+    const auto v = field(object, key, prefix).get<std::vector<float>>();
+    return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXf>(v.data(), v.size()));
+  }
+  // "SOURCE: FIELD: why", naming the field read last
+  InputError error(const std::string& why) const {
+    return InputError(source_ + ": " + path_ + ": " + why);
+  }
+  const std::string& source() const { return source_; }
+
+ private:
+  const std::string& source_;
+  std::string path_;
+};
+
+void read_contract(FieldReader& in, const nlohmann::json& root, ObservationContract& c) {
+  const nlohmann::json& jc = in.field(root, "observation_contract", "");
+  const std::string prefix = "observation_contract.";
+  c.present = true;
+  c.ring_elevations = in.field(jc, "ring_elevations", prefix).get<std::vector<double>>();
+  c.sectors = in.field(jc, "sectors", prefix).get<int>();
+  c.beams = in.field(jc, "beams", prefix).get<int>();
+  c.fan = in.field(jc, "fan", prefix).get<double>();
+  c.beam_spacing = in.field(jc, "beam_spacing", prefix).get<double>();
+  c.max_range = in.field(jc, "max_range", prefix).get<double>();
+  c.mount_height = in.field(jc, "mount_height", prefix).get<double>();
+  c.action_period = in.field(jc, "action_period", prefix).get<double>();
+  c.ring_reach = in.field(jc, "ring_reach", prefix).get<std::vector<float>>();
+  const auto scale = in.field(jc, "scale", prefix).get<std::vector<float>>();
+  if (scale.size() != 5) throw in.error("needs 5 values");
+  c.scale = ObservationScale{scale[0], scale[1], scale[2], scale[3], scale[4]};
+  if (!jc.contains("targets")) return;
+  const nlohmann::json& jt = in.field(jc, "targets", prefix);
+  const std::string at = prefix + "targets.";
+  c.target_count = in.field(jt, "count", at).get<int>();
+  c.target_range = in.field(jt, "range", at).get<double>();
+  c.target_tcpa_horizon = in.field(jt, "tcpa_horizon", at).get<double>();
+  const auto ts = in.field(jt, "scale", at).get<std::vector<float>>();
+  if (ts.size() != 3) throw in.error("needs 3 values");
+  c.target_scale = TargetScale{ts[0], ts[1], ts[2]};
+}
+
+// Layer l of `layers`, chained to the sizes so far (p.spec.sizes), the output's activation on
+// the last one.
+void read_layer(FieldReader& in, const nlohmann::json& layers, std::size_t l, Policy& p) {
+  const std::string& source = in.source();
+  const std::string prefix = "layers[" + std::to_string(l) + "].";
+  const nlohmann::json& jl = layers[l];
+  const int in_size = in.field(jl, "in", prefix).get<int>();
+  const int out = in.field(jl, "out", prefix).get<int>();
+  if (in_size != p.spec.sizes.back() || out < 1 || out > static_cast<int>(kMaxSize)) {
+    throw InputError(source + ": " + prefix + "in/out: " + std::to_string(in_size) + " -> " +
+                     std::to_string(out) + " does not chain with the previous layer");
+  }
+  p.spec.sizes.push_back(out);
+  const std::string activation = in.field(jl, "activation", prefix).get<std::string>();
+  const bool last = l + 1 == layers.size();
+  if ((!last && activation != "relu") || (last && activation != "tanh" && activation != "linear")) {
+    throw InputError(
+        source + ": " + prefix + "activation: '" + activation +
+        (last ? "': the output must be tanh or linear" : "': hidden layers must be relu"));
+  }
+  if (last)
+    p.spec.output = activation == "tanh" ? OutputActivation::kTanh : OutputActivation::kLinear;
+  const nlohmann::json& rows = in.field(jl, "weight", prefix);
+  if (!rows.is_array() || static_cast<int>(rows.size()) != out) {
+    throw InputError(source + ": " + prefix + "weight: must have " + std::to_string(out) + " rows");
+  }
+  PolicyLayer layer;
+  layer.weight.resize(out, in_size);
+  for (int o = 0; o < out; ++o) {
+    const auto row = rows[o].get<std::vector<float>>();
+    if (static_cast<int>(row.size()) != in_size) {
+      throw InputError(source + ": " + prefix + "weight[" + std::to_string(o) + "]: must have " +
+                       std::to_string(in_size) + " values");
+    }
+    for (int i = 0; i < in_size; ++i) layer.weight(o, i) = row[i];
+  }
+  layer.bias = in.floats(jl, "bias", prefix);
+  p.layers.push_back(std::move(layer));
+}
+
+Policy read_policy(FieldReader& in, const nlohmann::json& root) {
+  const std::string& source = in.source();
+  if (in.field(root, "format", "").get<std::string>() != "usv-policy") {
+    throw InputError(source + ": format: expected \"usv-policy\"");
+  }
+  const auto version = in.field(root, "version", "").get<std::uint32_t>();
+  if (version < 1 || version > kVersion) throw InputError(unsupported_version(source, version));
+  Policy p;
+  if (root.contains("observation_contract")) read_contract(in, root, p.contract);
+  p.scenario = in.field(root, "scenario", "").get<std::string>();
+  p.observation_layout = in.field(root, "observation_layout", "").get<std::string>();
+  const nlohmann::json& norm = in.field(root, "normalizer", "");
+  p.normalizer.enabled = in.field(norm, "enabled", "normalizer.").get<bool>();
+  p.normalizer.clip = in.field(norm, "clip", "normalizer.").get<float>();
+  p.normalizer.mean = in.floats(norm, "mean", "normalizer.");
+  p.normalizer.inv_std = in.floats(norm, "inv_std", "normalizer.");
+  p.log_std = in.floats(root, "log_std", "");
+  p.action_scale = in.floats(root, "action_scale", "");
+  p.action_offset = in.floats(root, "action_offset", "");
+  const nlohmann::json& layers = in.field(root, "layers", "");
+  if (!layers.is_array() || layers.empty() || layers.size() > kMaxLayers) {
+    throw InputError(source + ": layers: must be an array of 1 to 64 layers");
+  }
+  p.spec.sizes.push_back(in.field(root, "obs_dim", "").get<int>());
+  for (std::size_t l = 0; l < layers.size(); ++l) read_layer(in, layers, l, p);
+  if (in.field(root, "action_dim", "").get<int>() != p.spec.sizes.back()) {
+    throw InputError(source + ": action_dim: does not match the last layer's out");
+  }
+  return p;
+}
+
 }  // namespace
 
 std::string to_json(const Policy& p) {
@@ -76,114 +202,11 @@ std::string to_json(const Policy& p) {
 
 Policy from_json(const std::string& text, const std::string& source) {
   const nlohmann::json root = parse_json_file_text(text, source);
-  std::string path;  // the field being read, for messages
-  const auto field = [&](const nlohmann::json& object, const std::string& key,
-                         const std::string& prefix) -> const nlohmann::json& {
-    path = prefix + key;
-    if (!object.is_object() || !object.contains(key)) {
-      throw InputError(source + ": " + path + ": missing");
-    }
-    return object.at(key);
-  };
-  const auto floats = [&](const nlohmann::json& object, const std::string& key,
-                          const std::string& prefix) {
-    const auto v = field(object, key, prefix).get<std::vector<float>>();
-    return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXf>(v.data(), v.size()));
-  };
+  FieldReader in(source);
   try {
-    if (field(root, "format", "").get<std::string>() != "usv-policy") {
-      throw InputError(source + ": format: expected \"usv-policy\"");
-    }
-    const auto version = field(root, "version", "").get<std::uint32_t>();
-    if (version < 1 || version > kVersion) throw InputError(unsupported_version(source, version));
-    Policy p;
-    if (root.contains("observation_contract")) {
-      const nlohmann::json& jc = field(root, "observation_contract", "");
-      const std::string prefix = "observation_contract.";
-      ObservationContract& c = p.contract;
-      c.present = true;
-      c.ring_elevations = field(jc, "ring_elevations", prefix).get<std::vector<double>>();
-      c.sectors = field(jc, "sectors", prefix).get<int>();
-      c.beams = field(jc, "beams", prefix).get<int>();
-      c.fan = field(jc, "fan", prefix).get<double>();
-      c.beam_spacing = field(jc, "beam_spacing", prefix).get<double>();
-      c.max_range = field(jc, "max_range", prefix).get<double>();
-      c.mount_height = field(jc, "mount_height", prefix).get<double>();
-      c.action_period = field(jc, "action_period", prefix).get<double>();
-      c.ring_reach = field(jc, "ring_reach", prefix).get<std::vector<float>>();
-      const auto scale = field(jc, "scale", prefix).get<std::vector<float>>();
-      if (scale.size() != 5) throw InputError(source + ": " + path + ": needs 5 values");
-      c.scale = ObservationScale{scale[0], scale[1], scale[2], scale[3], scale[4]};
-      if (jc.contains("targets")) {
-        const nlohmann::json& jt = field(jc, "targets", prefix);
-        const std::string at = prefix + "targets.";
-        c.target_count = field(jt, "count", at).get<int>();
-        c.target_range = field(jt, "range", at).get<double>();
-        c.target_tcpa_horizon = field(jt, "tcpa_horizon", at).get<double>();
-        const auto ts = field(jt, "scale", at).get<std::vector<float>>();
-        if (ts.size() != 3) throw InputError(source + ": " + path + ": needs 3 values");
-        c.target_scale = TargetScale{ts[0], ts[1], ts[2]};
-      }
-    }
-    p.scenario = field(root, "scenario", "").get<std::string>();
-    p.observation_layout = field(root, "observation_layout", "").get<std::string>();
-    const nlohmann::json& norm = field(root, "normalizer", "");
-    p.normalizer.enabled = field(norm, "enabled", "normalizer.").get<bool>();
-    p.normalizer.clip = field(norm, "clip", "normalizer.").get<float>();
-    p.normalizer.mean = floats(norm, "mean", "normalizer.");
-    p.normalizer.inv_std = floats(norm, "inv_std", "normalizer.");
-    p.log_std = floats(root, "log_std", "");
-    p.action_scale = floats(root, "action_scale", "");
-    p.action_offset = floats(root, "action_offset", "");
-    const nlohmann::json& layers = field(root, "layers", "");
-    if (!layers.is_array() || layers.empty() || layers.size() > kMaxLayers) {
-      throw InputError(source + ": layers: must be an array of 1 to 64 layers");
-    }
-    p.spec.sizes.push_back(field(root, "obs_dim", "").get<int>());
-    for (std::size_t l = 0; l < layers.size(); ++l) {
-      const std::string prefix = "layers[" + std::to_string(l) + "].";
-      const nlohmann::json& jl = layers[l];
-      const int in = field(jl, "in", prefix).get<int>(), out = field(jl, "out", prefix).get<int>();
-      if (in != p.spec.sizes.back() || out < 1 || out > static_cast<int>(kMaxSize)) {
-        throw InputError(source + ": " + prefix + "in/out: " + std::to_string(in) + " -> " +
-                         std::to_string(out) + " does not chain with the previous layer");
-      }
-      p.spec.sizes.push_back(out);
-      const std::string activation = field(jl, "activation", prefix).get<std::string>();
-      const bool last = l + 1 == layers.size();
-      if ((!last && activation != "relu") ||
-          (last && activation != "tanh" && activation != "linear")) {
-        throw InputError(
-            source + ": " + prefix + "activation: '" + activation +
-            (last ? "': the output must be tanh or linear" : "': hidden layers must be relu"));
-      }
-      if (last) {
-        p.spec.output = activation == "tanh" ? OutputActivation::kTanh : OutputActivation::kLinear;
-      }
-      const nlohmann::json& rows = field(jl, "weight", prefix);
-      if (!rows.is_array() || static_cast<int>(rows.size()) != out) {
-        throw InputError(source + ": " + prefix + "weight: must have " + std::to_string(out) +
-                         " rows");
-      }
-      PolicyLayer layer;
-      layer.weight.resize(out, in);
-      for (int o = 0; o < out; ++o) {
-        const auto row = rows[o].get<std::vector<float>>();
-        if (static_cast<int>(row.size()) != in) {
-          throw InputError(source + ": " + prefix + "weight[" + std::to_string(o) +
-                           "]: must have " + std::to_string(in) + " values");
-        }
-        for (int i = 0; i < in; ++i) layer.weight(o, i) = row[i];
-      }
-      layer.bias = floats(jl, "bias", prefix);
-      p.layers.push_back(std::move(layer));
-    }
-    if (field(root, "action_dim", "").get<int>() != p.spec.sizes.back()) {
-      throw InputError(source + ": action_dim: does not match the last layer's out");
-    }
-    return p;
+    return read_policy(in, root);
   } catch (const nlohmann::json::exception& error) {
-    throw InputError(source + ": " + path + ": wrong type: " + error.what());
+    throw in.error(std::string("wrong type: ") + error.what());
   }
 }
 

@@ -88,6 +88,173 @@ void apply(const PpoSpec& spec, ActorCritic& m, const Partial& total) {
   m.critic_optimiser.step(m.critic.parameters(), m.critic.gradients());
 }
 
+// The sample counts of every shard, shard after shard, where each starts among them, and this
+// rank's.
+struct ShardCounts {
+  std::vector<int> counts, offsets, local;
+};
+
+ShardCounts gather_counts(const ShardPlacement& place, const std::vector<ShardBatch>& local) {
+  const int L = static_cast<int>(local.size()), S = place.total;
+  ShardCounts c{std::vector<int>(S), std::vector<int>(S + 1, 0), std::vector<int>(L)};
+  for (int j = 0; j < L; ++j) c.local[j] = static_cast<int>(local[j].rollout->observations.cols());
+  if (place.comm != nullptr) {
+    place.comm->allgather(c.local.data(), L, c.counts.data());
+  } else {
+    c.counts = c.local;
+  }
+  for (int s = 0; s < S; ++s) c.offsets[s + 1] = c.offsets[s] + c.counts[s];
+  return c;
+}
+
+// The returns and advantages of every shard, shard after shard.
+void gather_targets(const PpoSpec& spec, const ShardPlacement& place,
+                    const std::vector<ShardBatch>& local, RowVector& returns,
+                    RowVector& advantages) {
+  std::vector<const RowVector*> local_returns, local_advantages, local_values;
+  for (const ShardBatch& b : local) {
+    local_returns.push_back(b.returns);
+    local_advantages.push_back(b.advantages);
+    local_values.push_back(&b.rollout->values);
+  }
+  returns = gather_rows(place, local_returns);
+  advantages = gather_rows(place, local_advantages);
+  if (spec.normalize_returns)
+    normalize_returns(gather_rows(place, local_values), returns, advantages);
+}
+
+// Every local shard's networks, value targets and old log-probabilities.
+void start_workers(ActorCritic& m, const std::vector<ShardBatch>& local, const RowVector& returns,
+                   const ShardCounts& c, const ShardPlacement& place,
+                   std::vector<ShardWorker>& workers) {
+  const int L = static_cast<int>(local.size());
+  for (int j = 0; j < L; ++j) {
+    ShardWorker& w = workers[j];
+    if (j == 0) {
+      w.actor = &m.actor;
+      w.critic = &m.critic;
+    } else {
+      w.actor_copy = m.actor;
+      w.critic_copy = m.critic;
+      w.actor = &w.actor_copy;
+      w.critic = &w.critic_copy;
+    }
+    w.returns = returns.segment(c.offsets[place.first + j], c.local[j]);
+  }
+  // Old log-probabilities: every sample is re-scored under the parameters the update starts
+  // from. For on-policy samples this equals the recorded behaviour log-prob; it is how the paper
+  // scores demonstrations (Sec. 3.2); and it runs on the first epoch's shapes, so the first
+  // epoch's ratio is exactly 1.
+  // (blocks of columns on every thread: bitwise forward()'s, batched_forward.hpp)
+  BatchedForward inference;
+  Matrix mean0;
+  for (int j = 0; j < L; ++j) {
+    inference.run(m.actor, local[j].rollout->observations, mean0, place.threads);
+    workers[j].behaviour_lp = gaussian_log_prob(local[j].rollout->actions, mean0, m.log_std);
+  }
+}
+
+// How every epoch splits the samples: each shard's minibatch size and sample order (drawn anew
+// each epoch unless one minibatch takes all), and the demo samples' order.
+struct MinibatchPlan {
+  bool full = false;
+  std::vector<int> batch;  // per shard
+  int batch_total = 0;
+  std::vector<std::vector<int>> order;
+  int demo_n = 0, nd = 0;  // demo samples in the set, and per minibatch
+  std::vector<int> demo_order;
+};
+
+MinibatchPlan plan_minibatches(const PpoSpec& spec, const ShardCounts& c, const DemoTerm* demo) {
+  const int S = static_cast<int>(c.counts.size());
+  MinibatchPlan p;
+  p.full = spec.minibatches == 1;
+  p.batch.resize(S);
+  for (int s = 0; s < S; ++s) p.batch_total += p.batch[s] = c.counts[s] / spec.minibatches;
+  p.order.resize(S);
+  for (int s = 0; s < S; ++s) {
+    p.order[s].resize(c.counts[s]);
+    std::iota(p.order[s].begin(), p.order[s].end(), 0);
+  }
+  p.demo_n = demo ? static_cast<int>(demo->observations->cols()) : 0;
+  p.nd = demo ? demo->per_minibatch : 0;
+  p.demo_order.resize(p.demo_n);
+  return p;
+}
+
+// Minibatch b's advantages, shard after shard, normalised together.
+void minibatch_advantages(const PpoSpec& spec, const MinibatchPlan& p, const ShardCounts& c,
+                          const RowVector& advantages, int b, RowVector& adv_mb) {
+  for (int s = 0, at = 0; s < static_cast<int>(p.batch.size()); ++s) {
+    for (int i = 0; i < p.batch[s]; ++i) {
+      adv_mb[at++] = advantages[c.offsets[s] + p.order[s][b * p.batch[s] + i]];
+    }
+  }
+  if (spec.normalize_advantages) normalize_advantages(adv_mb, p.batch_total);
+}
+
+// Local shard j's slice of minibatch b: its samples, advantages and share of the demo samples,
+// on networks at the model's parameters.
+void load_minibatch(const ActorCritic& m, const Rollout& r, const MinibatchPlan& p,
+                    const RowVector& adv_mb, const ShardPlacement& place, int j, int epoch, int b,
+                    ShardWorker& w) {
+  const int S = place.total;
+  const int s = place.first + j, bs = p.batch[s], nd = p.nd;
+  ShardMinibatch& mb = w.mb;
+  if (j > 0) {
+    w.actor_copy.parameters() = m.actor.parameters();
+    w.critic_copy.parameters() = m.critic.parameters();
+  }
+  int at = 0;
+  for (int t = 0; t < s; ++t) at += p.batch[t];
+  w.adv_mb = adv_mb.segment(at, bs);
+  if (p.full) {
+    mb.obs = &r.observations;
+    mb.act = &r.actions;
+    mb.old_lp = &w.behaviour_lp;
+    mb.ret = &w.returns;
+  } else {
+    const std::vector<int> index(p.order[s].begin() + b * bs, p.order[s].begin() + (b + 1) * bs);
+    w.obs_mb = r.observations(Eigen::all, index);
+    w.act_mb = r.actions(Eigen::all, index);
+    w.old_lp_mb = w.behaviour_lp(Eigen::all, index);
+    w.ret_mb = w.returns(Eigen::all, index);
+    mb.obs = &w.obs_mb;
+    mb.act = &w.act_mb;
+    mb.old_lp = &w.old_lp_mb;
+    mb.ret = &w.ret_mb;
+  }
+  mb.adv = &w.adv_mb;
+  mb.size = bs;
+  mb.total = p.batch_total;
+  mb.first = epoch == 0 && b == 0;
+  mb.demo_columns.clear();
+  mb.demo_total = nd;
+  // shard s takes its share of the minibatch's demo samples
+  for (long long k = static_cast<long long>(s) * nd / S; k < static_cast<long long>(s + 1) * nd / S;
+       ++k) {
+    mb.demo_columns.push_back(p.demo_order[(static_cast<long long>(b) * nd + k) % p.demo_n]);
+  }
+  w.sums = {};
+}
+
+// Actor and critic of every local shard are independent tasks, each on one thread (Eigen
+// single-threaded): their bits do not depend on which thread runs them.
+void compute_gradients(const PpoSpec& spec, const DemoTerm* demo, const ActorCritic& m, int threads,
+                       std::vector<ShardWorker>& workers) {
+  const int L = static_cast<int>(workers.size());
+  const int team = std::max(1, std::min(threads, 2 * L));
+#pragma omp parallel for num_threads(team) schedule(static)
+  for (int task = 0; task < 2 * L; ++task) {
+    ShardWorker& w = workers[task / 2];
+    if (task % 2 == 0) {
+      ppo_terms::policy_gradient(spec, demo, m.log_std, w);
+    } else {
+      ppo_terms::value_gradient(spec, w);
+    }
+  }
+}
+
 }  // namespace
 
 PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<ShardBatch>& local,
@@ -101,143 +268,38 @@ PpoStats ppo_update(const PpoSpec& spec, ActorCritic& m, const std::vector<Shard
                              : nullptr;  // a zero-weight term is skipped: bitwise plain PPO
   const int L = static_cast<int>(local.size()), S = place.total;
   // sample counts, returns and advantages of every shard, shard after shard
-  std::vector<int> counts(S), offsets(S + 1, 0);
-  std::vector<int> local_counts(L);
-  std::vector<const RowVector*> local_returns, local_advantages, local_values;
-  for (int j = 0; j < L; ++j) {
-    local_counts[j] = static_cast<int>(local[j].rollout->observations.cols());
-    local_returns.push_back(local[j].returns);
-    local_advantages.push_back(local[j].advantages);
-    local_values.push_back(&local[j].rollout->values);
-  }
-  if (place.comm != nullptr) {
-    place.comm->allgather(local_counts.data(), L, counts.data());
-  } else {
-    counts = local_counts;
-  }
-  for (int s = 0; s < S; ++s) offsets[s + 1] = offsets[s] + counts[s];
-  RowVector returns = gather_rows(place, local_returns);
-  RowVector advantages = gather_rows(place, local_advantages);
-  if (spec.normalize_returns)
-    normalize_returns(gather_rows(place, local_values), returns, advantages);
-
+  const ShardCounts counts = gather_counts(place, local);
+  RowVector returns, advantages;
+  gather_targets(spec, place, local, returns, advantages);
   std::vector<ShardWorker> workers(L);
-  for (int j = 0; j < L; ++j) {
-    ShardWorker& w = workers[j];
-    if (j == 0) {
-      w.actor = &m.actor;
-      w.critic = &m.critic;
-    } else {
-      w.actor_copy = m.actor;
-      w.critic_copy = m.critic;
-      w.actor = &w.actor_copy;
-      w.critic = &w.critic_copy;
-    }
-    w.returns = returns.segment(offsets[place.first + j], local_counts[j]);
-  }
-  const int team = std::max(1, std::min(place.threads, 2 * L));
-  // Old log-probabilities: every sample is re-scored under the parameters the update starts
-  // from. For on-policy samples this equals the recorded behaviour log-prob; it is how the paper
-  // scores demonstrations (Sec. 3.2); and it runs on the first epoch's shapes, so the first
-  // epoch's ratio is exactly 1.
-  // (blocks of columns on every thread: bitwise forward()'s, batched_forward.hpp)
-  BatchedForward inference;
-  Matrix mean0;
-  for (int j = 0; j < L; ++j) {
-    inference.run(m.actor, local[j].rollout->observations, mean0, place.threads);
-    workers[j].behaviour_lp = gaussian_log_prob(local[j].rollout->actions, mean0, m.log_std);
-  }
-  const bool full = spec.minibatches == 1;
-  std::vector<int> batch(S);
-  int batch_total = 0;
-  for (int s = 0; s < S; ++s) batch_total += batch[s] = counts[s] / spec.minibatches;
-  std::vector<std::vector<int>> order(S);
-  for (int s = 0; s < S; ++s) {
-    order[s].resize(counts[s]);
-    std::iota(order[s].begin(), order[s].end(), 0);
-  }
-  const int demo_n = demo ? static_cast<int>(demo->observations->cols()) : 0;
-  const int nd = demo ? demo->per_minibatch : 0;
-  std::vector<int> demo_order(demo_n);
+  start_workers(m, local, returns, counts, place, workers);
+  MinibatchPlan plan = plan_minibatches(spec, counts, demo);
   const std::uint64_t demo_seed = seed ^ 0x9E3779B97F4A7C15ull;
-  RowVector adv_mb(batch_total);
+  RowVector adv_mb(plan.batch_total);
   ShardSum shard_sum(place, L,
                      m.actor.gradients().size() + m.critic.gradients().size() + m.log_std.size());
   PpoStats stats;
   for (int epoch = 0; epoch < spec.epochs; ++epoch) {
-    if (!full) {
-      for (int s = 0; s < S; ++s) shuffle(order[s], seed, s, epoch);
+    if (!plan.full) {
+      for (int s = 0; s < S; ++s) shuffle(plan.order[s], seed, s, epoch);
     }
-    if (demo) shuffle(demo_order, demo_seed, 0, epoch);
+    if (demo) shuffle(plan.demo_order, demo_seed, 0, epoch);
     double kl_sum = 0, clip_sum = 0, policy_sum = 0, value_sum = 0, demo_sum = 0;
     for (int b = 0; b < spec.minibatches; ++b) {
-      // the minibatch's advantages, shard after shard, normalised together
-      for (int s = 0, at = 0; s < S; ++s) {
-        for (int i = 0; i < batch[s]; ++i) {
-          adv_mb[at++] = advantages[offsets[s] + order[s][b * batch[s] + i]];
-        }
-      }
-      if (spec.normalize_advantages) normalize_advantages(adv_mb, batch_total);
+      minibatch_advantages(spec, plan, counts, advantages, b, adv_mb);
       for (int j = 0; j < L; ++j) {
-        ShardWorker& w = workers[j];
-        const int s = place.first + j, bs = batch[s];
-        const Rollout& r = *local[j].rollout;
-        ShardMinibatch& mb = w.mb;
-        if (j > 0) {
-          w.actor_copy.parameters() = m.actor.parameters();
-          w.critic_copy.parameters() = m.critic.parameters();
-        }
-        int at = 0;
-        for (int t = 0; t < s; ++t) at += batch[t];
-        w.adv_mb = adv_mb.segment(at, bs);
-        if (full) {
-          mb.obs = &r.observations;
-          mb.act = &r.actions;
-          mb.old_lp = &w.behaviour_lp;
-          mb.ret = &w.returns;
-        } else {
-          const std::vector<int> index(order[s].begin() + b * bs, order[s].begin() + (b + 1) * bs);
-          w.obs_mb = r.observations(Eigen::all, index);
-          w.act_mb = r.actions(Eigen::all, index);
-          w.old_lp_mb = w.behaviour_lp(Eigen::all, index);
-          w.ret_mb = w.returns(Eigen::all, index);
-          mb.obs = &w.obs_mb;
-          mb.act = &w.act_mb;
-          mb.old_lp = &w.old_lp_mb;
-          mb.ret = &w.ret_mb;
-        }
-        mb.adv = &w.adv_mb;
-        mb.size = bs;
-        mb.total = batch_total;
-        mb.first = epoch == 0 && b == 0;
-        mb.demo_columns.clear();
-        mb.demo_total = nd;
-        // shard s takes its share of the minibatch's demo samples
-        for (long long k = static_cast<long long>(s) * nd / S;
-             k < static_cast<long long>(s + 1) * nd / S; ++k) {
-          mb.demo_columns.push_back(demo_order[(static_cast<long long>(b) * nd + k) % demo_n]);
-        }
-        w.sums = {};
+        load_minibatch(m, *local[j].rollout, plan, adv_mb, place, j, epoch, b, workers[j]);
       }
-      // Actor and critic of every local shard are independent tasks, each on one thread (Eigen
-      // single-threaded): their bits do not depend on which thread runs them.
-#pragma omp parallel for num_threads(team) schedule(static)
-      for (int task = 0; task < 2 * L; ++task) {
-        ShardWorker& w = workers[task / 2];
-        if (task % 2 == 0) {
-          ppo_terms::policy_gradient(spec, demo, m.log_std, w);
-        } else {
-          ppo_terms::value_gradient(spec, w);
-        }
-      }
+      compute_gradients(spec, demo, m, place.threads, workers);
       for (int j = 0; j < L; ++j) fill_leaf(workers[j], shard_sum.leaf(j));
       const Partial& total = shard_sum.sum();
       apply(spec, m, total);
+      const int batch_total = plan.batch_total;
       policy_sum += total.sums[0] / batch_total;
       value_sum += total.sums[3] / batch_total;
       kl_sum += total.sums[1] / batch_total;
       clip_sum += total.sums[2] / batch_total;
-      if (demo) demo_sum += total.sums[4] / nd;
+      if (demo) demo_sum += total.sums[4] / plan.nd;
       if (epoch == 0 && b == 0) stats.first_epoch_max_ratio_error = total.max_ratio_error;
     }
     stats.policy_loss = policy_sum / spec.minibatches;

@@ -16,6 +16,17 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// The trace's sums over the step's raw observations (divided by the samples after the rollout).
+void trace_observations(const Matrix& obs, ObservationTrace& seen) {
+  const int D = static_cast<int>(obs.rows());
+  for (int w = 0; w < obs.cols(); ++w) {
+    seen.goal_distance_mean += obs(kObsGoalDistance, w);
+    seen.goal_distance_max = std::max<double>(seen.goal_distance_max, obs(kObsGoalDistance, w));
+    seen.surge_mean += obs(kObsSurge, w);
+    seen.nearest_range_mean += obs.col(w).tail(D - kObsLidar).minCoeff();
+  }
+}
+
 }  // namespace
 
 void Trainer::update_normalizer(const Matrix& raw) {
@@ -61,6 +72,69 @@ void Trainer::gather_episodes(UpdateMetrics& metrics) {
   static_cast<EpisodeMetrics&>(metrics) = combined;
 }
 
+void Trainer::act(int t, const Matrix& obs, const Matrix& noise, Matrix& mean, Matrix& actions,
+                  UpdateMetrics& metrics) {
+  const int Ws = shard_worlds_;
+  for (int j = 0; j < static_cast<int>(shards_.size()); ++j) {
+    Rollout& r = shards_[j].rollout;
+    r.observations.middleCols(t * Ws, Ws) = obs.middleCols(j * Ws, Ws);
+    const auto inferred = Clock::now();
+    inference_.run(model_.actor, obs.middleCols(j * Ws, Ws), mean, spec_.threads);
+    metrics.times.inference_seconds += seconds_since(inferred);
+    for (int w = 0; w < Ws; ++w) {
+      for (int k = 0; k < kActionDim; ++k) {
+        const float a = mean(k, w) + std::exp(model_.log_std[k]) * noise(k, j * Ws + w);
+        r.actions(k, t * Ws + w) = a;
+        actions(k, j * Ws + w) = a;
+      }
+    }
+  }
+}
+
+void Trainer::record_step(int t, Matrix& final_obs, Matrix& values) {
+  const BatchEnv& env = collector_.env();
+  const int W = collector_.worlds(), D = obs_dim_, Ws = shard_worlds_;
+  bool truncated = false;
+  for (int w = 0; w < W; ++w) truncated |= env.truncated()[w] != 0;
+  if (truncated && spec_.ppo.bootstrap_truncation) {
+    final_obs = Eigen::Map<const Matrix>(env.final_observations(), D, W);
+    model_.obs_norm.apply(final_obs);
+  }
+  for (int j = 0; j < static_cast<int>(shards_.size()); ++j) {
+    Rollout& r = shards_[j].rollout;
+    bool any_truncated = false;
+    for (int w = 0; w < Ws; ++w) {
+      const int i = t * Ws + w, e = j * Ws + w;
+      r.rewards[i] = env.rewards()[e];
+      r.terminated[i] = env.terminated()[e];
+      r.truncated[i] = env.truncated()[e];
+      any_truncated |= env.truncated()[e] != 0;
+    }
+    if (any_truncated && spec_.ppo.bootstrap_truncation) {
+      inference_.run(model_.critic, final_obs.middleCols(j * Ws, Ws), values, spec_.threads);
+      for (int w = 0; w < Ws; ++w) r.truncation_values[t * Ws + w] = values(0, w);
+    }
+  }
+}
+
+void Trainer::value_rollouts(Matrix& obs, Matrix& values,
+                             const std::vector<EpisodeMetrics>& episodes, UpdateMetrics& metrics) {
+  const BatchEnv& env = collector_.env();
+  const int W = collector_.worlds(), D = obs_dim_, Ws = shard_worlds_;
+  obs = Eigen::Map<const Matrix>(env.observations(), D, W);
+  model_.obs_norm.apply(obs);
+  const auto valued = Clock::now();
+  for (int j = 0; j < static_cast<int>(shards_.size()); ++j) {
+    Rollout& r = shards_[j].rollout;
+    inference_.run(model_.critic, obs.middleCols(j * Ws, Ws), values, spec_.threads);
+    r.last_values = values.row(0);
+    inference_.run(model_.critic, r.observations, values, spec_.threads);
+    r.values = values.row(0);
+    shards_[j].episodes = episodes[j];
+  }
+  metrics.times.inference_seconds += seconds_since(valued);
+}
+
 void Trainer::collect(UpdateMetrics& metrics) {
   const BatchEnv& env = collector_.env();
   const int W = collector_.worlds(), D = obs_dim_, Ws = shard_worlds_;
@@ -70,14 +144,7 @@ void Trainer::collect(UpdateMetrics& metrics) {
   ObservationTrace& seen = metrics.observations;
   for (int t = 0; t < spec_.rollout_steps; ++t) {
     obs = Eigen::Map<const Matrix>(env.observations(), D, W);
-    if (spec_.trace) {
-      for (int w = 0; w < W; ++w) {
-        seen.goal_distance_mean += obs(kObsGoalDistance, w);
-        seen.goal_distance_max = std::max<double>(seen.goal_distance_max, obs(kObsGoalDistance, w));
-        seen.surge_mean += obs(kObsSurge, w);
-        seen.nearest_range_mean += obs.col(w).tail(D - kObsLidar).minCoeff();
-      }
-    }
+    if (spec_.trace) trace_observations(obs, seen);
     if (labeller_) {
       const auto labelled = Clock::now();
       label_states(obs);
@@ -89,57 +156,13 @@ void Trainer::collect(UpdateMetrics& metrics) {
     // and ranks
     collector_.normals(spec_.seed, static_cast<std::uint32_t>(updates_),
                        static_cast<std::uint32_t>(t), noise);
-    for (int j = 0; j < L; ++j) {
-      Rollout& r = shards_[j].rollout;
-      r.observations.middleCols(t * Ws, Ws) = obs.middleCols(j * Ws, Ws);
-      const auto act = Clock::now();
-      inference_.run(model_.actor, obs.middleCols(j * Ws, Ws), mean, spec_.threads);
-      metrics.times.inference_seconds += seconds_since(act);
-      for (int w = 0; w < Ws; ++w) {
-        for (int k = 0; k < kActionDim; ++k) {
-          const float a = mean(k, w) + std::exp(model_.log_std[k]) * noise(k, j * Ws + w);
-          r.actions(k, t * Ws + w) = a;
-          actions(k, j * Ws + w) = a;
-        }
-      }
-    }
+    act(t, obs, noise, mean, actions, metrics);
     const auto stepped = Clock::now();
     collector_.step(actions.data(), episodes.data(), Ws);
     metrics.times.env_seconds += seconds_since(stepped);
-    bool truncated = false;
-    for (int w = 0; w < W; ++w) truncated |= env.truncated()[w] != 0;
-    if (truncated && spec_.ppo.bootstrap_truncation) {
-      final_obs = Eigen::Map<const Matrix>(env.final_observations(), D, W);
-      model_.obs_norm.apply(final_obs);
-    }
-    for (int j = 0; j < L; ++j) {
-      Rollout& r = shards_[j].rollout;
-      bool any_truncated = false;
-      for (int w = 0; w < Ws; ++w) {
-        const int i = t * Ws + w, e = j * Ws + w;
-        r.rewards[i] = env.rewards()[e];
-        r.terminated[i] = env.terminated()[e];
-        r.truncated[i] = env.truncated()[e];
-        any_truncated |= env.truncated()[e] != 0;
-      }
-      if (any_truncated && spec_.ppo.bootstrap_truncation) {
-        inference_.run(model_.critic, final_obs.middleCols(j * Ws, Ws), values, spec_.threads);
-        for (int w = 0; w < Ws; ++w) r.truncation_values[t * Ws + w] = values(0, w);
-      }
-    }
+    record_step(t, final_obs, values);
   }
-  obs = Eigen::Map<const Matrix>(env.observations(), D, W);
-  model_.obs_norm.apply(obs);
-  const auto valued = Clock::now();
-  for (int j = 0; j < L; ++j) {
-    Rollout& r = shards_[j].rollout;
-    inference_.run(model_.critic, obs.middleCols(j * Ws, Ws), values, spec_.threads);
-    r.last_values = values.row(0);
-    inference_.run(model_.critic, r.observations, values, spec_.threads);
-    r.values = values.row(0);
-    shards_[j].episodes = episodes[j];
-  }
-  metrics.times.inference_seconds += seconds_since(valued);
+  value_rollouts(obs, values, episodes, metrics);
   gather_episodes(metrics);
   metrics.average_episodes();
   const double samples = static_cast<double>(W) * spec_.rollout_steps;

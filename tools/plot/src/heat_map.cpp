@@ -26,33 +26,8 @@ std::string format_cell(double value, int decimals) {
   return buffer;
 }
 
-}  // namespace
-
-void validate(const HeatMap& chart) {
-  const std::string name = describe("heat map", chart.title);
-  if (chart.values.size() != chart.row_labels.size()) {
-    throw InputError(name + ": values has " + std::to_string(chart.values.size()) + " rows, " +
-                     std::to_string(chart.row_labels.size()) + " row labels");
-  }
-  for (std::size_t r = 0; r < chart.values.size(); ++r) {
-    if (chart.values[r].size() != chart.column_labels.size()) {
-      throw InputError(name + ": row " + std::to_string(r) + " (\"" + chart.row_labels[r] +
-                       "\") has " + std::to_string(chart.values[r].size()) + " values, " +
-                       std::to_string(chart.column_labels.size()) + " column labels");
-    }
-  }
-  if (chart.decimals < 0 || chart.decimals > 12) {
-    throw InputError(name + ": decimals must be in [0, 12]");
-  }
-  if (chart.value_limits.min && chart.value_limits.max &&
-      !(*chart.value_limits.min < *chart.value_limits.max)) {
-    throw InputError(name + ": value_limits.min must be below value_limits.max");
-  }
-}
-
-void draw(const Canvas& canvas, const Box& area, const HeatMap& chart) {
-  const std::size_t rows = chart.row_labels.size();
-  const std::size_t columns = chart.column_labels.size();
+// The colour scale's ends: the value limits where given, else the data's.
+std::pair<double, double> value_range(const HeatMap& chart) {
   DataRange vr;
   for (const auto& row : chart.values) {
     for (const double v : row) vr.add(v);
@@ -64,32 +39,27 @@ void draw(const Canvas& canvas, const Box& area, const HeatMap& chart) {
     lo -= 0.5;
     hi += 0.5;
   }
-  AxisSpec bar;  // the colour bar is an axis of the values
-  bar.lo = lo;
-  bar.hi = hi;
+  return {lo, hi};
+}
 
-  AxisSpec x = categorical_axis(chart.column_labels);
-  // Row 0 at the top: rows are placed at y = rows - 1 - r, so the labels go in reverse.
-  std::vector<std::string> reversed(chart.row_labels.rbegin(), chart.row_labels.rend());
-  AxisSpec y = categorical_axis(reversed);
-  const Titles titles{chart.title, chart.x_label, chart.y_label};
-
-  set_nice_ticks(bar, area.h * 0.7, kYTickSpacing);
+// The widest of the colour bar's tick labels [pt], measured in the tick font; the label font
+// after.
+double widest_label(const Canvas& canvas, const AxisSpec& bar) {
   canvas.set_font(kTickFont);
-  double bar_label_width = 0;
-  for (const std::string& l : bar.labels)
-    bar_label_width = std::max(bar_label_width, canvas.text_width(l));
+  double width = 0;
+  for (const std::string& l : bar.labels) width = std::max(width, canvas.text_width(l));
   canvas.set_font(kLabelFont);
-  const double bar_title = chart.colorbar_label.empty() ? 0 : canvas.line_height() + 4;
-  const double reserve = kBarGap + kBarWidth + kTickLength + kTickPad + bar_label_width + bar_title;
-  const Box plot = layout(canvas, area, titles, x, y, reserve);
-  const Axes axes(canvas, plot, x, y);
+  return width;
+}
 
+void draw_cells(const Canvas& canvas, const Axes& axes, const HeatMap& chart, double lo,
+                double hi) {
   cairo_t* cr = canvas.cr();
+  const std::size_t rows = chart.row_labels.size();
   const double cell_w = axes.px(1) - axes.px(0);
   const double cell_h = axes.py(0) - axes.py(1);
   for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t c = 0; c < columns; ++c) {
+    for (std::size_t c = 0; c < chart.column_labels.size(); ++c) {
       const double v = chart.values[r][c];
       const double yc = static_cast<double>(rows - 1 - r);
       const Color color =
@@ -99,32 +69,41 @@ void draw(const Canvas& canvas, const Box& area, const HeatMap& chart) {
       cairo_fill(cr);
     }
   }
-  if (chart.cell_labels) {
-    // As large as the default font, smaller when the cells are too small for it.
-    double widest = 0;
-    canvas.set_font(kTickFont);
-    for (const auto& row : chart.values) {
-      for (const double v : row) {
-        if (std::isfinite(v))
-          widest = std::max(widest, canvas.text_width(format_cell(v, chart.decimals)));
-      }
-    }
-    const double fit = widest > 0 ? kTickFont * 0.85 * cell_w / widest : kTickFont;
-    canvas.set_font(std::min({kTickFont, fit, 0.45 * cell_h}));
-    for (std::size_t r = 0; r < rows; ++r) {
-      for (std::size_t c = 0; c < columns; ++c) {
-        const double v = chart.values[r][c];
-        if (!std::isfinite(v)) continue;
-        const bool dark = luminance(viridis((v - lo) / (hi - lo))) < 0.45;
-        canvas.set_color(dark ? Color{1, 1, 1, 1} : Color{0, 0, 0, 1});
-        canvas.text(format_cell(v, chart.decimals), axes.px(static_cast<double>(c)),
-                    axes.py(static_cast<double>(rows - 1 - r)), HAlign::kCenter, VAlign::kMiddle);
-      }
+}
+
+// As large as the default font, smaller when the cells are too small for it.
+void draw_cell_labels(const Canvas& canvas, const Axes& axes, const HeatMap& chart, double lo,
+                      double hi) {
+  const std::size_t rows = chart.row_labels.size();
+  const double cell_w = axes.px(1) - axes.px(0);
+  const double cell_h = axes.py(0) - axes.py(1);
+  double widest = 0;
+  canvas.set_font(kTickFont);
+  for (const auto& row : chart.values) {
+    for (const double v : row) {
+      if (std::isfinite(v))
+        widest = std::max(widest, canvas.text_width(format_cell(v, chart.decimals)));
     }
   }
-  axes.decorate(titles);
+  const double fit = widest > 0 ? kTickFont * 0.85 * cell_w / widest : kTickFont;
+  canvas.set_font(std::min({kTickFont, fit, 0.45 * cell_h}));
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < chart.column_labels.size(); ++c) {
+      const double v = chart.values[r][c];
+      if (!std::isfinite(v)) continue;
+      const bool dark = luminance(viridis((v - lo) / (hi - lo))) < 0.45;
+      canvas.set_color(dark ? Color{1, 1, 1, 1} : Color{0, 0, 0, 1});
+      canvas.text(format_cell(v, chart.decimals), axes.px(static_cast<double>(c)),
+                  axes.py(static_cast<double>(rows - 1 - r)), HAlign::kCenter, VAlign::kMiddle);
+    }
+  }
+}
 
-  // The colour bar: a gradient through the same stops, framed, with ticks on its right.
+// The colour bar: a gradient through the same stops, framed, with ticks on its right.
+void draw_colour_bar(const Canvas& canvas, const Box& plot, const AxisSpec& bar, double label_width,
+                     const std::string& title) {
+  cairo_t* cr = canvas.cr();
+  const double lo = bar.lo, hi = bar.hi;
   const Box b{plot.x + plot.w + kBarGap, plot.y, kBarWidth, plot.h};
   cairo_pattern_t* gradient = cairo_pattern_create_linear(0, b.y + b.h, 0, b.y);
   for (int k = 0; k <= 20; ++k) {
@@ -150,8 +129,57 @@ void draw(const Canvas& canvas, const Box& area, const HeatMap& chart) {
                 HAlign::kLeft, VAlign::kMiddle);
   }
   canvas.set_font(kLabelFont);
-  canvas.text(chart.colorbar_label, b.x + b.w + kTickLength + kTickPad + bar_label_width + 4,
-              b.y + b.h / 2, HAlign::kCenter, VAlign::kTop, std::numbers::pi / 2);
+  canvas.text(title, b.x + b.w + kTickLength + kTickPad + label_width + 4, b.y + b.h / 2,
+              HAlign::kCenter, VAlign::kTop, std::numbers::pi / 2);
+}
+
+}  // namespace
+
+void validate(const HeatMap& chart) {
+  const std::string name = describe("heat map", chart.title);
+  if (chart.values.size() != chart.row_labels.size()) {
+    throw InputError(name + ": values has " + std::to_string(chart.values.size()) + " rows, " +
+                     std::to_string(chart.row_labels.size()) + " row labels");
+  }
+  for (std::size_t r = 0; r < chart.values.size(); ++r) {
+    if (chart.values[r].size() != chart.column_labels.size()) {
+      throw InputError(name + ": row " + std::to_string(r) + " (\"" + chart.row_labels[r] +
+                       "\") has " + std::to_string(chart.values[r].size()) + " values, " +
+                       std::to_string(chart.column_labels.size()) + " column labels");
+    }
+  }
+  if (chart.decimals < 0 || chart.decimals > 12) {
+    throw InputError(name + ": decimals must be in [0, 12]");
+  }
+  if (chart.value_limits.min && chart.value_limits.max &&
+      !(*chart.value_limits.min < *chart.value_limits.max)) {
+    throw InputError(name + ": value_limits.min must be below value_limits.max");
+  }
+}
+
+void draw(const Canvas& canvas, const Box& area, const HeatMap& chart) {
+  const auto [lo, hi] = value_range(chart);
+  AxisSpec bar;  // the colour bar is an axis of the values
+  bar.lo = lo;
+  bar.hi = hi;
+
+  AxisSpec x = categorical_axis(chart.column_labels);
+  // Row 0 at the top: rows are placed at y = rows - 1 - r, so the labels go in reverse.
+  std::vector<std::string> reversed(chart.row_labels.rbegin(), chart.row_labels.rend());
+  AxisSpec y = categorical_axis(reversed);
+  const Titles titles{chart.title, chart.x_label, chart.y_label};
+
+  set_nice_ticks(bar, area.h * 0.7, kYTickSpacing);
+  const double bar_label_width = widest_label(canvas, bar);
+  const double bar_title = chart.colorbar_label.empty() ? 0 : canvas.line_height() + 4;
+  const double reserve = kBarGap + kBarWidth + kTickLength + kTickPad + bar_label_width + bar_title;
+  const Box plot = layout(canvas, area, titles, x, y, reserve);
+  const Axes axes(canvas, plot, x, y);
+
+  draw_cells(canvas, axes, chart, lo, hi);
+  if (chart.cell_labels) draw_cell_labels(canvas, axes, chart, lo, hi);
+  axes.decorate(titles);
+  draw_colour_bar(canvas, plot, bar, bar_label_width, chart.colorbar_label);
 }
 
 }  // namespace usv::plot::detail

@@ -39,6 +39,153 @@ void equalize(AxisSpec& x, AxisSpec& y, const Box& plot) {
   y.hi = yc + per_point * plot.h / 2;
 }
 
+// The extent of the data: circles, rectangle corners, finite path points and markers.
+void add_extent(const Scene& chart, DataRange& xr, DataRange& yr) {
+  for (const Circle& c : chart.circles) {
+    xr.add(c.x - c.radius);
+    xr.add(c.x + c.radius);
+    yr.add(c.y - c.radius);
+    yr.add(c.y + c.radius);
+  }
+  for (const RotatedRect& r : chart.rects) {
+    for (const auto& [px, py] : corners(r)) {
+      xr.add(px);
+      yr.add(py);
+    }
+  }
+  for (const Polyline& p : chart.paths) {
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      if (!finite(p.x[i]) || !finite(p.y[i])) continue;
+      xr.add(p.x[i]);
+      yr.add(p.y[i]);
+    }
+  }
+  for (const Marker& m : chart.markers) {
+    xr.add(m.x);
+    yr.add(m.y);
+  }
+}
+
+struct EqualAxes {
+  AxisSpec x, y;
+  Box plot;
+};
+
+// Equal aspect needs the plot size, which needs the tick labels of the widened ranges.
+EqualAxes equal_axes(const Canvas& canvas, const Box& area, const Titles& titles,
+                     const AxisSpec& x_data, const AxisSpec& y_data) {
+  EqualAxes e{x_data, y_data, area};
+  for (int pass = 0; pass < 3; ++pass) {
+    e.x = x_data;
+    e.y = y_data;
+    equalize(e.x, e.y, e.plot);
+    set_nice_ticks(e.x, e.plot.w, kXTickSpacing);
+    set_nice_ticks(e.y, e.plot.h, kYTickSpacing);
+    e.plot = layout(canvas, area, titles, e.x, e.y);
+  }
+  e.x = x_data;
+  e.y = y_data;
+  equalize(e.x, e.y, e.plot);
+  set_nice_ticks(e.x, e.plot.w, kXTickSpacing);
+  set_nice_ticks(e.y, e.plot.h, kYTickSpacing);
+  return e;
+}
+
+// The legend's entries, each label once, and the points (page coordinates) it should not cover.
+struct LegendList {
+  std::vector<LegendEntry> entries;
+  std::set<std::string> listed;
+  std::vector<std::pair<double, double>> points;
+  void list(const std::string& label, const LegendEntry& e) {
+    if (!label.empty() && listed.insert(label).second) entries.push_back(e);
+  }
+};
+
+void draw_circles(const Canvas& canvas, const Axes& axes, const Scene& chart, LegendList& legend) {
+  cairo_t* cr = canvas.cr();
+  for (const Circle& c : chart.circles) {
+    const Color color = c.color ? *c.color : kObstacle;
+    cairo_new_path(cr);
+    cairo_arc(cr, axes.px(c.x), axes.py(c.y), axes.px(c.x + c.radius) - axes.px(c.x), 0,
+              2 * std::numbers::pi);
+    canvas.set_color(with_alpha(color, 0.55 * color.a));
+    cairo_fill_preserve(cr);
+    canvas.set_color(color);
+    cairo_set_line_width(cr, 0.8);
+    cairo_stroke(cr);
+    legend.points.emplace_back(axes.px(c.x), axes.py(c.y));
+    legend.list(c.label,
+                legend_entry(c.label, with_alpha(color, 0.55 * color.a), LegendKind::kPatch));
+  }
+}
+
+void draw_rects(const Canvas& canvas, const Axes& axes, const Scene& chart, LegendList& legend) {
+  cairo_t* cr = canvas.cr();
+  for (const RotatedRect& r : chart.rects) {
+    const Color color = r.color ? *r.color : cycle_color(0);
+    cairo_new_path(cr);
+    for (const auto& [px, py] : corners(r)) cairo_line_to(cr, axes.px(px), axes.py(py));
+    cairo_close_path(cr);
+    canvas.set_color(with_alpha(color, 0.8 * color.a));
+    cairo_fill_preserve(cr);
+    canvas.set_color(Color{0, 0, 0, 0.7});
+    cairo_set_line_width(cr, 0.6);
+    cairo_stroke(cr);
+    legend.points.emplace_back(axes.px(r.x), axes.py(r.y));
+    legend.list(r.label,
+                legend_entry(r.label, with_alpha(color, 0.8 * color.a), LegendKind::kPatch));
+  }
+}
+
+// `next`: the colour cycle's next index, shared with the markers.
+void draw_paths(const Canvas& canvas, const Axes& axes, const Scene& chart, std::size_t& next,
+                LegendList& legend) {
+  cairo_t* cr = canvas.cr();
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const Polyline& p : chart.paths) {
+    const Color color = p.color ? *p.color : cycle_color(next++);
+    cairo_new_path(cr);
+    bool drawing = false;
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      if (!finite(p.x[i]) || !finite(p.y[i])) {
+        drawing = false;
+        continue;
+      }
+      const double px = axes.px(p.x[i]), py = axes.py(p.y[i]);
+      legend.points.emplace_back(px, py);
+      if (drawing) {
+        cairo_line_to(cr, px, py);
+      } else {
+        cairo_move_to(cr, px, py);
+        drawing = true;
+      }
+    }
+    canvas.set_color(color);
+    cairo_set_line_width(cr, p.line_width);
+    const double dashes[] = {3.7 * p.line_width, 1.6 * p.line_width};
+    cairo_set_dash(cr, p.dashed ? dashes : nullptr, p.dashed ? 2 : 0, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    LegendEntry e = legend_entry(p.label, color, LegendKind::kLine);
+    e.line_width = p.line_width;
+    e.dashed = p.dashed;
+    legend.list(p.label, e);
+  }
+}
+
+void draw_markers(const Canvas& canvas, const Axes& axes, const Scene& chart, std::size_t& next,
+                  LegendList& legend) {
+  for (const Marker& m : chart.markers) {
+    const Color color = m.color ? *m.color : cycle_color(next++);
+    draw_marker(canvas, m.shape, axes.px(m.x), axes.py(m.y), m.size, color);
+    legend.points.emplace_back(axes.px(m.x), axes.py(m.y));
+    LegendEntry e = legend_entry(m.label, color, LegendKind::kMarker);
+    e.marker = m.shape;
+    legend.list(m.label, e);
+  }
+}
+
 }  // namespace
 
 void validate(const Scene& chart) {
@@ -80,129 +227,24 @@ void validate(const Scene& chart) {
 
 void draw(const Canvas& canvas, const Box& area, const Scene& chart) {
   DataRange xr, yr;
-  for (const Circle& c : chart.circles) {
-    xr.add(c.x - c.radius);
-    xr.add(c.x + c.radius);
-    yr.add(c.y - c.radius);
-    yr.add(c.y + c.radius);
-  }
-  for (const RotatedRect& r : chart.rects) {
-    for (const auto& [px, py] : corners(r)) {
-      xr.add(px);
-      yr.add(py);
-    }
-  }
-  for (const Polyline& p : chart.paths) {
-    for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (!finite(p.x[i]) || !finite(p.y[i])) continue;
-      xr.add(p.x[i]);
-      yr.add(p.y[i]);
-    }
-  }
-  for (const Marker& m : chart.markers) {
-    xr.add(m.x);
-    yr.add(m.y);
-  }
+  add_extent(chart, xr, yr);
   const AxisSpec x_data = auto_axis(xr, chart.x_limits);
   const AxisSpec y_data = auto_axis(yr, chart.y_limits);
   const Titles titles{chart.title, chart.x_label, chart.y_label};
-  AxisSpec x = x_data, y = y_data;
-  Box plot = area;
-  // Equal aspect needs the plot size, which needs the tick labels of the widened ranges.
-  for (int pass = 0; pass < 3; ++pass) {
-    x = x_data;
-    y = y_data;
-    equalize(x, y, plot);
-    set_nice_ticks(x, plot.w, kXTickSpacing);
-    set_nice_ticks(y, plot.h, kYTickSpacing);
-    plot = layout(canvas, area, titles, x, y);
-  }
-  x = x_data;
-  y = y_data;
-  equalize(x, y, plot);
-  set_nice_ticks(x, plot.w, kXTickSpacing);
-  set_nice_ticks(y, plot.h, kYTickSpacing);
-  const Axes axes(canvas, plot, x, y);
+  const EqualAxes e = equal_axes(canvas, area, titles, x_data, y_data);
+  const Axes axes(canvas, e.plot, e.x, e.y);
   axes.grid();
 
-  cairo_t* cr = canvas.cr();
-  std::vector<LegendEntry> entries;
-  std::set<std::string> listed;
-  auto list = [&](const std::string& label, const LegendEntry& e) {
-    if (!label.empty() && listed.insert(label).second) entries.push_back(e);
-  };
-  std::vector<std::pair<double, double>> points;
-
+  LegendList legend;
   axes.clip();
-  for (const Circle& c : chart.circles) {
-    const Color color = c.color ? *c.color : kObstacle;
-    cairo_new_path(cr);
-    cairo_arc(cr, axes.px(c.x), axes.py(c.y), axes.px(c.x + c.radius) - axes.px(c.x), 0,
-              2 * std::numbers::pi);
-    canvas.set_color(with_alpha(color, 0.55 * color.a));
-    cairo_fill_preserve(cr);
-    canvas.set_color(color);
-    cairo_set_line_width(cr, 0.8);
-    cairo_stroke(cr);
-    points.emplace_back(axes.px(c.x), axes.py(c.y));
-    list(c.label, legend_entry(c.label, with_alpha(color, 0.55 * color.a), LegendKind::kPatch));
-  }
-  for (const RotatedRect& r : chart.rects) {
-    const Color color = r.color ? *r.color : cycle_color(0);
-    cairo_new_path(cr);
-    for (const auto& [px, py] : corners(r)) cairo_line_to(cr, axes.px(px), axes.py(py));
-    cairo_close_path(cr);
-    canvas.set_color(with_alpha(color, 0.8 * color.a));
-    cairo_fill_preserve(cr);
-    canvas.set_color(Color{0, 0, 0, 0.7});
-    cairo_set_line_width(cr, 0.6);
-    cairo_stroke(cr);
-    points.emplace_back(axes.px(r.x), axes.py(r.y));
-    list(r.label, legend_entry(r.label, with_alpha(color, 0.8 * color.a), LegendKind::kPatch));
-  }
+  draw_circles(canvas, axes, chart, legend);
+  draw_rects(canvas, axes, chart, legend);
   std::size_t next = 0;
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (const Polyline& p : chart.paths) {
-    const Color color = p.color ? *p.color : cycle_color(next++);
-    cairo_new_path(cr);
-    bool drawing = false;
-    for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (!finite(p.x[i]) || !finite(p.y[i])) {
-        drawing = false;
-        continue;
-      }
-      const double px = axes.px(p.x[i]), py = axes.py(p.y[i]);
-      points.emplace_back(px, py);
-      if (drawing) {
-        cairo_line_to(cr, px, py);
-      } else {
-        cairo_move_to(cr, px, py);
-        drawing = true;
-      }
-    }
-    canvas.set_color(color);
-    cairo_set_line_width(cr, p.line_width);
-    const double dashes[] = {3.7 * p.line_width, 1.6 * p.line_width};
-    cairo_set_dash(cr, p.dashed ? dashes : nullptr, p.dashed ? 2 : 0, 0);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-    LegendEntry e = legend_entry(p.label, color, LegendKind::kLine);
-    e.line_width = p.line_width;
-    e.dashed = p.dashed;
-    list(p.label, e);
-  }
-  for (const Marker& m : chart.markers) {
-    const Color color = m.color ? *m.color : cycle_color(next++);
-    draw_marker(canvas, m.shape, axes.px(m.x), axes.py(m.y), m.size, color);
-    points.emplace_back(axes.px(m.x), axes.py(m.y));
-    LegendEntry e = legend_entry(m.label, color, LegendKind::kMarker);
-    e.marker = m.shape;
-    list(m.label, e);
-  }
+  draw_paths(canvas, axes, chart, next, legend);
+  draw_markers(canvas, axes, chart, next, legend);
   axes.unclip();
   axes.decorate(titles);
-  axes.legend(entries, points);
+  axes.legend(legend.entries, legend.points);
 }
 
 }  // namespace usv::plot::detail

@@ -25,6 +25,22 @@ constexpr const char* kHelp =
     "space: pause   .: one step   r: discard, new episode\n"
     "q / esc: quit (saved episodes are kept)";
 
+// An episode left unfinished is never stored (Sec. 3.2): counted as discarded.
+void count_unfinished(const DemoRecorder& recorder, TeleopSummary& summary) {
+  if (recorder.current_steps() > 0) {
+    ++summary.discarded;
+    summary.discarded_steps += recorder.current_steps();
+  }
+}
+
+// The status line of the episode that just ended.
+std::string episode_line(const BatchEnv& env, bool saved) {
+  const EpisodeRecord& r = env.episode_records()[0];
+  return "episode " + std::to_string(env.state().world_episode[0] - 1) + ": " +
+         outcome_name(r.outcome) + " after " + std::to_string(r.length) + " steps, " +
+         (saved ? "saved" : "not kept");
+}
+
 }  // namespace
 
 TeleopSummary run_teleop(const TeleopOptions& options) {
@@ -62,10 +78,7 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
   while (session.wait_for_action()) {
     if (session.take_restart()) {
       // R: the episode so far is discarded and a new one begins
-      if (recorder.current_steps() > 0) {
-        ++summary.discarded;
-        summary.discarded_steps += recorder.current_steps();
-      }
+      count_unfinished(recorder, summary);
       recorder.discard();
       env.reset();
       ramp.reset();
@@ -86,10 +99,7 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
     recorder.end_step(env, summary.seed);
     session.end_action();
     if (env.terminated()[0] || env.truncated()[0]) {
-      const EpisodeRecord& r = env.episode_records()[0];
-      last_line = "episode " + std::to_string(env.state().world_episode[0] - 1) + ": " +
-                  outcome_name(r.outcome) + " after " + std::to_string(r.length) + " steps, " +
-                  (recorder.saved_episodes() > kept_before ? "saved" : "not kept");
+      last_line = episode_line(env, recorder.saved_episodes() > kept_before);
       frame.track_x.clear();
       frame.track_y.clear();
       episode_return = 0;
@@ -99,11 +109,8 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
     if (options.max_episodes > 0 && recorder.saved_episodes() >= options.max_episodes) break;
   }
   session.finish();
-  // whatever is in progress is incomplete: never stored (Sec. 3.2)
-  if (recorder.current_steps() > 0) {
-    ++summary.discarded;
-    summary.discarded_steps += recorder.current_steps();
-  }
+  // whatever is in progress is incomplete
+  count_unfinished(recorder, summary);
   summary.saved = recorder.saved_episodes();
   summary.dropped = recorder.dropped_episodes();
   summary.total = static_cast<int>(recorder.demos().episodes.size());

@@ -131,6 +131,19 @@ class Trainer {
   void restart_worlds(const ScenarioSpec& scenario);
   void attach_demos(const DemoSet* demos);
   void collect(UpdateMetrics& metrics);
+  /// Step t of the rollout: every shard's actions, the policy's mean at the normalised `obs`
+  /// plus its exploration `noise`, into `actions` [action_dim x local worlds] and the shard's
+  /// rollout with the observations (`mean`: scratch).
+  void act(int t, const Matrix& obs, const Matrix& noise, Matrix& mean, Matrix& actions,
+           UpdateMetrics& metrics);
+  /// Step t's rewards and ends into every shard's rollout, and the values of the truncated
+  /// worlds' final observations where bootstrap_truncation asks (`final_obs`, `values`:
+  /// scratch).
+  void record_step(int t, Matrix& final_obs, Matrix& values);
+  /// The values of every shard's rollout and of the states after it (`obs`, `values`: scratch),
+  /// and the shards' `episodes`.
+  void value_rollouts(Matrix& obs, Matrix& values, const std::vector<EpisodeMetrics>& episodes,
+                      UpdateMetrics& metrics);
   /// Merges this step's raw observations [obs_dim x local worlds] into the normaliser: each
   /// shard's moments, gathered from every rank and merged shard after shard.
   void update_normalizer(const Matrix& raw);
