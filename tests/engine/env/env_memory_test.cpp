@@ -32,6 +32,18 @@ TEST(EnvMemory, AWorldsBytesFollowItsScenario) {
   EXPECT_GT(world_bytes("traffic/random"), world_bytes("phase2"));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitizedHeap = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitizedHeap = true;
+#else
+constexpr bool kSanitizedHeap = false;
+#endif
+#else
+constexpr bool kSanitizedHeap = false;
+#endif
+
 // In use on the heap (glibc: arenas and mmapped blocks), what a batch's buffers are.
 std::uint64_t heap_in_use() {
   const struct mallinfo2 m = mallinfo2();
@@ -41,6 +53,7 @@ std::uint64_t heap_in_use() {
 // The estimate against the heap a batch of worlds holds once built and reset, per world (the
 // difference of two batch sizes, so that the model and the scratch cancel out).
 TEST(EnvMemory, TheEstimateCoversWhatABatchHolds) {
+  if (kSanitizedHeap) GTEST_SKIP() << "AddressSanitizer's allocator is not glibc's: mallinfo2 is 0";
   for (const char* name : {"phase2", "open-sea", "harbour", "traffic/random"}) {
     const usv::ScenarioSpec scenario = usv::test::scenario(name);
     const auto held = [&](int worlds) {
