@@ -18,6 +18,7 @@ add_library(usv_rl
   src/demos/demos.cpp
   src/planners/expert.cpp
   src/planners/expert_planner.cpp
+  src/planners/expert_seen.cpp
   src/planners/expert_traffic.cpp
   src/sac/sac_replay.cpp
   src/sac/sac_squash.cpp

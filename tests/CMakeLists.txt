@@ -155,6 +155,8 @@ usv_add_test(dwa_test SOURCES rl/dwa_test.cpp rl/dwa_file_test.cpp rl/dwa_traffi
              LIBS usv::rl tomlplusplus::tomlplusplus)
 usv_add_test(dwa_allocation_test SOURCES rl/dwa_allocation_test.cpp rl/vo_allocation_test.cpp
              support/counting_allocator.cpp LIBS usv::rl)
+# The view-limited expert (docs/demos.md#where-demonstrations-come-from).
+usv_add_test(expert_seen_test SOURCES rl/expert_seen_test.cpp LIBS usv::rl)
 # COLREG figures of an evaluation and the expert among traffic (docs/traffic.md).
 # The expert over 300 episodes of the training generator is an evaluation as long as a learning
 # test: left out of the sanitizer run.

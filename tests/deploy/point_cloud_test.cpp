@@ -118,11 +118,12 @@ void check_scene(BatchEnv& env, usv_policy* p, unsigned seed, SceneCheck& check)
                     static_cast<std::uint16_t>(ring));
         }
       }
-      // behind the boat (outside the fan) and below the water (a reflection): dropped
+      // behind the boat (outside a frontal fan) and below the water (a reflection): dropped
+      const bool all_round = env.scenario().lidar.fan > 2 * kPi - 1e-9;
       for (int i = 0; i < 20; ++i) {
         const float a = 1.7f + 2.8f * u(rng), r = 0.5f + 5.0f * u(rng);
-        cloud.add(r * std::cos(a), r * std::sin(a), r * std::tan(vlp[8]), 8);  // +1 degree ring
-        cloud.add(0.6f + u(rng), 0.5f - u(rng), -0.5f - u(rng), 4);            // -7 degree ring
+        if (!all_round) cloud.add(r * std::cos(a), r * std::sin(a), r * std::tan(vlp[8]), 8);
+        cloud.add(0.6f + u(rng), 0.5f - u(rng), -0.5f - u(rng), 4);  // -7 degree ring
       }
       const State& st = env.state();
       const usv_policy_navigation nav{st.hull_x[w], st.hull_y[w],    st.hull_psi[w], st.hull_u[w],
@@ -190,6 +191,48 @@ TEST(PointCloudObservation, EqualsTheEnginesInRandomScenes) {
   EXPECT_GT(check.returns, 5000);  // the scenes put obstacles in view
   std::printf("point-cloud observation: %d world steps, %d returns, worst error %.3g\n",
               check.worlds_checked, check.returns, static_cast<double>(check.worst));
+}
+
+// The wide lidar (docs/learner.md#memory-and-view): five of the VLP-16's rings all round to
+// 25 m, obstacles on every side.
+TEST(PointCloudObservation, EqualsTheEnginesWithTheWideLidar) {
+  SceneCheck check;
+  for (const unsigned seed : {7u, 8u}) {
+    ScenarioSpec scene = random_scene(seed);
+    scene.lidar.ring_elevations = {1.0 * kPi / 180, -1.0 * kPi / 180, -3.0 * kPi / 180,
+                                   -7.0 * kPi / 180, -15.0 * kPi / 180};
+    scene.lidar.fan = 2 * kPi;
+    scene.lidar.sectors = 60;
+    scene.lidar.max_range = 25;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 6; ++i) {  // abeam and astern, out to 20 m
+      ObstacleSpec o;
+      const double distance = 3 + 17 * u(rng);
+      const double bearing = scene.episode.start_heading + kPi / 2 + kPi * u(rng);
+      o.x = scene.episode.start_x + distance * std::cos(bearing);
+      o.y = scene.episode.start_y + distance * std::sin(bearing);
+      o.radius = 0.2 + 0.3 * u(rng);
+      o.height = 0.3 + 0.7 * u(rng);
+      scene.obstacles.push_back(o);
+    }
+    const fs::path dir = deploy_scratch("cloud_wide" + std::to_string(seed));
+    const std::string path = (dir / "p.usvpol").string();
+    rl::save_policy(spread_policy(scene, seed), path);
+    char error[512];
+    usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
+    ASSERT_NE(p, nullptr) << error;
+    EnvConfig config;
+    config.num_worlds = 4;
+    config.seed = seed;
+    BatchEnv env(scene, config);
+    ASSERT_EQ(env.obs_dim(), 4 + 5 * 60);
+    check_scene(env, p, seed, check);
+    usv_policy_free(p);
+    fs::remove_all(dir);
+  }
+  EXPECT_EQ(check.worlds_checked, 2 * 4 * 12);
+  EXPECT_GT(check.returns, 2000);
 }
 
 // One point straight ahead on the upper ring: sector 15 of ring 0 (the bow is the fan's middle)

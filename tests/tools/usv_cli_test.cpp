@@ -318,6 +318,25 @@ TEST(UsvCli, TrainResumesFromItsCheckpointAndExportsThePolicy) {
   EXPECT_FALSE(std::filesystem::exists(dir / "paths.gif"));
 }
 
+// The open-sea-memory curriculum trains every phase with its last file's wide lidar, and the
+// policy it writes carries that lidar into a paper scenario.
+TEST(UsvCli, TheOpenSeaMemoryCurriculumTrainsWithTheWideLidar) {
+  const usv::test::ScratchDir scratch;
+  const auto dir = scratch.path() / "run";
+  CommandResult r =
+      usv("train --curriculum open-sea-memory --phase-steps 2048,2048,2048 --worlds 64 "
+          "--rollout-steps 16 --demo-episodes 4 --quiet --out " +
+          dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string policy = (dir / "policy.usvpol").string();
+  r = usv("policy info --policy " + policy + " --json", false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["obs_dim"].get<int>(), 4 + 5 * 60);
+  r = usv("eval --scenario test --episodes 4 --json --policy " + policy, false);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(r.output)["episodes"].get<int>(), 4);
+}
+
 TEST(UsvCli, TrainRefusesBadInput) {
   const usv::test::ScratchDir scratch;
   const auto dir = scratch.path() / "run";

@@ -68,6 +68,33 @@ TEST(UsvEvalCli, JsonParsesAndCountsSumToEpisodes) {
   fs::remove_all(dir);
 }
 
+// A policy trained with the wide lidar (docs/learner.md#memory-and-view) evaluates on a paper
+// scenario with its own lidar, and says so; the view-limited expert evaluates like any method.
+TEST(UsvEvalCli, APolicyBringsItsOwnLidarAndTheViewLimitedExpertEvaluates) {
+  const fs::path dir = scratch("wide");
+  const usv::ScenarioSpec wide =
+      usv::load_scenario_file(usv::resolve_scenario_path("phase2"),
+                              {"lidar.rings_deg = [1, -1, -3, -7, -15]", "lidar.fan_deg = 360",
+                               "lidar.sectors = 60", "lidar.max_range_m = 25"});
+  usv::rl::ActorCritic model(4 + 5 * 60, 2, usv::rl::modern_profile(), 0.3, 4);
+  usv::rl::Policy policy = usv::rl::policy_from_model(model, "phase2");
+  policy.contract = usv::rl::observation_contract(wide);
+  const fs::path path = dir / "wide.usvpol";
+  usv::rl::save_policy(policy, path.string());
+  const CommandResult r =
+      usv("eval --scenario phase1 --policy " + path.string() + " --episodes 6 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("senses with its own lidar (5 rings, 60 sectors, 25 m)"),
+            std::string::npos)
+      << r.output;
+  const CommandResult seen =
+      usv("eval --scenario phase1 --algo expert-seen --episodes 12 --seed 3 --json", false);
+  ASSERT_EQ(seen.exit_code, 0) << seen.output;
+  const auto json = nlohmann::json::parse(seen.output);
+  EXPECT_EQ(json["method"].get<std::string>(), "expert-seen");
+  EXPECT_GE(json["success"].get<int>(), 10);  // phase 1's buoys are in view from the start
+}
+
 TEST(UsvEvalCli, DwaPlannerEvaluatesWithTheSameOutput) {
   const fs::path dir = scratch("dwa");
   const fs::path picture = dir / "dwa.svg";

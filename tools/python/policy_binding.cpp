@@ -26,7 +26,9 @@ class PyPolicy {
     // the spec of the env it acts in: the given scenario's, or the one it was trained on
     const std::string name = scenario.value_or(policy_.scenario);
     try {
-      spec_ = describe(load_scenario(name, {}));
+      ScenarioSpec sensed = load_scenario(name, {});
+      rl::adopt_policy_lidar(policy_, sensed);  // the env it acts in has the policy's lidar
+      spec_ = describe(sensed);
     } catch (const InputError&) {
       if (scenario) throw;  // a scenario the caller named must load; the recorded one may not
     }
@@ -133,6 +135,10 @@ void bind_policy(py::module_& m) {
       .def_property_readonly("parameter_count",
                              [](const PyPolicy& p) { return p.policy().parameter_count(); })
       .def_property_readonly("scenario", [](const PyPolicy& p) { return p.policy().scenario; })
+      .def_property_readonly(
+          "lidar_overrides", [](const PyPolicy& p) { return rl::lidar_overrides(p.policy()); },
+          "the policy's lidar as scenario overrides: VectorEnv(scenario, set=...) builds the "
+          "env it senses (empty for a file without a contract)")
       .def_property_readonly("observation_layout",
                              [](const PyPolicy& p) { return p.policy().observation_layout; })
       .def_property_readonly("log_std",

@@ -185,11 +185,11 @@ void run_navigate(const Options& o) {
   const std::vector<rl::nav::ControllerKind> controllers = checked_controllers(o, needs_policy);
   const ChartSpec chart = load_chart_file(o.map);
   const std::string scenario_path = resolve_scenario_path(o.scenario);
-  const ScenarioSpec base = load_scenario_file(scenario_path);
+  ScenarioSpec base = load_scenario_file(scenario_path);
   std::unique_ptr<rl::Policy> policy;
   std::unique_ptr<rl::PolicyController> controller;
   if (needs_policy) {
-    policy = std::make_unique<rl::Policy>(rl::load_policy(o.policy, describe(base).obs_dim));
+    policy = std::make_unique<rl::Policy>(rl::load_policy_for(o.policy, base));
     controller = std::make_unique<rl::PolicyController>(*policy, o.threads, o.policy);
   }
 

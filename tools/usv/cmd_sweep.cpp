@@ -54,8 +54,7 @@ void add_sweep_command(CLI::App& app) {
     grid.levels = parse_level_list(o->levels, "--levels");
     grid.noise = parse_noise_list(o->noise, "--noise");
     if (!o->vessels.empty()) grid.vessels = parse_vessel_list(o->vessels, "--vessels");
-    const ScenarioSpec scenario =
-        load_scenario_file(resolve_scenario_path(o->scenario), o->overrides);
+    ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(o->scenario), o->overrides);
     const Method method = load_method(o->method, scenario, o->threads);
     rl::EvalSpec spec;
     spec.episodes = o->episodes;

@@ -66,8 +66,10 @@ void add_learning_options(CLI::App* train, const std::shared_ptr<TrainOptions>& 
                    "paper: phase 1 for 100,000 steps, then phase 2 for 200,000 (Sec. 4.2); "
                    "open-sea: phases 1 and 2, then generated water, with the open-sea profile; "
                    "traffic: open-sea with the target channel, then generated traffic "
-                   "(docs/traffic.md#training); defaults to --algo ppo-demo")
-      ->check(CLI::IsMember({"paper", "open-sea", "traffic"}));
+                   "(docs/traffic.md#training); open-sea-memory: open-sea with the wide lidar "
+                   "and fences across the course (docs/learner.md#memory-and-view); defaults "
+                   "to --algo ppo-demo")
+      ->check(CLI::IsMember({"paper", "open-sea", "traffic", "open-sea-memory"}));
   // parsed straight into TrainAlgo: only the names are accepted, never their numbers
   std::vector<std::string> algo_names;
   for (const auto& [name, algo] : train_algo_names()) algo_names.push_back(name);
@@ -163,8 +165,9 @@ std::vector<TrainPhase> phases_of(const TrainOptions& o, TrainAlgo algo, const C
   std::vector<TrainPhase> phases =
       o.curriculum == "paper"      ? paper_curriculum()
       : o.curriculum == "open-sea" ? open_sea_curriculum()
-      : o.curriculum == "traffic"
-          ? traffic_curriculum()
+      : o.curriculum == "traffic"  ? traffic_curriculum()
+      : o.curriculum == "open-sea-memory"
+          ? open_sea_memory_curriculum()
           : std::vector<TrainPhase>{TrainPhase{o.scenario, o.steps, "", {}}};
   if (!o.phase_steps.empty()) {
     if (o.curriculum.empty()) throw InputError("train: --phase-steps needs --curriculum");
@@ -238,6 +241,9 @@ void run_train_command(TrainOptions& o, const CLI::App& train) {
   run.scenario_overrides = o.overrides;
   // the open-sea and traffic curricula train at scale unless a profile is named
   if (o.curriculum == "open-sea" && train.count("--profile") == 0) o.profile = "open-sea";
+  if (o.curriculum == "open-sea-memory" && train.count("--profile") == 0) {
+    o.profile = "open-sea-memory";
+  }
   if (o.curriculum == "traffic" && train.count("--profile") == 0) o.profile = "traffic";
   run.phases = phases_of(o, run.algo, train);
   set_learner(o, train, run);

@@ -5,6 +5,8 @@
 #include "usvrl/planners/expert.hpp"
 #include "usvrl/planners/vo.hpp"
 
+#include <cstdio>
+
 namespace usv::cli {
 
 void add_method_options(CLI::App* command, MethodOptions& options) {
@@ -12,11 +14,13 @@ void add_method_options(CLI::App* command, MethodOptions& options) {
       command->add_option("--policy", options.policy, "policy file (.usvpol or .json)");
   CLI::Option* algo =
       command
-          ->add_option("--algo", options.algo,
-                       "a planner instead of a policy: dwa, vo (velocity obstacles with "
-                       "COLREGs, docs/vo.md), or expert (the scripted expert, which knows the "
-                       "map: a reference, docs/demos.md)")
-          ->check(CLI::IsMember({"dwa", "vo", "expert"}));
+          ->add_option(
+              "--algo", options.algo,
+              "a planner instead of a policy: dwa, vo (velocity obstacles with "
+              "COLREGs, docs/vo.md), expert (the scripted expert, which knows the "
+              "map: a reference, docs/demos.md) or expert-seen (the expert planning "
+              "on the lidar returns seen so far, docs/demos.md#where-demonstrations-come-from)")
+          ->check(CLI::IsMember({"dwa", "vo", "expert", "expert-seen"}));
   policy->excludes(algo);
   command
       ->add_option("--dwa-config", options.dwa_config,
@@ -31,7 +35,7 @@ void add_method_options(CLI::App* command, MethodOptions& options) {
       ->capture_default_str();
 }
 
-Method load_method(const MethodOptions& options, const ScenarioSpec& scenario, int threads) {
+Method load_method(const MethodOptions& options, ScenarioSpec& scenario, int threads) {
   if (options.policy.empty() == options.algo.empty()) {
     throw CLI::ValidationError("--policy, --algo",
                                "give exactly one of --policy FILE and --algo dwa");
@@ -39,7 +43,14 @@ Method load_method(const MethodOptions& options, const ScenarioSpec& scenario, i
   Method method;
   if (!options.policy.empty()) {
     method.name = "policy";
-    method.policy = std::make_unique<rl::Policy>(rl::load_policy(options.policy));
+    bool adopted = false;
+    method.policy =
+        std::make_unique<rl::Policy>(rl::load_policy_for(options.policy, scenario, &adopted));
+    if (adopted) {
+      std::fprintf(stderr, "usv: %s senses with its own lidar (%zu rings, %d sectors, %g m)\n",
+                   options.policy.c_str(), scenario.lidar.ring_elevations.size(),
+                   scenario.lidar.sectors, scenario.lidar.max_range);
+    }
     method.controller =
         std::make_unique<rl::PolicyController>(*method.policy, threads, options.policy);
     method.description = "policy " + options.policy + " (" +
@@ -49,6 +60,10 @@ Method load_method(const MethodOptions& options, const ScenarioSpec& scenario, i
     method.name = "expert";
     method.controller = std::make_unique<rl::ExpertController>(scenario);
     method.description = "scripted expert (full map knowledge, docs/demos.md)";
+  } else if (options.algo == "expert-seen") {
+    method.name = "expert-seen";
+    method.controller = std::make_unique<rl::ExpertController>(scenario, rl::ExpertView::kSeen);
+    method.description = "view-limited scripted expert (the lidar returns seen so far)";
   } else if (options.algo == "vo") {
     const std::string path = rl::resolve_vo_path(options.vo_config);
     method.name = "vo";

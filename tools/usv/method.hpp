@@ -33,7 +33,8 @@ struct Method {
 };
 
 /// Loads the chosen method for `scenario`; InputError (or CLI::ValidationError when neither or
-/// both are given) on bad input.
-Method load_method(const MethodOptions& options, const ScenarioSpec& scenario, int threads);
+/// both are given) on bad input. A policy brings its own lidar into `scenario`
+/// (rl::adopt_policy_lidar).
+Method load_method(const MethodOptions& options, ScenarioSpec& scenario, int threads);
 
 }  // namespace usv::cli

@@ -266,6 +266,18 @@ std::vector<TrainPhase> traffic_curriculum() {
   return phases;
 }
 
+std::vector<TrainPhase> open_sea_memory_curriculum() {
+  std::vector<TrainPhase> phases = open_sea_curriculum();
+  // 10 M steps of fenced water: 4 M more than the open-sea phase gained 8 barrier successes of
+  // 300, 10 M more one (docs/learner.md#memory-and-view)
+  phases.back().scenario = "open-sea-memory";
+  phases.back().steps = 10000000;
+  const std::vector<std::string> lidar =
+      rl::lidar_overrides(load_scenario_file(resolve_scenario_path(phases.back().scenario)).lidar);
+  for (std::size_t i = 0; i + 1 < phases.size(); ++i) phases[i].overrides = lidar;
+  return phases;
+}
+
 void run_training(const TrainRunOptions& o) {
   const rl::dist::Communicator& comm = rl::dist::Communicator::world();
   if (o.algo == TrainAlgo::kSac && comm.size() > 1) {

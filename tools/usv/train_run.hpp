@@ -58,6 +58,11 @@ std::vector<TrainPhase> open_sea_curriculum();
 /// channel on, then generated traffic (scenarios/traffic/train.toml), with the open-sea profile.
 std::vector<TrainPhase> traffic_curriculum();
 
+/// The open-sea-memory curriculum (docs/learner.md#memory-and-view): phases 1 and 2 as the
+/// open-sea curriculum's, then 10 M steps of scenarios/open-sea-memory.toml's generated water,
+/// with that file's wide lidar in every phase.
+std::vector<TrainPhase> open_sea_memory_curriculum();
+
 /// The scenario of every phase, with the run's --set overrides, then the phase's own.
 std::vector<ScenarioSpec> load_phases(const TrainRunOptions& options);
 

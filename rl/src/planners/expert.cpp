@@ -5,6 +5,7 @@
 #include "usvrl/planners/expert.hpp"
 
 #include "planners/expert_planner.hpp"
+#include "planners/expert_seen.hpp"
 #include "planners/expert_traffic.hpp"
 #include "usvrl/demos/demos.hpp"
 #include "usvrl/policy/traffic_pilots.hpp"
@@ -23,6 +24,9 @@ namespace {
 constexpr double kRebuildDrift = 1.0;   // [m] a drum that drifted this far gets a new field
 constexpr double kVelocityBlend = 0.3;  // [-] weight of the newest drift-velocity estimate
 constexpr double kNearSlack = 2.0;      // [m] beyond what a rollout can reach
+// The view-limited expert's field waits this many steps after new returns before it is built
+// again (the Dijkstra pass is the expert's largest cost); the rollouts avoid every return at once.
+constexpr int kSeenRebuild = 5;
 
 // What the expert remembers about one world between steps.
 struct WorldPlan {
@@ -39,6 +43,11 @@ struct WorldPlan {
   std::vector<expert::Vessel> vessels;
   std::vector<std::uint8_t> passed;  // the encounter with the vessel is over
   int steps = 0;                     // turns chosen this episode: the expert's clock
+  // view-limited: the returns seen so far, whether the field lags them, and since which step
+  expert::SeenMap seen;
+  std::vector<float> ranges;  // (rings x beams) [m] scratch of this world's scan
+  bool seen_dirty = false;
+  int built_step = 0;
 };
 
 expert::Footprint footprint_of(const ObstacleSpec& o) {
@@ -59,8 +68,11 @@ expert::Footprint footprint_of(const ObstacleSpec& o) {
 }  // namespace
 
 struct ExpertPilot::Plans {
-  Plans(const BatchEnv& env, const ScenarioSpec& s) : scenario(s) {
+  Plans(const BatchEnv& env, const ScenarioSpec& s, ExpertView v) : scenario(s), view(v) {
     worlds.resize(env.num_worlds());
+    lidar.beam_angles = env.beam_angles();
+    lidar.rings = static_cast<int>(scenario.lidar.ring_elevations.size());
+    lidar.max_range = scenario.lidar.max_range;
     spec.period = env.spec().action_period;
     spec.top_speed = env.spec().top_speed;
     spec.goal_radius = scenario.reward.goal_radius;
@@ -90,12 +102,31 @@ struct ExpertPilot::Plans {
       o.x = layout.obstacles[i].x, o.y = layout.obstacles[i].y, o.yaw = layout.obstacles[i].yaw;
       if (static_cast<int>(i) >= p.traffic_first) {
         p.vessels.push_back(expert::Vessel{footprint_of(o)});
-      } else {
+      } else if (view == ExpertView::kMap) {
         p.obstacles.push_back(footprint_of(o));
       }
     }
     p.passed.assign(p.vessels.size(), 0);
+    p.seen.clear();
+    p.seen_dirty = false;
     build(env, w);
+  }
+
+  // What the plan avoids: the layout (map), or the returns seen so far.
+  const std::vector<expert::Footprint>& known(const WorldPlan& p) const {
+    return view == ExpertView::kMap ? p.obstacles : p.seen.footprints();
+  }
+
+  // The view-limited expert's look around: this step's returns join the seen map, and the field
+  // is built again on them once kSeenRebuild steps have passed since the last build.
+  void look(const BatchEnv& env, int w) {
+    WorldPlan& p = worlds[w];
+    const State& s = env.state();
+    p.ranges.resize(static_cast<std::size_t>(lidar.rings) * lidar.beam_angles.size());
+    env.cast_beams(w, p.ranges.data());
+    p.seen_dirty |=
+        p.seen.add_scan(lidar, p.ranges.data(), s.hull_x[w], s.hull_y[w], s.hull_psi[w], p.vessels);
+    if (p.seen_dirty && (p.steps - p.built_step >= kSeenRebuild || p.steps == 0)) build(env, w);
   }
 
   void build(const BatchEnv& env, int w) {
@@ -106,8 +137,10 @@ struct ExpertPilot::Plans {
       p.built_x.push_back(f.x);
       p.built_y.push_back(f.y);
     }
+    p.seen_dirty = false;
+    p.built_step = p.steps;
     const State& s = env.state();
-    p.field.build(p.arena_width, p.arena_height, p.obstacles, s.hull_x[w], s.hull_y[w],
+    p.field.build(p.arena_width, p.arena_height, known(p), s.hull_x[w], s.hull_y[w],
                   env.goal_x()[w], env.goal_y()[w]);
   }
 
@@ -154,13 +187,15 @@ struct ExpertPilot::Plans {
   }
 
   const ScenarioSpec scenario;
+  const ExpertView view;
+  expert::ScanGeometry lidar;  // the view-limited expert's
   expert::PilotSpec spec;
   colregs::Params rules;  // the scoring's detection (its range, the boat's length)
   std::vector<WorldPlan> worlds;
 };
 
-ExpertPilot::ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario)
-    : plans_(std::make_unique<Plans>(env, scenario)) {}
+ExpertPilot::ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario, ExpertView view)
+    : plans_(std::make_unique<Plans>(env, scenario, view)) {}
 
 ExpertPilot::~ExpertPilot() = default;
 
@@ -185,10 +220,11 @@ double ExpertPilot::turn(const BatchEnv& env, int w) {
   }
   if (drifted) all.build(env, w);
   if (!p.vessels.empty()) all.update_vessels(env, w);
+  if (all.view == ExpertView::kSeen) all.look(env, w);
   const expert::Pose pose{s.hull_x[w], s.hull_y[w], s.hull_psi[w], s.hull_u[w], s.hull_r[w]};
   const double reach = expert::kHorizon * spec.period * spec.top_speed + kNearSlack;
   p.near.clear();
-  for (const expert::Footprint& f : p.obstacles) {
+  for (const expert::Footprint& f : all.known(p)) {
     const double r = reach + f.bound;
     if ((f.x - pose.x) * (f.x - pose.x) + (f.y - pose.y) * (f.y - pose.y) < r * r) {
       p.near.push_back(f);
@@ -201,11 +237,11 @@ double ExpertPilot::turn(const BatchEnv& env, int w) {
 }
 
 void ExpertController::begin_episode(const BatchEnv& env, int w) {
-  if (w == 0 || !pilot_) pilot_ = std::make_unique<ExpertPilot>(env, scenario_);
+  if (w == 0 || !pilot_) pilot_ = std::make_unique<ExpertPilot>(env, scenario_, view_);
 }
 
 void ExpertController::act(const BatchEnv& env, const int* worlds, int count, float* actions) {
-  if (!pilot_) pilot_ = std::make_unique<ExpertPilot>(env, scenario_);
+  if (!pilot_) pilot_ = std::make_unique<ExpertPilot>(env, scenario_, view_);
   for (int i = 0; i < count; ++i) {
     actions[2 * i] = 1.0f;
     actions[2 * i + 1] = static_cast<float>(pilot_->turn(env, worlds[i]));

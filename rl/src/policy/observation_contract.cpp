@@ -2,6 +2,10 @@
 // scenario's lidar geometry and describe(scenario)'s scales and ring reach.
 #include "usvrl/policy/policy_file.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 namespace usv::rl {
 
 ObservationContract observation_contract(const ScenarioSpec& scenario) {
@@ -27,6 +31,70 @@ ObservationContract observation_contract(const ScenarioSpec& scenario) {
     c.target_scale = env.target_scale;
   }
   return c;
+}
+
+namespace {
+
+bool near(double a, double b) { return std::fabs(a - b) <= 1e-9; }
+
+bool same_lidar(const ObservationContract& c, const LidarSpec& l) {
+  if (c.ring_elevations.size() != l.ring_elevations.size()) return false;
+  for (std::size_t i = 0; i < c.ring_elevations.size(); ++i) {
+    if (!near(c.ring_elevations[i], l.ring_elevations[i])) return false;
+  }
+  return c.sectors == l.sectors && near(c.fan, l.fan) && near(c.beam_spacing, l.beam_spacing) &&
+         near(c.max_range, l.max_range) && near(c.mount_height, l.mount_height);
+}
+
+}  // namespace
+
+bool adopt_policy_lidar(const Policy& policy, ScenarioSpec& scenario) {
+  const ObservationContract& c = policy.contract;
+  if (!c.present || same_lidar(c, scenario.lidar)) return false;
+  LidarSpec& l = scenario.lidar;
+  l.ring_elevations = c.ring_elevations;
+  l.sectors = c.sectors;
+  l.fan = c.fan;
+  l.beam_spacing = c.beam_spacing;
+  l.max_range = c.max_range;
+  l.mount_height = c.mount_height;
+  return true;
+}
+
+}  // namespace usv::rl
+
+namespace usv::rl {
+
+std::vector<std::string> lidar_overrides(const LidarSpec& lidar) {
+  const auto text = [](double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", v);
+    return std::string(buffer);
+  };
+  const double degrees = 180 / kPi;
+  std::string rings = "lidar.rings_deg = [";
+  for (std::size_t i = 0; i < lidar.ring_elevations.size(); ++i) {
+    rings += (i > 0 ? ", " : "") + text(lidar.ring_elevations[i] * degrees);
+  }
+  return {rings + "]",
+          "lidar.fan_deg = " + text(lidar.fan * degrees),
+          "lidar.beam_spacing_deg = " + text(lidar.beam_spacing * degrees),
+          "lidar.sectors = " + std::to_string(lidar.sectors),
+          "lidar.max_range_m = " + text(lidar.max_range),
+          "lidar.mount_height_m = " + text(lidar.mount_height)};
+}
+
+std::vector<std::string> lidar_overrides(const Policy& policy) {
+  const ObservationContract& c = policy.contract;
+  if (!c.present) return {};
+  LidarSpec lidar;
+  lidar.ring_elevations = c.ring_elevations;
+  lidar.fan = c.fan;
+  lidar.beam_spacing = c.beam_spacing;
+  lidar.sectors = c.sectors;
+  lidar.max_range = c.max_range;
+  lidar.mount_height = c.mount_height;
+  return lidar_overrides(lidar);
 }
 
 }  // namespace usv::rl

@@ -147,6 +147,16 @@ void save_policy(const Policy& policy, const std::string& path) {
   write_file_atomic(path, json ? to_json(policy) : to_binary(policy));
 }
 
+namespace {
+
+void require_obs_dim(const Policy& p, int expected, const std::string& path) {
+  if (p.obs_dim() == expected) return;
+  throw InputError(path + ": obs_dim: " + std::to_string(p.obs_dim()) +
+                   " does not match the scenario's observation size " + std::to_string(expected));
+}
+
+}  // namespace
+
 Policy load_policy(const std::string& path, int expected_obs_dim) {
   const std::string bytes = binary::read_file_bytes(path);
   const std::size_t start = bytes.find_first_not_of(" \t\r\n");
@@ -159,11 +169,15 @@ Policy load_policy(const std::string& path, int expected_obs_dim) {
     throw InputError(path + ": magic: not a policy file (expected \"USVPOL1\\0\" or JSON)");
   }
   validate_policy(p, path);
-  if (expected_obs_dim > 0 && p.obs_dim() != expected_obs_dim) {
-    throw InputError(path + ": obs_dim: " + std::to_string(p.obs_dim()) +
-                     " does not match the scenario's observation size " +
-                     std::to_string(expected_obs_dim));
-  }
+  if (expected_obs_dim > 0) require_obs_dim(p, expected_obs_dim, path);
+  return p;
+}
+
+Policy load_policy_for(const std::string& path, ScenarioSpec& scenario, bool* adopted) {
+  Policy p = load_policy(path);
+  const bool replaced = adopt_policy_lidar(p, scenario);
+  if (adopted != nullptr) *adopted = replaced;
+  require_obs_dim(p, describe(scenario).obs_dim, path);
   return p;
 }
 

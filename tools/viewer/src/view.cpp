@@ -45,8 +45,9 @@ class ActionSource {
 
 class PolicySource : public ActionSource {
  public:
-  PolicySource(const std::string& path, int obs_dim, std::uint64_t seed)
-      : policy_(rl::load_policy(path, obs_dim)), path_(path), seed_(seed) {}
+  /// Brings the policy's own lidar into `scenario` (rl::load_policy_for).
+  PolicySource(const std::string& path, ScenarioSpec& scenario, std::uint64_t seed)
+      : policy_(rl::load_policy_for(path, scenario)), path_(path), seed_(seed) {}
   std::unique_ptr<BatchEnv> begin(const ScenarioSpec& scenario) override {
     // episode k of world 0 under the seed: a restart replays it, next() draws the next one
     EnvConfig config;
@@ -131,15 +132,14 @@ ViewSummary run_view(const ViewOptions& options) {
   if (options.policy.empty() == options.demos.empty()) {
     throw InputError("view: give one of --policy and --demos");
   }
-  const ScenarioSpec& scenario = options.scenario;
-  const EnvSpec env_spec = describe(scenario);
-  const int obs_dim = env_spec.obs_dim;
+  ScenarioSpec scenario = options.scenario;
   std::unique_ptr<ActionSource> source;
   if (!options.policy.empty()) {
-    source = std::make_unique<PolicySource>(options.policy, obs_dim, options.seed);
+    source = std::make_unique<PolicySource>(options.policy, scenario, options.seed);
   } else {
-    source = std::make_unique<DemoSource>(options.demos, scenario, obs_dim);
+    source = std::make_unique<DemoSource>(options.demos, scenario, describe(scenario).obs_dim);
   }
+  const EnvSpec env_spec = describe(scenario);
   Session session(options.session, env_spec.action_period);
   ViewSummary summary;
   std::unique_ptr<BatchEnv> env = source->begin(scenario);
@@ -179,7 +179,7 @@ ViewSummary run_view(const ViewOptions& options) {
     if (!source->action(*env, step, action)) break;  // a recording without its end
     if (const float* seen = source->recorded(step)) {
       const float* now = env->observations();
-      for (int i = 0; i < obs_dim; ++i) diverged |= std::abs(seen[i] - now[i]) > 1e-5f;
+      for (int i = 0; i < env_spec.obs_dim; ++i) diverged |= std::abs(seen[i] - now[i]) > 1e-5f;
     }
     frame.track_x.push_back(static_cast<float>(env->state().hull_x[0]));
     frame.track_y.push_back(static_cast<float>(env->state().hull_y[0]));

@@ -14,10 +14,17 @@
 
 namespace usv::rl {
 
+/// What the expert plans around: the whole layout as it is (the map), or only the lidar returns
+/// of the episode so far, unknown water taken as free
+/// (docs/demos.md#where-demonstrations-come-from): the plans a student that remembers what it saw
+/// could make. Traffic vessels are known either way, as the target channel reports them.
+enum class ExpertView { kMap, kSeen };
+
 class ExpertPilot {
  public:
   /// Plans for every world of `env`, a BatchEnv of `scenario` (copied).
-  ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario);
+  ExpertPilot(const BatchEnv& env, const ScenarioSpec& scenario,
+              ExpertView view = ExpertView::kMap);
   ~ExpertPilot();
   ExpertPilot(const ExpertPilot&) = delete;
   ExpertPilot& operator=(const ExpertPilot&) = delete;
@@ -33,18 +40,20 @@ class ExpertPilot {
   std::unique_ptr<Plans> plans_;
 };
 
-/// The expert as a Controller (`usv eval --algo expert`): full push and the pilot's turn, for
-/// counting what the demonstrations and labels are worth on a scenario. It knows the map, so it
-/// is a reference, not a baseline.
+/// The expert as a Controller (`usv eval --algo expert`, `--algo expert-seen`): full push and
+/// the pilot's turn, for counting what the demonstrations and labels are worth on a scenario.
+/// Knowing the map or what it saw of it, it is a reference, not a baseline.
 class ExpertController final : public Controller {
  public:
-  explicit ExpertController(const ScenarioSpec& scenario) : scenario_(scenario) {}
+  explicit ExpertController(const ScenarioSpec& scenario, ExpertView view = ExpertView::kMap)
+      : scenario_(scenario), view_(view) {}
   void act(const BatchEnv& env, const int* worlds, int count, float* actions) override;
   /// World 0 beginning an episode starts a pilot for `env` (an evaluation's new chunk).
   void begin_episode(const BatchEnv& env, int w) override;
 
  private:
   ScenarioSpec scenario_;
+  ExpertView view_;
   std::unique_ptr<ExpertPilot> pilot_;
 };
 

@@ -105,9 +105,27 @@ void validate_policy(const Policy& policy, const std::string& source);
 /// Writes atomically: the binary form (docs/policy-format.md), or JSON for a ".json" path.
 void save_policy(const Policy& policy, const std::string& path);
 
+/// The scenario as the policy's boat senses it: the lidar geometry of `scenario` (rings, fan,
+/// beam spacing, sectors, range, mount height) replaced by the policy's contract where the two
+/// differ, as for a policy trained with the wide lidar (docs/learner.md#memory-and-view); the
+/// lidar's noise and everything else stay the scenario's. False, and `scenario` untouched,
+/// without a contract or when they agree (to 1e-9).
+bool adopt_policy_lidar(const Policy& policy, ScenarioSpec& scenario);
+
+/// A lidar's geometry as scenario overrides (`--set` lines, docs/scenario-format.md; noise left
+/// out), e.g. the policy's for an env built elsewhere (the Python module's VectorEnv); none for a
+/// policy without a contract.
+std::vector<std::string> lidar_overrides(const LidarSpec& lidar);
+std::vector<std::string> lidar_overrides(const Policy& policy);
+
 /// Reads either form (binary files start with "USVPOL1\0"; versions 1 and 2), validates, and
 /// refuses bad magic, unknown versions, truncation, checksum mismatches, non-finite values and,
 /// when `expected_obs_dim` > 0, another observation size; InputError names the file and the field.
 Policy load_policy(const std::string& path, int expected_obs_dim = 0);
+
+/// A policy to act in `scenario`: load_policy, its own lidar brought into `scenario`
+/// (adopt_policy_lidar; `adopted` tells whether it was), then its observation size checked
+/// against the scenario's (InputError naming `path` and obs_dim).
+Policy load_policy_for(const std::string& path, ScenarioSpec& scenario, bool* adopted = nullptr);
 
 }  // namespace usv::rl
