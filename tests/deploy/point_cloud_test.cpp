@@ -151,41 +151,35 @@ void check_scene(BatchEnv& env, usv_policy* p, unsigned seed, SceneCheck& check)
   }
 }
 
+// check_scene in `worlds` worlds of `scene` under `seed`, for a policy file of the scene's
+// contract (spread_policy's weights of `policy_seed`, `seed` by default) in a scratch folder.
+void check_policy_in(const ScenarioSpec& scene, const std::string& folder, unsigned seed,
+                     int worlds, SceneCheck& check, int policy_seed = -1) {
+  const fs::path dir = deploy_scratch(folder);
+  const std::string path = (dir / "p.usvpol").string();
+  rl::save_policy(spread_policy(scene, policy_seed < 0 ? seed : policy_seed), path);
+  char error[512];
+  usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
+  ASSERT_NE(p, nullptr) << error;
+  EnvConfig config;
+  config.num_worlds = worlds;
+  config.seed = seed;
+  BatchEnv env(scene, config);
+  check_scene(env, p, seed, check);
+  usv_policy_free(p);
+  fs::remove_all(dir);
+}
+
 TEST(PointCloudObservation, EqualsTheEnginesInRandomScenes) {
   SceneCheck check;
   for (const unsigned seed : {1u, 2u, 3u, 4u}) {
-    const ScenarioSpec scene = random_scene(seed);
-    const fs::path dir = deploy_scratch("cloud" + std::to_string(seed));
-    const std::string path = (dir / "p.usvpol").string();
-    rl::save_policy(spread_policy(scene, seed), path);
-    char error[512];
-    usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
-    ASSERT_NE(p, nullptr) << error;
-    EnvConfig config;
-    config.num_worlds = 6;
-    config.seed = seed;
-    BatchEnv env(scene, config);
-    check_scene(env, p, seed, check);
-    usv_policy_free(p);
-    fs::remove_all(dir);
+    check_policy_in(random_scene(seed), "cloud" + std::to_string(seed), seed, 6, check);
   }
   // the shipped scenarios' own obstacle fields and scales (phase 2's random layouts)
   for (const std::string name : {"phase1", "phase2"}) {
     ScenarioSpec scene = scenario(name);
     scene.lidar.noise_variance = 0;
-    const fs::path dir = deploy_scratch("cloud_" + name);
-    const std::string path = (dir / "p.usvpol").string();
-    rl::save_policy(spread_policy(scene, 5), path);
-    char error[512];
-    usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
-    ASSERT_NE(p, nullptr) << error;
-    EnvConfig config;
-    config.num_worlds = 8;
-    config.seed = 11;
-    BatchEnv env(scene, config);
-    check_scene(env, p, 11, check);
-    usv_policy_free(p);
-    fs::remove_all(dir);
+    check_policy_in(scene, "cloud_" + name, 11, 8, check, 5);
   }
   EXPECT_EQ(check.worlds_checked, 4 * 6 * 12 + 2 * 8 * 12);
   EXPECT_GT(check.returns, 5000);  // the scenes put obstacles in view
@@ -216,20 +210,8 @@ TEST(PointCloudObservation, EqualsTheEnginesWithTheWideLidar) {
       o.height = 0.3 + 0.7 * u(rng);
       scene.obstacles.push_back(o);
     }
-    const fs::path dir = deploy_scratch("cloud_wide" + std::to_string(seed));
-    const std::string path = (dir / "p.usvpol").string();
-    rl::save_policy(spread_policy(scene, seed), path);
-    char error[512];
-    usv_policy* p = usv_policy_load(path.c_str(), error, sizeof error);
-    ASSERT_NE(p, nullptr) << error;
-    EnvConfig config;
-    config.num_worlds = 4;
-    config.seed = seed;
-    BatchEnv env(scene, config);
-    ASSERT_EQ(env.obs_dim(), 4 + 5 * 60);
-    check_scene(env, p, seed, check);
-    usv_policy_free(p);
-    fs::remove_all(dir);
+    ASSERT_EQ(describe(scene).obs_dim, 4 + 5 * 60);
+    check_policy_in(scene, "cloud_wide" + std::to_string(seed), seed, 4, check);
   }
   EXPECT_EQ(check.worlds_checked, 2 * 4 * 12);
   EXPECT_GT(check.returns, 2000);

@@ -46,24 +46,25 @@ bool same_lidar(const ObservationContract& c, const LidarSpec& l) {
          near(c.max_range, l.max_range) && near(c.mount_height, l.mount_height);
 }
 
+// `lidar` with the contract's geometry; its noise is the scenario's, not the policy's.
+LidarSpec with_geometry(const ObservationContract& c, LidarSpec lidar) {
+  lidar.ring_elevations = c.ring_elevations;
+  lidar.sectors = c.sectors;
+  lidar.fan = c.fan;
+  lidar.beam_spacing = c.beam_spacing;
+  lidar.max_range = c.max_range;
+  lidar.mount_height = c.mount_height;
+  return lidar;
+}
+
 }  // namespace
 
 bool adopt_policy_lidar(const Policy& policy, ScenarioSpec& scenario) {
   const ObservationContract& c = policy.contract;
   if (!c.present || same_lidar(c, scenario.lidar)) return false;
-  LidarSpec& l = scenario.lidar;
-  l.ring_elevations = c.ring_elevations;
-  l.sectors = c.sectors;
-  l.fan = c.fan;
-  l.beam_spacing = c.beam_spacing;
-  l.max_range = c.max_range;
-  l.mount_height = c.mount_height;
+  scenario.lidar = with_geometry(c, scenario.lidar);
   return true;
 }
-
-}  // namespace usv::rl
-
-namespace usv::rl {
 
 std::vector<std::string> lidar_overrides(const LidarSpec& lidar) {
   const auto text = [](double v) {
@@ -87,14 +88,7 @@ std::vector<std::string> lidar_overrides(const LidarSpec& lidar) {
 std::vector<std::string> lidar_overrides(const Policy& policy) {
   const ObservationContract& c = policy.contract;
   if (!c.present) return {};
-  LidarSpec lidar;
-  lidar.ring_elevations = c.ring_elevations;
-  lidar.fan = c.fan;
-  lidar.beam_spacing = c.beam_spacing;
-  lidar.sectors = c.sectors;
-  lidar.max_range = c.max_range;
-  lidar.mount_height = c.mount_height;
-  return lidar_overrides(lidar);
+  return lidar_overrides(with_geometry(c, LidarSpec{}));
 }
 
 }  // namespace usv::rl

@@ -94,6 +94,12 @@ def test_policy_for_another_observation_size_is_refused(policy_file):
         usv.Policy(str(path), scenario=str(single_ring_scenario(path.parent)))
 
 
+def test_a_file_without_a_contract_brings_no_lidar(policy_file):
+    # version 1 carries no observation contract: the env is the scenario's as written
+    path, _ = policy_file
+    assert usv.Policy(str(path), scenario="phase2").lidar_overrides == []
+
+
 def single_ring_scenario(folder):
     from conftest import ROOT
 
