@@ -18,6 +18,11 @@ if(PROJECT_IS_TOP_LEVEL)
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
     add_subdirectory(tools)
+  elseif(USV_BUILD_TESTS)
+    # without the tools, their two display-free readers alone, which the fuzz harnesses read
+    # through (tests/fuzz): tools/plot's CSV reader and tools/viewer's key scripts, no cairo or SDL
+    add_subdirectory(tools/plot)
+    add_subdirectory(tools/viewer)
   endif()
   # the optional Python module (docs/python.md); sets USV_PYTHON_FOUND for the tests
   if(USV_BUILD_PYTHON)

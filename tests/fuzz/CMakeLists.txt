@@ -3,7 +3,12 @@
 # CTest fuzz_replay_<name>) and, with USV_FUZZ (clang, the asan preset), as a libFuzzer program
 # that CTest runs for USV_FUZZ_SECONDS from that corpus (fuzz_run_<name>).
 set(USV_FUZZ_HARNESSES scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos
-                       checkpoint policy chart)
+                       checkpoint policy chart deploy key_script plot_csv mission_replay)
+# what a harness links beside usv::rl: libusvpolicy's C interface, and the display-free readers
+# of the tools, which the top-level CMakeLists.txt builds with the tests even without the tools
+set(fuzz_libs_deploy usv::usvpolicy)
+set(fuzz_libs_key_script usv::viewer_keys)
+set(fuzz_libs_plot_csv usv::plot_curves)
 set(USV_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz_run_<name> test fuzzes")
 # A whole checkpoint is 4.3 MB (the 512-256 networks and their Adam states), too large to commit:
 # the fixture fuzz_seed_checkpoint has the harness write one into the build tree
@@ -14,7 +19,7 @@ file(MAKE_DIRECTORY ${generated})
 foreach(name IN LISTS USV_FUZZ_HARNESSES)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   add_executable(fuzz_${name}_replay ${name}_fuzz.cpp replay_main.cpp)
-  target_link_libraries(fuzz_${name}_replay PRIVATE usv::rl usv::build_flags)
+  target_link_libraries(fuzz_${name}_replay PRIVATE usv::rl usv::build_flags ${fuzz_libs_${name}})
   set(corpora ${corpus})
   set(max_len "")
   if(name STREQUAL "checkpoint")
@@ -28,7 +33,7 @@ foreach(name IN LISTS USV_FUZZ_HARNESSES)
   set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
   if(USV_FUZZ)
     add_executable(fuzz_${name} ${name}_fuzz.cpp)
-    target_link_libraries(fuzz_${name} PRIVATE usv::rl usv::build_flags)
+    target_link_libraries(fuzz_${name} PRIVATE usv::rl usv::build_flags ${fuzz_libs_${name}})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     # new inputs go to a scratch folder in the build tree, never into the committed corpus
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/new_inputs/${name})

@@ -10,7 +10,8 @@ seconds=${1:-600}
 shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] ||
-  harnesses=(scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos checkpoint policy)
+  harnesses=(scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos checkpoint policy
+    chart deploy key_script plot_csv mission_replay)
 build=build-asan/tests/fuzz
 log=$build/fuzz_long.log
 for name in "${harnesses[@]}"; do

@@ -132,6 +132,124 @@ TEST(PolicyFile, ObservationContractRoundTripsAndIsValidated) {
   fs::remove_all(dir);
 }
 
+// A contract's lidar must be one a scenario can have: a fan of 6 to 360 degrees split into
+// `beams` of beam_spacing. Otherwise a point's beam index overflowed an int in
+// usv_policy_observe (undefined behaviour; the deploy fuzz harness found it with a fan of
+// 1e10 rad): refused when written, and when read under a valid checksum.
+TEST(PolicyFile, AContractLidarNoScenarioCanHaveIsRefused) {
+  const ScenarioSpec scenario = load_scenario_file(resolve_scenario_path("phase2"));
+  Policy p = policy_from_model(trained_like_model(describe(scenario).obs_dim, true, 5), "phase2");
+  p.contract = observation_contract(scenario);
+  const fs::path dir = scratch("lidar");
+  const fs::path good = dir / "good.usvpol", bad = dir / "bad.usvpol";
+  save_policy(p, good.string());
+  const std::string bytes = read_bytes(good);
+  // fan and beam_spacing are the contract's first two f64, after sectors and beams
+  double fan = 0;
+  const std::size_t at = bytes.rfind(
+      std::string(reinterpret_cast<const char*>(&p.contract.fan), sizeof p.contract.fan));
+  ASSERT_NE(at, std::string::npos);
+  std::memcpy(&fan, &bytes[at], sizeof fan);
+  double spacing = 0;
+  std::memcpy(&spacing, &bytes[at + 8], sizeof spacing);
+  ASSERT_EQ(fan, p.contract.fan);
+  ASSERT_EQ(spacing, p.contract.beam_spacing);  // 180 beams over pi
+  const auto with = [&](double new_fan, double spacing) {
+    std::string b = bytes.substr(0, bytes.size() - 8);
+    std::memcpy(&b[at], &new_fan, 8);
+    std::memcpy(&b[at + 8], &spacing, 8);
+    const std::uint64_t sum = fnv1a(b, b.size());
+    return b.append(reinterpret_cast<const char*>(&sum), 8);
+  };
+  expect_refused(bad, with(1e10, spacing), "contract.fan: must be within [6, 360] degrees");
+  expect_refused(bad, with(0.1, 0.1 / 180), "contract.fan");
+  expect_refused(bad, with(fan, spacing / 2), "contract.beam_spacing: round(fan / beam_spacing)");
+  write_bytes(bad, with(fan, spacing * 1.001));  // 179.8 beams: still round(fan / spacing)
+  EXPECT_EQ(load_policy(bad.string()).contract.beam_spacing, spacing * 1.001);
+  for (const auto& [new_fan, new_spacing] :
+       {std::pair{7.0, 7.0 / 180}, std::pair{fan, spacing / 2}}) {
+    Policy q = p;
+    q.contract.fan = new_fan;
+    q.contract.beam_spacing = new_spacing;
+    EXPECT_THROW(save_policy(q, (dir / "q.usvpol").string()), InputError);
+  }
+  EXPECT_FALSE(fs::exists(dir / "q.usvpol"));
+  fs::remove_all(dir);
+}
+
+// The action mapping must take [-1, 1] onto the env's range (push [0, 1], turn [-1, 1]): an
+// action_scale of -3.4e38 under a valid checksum made the boat's action on a zero observation
+// infinite (the deploy fuzz harness found it). Refused when read and when written.
+TEST(PolicyFile, AnActionMappingBeyondTheEnvironmentsRangeIsRefused) {
+  const Policy p = policy_from_model(trained_like_model(10, true, 7), "phase1");
+  const fs::path dir = scratch("mapping");
+  const fs::path good = dir / "good.usvpol", bad = dir / "bad.usvpol";
+  save_policy(p, good.string());
+  const std::string bytes = read_bytes(good);
+  // action_scale and action_offset follow log_std: (0.5, 1) and (0.5, 0)
+  const float mapping[4] = {0.5f, 1.0f, 0.5f, 0.0f};
+  const std::size_t at = bytes.find(std::string(reinterpret_cast<const char*>(mapping), 16));
+  ASSERT_NE(at, std::string::npos);
+  const auto with = [&](int index, float value) {
+    std::string b = bytes.substr(0, bytes.size() - 8);
+    std::memcpy(&b[at + 4 * index], &value, 4);
+    const std::uint64_t sum = fnv1a(b, b.size());
+    return b.append(reinterpret_cast<const char*>(&sum), 8);
+  };
+  expect_refused(bad, with(1, -3.4e38f), "action_scale: action 1: scale and offset map [-1, 1]");
+  expect_refused(bad, with(2, 0.75f), "action_scale: action 0");  // push up to 1.25
+  write_bytes(bad, with(1, -1.0f));                               // turn = -a: still within [-1, 1]
+  EXPECT_EQ(load_policy(bad.string()).action_scale[1], -1.0f);
+  Policy q = p;
+  q.action_offset[1] = 0.5f;  // turn up to 1.5
+  EXPECT_THROW(save_policy(q, (dir / "q.json").string()), InputError);
+  EXPECT_FALSE(fs::exists(dir / "q.json"));
+  fs::remove_all(dir);
+}
+
+// Finite weights whose forward pass overflows (a hidden bias of 3e38 into weights 2 and -2:
+// infinity minus infinity) gave a NaN action on a zero observation (the deploy fuzz harness
+// found such a file): refused when read and when written.
+TEST(PolicyFile, AForwardPassThatOverflowsIsRefused) {
+  Policy p;
+  p.spec = MlpSpec{{6, 3, 2}, OutputActivation::kTanh};
+  for (int l = 0; l < 2; ++l) {
+    PolicyLayer layer;
+    layer.weight.setConstant(p.spec.sizes[l + 1], p.spec.sizes[l], 0.25f);
+    layer.bias.setConstant(p.spec.sizes[l + 1], -0.125f);
+    p.layers.push_back(layer);
+  }
+  p.normalizer.mean.setZero(6);
+  p.normalizer.inv_std.setOnes(6);
+  p.log_std.setConstant(2, -1.0f);
+  // element by element: a Vector2f trips GCC 12's false -Warray-bounds (docs/reliability.md)
+  p.action_scale = Eigen::VectorXf::Constant(2, 1.0f);
+  p.action_scale[0] = 0.5f;
+  p.action_offset = Eigen::VectorXf::Zero(2);
+  p.action_offset[0] = 0.5f;
+  const fs::path dir = scratch("overflow");
+  const fs::path good = dir / "good.usvpol", bad = dir / "bad.usvpol";
+  save_policy(p, good.string());
+  Policy q = p;
+  q.layers[0].bias.setConstant(3e38f);
+  q.layers[1].weight(0, 0) = 2.0f;
+  q.layers[1].weight(0, 1) = -2.0f;
+  q.layers[1].weight(0, 2) = 0.0f;
+  EXPECT_THROW(save_policy(q, (dir / "q.json").string()), InputError);
+  EXPECT_FALSE(fs::exists(dir / "q.json"));
+  // the same numbers in the binary file: the last layer's weights (6 floats) and bias (2) come
+  // before contract.present and the checksum, the first layer's bias (3) before them
+  std::string b = read_bytes(good);
+  b.resize(b.size() - 8);
+  const std::size_t last = b.size() - 4 - 4 * 8;
+  for (int i = 0; i < 3; ++i) std::memcpy(&b[last - 4 * (3 - i)], &q.layers[0].bias[i], 4);
+  for (int i = 0; i < 3; ++i) std::memcpy(&b[last + 4 * i], &q.layers[1].weight(0, i), 4);
+  const std::uint64_t sum = fnv1a(b, b.size());
+  expect_refused(bad, b.append(reinterpret_cast<const char*>(&sum), 8),
+                 "layers: the action of a zero observation is not finite");
+  fs::remove_all(dir);
+}
+
 // The loader of docs/policy-format.md, written as a C programmer would from the document alone:
 // it must reproduce the actions bitwise.
 std::vector<float> reference_c_act(const std::string& file, const float* obs) {

@@ -1,7 +1,10 @@
 // Reading a binary policy file (docs/policy-format.md): every field bounds-checked and named,
-// every float finite, the checksum right, nothing after it. It needs neither Eigen nor the
-// engine, so libusvpolicy reads files as rl::load_policy does, by the same code.
+// every float finite, the checksum right, nothing after it, a zero observation's action finite.
+// It needs neither Eigen nor the engine library, so libusvpolicy reads files as rl::load_policy
+// does, by the same code.
 #include "policy_image.hpp"
+
+#include "usv/env_spec.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -123,6 +126,12 @@ void read_contract(Reader& r, int obs_dim, std::uint32_t version, Contract& c) {
     if (!std::isfinite(v[i]) || !(v[i] > 0)) r.fail(std::string("contract.") + names[i], "not > 0");
   }
   c.fan = v[0], c.beam_spacing = v[1], c.range = v[2], c.mount = v[3];
+  // a lidar a scenario can have: otherwise a point's beam index overflows an int
+  if (c.fan < kMinFan || c.fan > kMaxFan) r.fail("contract.fan", "must be within [6, 360] degrees");
+  if (std::round(c.fan / c.beam_spacing) != c.beams) {
+    r.fail("contract.beam_spacing",
+           "round(fan / beam_spacing) must be beams (" + std::to_string(c.beams) + ")");
+  }
   c.beams_per_sector = c.beams / c.sectors;
   // the engine's own float roundings (sensors/lidar.cpp compile_lidar)
   c.fan_edge = static_cast<float>(-0.5 * v[0]);
@@ -203,6 +212,16 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   image.log_std = floats + r.floats(action_dim, "log_std") / 4;
   image.action_scale = floats + r.floats(action_dim, "action_scale") / 4;
   image.action_offset = floats + r.floats(action_dim, "action_offset") / 4;
+  // the map of a in [-1, 1] onto the env's range (usv/env_spec.hpp), so that a finite output is
+  // a finite action the env takes: any other let the boat's action overflow to infinity
+  for (int k = 0; k < action_dim; ++k) {
+    const double scale = std::fabs(image.action_scale[k]), offset = image.action_offset[k];
+    if (!(offset - scale >= kActionLow[k] && offset + scale <= kActionHigh[k])) {
+      r.fail("action_scale", "action " + std::to_string(k) +
+                                 ": scale and offset map [-1, 1] beyond the environment's range "
+                                 "(push [0, 1], turn [-1, 1])");
+    }
+  }
   image.scenario = r.text("scenario");
   image.layout = r.text("observation_layout");
   net.num_layers = layers;
@@ -241,6 +260,19 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
     r.fail("checksum", std::to_string(r.remaining()) + " trailing bytes after the checksum");
   }
   if (stored != fnv1a(data, body)) r.fail("checksum", "mismatch (the file is corrupted)");
+  // finite weights can still overflow (3e38 x 10 is infinite, infinity minus infinity NaN),
+  // which no field's own check sees: the action of a zero observation must be finite
+  const std::vector<float> zero(static_cast<std::size_t>(obs_dim), 0.0f);
+  std::vector<float> a(static_cast<std::size_t>(net.widest())), b(a.size());
+  float raw[2];
+  kernel::forward_one(net, zero.data(), raw, a.data(), b.data());
+  for (int k = 0; k < action_dim; ++k) {
+    if (!std::isfinite(image.action_scale[k] * raw[k] + image.action_offset[k])) {
+      r.fail("layers",
+             "the action of a zero observation is not finite (the forward pass "
+             "overflows)");
+    }
+  }
   return image;
 }
 

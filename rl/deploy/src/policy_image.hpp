@@ -52,6 +52,12 @@ inline constexpr int kTargetFeatures = 7;
 /// Elevation tolerance of ring selection: half the VLP-16's 2-degree ring spacing, less margin.
 inline constexpr double kRingTolerance = 0.5 * 3.14159265358979323846 / 180;
 
+/// [rad] contract.fan's bounds: a scenario's fan_deg in [6, 360] (engine/src/scenario/
+/// scenario_file.cpp, a coupling), with room for its rounding to radians. With beams =
+/// round(fan / beam_spacing) <= 100000 they keep a point's beam index small (point_cloud.cpp).
+inline constexpr double kMinFan = 6 * 3.14159265358979323846 / 180 - 1e-9;
+inline constexpr double kMaxFan = 2 * 3.14159265358979323846 + 1e-9;
+
 /// Parses and validates `size` bytes; throws std::runtime_error "<name>: <field>: <why>".
 Image load_image(const unsigned char* bytes, std::size_t size, const std::string& name);
 

@@ -3,11 +3,14 @@
 
 #include "usv/error.hpp"
 #include "usv/files.hpp"
+#include "usv/real.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace usv::rl::nav {
@@ -37,6 +40,81 @@ Outcome parse_outcome(const std::string& s, const std::string& where) {
   }
   throw InputError(where + ": outcome: unknown \"" + s + "\"");
 }
+
+// Where a replay's points lie: on its chart, whose sides are at most 100 km (kMaxSide of
+// engine/src/chart/chart_file.cpp, a coupling), a mission's heading within the chart's +-360
+// degrees; poses and actions were the engine's floats.
+constexpr double kMaxCoordinate = 1e5;          // [m]
+constexpr double kMaxHeading = 2 * kPi + 1e-9;  // [rad]
+constexpr double kMaxFloat = std::numeric_limits<float>::max();
+
+// The fields of a replay file, each refused unless it is what save_replay writes there: a number
+// in range (the engine holds a mission in floats, so a start at 1e300 would put the hull at
+// infinity) or an integer of the field's type (nlohmann's get<int> converts doubles and bools,
+// and 1e300 to an int is undefined behaviour), naming the file and the field.
+class Fields {
+ public:
+  explicit Fields(const std::string& path) : path_(path) {}
+  [[noreturn]] void fail(const std::string& field, const std::string& why) const {
+    throw InputError(path_ + ": " + field + ": " + why);
+  }
+  const nlohmann::json& at(const nlohmann::json& object, const std::string& key) const {
+    if (!object.is_object()) fail(key, "missing (the file is not a JSON object)");
+    const auto it = object.find(key);
+    if (it == object.end()) fail(key, "missing");
+    return *it;
+  }
+  // an array of `size` entries (0: any number)
+  const nlohmann::json& array(const nlohmann::json& v, const std::string& field,
+                              std::size_t size) const {
+    if (!v.is_array() || (size > 0 && v.size() != size)) {
+      fail(field, size > 0
+                      ? "expected an array of " + std::to_string(size) + " numbers, got " + shown(v)
+                      : "expected an array, got " + shown(v));
+    }
+    return v;
+  }
+  double number(const nlohmann::json& v, const std::string& field, double limit) const {
+    if (!v.is_number()) fail(field, "expected a number, got " + shown(v));
+    const double x = v.get<double>();
+    if (!(std::fabs(x) <= limit)) {
+      fail(field, shown(v) + " is outside +-" + nlohmann::json(limit).dump());
+    }
+    return x;
+  }
+  template <class T>
+  T integer(const nlohmann::json& v, const std::string& field) const {
+    using limits = std::numeric_limits<T>;
+    // the parser keeps integers >= 0 unsigned and negative ones signed
+    if (v.is_number_unsigned() &&
+        v.get<std::uint64_t>() <= static_cast<std::uint64_t>(limits::max())) {
+      return static_cast<T>(v.get<std::uint64_t>());
+    }
+    if (limits::is_signed && v.is_number_integer() && !v.is_number_unsigned() &&
+        v.get<std::int64_t>() >= static_cast<std::int64_t>(limits::min())) {
+      return static_cast<T>(v.get<std::int64_t>());
+    }
+    fail(field, "expected an integer in [" + std::to_string(limits::min()) + ", " +
+                    std::to_string(limits::max()) + "], got " + shown(v));
+  }
+  bool flag(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 1) {
+      fail(field, "expected 0 or 1, got " + shown(v));
+    }
+    return v.get<std::uint64_t>() == 1;
+  }
+  std::string text(const nlohmann::json& v, const std::string& field) const {
+    if (!v.is_string()) fail(field, "expected a string, got " + shown(v));
+    return v.get<std::string>();
+  }
+
+ private:
+  // a number as written, anything else by its kind
+  static std::string shown(const nlohmann::json& v) {
+    return v.is_number() ? v.dump() : std::string(v.type_name());
+  }
+  const std::string& path_;
+};
 
 }  // namespace
 
@@ -77,59 +155,53 @@ MissionReplay load_replay(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not JSON: " + e.what());
   }
-  std::string field;
-  try {
-    MissionReplay r;
-    field = "format";
-    if (j.at("format").get<std::string>() != kFormat) {
-      throw InputError(path + ": format: not a mission replay (" + kFormat + ")");
-    }
-    field = "map";
-    r.map = j.at("map").get<std::string>();
-    field = "scenario";
-    r.scenario = j.at("scenario").get<std::string>();
-    field = "seed";
-    r.seed = j.at("seed").get<std::uint64_t>();
-    field = "world_key";
-    r.world_key = j.at("world_key").get<std::uint32_t>();
-    field = "max_steps";
-    r.max_steps = j.at("max_steps").get<std::int32_t>();
-    if (r.max_steps < 1) throw InputError(path + ": max_steps: must be at least 1");
-    field = "mission";
-    const std::vector<double> m = j.at("mission").get<std::vector<double>>();
-    if (m.size() != 5) throw InputError(path + ": mission: needs 5 numbers");
-    r.mission = ChartMission{m[0], m[1], m[2], m[3], m[4]};
-    field = "controller";
-    r.controller = j.at("controller").get<std::string>();
-    field = "outcome";
-    r.outcome = parse_outcome(j.at("outcome").get<std::string>(), path);
-    field = "planned";
-    for (const auto& p : j.at("planned")) {
-      r.planned.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
-    }
-    field = "steps";
-    for (const auto& s : j.at("steps")) {
-      if (s.size() != 9) throw InputError(path + ": steps: each row needs 9 numbers");
-      ReplayStep step;
-      step.push = s[0].get<float>();
-      step.turn = s[1].get<float>();
-      step.target_x = s[2].get<double>();
-      step.target_y = s[3].get<double>();
-      step.terminal = s[4].get<int>() != 0;
-      step.policy = s[5].get<int>() != 0;
-      step.x = s[6].get<double>();
-      step.y = s[7].get<double>();
-      step.psi = s[8].get<double>();
-      if (!std::isfinite(step.push) || !std::isfinite(step.turn)) {
-        throw InputError(path + ": steps: a non-finite action");
-      }
-      r.steps.push_back(step);
-    }
-    if (r.steps.empty()) throw InputError(path + ": steps: the replay has none");
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": " + field + ": " + e.what());
+  const Fields f(path);
+  MissionReplay r;
+  if (f.text(f.at(j, "format"), "format") != kFormat) {
+    f.fail("format", std::string("not a mission replay (") + kFormat + ")");
   }
+  r.map = f.text(f.at(j, "map"), "map");
+  r.scenario = f.text(f.at(j, "scenario"), "scenario");
+  r.seed = f.integer<std::uint64_t>(f.at(j, "seed"), "seed");
+  r.world_key = f.integer<std::uint32_t>(f.at(j, "world_key"), "world_key");
+  r.max_steps = f.integer<std::int32_t>(f.at(j, "max_steps"), "max_steps");
+  if (r.max_steps < 1) f.fail("max_steps", "must be at least 1");
+  // the mission: start x, y [m], heading [rad], goal x, y [m]
+  const nlohmann::json& m = f.array(f.at(j, "mission"), "mission", 5);
+  double mission[5];
+  for (int k = 0; k < 5; ++k) {
+    mission[k] =
+        f.number(m[k], "mission[" + std::to_string(k) + "]", k == 2 ? kMaxHeading : kMaxCoordinate);
+  }
+  r.mission = ChartMission{mission[0], mission[1], mission[2], mission[3], mission[4]};
+  r.controller = f.text(f.at(j, "controller"), "controller");
+  r.outcome = parse_outcome(f.text(f.at(j, "outcome"), "outcome"), path);
+  const nlohmann::json& planned = f.array(f.at(j, "planned"), "planned", 0);
+  for (std::size_t k = 0; k < planned.size(); ++k) {
+    const std::string field = "planned[" + std::to_string(k) + "]";
+    const nlohmann::json& p = f.array(planned[k], field, 2);
+    r.planned.push_back(
+        {f.number(p[0], field, kMaxCoordinate), f.number(p[1], field, kMaxCoordinate)});
+  }
+  // one row per action: push, turn, target x, target y, terminal, policy, x, y, psi
+  const nlohmann::json& steps = f.array(f.at(j, "steps"), "steps", 0);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const std::string field = "steps[" + std::to_string(k) + "]";
+    const nlohmann::json& s = f.array(steps[k], field, 9);
+    ReplayStep step;
+    step.push = static_cast<float>(f.number(s[0], field + ".push", kMaxFloat));
+    step.turn = static_cast<float>(f.number(s[1], field + ".turn", kMaxFloat));
+    step.target_x = f.number(s[2], field + ".target_x", kMaxCoordinate);
+    step.target_y = f.number(s[3], field + ".target_y", kMaxCoordinate);
+    step.terminal = f.flag(s[4], field + ".terminal");
+    step.policy = f.flag(s[5], field + ".policy");
+    step.x = f.number(s[6], field + ".x", kMaxFloat);
+    step.y = f.number(s[7], field + ".y", kMaxFloat);
+    step.psi = f.number(s[8], field + ".psi", kMaxFloat);
+    r.steps.push_back(step);
+  }
+  if (r.steps.empty()) f.fail("steps", "the replay has none");
+  return r;
 }
 
 ReplayPlayer::ReplayPlayer(const ScenarioSpec& scene, const MissionReplay& replay)

@@ -4,12 +4,15 @@
 
 #include "io/binary_io.hpp"
 #include "policy/policy_codec.hpp"
+#include "policy_image.hpp"
 
+#include "usv/env_spec.hpp"
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace usv::rl {
 namespace {
@@ -55,6 +58,14 @@ void validate_contract(const ObservationContract& c, int obs_dim, const std::str
         std::pair{c.max_range, "max_range"}, std::pair{c.mount_height, "mount_height"},
         std::pair{c.action_period, "action_period"}}) {
     if (!std::isfinite(v) || !(v > 0)) throw InputError(where + name + ": must be positive");
+  }
+  // the reader's lidar rules (policy_image.cpp)
+  if (c.fan < deploy::kMinFan || c.fan > deploy::kMaxFan) {
+    throw InputError(where + "fan: must be within [6, 360] degrees");
+  }
+  if (std::round(c.fan / c.beam_spacing) != c.beams) {
+    throw InputError(where + "beam_spacing: round(fan / beam_spacing) must be beams (" +
+                     std::to_string(c.beams) + ")");
   }
   for (const double e : c.ring_elevations) {
     if (!std::isfinite(e) || std::fabs(e) >= 1.5) {  // the reader's bound
@@ -135,10 +146,30 @@ void validate_policy(const Policy& p, const std::string& source) {
     require_size(vector->size(), p.action_dim(), source + ": " + name);
     require_finite(vector->data(), vector->size(), source + ": " + name);
   }
+  // the reader's action mapping rule (policy_image.cpp): [-1, 1] onto the env's range
+  for (int k = 0; k < p.action_dim(); ++k) {
+    const double scale = std::fabs(p.action_scale[k]), offset = p.action_offset[k];
+    if (!(offset - scale >= kActionLow[k] && offset + scale <= kActionHigh[k])) {
+      throw InputError(source + ": action_scale: action " + std::to_string(k) +
+                       ": scale and offset map [-1, 1] beyond the environment's range "
+                       "(push [0, 1], turn [-1, 1])");
+    }
+  }
   if (p.scenario.size() > kMaxText || p.observation_layout.size() > kMaxText) {
     throw InputError(source + ": scenario/observation_layout: longer than 65536 bytes");
   }
   if (p.contract.present) validate_contract(p.contract, p.obs_dim(), source);
+  // the reader's last rule (policy_image.cpp): the action of a zero observation is finite
+  const std::vector<float> zero(static_cast<std::size_t>(p.obs_dim()), 0.0f);
+  float action[kActionDim];
+  p.act(zero.data(), 1, action);
+  for (const float a : action) {
+    if (!std::isfinite(a)) {
+      throw InputError(source +
+                       ": layers: the action of a zero observation is not finite (the forward "
+                       "pass overflows)");
+    }
+  }
 }
 
 void save_policy(const Policy& policy, const std::string& path) {

@@ -171,5 +171,51 @@ TEST(NavRunner, RefusesABrokenReplayFile) {
   }
 }
 
+// What the file reader refuses beyond syntax: numbers out of range (a start at 1e300 would put
+// the hull at infinity) and values of another type where the writer writes integers (1e300 as an
+// int was undefined behaviour; the mission_replay fuzz harness found it), each by file and field.
+TEST(NavRunner, RefusesReplayValuesOutOfRangeOrOfAnotherType) {
+  const test::ScratchDir dir;
+  const std::string file = dir.file("bad.json");
+  // the message for a replay with these fields and the rest valid
+  const auto error_of = [&](const std::string& world_key, const std::string& max_steps,
+                            const std::string& mission, const std::string& step) {
+    const std::string text =
+        R"({"format": "usv-mission-replay-1", "map": "m.toml", "scenario": "s.toml", "seed": 1, )"
+        R"("controller": "pursuit", "outcome": "none", "planned": [[1, 2]], "world_key": )" +
+        world_key + R"(, "max_steps": )" + max_steps + R"(, "mission": )" + mission +
+        R"(, "steps": [)" + step + "]}";
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    try {
+      load_replay(file);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string mission = "[100, 500, 0, 260, 500]", step = "[1, 0, 3, 4, 0, 0, 5, 6, 0]";
+  EXPECT_EQ(error_of("0", "9", mission, step), "no error");
+  EXPECT_EQ(error_of("0", "1e300", mission, step),
+            file + ": max_steps: expected an integer in [-2147483648, 2147483647], got 1e+300");
+  EXPECT_EQ(error_of("0", "4294967297", mission, step),
+            file + ": max_steps: expected an integer in [-2147483648, 2147483647], got 4294967297");
+  EXPECT_EQ(error_of("-1", "9", mission, step),
+            file + ": world_key: expected an integer in [0, 4294967295], got -1");
+  EXPECT_EQ(error_of("0", "9", mission, "[1, 0, 3, 4, 1e300, 0, 5, 6, 0]"),
+            file + ": steps[0].terminal: expected 0 or 1, got 1e+300");
+  EXPECT_EQ(error_of("0", "9", mission, "[1, 0, 3, 4, 0, true, 5, 6, 0]"),
+            file + ": steps[0].policy: expected 0 or 1, got boolean");
+  EXPECT_EQ(error_of("0", "9", mission, "[1, 0, 3, 4, 0, 0, 5, 6]"),
+            file + ": steps[0]: expected an array of 9 numbers, got array");
+  EXPECT_EQ(error_of("0", "9", mission, "[1e39, 0, 3, 4, 0, 0, 5, 6, 0]"),
+            file + ": steps[0].push: 1e+39 is outside +-3.4028234663852886e+38");
+  EXPECT_EQ(error_of("0", "9", "[1e300, 500, 0, 260, 500]", step),
+            file + ": mission[0]: 1e+300 is outside +-100000.0");
+  EXPECT_EQ(error_of("0", "9", "[100, 500, 7, 260, 500]", step),
+            file + ": mission[2]: 7 is outside +-6.283185308179586");
+}
+
 }  // namespace
 }  // namespace usv::rl::nav

@@ -48,6 +48,9 @@ TEST(KeyScript, MistakesNameFileLineAndField) {
   EXPECT_EQ(error_of("-1 up down\n"), "keys.txt:1: time: \"-1\" is not a finite number >= 0");
   EXPECT_EQ(error_of("nan up down\n"), "keys.txt:1: time: \"nan\" is not a finite number >= 0");
   EXPECT_EQ(error_of("1x up down\n"), "keys.txt:1: time: \"1x\" is not a finite number >= 0");
+  // a NUL byte ends strtod's string but not the field: "1\0x" is no more a number than "1x"
+  // (the message, a C string, ends at the NUL too)
+  EXPECT_EQ(error_of(std::string("1\0x up down\n", 12)), "keys.txt:1: time: \"1");
 }
 
 TEST(KeyScript, AMissingFileIsRefused) {

@@ -20,12 +20,16 @@ std::string key_list() {
   return names;
 }
 
-// A whole field as a finite number, or NaN.
+// A whole field as a finite number, or NaN (a NUL byte inside the field ends strtod's string,
+// not the field).
 double parse_time(const std::string& field) {
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(field.c_str(), &end);
-  if (errno != 0 || end == field.c_str() || *end != '\0' || !std::isfinite(value)) return NAN;
+  if (errno != 0 || end == field.c_str() || end != field.c_str() + field.size() ||
+      !std::isfinite(value)) {
+    return NAN;
+  }
   return value;
 }
 
