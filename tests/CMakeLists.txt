@@ -50,7 +50,8 @@ usv_add_test(determinism_test SOURCES
   determinism/env_determinism_test.cpp)
 usv_add_test(colregs_test SOURCES engine/colregs/classify_test.cpp engine/colregs/encounter_test.cpp)
 if(USV_BUILD_TOOLS)
-  usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+  usv_add_test(cli_test SOURCES tools/usv_cli_test.cpp tools/usv_sizes_cli_test.cpp
+               LIBS nlohmann_json::nlohmann_json)
   add_dependencies(cli_test usv)
   usv_add_test(train_trace_test SOURCES tools/usv_train_trace_test.cpp)
   add_dependencies(train_trace_test usv)
@@ -67,6 +68,19 @@ if(CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/python-free-bench/*.cpp ${PROJECT_SOURCE_DIR}/python-free-bench/*.hpp)
   add_test(NAME clang_format_check
            COMMAND ${CLANG_FORMAT} --dry-run --Werror ${USV_FORMATTED_SOURCES})
+endif()
+
+# Docs that cannot drift (docs/reliability.md#documentation): the checker's own cases on inline
+# trees, then `docs_check` on this checkout's tracked files and the built usv program.
+if(USV_BUILD_TOOLS)
+  usv_add_test(docs_check_test SOURCES tools/docs_check/markdown_test.cpp
+               tools/docs_check/links_test.cpp tools/docs_check/paths_test.cpp
+               tools/docs_check/cli_test.cpp LIBS usv::docs_check)
+  find_program(GIT_EXECUTABLE git)
+  if(GIT_EXECUTABLE AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+    add_test(NAME docs_check
+             COMMAND docs_check --root ${PROJECT_SOURCE_DIR} --usv $<TARGET_FILE:usv>)
+  endif()
 endif()
 
 usv_add_test(environment_test SOURCES
@@ -212,6 +226,14 @@ if(USV_BUILD_TOOLS)
 endif()
 
 usv_add_test(assert_test SOURCES engine/util/assert_test.cpp LIBS usv::rl)
+
+# Sizes the machine cannot hold (docs/reliability.md#sizes-the-machine-cannot-hold), atomic
+# writes and their stale temporaries, and the tests' own scratch paths.
+usv_add_test(memory_test SOURCES engine/util/memory_test.cpp engine/env/env_memory_test.cpp
+             LIBS usv::rl)
+usv_add_test(io_test SOURCES engine/io/files_test.cpp)
+usv_add_test(support_test SOURCES support/scratch_dir_test.cpp)
+target_compile_definitions(support_test PRIVATE USV_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 if(USV_BUILD_TOOLS)
   usv_add_test(crash_safety_test SOURCES tools/crash_safety_test.cpp LIBS usv::rl)
   add_dependencies(crash_safety_test usv)

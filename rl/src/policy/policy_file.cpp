@@ -94,6 +94,20 @@ void validate_contract(const ObservationContract& c, int obs_dim, const std::str
   }
 }
 
+// The reader's last rule (policy_image.cpp): the action of a zero observation is finite.
+void require_finite_zero_action(const Policy& p, const std::string& source) {
+  const std::vector<float> zero(static_cast<std::size_t>(p.obs_dim()), 0.0f);
+  float action[kActionDim];
+  p.act(zero.data(), 1, action);
+  for (const float a : action) {
+    if (!std::isfinite(a)) {
+      throw InputError(source +
+                       ": layers: the action of a zero observation is not finite (the forward "
+                       "pass overflows)");
+    }
+  }
+}
+
 }  // namespace
 
 void validate_policy(const Policy& p, const std::string& source) {
@@ -159,17 +173,7 @@ void validate_policy(const Policy& p, const std::string& source) {
     throw InputError(source + ": scenario/observation_layout: longer than 65536 bytes");
   }
   if (p.contract.present) validate_contract(p.contract, p.obs_dim(), source);
-  // the reader's last rule (policy_image.cpp): the action of a zero observation is finite
-  const std::vector<float> zero(static_cast<std::size_t>(p.obs_dim()), 0.0f);
-  float action[kActionDim];
-  p.act(zero.data(), 1, action);
-  for (const float a : action) {
-    if (!std::isfinite(a)) {
-      throw InputError(source +
-                       ": layers: the action of a zero observation is not finite (the forward "
-                       "pass overflows)");
-    }
-  }
+  require_finite_zero_action(p, source);
 }
 
 void save_policy(const Policy& policy, const std::string& path) {
