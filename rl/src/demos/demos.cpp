@@ -21,6 +21,8 @@ namespace {
 
 constexpr char kMagic[8] = {'U', 'S', 'V', 'D', 'E', 'M', 'O', '1'};
 constexpr std::uint32_t kVersion = 1;
+// obs_dim's bound, a policy's on its input (policy_codec.hpp kMaxSize)
+constexpr int kMaxObsDim = 100000;
 // [B] per number of a set while to_json writes it, beyond the set itself: the tree holds a
 // 16-byte nlohmann::json per number and about 400 B of map nodes per step of 97 numbers (20 B
 // per number), twice (`root["episodes"] = episodes` copies it), beside the dumped text of
@@ -143,16 +145,16 @@ DemoSet from_json(const std::string& text, const std::string& source) {
     }
     DemoSet d;
     d.scenario = field(root, "scenario", "").get<std::string>();
-    d.obs_dim = field(root, "obs_dim", "").get<int>();
-    d.action_dim = field(root, "action_dim", "").get<int>();
+    d.obs_dim = json_integer<int>(field(root, "obs_dim", ""), source, "obs_dim", 1, kMaxObsDim);
+    d.action_dim = json_integer<int>(field(root, "action_dim", ""), source, "action_dim");
     const nlohmann::json& episodes = field(root, "episodes", "");
     for (std::size_t i = 0; i < episodes.size(); ++i) {
       const std::string path = "episodes[" + std::to_string(i) + "].";
       const nlohmann::json& je = episodes[i];
       DemoEpisode e;
-      e.seed = field(je, "seed", path).get<std::uint64_t>();
-      e.world = field(je, "world", path).get<std::uint32_t>();
-      e.episode = field(je, "episode", path).get<std::uint32_t>();
+      e.seed = json_integer<std::uint64_t>(field(je, "seed", path), source, path + "seed");
+      e.world = json_integer<std::uint32_t>(field(je, "world", path), source, path + "world");
+      e.episode = json_integer<std::uint32_t>(field(je, "episode", path), source, path + "episode");
       const std::string outcome = field(je, "outcome", path).get<std::string>();
       e.outcome = outcome == "success"     ? DemoOutcome::kSuccess
                   : outcome == "collision" ? DemoOutcome::kCollision
@@ -195,7 +197,7 @@ long long DemoSet::transitions() const {
 }
 
 void validate_demos(const DemoSet& d, const std::string& source) {
-  if (d.obs_dim < 1 || d.obs_dim > 100000) throw InputError(source + ": obs_dim: out of range");
+  if (d.obs_dim < 1 || d.obs_dim > kMaxObsDim) throw InputError(source + ": obs_dim: out of range");
   if (d.action_dim != 2) throw InputError(source + ": action_dim: must be 2 (push, turn)");
   if (d.episodes.empty()) throw InputError(source + ": episodes: none");
   for (std::size_t i = 0; i < d.episodes.size(); ++i) {

@@ -1,6 +1,8 @@
 // Mission replays: the file and the player (usvrl/nav/mission_replay.hpp).
 #include "usvrl/nav/mission_replay.hpp"
 
+#include "io/json_io.hpp"
+
 #include "usv/error.hpp"
 #include "usv/files.hpp"
 #include "usv/real.hpp"
@@ -50,8 +52,8 @@ constexpr double kMaxFloat = std::numeric_limits<float>::max();
 
 // The fields of a replay file, each refused unless it is what save_replay writes there: a number
 // in range (the engine holds a mission in floats, so a start at 1e300 would put the hull at
-// infinity) or an integer of the field's type (nlohmann's get<int> converts doubles and bools,
-// and 1e300 to an int is undefined behaviour), naming the file and the field.
+// infinity) or an integer of the field's type (json_integer: nlohmann's get<int> converts doubles
+// and bools, and 1e300 to an int is undefined behaviour), naming the file and the field.
 class Fields {
  public:
   explicit Fields(const std::string& path) : path_(path) {}
@@ -68,51 +70,36 @@ class Fields {
   const nlohmann::json& array(const nlohmann::json& v, const std::string& field,
                               std::size_t size) const {
     if (!v.is_array() || (size > 0 && v.size() != size)) {
-      fail(field, size > 0
-                      ? "expected an array of " + std::to_string(size) + " numbers, got " + shown(v)
-                      : "expected an array, got " + shown(v));
+      fail(field, size > 0 ? "expected an array of " + std::to_string(size) + " numbers, got " +
+                                 json_shown(v)
+                           : "expected an array, got " + json_shown(v));
     }
     return v;
   }
   double number(const nlohmann::json& v, const std::string& field, double limit) const {
-    if (!v.is_number()) fail(field, "expected a number, got " + shown(v));
+    if (!v.is_number()) fail(field, "expected a number, got " + json_shown(v));
     const double x = v.get<double>();
     if (!(std::fabs(x) <= limit)) {
-      fail(field, shown(v) + " is outside +-" + nlohmann::json(limit).dump());
+      fail(field, json_shown(v) + " is outside +-" + nlohmann::json(limit).dump());
     }
     return x;
   }
   template <class T>
   T integer(const nlohmann::json& v, const std::string& field) const {
-    using limits = std::numeric_limits<T>;
-    // the parser keeps integers >= 0 unsigned and negative ones signed
-    if (v.is_number_unsigned() &&
-        v.get<std::uint64_t>() <= static_cast<std::uint64_t>(limits::max())) {
-      return static_cast<T>(v.get<std::uint64_t>());
-    }
-    if (limits::is_signed && v.is_number_integer() && !v.is_number_unsigned() &&
-        v.get<std::int64_t>() >= static_cast<std::int64_t>(limits::min())) {
-      return static_cast<T>(v.get<std::int64_t>());
-    }
-    fail(field, "expected an integer in [" + std::to_string(limits::min()) + ", " +
-                    std::to_string(limits::max()) + "], got " + shown(v));
+    return json_integer<T>(v, path_, field);
   }
   bool flag(const nlohmann::json& v, const std::string& field) const {
     if (!v.is_number_unsigned() || v.get<std::uint64_t>() > 1) {
-      fail(field, "expected 0 or 1, got " + shown(v));
+      fail(field, "expected 0 or 1, got " + json_shown(v));
     }
     return v.get<std::uint64_t>() == 1;
   }
   std::string text(const nlohmann::json& v, const std::string& field) const {
-    if (!v.is_string()) fail(field, "expected a string, got " + shown(v));
+    if (!v.is_string()) fail(field, "expected a string, got " + json_shown(v));
     return v.get<std::string>();
   }
 
  private:
-  // a number as written, anything else by its kind
-  static std::string shown(const nlohmann::json& v) {
-    return v.is_number() ? v.dump() : std::string(v.type_name());
-  }
   const std::string& path_;
 };
 

@@ -21,7 +21,8 @@ inline std::uint32_t version_of(const Policy& p) {
 }
 // Activation codes of the file (docs/policy-format.md).
 inline constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
-// Bounds that keep a corrupted header from asking for absurd allocations.
+// Bounds that keep a corrupted header from asking for absurd allocations (kMaxSize also bounds a
+// demo set's obs_dim: demos.cpp kMaxObsDim).
 inline constexpr std::uint32_t kMaxSize = 100000, kMaxLayers = 64, kMaxText = 65536;
 
 inline std::string unsupported_version(const std::string& source, std::uint32_t version) {

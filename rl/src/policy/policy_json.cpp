@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace usv::rl::policy_codec {
@@ -27,6 +29,13 @@ class FieldReader {
       throw InputError(source_ + ": " + path_ + ": missing");
     }
     return object.at(key);
+  }
+  // an integer field, never truncated, wrapped or converted from a double (json_io.hpp)
+  template <class T>
+  T integer(const nlohmann::json& object, const std::string& key, const std::string& prefix,
+            T low = std::numeric_limits<T>::min(), T high = std::numeric_limits<T>::max()) {
+    const nlohmann::json& value = field(object, key, prefix);
+    return json_integer<T>(value, source_, path_, low, high);
   }
   Eigen::VectorXf floats(const nlohmann::json& object, const std::string& key,
                          const std::string& prefix) {
@@ -49,8 +58,8 @@ void read_contract(FieldReader& in, const nlohmann::json& root, ObservationContr
   const std::string prefix = "observation_contract.";
   c.present = true;
   c.ring_elevations = in.field(jc, "ring_elevations", prefix).get<std::vector<double>>();
-  c.sectors = in.field(jc, "sectors", prefix).get<int>();
-  c.beams = in.field(jc, "beams", prefix).get<int>();
+  c.sectors = in.integer<int>(jc, "sectors", prefix);
+  c.beams = in.integer<int>(jc, "beams", prefix);
   c.fan = in.field(jc, "fan", prefix).get<double>();
   c.beam_spacing = in.field(jc, "beam_spacing", prefix).get<double>();
   c.max_range = in.field(jc, "max_range", prefix).get<double>();
@@ -63,7 +72,7 @@ void read_contract(FieldReader& in, const nlohmann::json& root, ObservationContr
   if (!jc.contains("targets")) return;
   const nlohmann::json& jt = in.field(jc, "targets", prefix);
   const std::string at = prefix + "targets.";
-  c.target_count = in.field(jt, "count", at).get<int>();
+  c.target_count = in.integer<int>(jt, "count", at);
   c.target_range = in.field(jt, "range", at).get<double>();
   c.target_tcpa_horizon = in.field(jt, "tcpa_horizon", at).get<double>();
   const auto ts = in.field(jt, "scale", at).get<std::vector<float>>();
@@ -77,8 +86,8 @@ void read_layer(FieldReader& in, const nlohmann::json& layers, std::size_t l, Po
   const std::string& source = in.source();
   const std::string prefix = "layers[" + std::to_string(l) + "].";
   const nlohmann::json& jl = layers[l];
-  const int in_size = in.field(jl, "in", prefix).get<int>();
-  const int out = in.field(jl, "out", prefix).get<int>();
+  const int in_size = in.integer<int>(jl, "in", prefix);
+  const int out = in.integer<int>(jl, "out", prefix);
   if (in_size != p.spec.sizes.back() || out < 1 || out > static_cast<int>(kMaxSize)) {
     throw InputError(source + ": " + prefix + "in/out: " + std::to_string(in_size) + " -> " +
                      std::to_string(out) + " does not chain with the previous layer");
@@ -116,7 +125,7 @@ Policy read_policy(FieldReader& in, const nlohmann::json& root) {
   if (in.field(root, "format", "").get<std::string>() != "usv-policy") {
     throw InputError(source + ": format: expected \"usv-policy\"");
   }
-  const auto version = in.field(root, "version", "").get<std::uint32_t>();
+  const auto version = in.integer<std::uint32_t>(root, "version", "");
   if (version < 1 || version > kVersion) throw InputError(unsupported_version(source, version));
   Policy p;
   if (root.contains("observation_contract")) read_contract(in, root, p.contract);
@@ -134,9 +143,11 @@ Policy read_policy(FieldReader& in, const nlohmann::json& root) {
   if (!layers.is_array() || layers.empty() || layers.size() > kMaxLayers) {
     throw InputError(source + ": layers: must be an array of 1 to 64 layers");
   }
-  p.spec.sizes.push_back(in.field(root, "obs_dim", "").get<int>());
+  // within the binary reader's bounds (policy_image.cpp), so that a bad one is named as itself
+  // rather than as layer 0's mismatch
+  p.spec.sizes.push_back(in.integer<int>(root, "obs_dim", "", 1, static_cast<int>(kMaxSize)));
   for (std::size_t l = 0; l < layers.size(); ++l) read_layer(in, layers, l, p);
-  if (in.field(root, "action_dim", "").get<int>() != p.spec.sizes.back()) {
+  if (in.integer<int>(root, "action_dim", "") != p.spec.sizes.back()) {
     throw InputError(source + ": action_dim: does not match the last layer's out");
   }
   return p;
