@@ -106,7 +106,7 @@ usv_add_test(rl_test SOURCES rl/mlp_test.cpp rl/ppo_test.cpp rl/trainer_test.cpp
 
 # The deployable actor, its file and its evaluation (docs/policy-format.md).
 # (EvaluatePolicy.CountsAddUp... evaluates a grid three times over: minutes under ASan)
-usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/policy_act_test.cpp rl/evaluate_test.cpp
+usv_add_test(policy_test SOURCES rl/policy_file_test.cpp rl/policy_lidar_test.cpp rl/policy_act_test.cpp rl/evaluate_test.cpp
              rl/json_io_test.cpp LIBS usv::rl
              LEARNING "EvaluatePolicy.CountsAddUp*")
 usv_add_test(traffic_test SOURCES engine/traffic/traffic_file_test.cpp
