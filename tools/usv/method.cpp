@@ -43,10 +43,10 @@ Method load_method(const MethodOptions& options, ScenarioSpec& scenario, int thr
   Method method;
   if (!options.policy.empty()) {
     method.name = "policy";
-    bool adopted = false;
-    method.policy =
-        std::make_unique<rl::Policy>(rl::load_policy_for(options.policy, scenario, &adopted));
-    if (adopted) {
+    // its own lidar; its size against the scenario's is the controller's to judge (a policy
+    // without a target channel reads the observation's prefix, docs/traffic.md)
+    method.policy = std::make_unique<rl::Policy>(rl::load_policy(options.policy));
+    if (rl::adopt_policy_lidar(*method.policy, scenario)) {
       std::fprintf(stderr, "usv: %s senses with its own lidar (%zu rings, %d sectors, %g m)\n",
                    options.policy.c_str(), scenario.lidar.ring_elevations.size(),
                    scenario.lidar.sectors, scenario.lidar.max_range);

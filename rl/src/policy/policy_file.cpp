@@ -208,10 +208,9 @@ Policy load_policy(const std::string& path, int expected_obs_dim) {
   return p;
 }
 
-Policy load_policy_for(const std::string& path, ScenarioSpec& scenario, bool* adopted) {
+Policy load_policy_for(const std::string& path, ScenarioSpec& scenario) {
   Policy p = load_policy(path);
-  const bool replaced = adopt_policy_lidar(p, scenario);
-  if (adopted != nullptr) *adopted = replaced;
+  adopt_policy_lidar(p, scenario);
   require_obs_dim(p, describe(scenario).obs_dim, path);
   return p;
 }

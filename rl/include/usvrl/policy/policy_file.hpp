@@ -124,8 +124,8 @@ std::vector<std::string> lidar_overrides(const Policy& policy);
 Policy load_policy(const std::string& path, int expected_obs_dim = 0);
 
 /// A policy to act in `scenario`: load_policy, its own lidar brought into `scenario`
-/// (adopt_policy_lidar; `adopted` tells whether it was), then its observation size checked
-/// against the scenario's (InputError naming `path` and obs_dim).
-Policy load_policy_for(const std::string& path, ScenarioSpec& scenario, bool* adopted = nullptr);
+/// (adopt_policy_lidar), then its observation size checked against the scenario's (InputError
+/// naming `path` and obs_dim).
+Policy load_policy_for(const std::string& path, ScenarioSpec& scenario);
 
 }  // namespace usv::rl
