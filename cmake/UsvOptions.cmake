@@ -9,6 +9,7 @@ option(USV_DOUBLE "Use double instead of float for the engine's Real type" OFF)
 option(USV_MPI "Train, evaluate and sweep over MPI ranks when MPI is found (docs/distributed.md)" ON)
 option(USV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(USV_FUZZ "Also build the libFuzzer harnesses (clang, with USV_SANITIZE)" OFF)
+option(USV_PCH "Precompile GoogleTest and the standard headers of the test suites" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,22 +1,49 @@
 # GoogleTest suites via CTest. Sources mirror the tree they test (docs/style.md#tests).
 include(GoogleTest)
 
-# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>])
+# usv_add_test(<name> SOURCES <files...> [LIBS <targets...>] [LEARNING <gtest filter>]
+#               [NEEDS <fixture> <gtest filter>])
 # LEARNING names the suite's learning tests and other long optimisation runs (a gtest filter, e.g.
 # "Trainer.*Learns*:Calibration.*"): they get the CTest label `learning`, which the asan test
-# preset leaves out (docs/reliability.md#sanitizers).
+# preset leaves out (docs/reliability.md#sanitizers). NEEDS names the tests that read what a CTest
+# fixture made (FIXTURES_REQUIRED), so that CTest runs the fixture first and once.
+# With USV_PCH the suites share one precompiled GoogleTest and standard library, which cuts their
+# compile time by a sixth (docs/architecture.md#build).
+if(USV_PCH)
+  add_library(usv_test_pch OBJECT support/precompiled.cpp)
+  target_link_libraries(usv_test_pch PRIVATE usv_engine_private usv::build_flags GTest::gtest)
+  target_precompile_headers(usv_test_pch PRIVATE
+    <gtest/gtest.h> <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional>
+    <map> <memory> <sstream> <string> <vector>)
+endif()
+
 function(usv_add_test name)
-  cmake_parse_arguments(ARG "" "LEARNING" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LEARNING" "SOURCES;LIBS;NEEDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE usv_engine_private usv::build_flags GTest::gtest_main
                                         ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(USV_PCH)
+    target_precompile_headers(${name} REUSE_FROM usv_test_pch)
+  endif()
   set(environment "USV_BINARY_DIR=${PROJECT_BINARY_DIR}")
+  if(ARG_LEARNING AND ARG_NEEDS)
+    message(FATAL_ERROR "usv_add_test(${name}): LEARNING and NEEDS together are not supported")
+  endif()
   if(ARG_LEARNING)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_LEARNING}"
                          PROPERTIES ENVIRONMENT ${environment})
+    # COST: a fresh build tree has no timings yet, and the longest tests must start first or
+    # one core idles at the end of the run while the other finishes them
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_LEARNING}"
-                         PROPERTIES ENVIRONMENT ${environment} LABELS learning)
+                         PROPERTIES ENVIRONMENT ${environment} LABELS learning COST 100)
+  elseif(ARG_NEEDS)
+    list(GET ARG_NEEDS 0 fixture)
+    list(GET ARG_NEEDS 1 filter)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${filter}"
+                         PROPERTIES ENVIRONMENT ${environment})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
+                         PROPERTIES ENVIRONMENT ${environment} FIXTURES_REQUIRED ${fixture})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${environment})
   endif()
@@ -123,8 +150,17 @@ if(USV_BUILD_TOOLS)
   usv_add_test(traffic_cli_test SOURCES tools/usv_traffic_cli_test.cpp
                LIBS usv::rl nlohmann_json::nlohmann_json)
   add_dependencies(traffic_cli_test usv)
-  # usv sweep and usv report --quick (docs/results.md)
-  usv_add_test(report_cli_test SOURCES tools/usv_report_cli_test.cpp)
+  # One `usv report --quick` for the tests that read a whole report (the fixture quick_report),
+  # then usv sweep and usv report (docs/results.md)
+  set(USV_QUICK_REPORT_DIR ${PROJECT_BINARY_DIR}/test-fixtures/quick-report)
+  add_test(NAME quick_report
+           COMMAND ${CMAKE_COMMAND} -D USV=$<TARGET_FILE:usv> -D OUT=${USV_QUICK_REPORT_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/support/quick_report.cmake)
+  set_tests_properties(quick_report PROPERTIES FIXTURES_SETUP quick_report COST 200)
+  usv_add_test(report_cli_test SOURCES tools/usv_report_cli_test.cpp
+               NEEDS quick_report "UsvReportCli.AQuickReport*")
+  target_compile_definitions(report_cli_test PRIVATE
+                             USV_QUICK_REPORT_DIR="${USV_QUICK_REPORT_DIR}")
   add_dependencies(report_cli_test usv)
 endif()
 
@@ -204,7 +240,10 @@ endif()
 # Distributed and multi-threaded training give the same policy bytes (docs/distributed.md); the
 # MPI cases run when MPI is found.
 if(USV_BUILD_TOOLS)
-  usv_add_test(distributed_test SOURCES tools/usv_distributed_test.cpp)
+  usv_add_test(distributed_test SOURCES tools/usv_distributed_test.cpp
+               NEEDS quick_report "Distributed.MpiReport*")
+  target_compile_definitions(distributed_test PRIVATE
+                             USV_QUICK_REPORT_DIR="${USV_QUICK_REPORT_DIR}")
   add_dependencies(distributed_test usv)
   if(USV_MPI AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     target_compile_definitions(distributed_test PRIVATE USV_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -153,7 +153,8 @@ TEST(EvaluateCells, EachCellIsTheScenarioWrittenWithItsSettings) {
   const Policy p = random_policy(94, 25);
   PolicyController controller(p, 2);
   const std::vector<EvalCell> cells = {{-1, -1}, {3, 0.0}, {-1, 0.5}, {1, 1.0}};
-  const std::vector<EvalResult> grid = evaluate_cells(s, controller, cells, spec(20, 9, 2, 13));
+  const std::vector<EvalResult> grid =
+      evaluate_cells(s, controller, cells, spec(8, 9, 2, 5));  // two chunks
   ASSERT_EQ(grid.size(), cells.size());
   for (std::size_t c = 0; c < cells.size(); ++c) {
     ScenarioSpec written = s;
@@ -163,8 +164,8 @@ TEST(EvaluateCells, EachCellIsTheScenarioWrittenWithItsSettings) {
     }
     if (cells[c].noise_variance >= 0) written.lidar.noise_variance = cells[c].noise_variance;
     SCOPED_TRACE("cell " + std::to_string(c));
-    expect_same(grid[c], evaluate_policy(written, p, spec(20, 9, 1)));
-    EXPECT_EQ(grid[c].episodes, 20);
+    expect_same(grid[c], evaluate_policy(written, p, spec(8, 9, 1)));
+    EXPECT_EQ(grid[c].episodes, 8);
     EXPECT_EQ(grid[c].cell.wave_level, cells[c].wave_level);
   }
   // resolved settings: the scenario's noise where the cell kept it

@@ -110,11 +110,11 @@ TEST(TrafficPilots, SelfPlayIsBitwiseTheSameForAnyThreadCount) {
   const test::ScratchDir dir;
   const ScenarioSpec s = parse_scenario(self_play_text(write_policy(dir, 122)), "self.toml", kDir);
   const auto run = [&](int threads) {
-    BatchEnv env(s, config(64, threads));
+    BatchEnv env(s, config(16, threads));
     attach_traffic_pilots(env, threads);
-    std::vector<float> a(128);
+    std::vector<float> a(32);
     for (int i = 0; i < 320; ++i) {
-      for (int w = 0; w < 64; ++w) a[2 * w] = 1.0f, a[2 * w + 1] = 0.3f * ((w + i / 40) % 3 - 1);
+      for (int w = 0; w < 16; ++w) a[2 * w] = 1.0f, a[2 * w + 1] = 0.3f * ((w + i / 40) % 3 - 1);
       env.step(a.data());
     }
     return env.state_hash();

@@ -250,27 +250,25 @@ TEST(Distributed, MpiEvalEqualsTheOneProcessEval) {
   EXPECT_NE(one.output.find("\"episodes\":7"), std::string::npos) << one.output;
 }
 
+// The one-process report is the fixture quick_report's (tests/support/quick_report.cmake), which
+// CTest runs before this test.
 TEST(Distributed, MpiReportEqualsTheOneProcessReport) {
   // the trainings and evaluations dealt out over two ranks: every figure the same
-  const fs::path dir = scratch("mpi_report");
+  const fs::path one = USV_QUICK_REPORT_DIR, two = scratch("mpi_report");
+  ASSERT_TRUE(fs::exists(one / "report" / "report.md")) << "run through ctest, after quick_report";
   const std::string bin = std::string(std::getenv("USV_BINARY_DIR")) + "/usv";
-  for (const char* layout : {"one", "two"}) {
-    const fs::path out = dir / layout;
-    const std::string command = bin + " report --quick --seeds 1 --jobs 1 --threads 1 --out " +
-                                (out / "report").string() + " --runs " + (out / "runs").string();
-    const CommandResult r =
-        usv::test::run(std::string(layout) == "one" ? command : kMpirun + "2 " + command);
-    ASSERT_EQ(r.exit_code, 0) << layout << "\n" << r.output;
-  }
+  const CommandResult r = usv::test::run(
+      kMpirun + "2 " + bin + " report --quick --seeds 1 --jobs 1 --threads 1 --out " +
+      (two / "report").string() + " --runs " + (two / "runs").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* file : {"report/evaluation.csv", "report/noise/sweep.csv",
                            "runs/ppo-1/policy.usvpol", "runs/sac-1/policy.usvpol"}) {
-    const std::string one = usv::test::file_bytes(dir / "one" / file);
-    EXPECT_FALSE(one.empty()) << file;
-    EXPECT_TRUE(one == usv::test::file_bytes(dir / "two" / file)) << file;
+    const std::string bytes = usv::test::file_bytes(one / file);
+    EXPECT_FALSE(bytes.empty()) << file;
+    EXPECT_TRUE(bytes == usv::test::file_bytes(two / file)) << file;
   }
-  const std::string md = usv::test::file_bytes(dir / "two" / "report" / "report.md");
+  const std::string md = usv::test::file_bytes(two / "report" / "report.md");
   EXPECT_NE(md.find("2 MPI ranks"), std::string::npos);
-  fs::remove_all(dir);
 }
 #endif
 

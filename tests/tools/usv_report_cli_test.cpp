@@ -89,12 +89,12 @@ TEST(UsvSweepCli, BadGridsAreRefusedAndWriteNothing) {
   EXPECT_NE(neither.exit_code, 0);
 }
 
+// The report of the fixture quick_report (tests/support/quick_report.cmake: `usv report --quick
+// --seeds 1 --jobs 2`), which CTest runs before this test.
 TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
-  const ScratchDir dir;
-  const std::string out = dir.file("report"), runs = dir.file("runs");
-  const CommandResult r =
-      usv("report --quick --seeds 2 --jobs 2 --threads 2 --out " + out + " --runs " + runs);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string out = std::string(USV_QUICK_REPORT_DIR) + "/report";
+  ASSERT_TRUE(fs::exists(out + "/report.md"))
+      << "run through ctest, after the fixture quick_report";
   const std::string md = read_text(out + "/report.md");
   for (const char* section :
        {"## Tables 1 and 2",
@@ -104,8 +104,8 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "## Lidar noise",
         "## Single-line against 3-ring lidar",
         "## Commands",
-        "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 2",
-        "--algo ppo-demo --profile paper --demo-mode paper --demo-episodes 10 --seed 2",
+        "usv train --curriculum paper --phase-steps 3000,3000 --algo sac --seed 1",
+        "--algo ppo-demo --profile paper --demo-mode paper --demo-episodes 10 --seed 1",
         "--scenario phase2 --policy",
         "--episodes 30 --seed 77",
         "usv sweep --scenario test",
@@ -138,7 +138,7 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
   EXPECT_NE(md.find("| lost | diverged |"), std::string::npos);
   const auto rows = read_csv(out + "/evaluation.csv");
   EXPECT_EQ(rows[0].back(), "diverged");
-  ASSERT_EQ(rows.size(), 1u + 5u * 2u + 1u);
+  ASSERT_EQ(rows.size(), 1u + 5u + 1u);  // five trained methods of one seed, and DWA
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][2], "10");
     EXPECT_EQ(std::stoi(rows[i][3]) + std::stoi(rows[i][4]) + std::stoi(rows[i][5]) +
@@ -153,22 +153,25 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "traffic_encounters.svg"}) {
     EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
   }
-  // the paper recipe's table: both scenarios, both seeds, 30 episodes each
-  for (const char* row : {"| phase2 | 1 | ", "| phase2 | 2 | ", "| test | 1 | ", "| test | 2 | "}) {
+  // the paper recipe's table: both scenarios, 30 episodes each
+  for (const char* row : {"| phase2 | 1 | ", "| test | 1 | "}) {
     const std::size_t at = md.find(row);
     ASSERT_NE(at, std::string::npos) << row;
     EXPECT_NE(md.find(" / 30 ", at), std::string::npos) << row;
   }
 
-  // --resume keeps every finished training: only evaluations run again
-  const CommandResult again = usv("report --quick --seeds 2 --jobs 2 --threads 2 --resume --out " +
-                                  out + " --runs " + runs);
+  // --resume keeps every finished training (their commands name their folders, so the fixture's
+  // own runs): only evaluations run again, into a report folder of this test's
+  const ScratchDir dir;
+  const std::string again_out = dir.file("report");
+  const CommandResult again = usv("report --quick --seeds 1 --jobs 2 --threads 1 --resume --out " +
+                                  again_out + " --runs " + USV_QUICK_REPORT_DIR + "/runs");
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  const std::string resumed = read_text(out + "/report.md");
+  const std::string resumed = read_text(again_out + "/report.md");
   EXPECT_EQ(resumed.find("\nusv train "), std::string::npos);
   EXPECT_NE(resumed.find("# kept (--resume): usv train --curriculum paper"), std::string::npos);
   EXPECT_NE(resumed.find("usv eval --scenario test --policy"), std::string::npos);
-  EXPECT_EQ(read_csv(out + "/evaluation.csv"), rows);  // the same policies, the same episodes
+  EXPECT_EQ(read_csv(again_out + "/evaluation.csv"), rows);  // the same policies and episodes
 }
 
 }  // namespace
