@@ -29,10 +29,12 @@ add_library(usv_engine
   src/env/env_pilots.cpp
   src/collision/shapes.cpp
   src/sensors/lidar.cpp
+  src/sensors/obstacle_memory.cpp
   src/sensors/lidar_box2d.cpp
   src/tasks/resets.cpp
   src/tasks/layout.cpp
   src/tasks/layout_feasibility.cpp
+  src/tasks/layout_structures.cpp
   src/env/analysis.cpp
   src/env/batch_env.cpp
   src/env/compile_env.cpp

@@ -85,6 +85,7 @@ endif()
 
 usv_add_test(environment_test SOURCES
   engine/sensors/lidar_test.cpp
+  engine/sensors/obstacle_memory_test.cpp
   engine/tasks/reward_test.cpp
   engine/env/batch_env_test.cpp
   engine/env/env_spec_test.cpp
@@ -115,7 +116,8 @@ target_sources(environment_test PRIVATE engine/env/first_world_test.cpp
                                         engine/env/world_variants_test.cpp
                                         engine/env/generator_env_test.cpp
                                         engine/scenario/generator_file_test.cpp
-                                        engine/tasks/layout_test.cpp)
+                                        engine/tasks/layout_test.cpp
+                                        engine/tasks/layout_structures_test.cpp)
 if(USV_BUILD_TOOLS)
   usv_add_test(eval_cli_test SOURCES tools/usv_eval_cli_test.cpp
                LIBS usv::rl nlohmann_json::nlohmann_json)

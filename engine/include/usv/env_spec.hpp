@@ -79,7 +79,7 @@ inline void env_to_policy_action(const float* env_action, float* policy_action) 
 
 /// Everything a consumer of the env needs to know about its observations and actions.
 struct EnvSpec {
-  int obs_dim = 0;  // kObsLidar + num_rings * sectors + targets * kTargetFeatures
+  int obs_dim = 0;  // kObsLidar + num_rings * sectors + targets * kTargetFeatures + memory sectors
   int action_dim = kActionDim;
   int num_rings = 0;      // lidar rings in the observation
   int sectors = 0;        // per ring
@@ -87,6 +87,9 @@ struct EnvSpec {
   int targets = 0;        // entries of the target channel (0: none)
   int target_offset = 0;  // first index of the channel: after the lidar
   TargetScale target_scale;
+  int memory_sectors = 0;  // entries of the obstacle memory channel (0: none)
+  int memory_offset = 0;   // its first index: after the target channel
+  float memory_scale = 1;  // [1/m] 1 / the memory's range (1 when observation.normalize is off)
   std::vector<ObservationField> observation;  // navigation entries, then one block per ring
   ObservationScale scale;
   double action_period = 0;  // [s] physics_dt * substeps: one action per period

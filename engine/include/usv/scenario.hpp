@@ -113,11 +113,24 @@ struct TargetChannelSpec {
   double tcpa_horizon = 60.0;  // [s] TCPA is clipped to [0, horizon]; the observed scale
 };
 
+inline constexpr int kMaxMemorySectors = 360;
+
+/// The obstacle memory channel (docs/environment.md#obstacle-memory): the lidar returns of the
+/// last `age` seconds, kept in the world frame on a grid of `cell` [m] around the boat, read each
+/// step as the nearest remembered return per body-frame sector over the full circle.
+struct MemorySpec {
+  int sectors = 0;      // [-] over 360 deg, at most kMaxMemorySectors; 0: no channel
+  double range = 15.0;  // [m] returns farther away are not read (and read as this)
+  double age = 30.0;    // [s] returns older than this are forgotten; 0: this step's only
+  double cell = 0.5;    // [m] grid cell: two returns this close are one
+};
+
 /// Observation scaling (docs/scenario-format.md#observation-optional).
 struct ObservationSpec {
   bool normalize = true;  // d / arena diagonal, theta / pi, u / 1.5 m/s, r / 1 rad/s, range / max
   double goal_distance_scale = 0;  // [m] d is divided by this when > 0, else by the diagonal
   TargetChannelSpec targets;
+  MemorySpec memory;
 };
 
 /// A whole scenario as written in its file.

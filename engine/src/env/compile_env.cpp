@@ -81,6 +81,23 @@ void compile_chart(const ScenarioSpec& scenario, const EnvConfig& config, EnvMod
   m.scene_fallback = detail::find_scene_fallback(m.resets, scene);
 }
 
+// The obstacle memory's grid: stamps are 16-bit steps, and a policy vessel's own observation has
+// no memory of its own.
+void compile_memory_channel(const ScenarioSpec& scenario, EnvModel& m) {
+  m.memory = detail::compile_memory(scenario.observation.memory, m.spec.action_period);
+  if (m.memory.sectors == 0) return;
+  if (scenario.episode.max_steps > 65000) {
+    throw InputError(scenario.source +
+                     ": observation.memory: episodes of at most 65,000 steps (episode.max_steps)");
+  }
+  if (m.dims.pilot_lanes > 0) {
+    throw InputError(scenario.source +
+                     ": observation.memory: policy vessels observe without a memory channel; "
+                     "drop the [observation.memory] table or the policy vessels");
+  }
+  m.dims.memory_cells = m.memory.side * m.memory.side;
+}
+
 }  // namespace
 
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
@@ -148,6 +165,7 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   }
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.dims.obs_dim = m.spec.obs_dim;
+  compile_memory_channel(scenario, m);
   return m;
 }
 

@@ -11,6 +11,7 @@
 #include "scene/static_scene.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/lidar_box2d.hpp"
+#include "sensors/obstacle_memory.hpp"
 #include "tasks/layout.hpp"
 #include "tasks/resets.hpp"
 #include "traffic/traffic.hpp"
@@ -40,6 +41,7 @@ struct EnvDims {
   int drum_words = 0;     // 64-bit words of a world's awake-drum bitset (chart scenes)
   int max_traffic = 0;    // traffic vessels per world at most, after the layout's slots
   int pilot_lanes = 0;    // policy vessels per world at most (docs/traffic.md#policy-vessels)
+  int memory_cells = 0;   // cells of a world's obstacle memory grid (0: no memory channel)
 };
 
 /// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
@@ -56,6 +58,7 @@ struct EnvModel {
   std::vector<Model> sea_models;  // [0] the scenario's sea, then one per overriding wave level
   int sea_of_level[4] = {-1, -1, -1, -1};  // index into sea_models of each preset level
   detail::LidarModel lidar;
+  detail::MemoryModel memory;  // the obstacle memory channel (sectors 0: none)
   LidarBackend lidar_backend = LidarBackend::kVectorized;
   detail::CollisionShapes collision;
   std::vector<detail::ObstacleShape> shapes;   // (num_obstacles)
@@ -127,7 +130,9 @@ struct EnvModel {
   X(encounter, colregs::Tracker, dims.max_traffic) /* the boat's, one per vessel */         \
   X(encounter_result, colregs::Result, dims.max_traffic) /* of the last ended episode */    \
   X(encounter_count, std::int32_t, 1)       /* [-] vessels of the last ended episode */  \
-  X(pilot_obs, float, dims.pilot_lanes * dims.obs_dim) /* [-] policy vessels' observations */
+  X(pilot_obs, float, dims.pilot_lanes * dims.obs_dim) /* [-] policy vessels' observations */ \
+  X(memory_stamp, std::uint16_t, dims.memory_cells) /* 1 + step a cell last returned, 0 never */ \
+  X(memory_centre, std::int32_t, 2)         /* [-] absolute cell the memory grid is centred on */
 // clang-format on
 
 struct BatchEnv::Impl {
@@ -206,11 +211,14 @@ struct BatchEnv::Impl {
   detail::ColregsStep step_traffic(int w);                   // env_traffic.cpp
   void close_encounters(int w);                              // env_traffic.cpp
   void observe_targets(int w, float* out) const;             // env_traffic.cpp
-  void begin_pilots(int w);                                  // env_pilots.cpp
-  void place_piloted(int w);                                 // env_pilots.cpp
-  void observe_pilots(int w, Scratch& s);                    // env_pilots.cpp
-  bool pilots_diverged(int w) const;                         // env_pilots.cpp
-  void drive_pilots();                                       // env_pilots.cpp
+  detail::MemoryView memory_of(int w);                       // observe.cpp
+  // the obstacle memory channel, after the scan's returns `ranges` joined it
+  void observe_memory(int w, const Real* ranges, const detail::LidarScan& scan, float* out);
+  void begin_pilots(int w);                // env_pilots.cpp
+  void place_piloted(int w);               // env_pilots.cpp
+  void observe_pilots(int w, Scratch& s);  // env_pilots.cpp
+  bool pilots_diverged(int w) const;       // env_pilots.cpp
+  void drive_pilots();                     // env_pilots.cpp
   // the target channel of `own`, leaving out vessel `skip` (-1: none) and listing the boat too
   // where `with_boat` (a policy vessel's view)
   void fill_targets(int w, const colregs::Ship& own, Real psi, int skip, bool with_boat, Rng& rng,

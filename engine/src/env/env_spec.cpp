@@ -44,6 +44,20 @@ std::string target_line(const TargetChannelSpec& targets) {
          "tcpa per docs/traffic.md#target-channel";
 }
 
+std::string memory_line(const MemorySpec& memory) {
+  if (memory.sectors == 0) return "";
+  const auto number = [](double v) {
+    std::string text = std::to_string(v);
+    text.erase(text.find_last_not_of('0') + 1);
+    if (text.back() == '.') text.pop_back();
+    return text;
+  };
+  return "; then memory[" + std::to_string(memory.sectors) +
+         "]: the nearest lidar return of the last " + number(memory.age) + " s within " +
+         number(memory.range) + " m per sector of the full circle, sector 0 astern, on a " +
+         number(memory.cell) + " m grid per docs/environment.md#obstacle-memory";
+}
+
 std::string layout_line(const ScenarioSpec& scenario) {
   const std::string rings = std::to_string(scenario.lidar.ring_elevations.size());
   const std::string sectors = std::to_string(scenario.lidar.sectors);
@@ -52,7 +66,8 @@ std::string layout_line(const ScenarioSpec& scenario) {
          "]: goal distance, goal bearing (>0 to port), surge speed, yaw rate, then the shortest "
          "range per sector, index 4 + ring * " +
          sectors + " + sector, sector 0 at the starboard edge; " + scaled +
-         " per docs/environment.md#observation" + target_line(scenario.observation.targets);
+         " per docs/environment.md#observation" + target_line(scenario.observation.targets) +
+         memory_line(scenario.observation.memory);
 }
 
 // The target fields of entry k (usv/env_spec.hpp kTargetFeatures order).
@@ -97,6 +112,14 @@ EnvSpec describe(const ScenarioSpec& scenario) {
   e.target_offset = e.obs_dim;
   e.obs_dim += e.targets * kTargetFeatures;
   for (int k = 0; k < e.targets; ++k) add_target_fields(e, k);
+  const MemorySpec& memory = scenario.observation.memory;
+  e.memory_sectors = memory.sectors;
+  e.memory_offset = e.obs_dim;
+  e.memory_scale = scenario.observation.normalize ? static_cast<float>(1.0 / memory.range) : 1.0f;
+  e.obs_dim += e.memory_sectors;
+  if (e.memory_sectors > 0) {
+    e.observation.push_back({"memory", "m", e.memory_offset, e.memory_sectors, e.memory_scale});
+  }
   e.observation_layout = layout_line(scenario);
   return e;
 }

@@ -8,6 +8,7 @@
 #include "usv/rng.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace usv {
@@ -62,11 +63,40 @@ void BatchEnv::Impl::observe(int w, Scratch& s) {
     detail::pool_sectors(lidar, s.scan, s.scan.noisy.data(), s.noisy_features.data());
     seen = s.noisy_features.data();
   }
-  detail::clear_scan(lidar, s.scan);
   float* out = obs.data() + static_cast<std::size_t>(w) * env.dims.obs_dim;
+  if (env.memory.sectors > 0) {
+    const Real* ranges = world_noise_sigma[w] > 0 ? s.scan.noisy.data() : s.scan.ranges.data();
+    observe_memory(w, ranges, s.scan, out + env.spec.memory_offset);
+  }
+  detail::clear_scan(lidar, s.scan);
   write_observation(out, x, y, psi, state.hull_u[w], state.hull_r[w], goal_x[w], goal_y[w], seen);
   if (env.spec.targets > 0) observe_targets(w, out + env.spec.target_offset);
   if (env.dims.pilot_lanes > 0) observe_pilots(w, s);
+}
+
+detail::MemoryView BatchEnv::Impl::memory_of(int w) {
+  return {memory_stamp.data() + static_cast<std::size_t>(w) * env.dims.memory_cells,
+          memory_centre.data() + static_cast<std::size_t>(w) * 2};
+}
+
+// The returns the policy sees join the memory (noise included: a real boat remembers what its
+// lidar told it), then the memory is read in the body frame.
+void BatchEnv::Impl::observe_memory(int w, const Real* ranges, const detail::LidarScan& scan,
+                                    float* out) {
+  const detail::MemoryModel& m = env.memory;
+  const Real x = state.hull_x[w], y = state.hull_y[w], psi = state.hull_psi[w];
+  const detail::MemoryView view = memory_of(w);
+  if (steps[w] == 0) {
+    detail::memory_clear(m, view, x, y);
+  } else {
+    detail::memory_follow(m, view, x, y);
+  }
+  detail::memory_insert(m, env.lidar, scan, ranges, x, y, psi, steps[w], view);
+  std::array<Real, kMaxMemorySectors> sectors;
+  detail::memory_pool(m, view, x, y, psi, steps[w], sectors.data());
+  for (int k = 0; k < m.sectors; ++k) {
+    out[k] = static_cast<float>(sectors[k]) * env.spec.memory_scale;
+  }
 }
 
 void BatchEnv::Impl::write_observation(float* out, Real x, Real y, Real psi, Real u, Real r,

@@ -63,10 +63,53 @@ void read_lines(TomlFields t, LineSpec& l) {
   t.finish();
 }
 
+// Where a structure crosses the course and its most turn from square to it.
+void read_placement(TomlFields& t, Range& at, double& skew) {
+  at = read_range(t, "at", at, 0.0, 1.0);
+  skew = t.number_or("skew_deg", skew / kDegree, 0.0, 90.0) * kDegree;
+}
+
 void read_barriers(TomlFields t, BarrierSpec& b) {
   read_line_keys(t, b.line);
-  b.at = read_range(t, "at", b.at, 0.0, 1.0);
-  b.skew = t.number_or("skew_deg", b.skew / kDegree, 0.0, 90.0) * kDegree;
+  read_placement(t, b.at, b.skew);
+  t.finish();
+}
+
+void read_buoy_sizes(TomlFields& t, Range& spacing, Range& radius, Range& height) {
+  spacing = read_range(t, "spacing_m", spacing, 0.1, 100.0);
+  radius = read_range(t, "radius_m", radius, 0.02, 2.5);
+  height = read_range(t, "height_m", height, 0.01, 20.0);
+}
+
+void read_fences(TomlFields t, FenceSpec& f) {
+  f.count = count(t, "count", f.count, kMaxWorldObstacles);
+  f.separation = read_range(t, "separation_m", f.separation, 0.5, 100.0);
+  f.gap = read_range(t, "gap_m", f.gap, 0.1, 100.0);
+  f.inset = read_range(t, "inset_m", f.inset, 0.0, 100.0);
+  read_buoy_sizes(t, f.spacing, f.radius, f.height);
+  read_placement(t, f.at, f.skew);
+  t.finish();
+}
+
+void read_traps(TomlFields t, TrapSpec& p) {
+  p.count = count(t, "count", p.count, kMaxWorldObstacles);
+  p.width = read_range(t, "width_m", p.width, 0.5, 100.0);
+  p.arm = read_range(t, "arm_m", p.arm, 0.1, 100.0);
+  p.offset = read_range(t, "offset_m", p.offset, -100.0, 100.0);
+  read_buoy_sizes(t, p.spacing, p.radius, p.height);
+  read_placement(t, p.at, p.skew);
+  t.finish();
+}
+
+void read_rows(TomlFields t, RowSpec& r) {
+  r.count = count(t, "count", r.count, kMaxWorldObstacles);
+  const auto [lo, hi] = t.integer_range_or("rows", {r.rows.min, r.rows.max}, 1, 16);
+  r.rows = CountRange{static_cast<int>(lo), static_cast<int>(hi)};
+  r.row_spacing = read_range(t, "row_spacing_m", r.row_spacing, 0.5, 100.0);
+  r.gap = read_range(t, "gap_m", r.gap, 0.1, 100.0);
+  r.offset = read_range(t, "offset_m", r.offset, 0.0, 100.0);
+  read_buoy_sizes(t, r.spacing, r.radius, r.height);
+  read_placement(t, r.at, r.skew);
   t.finish();
 }
 
@@ -116,6 +159,9 @@ GeneratorSpec read_generator(TomlFields t, const ScenarioSpec& s) {
   if (t.has_table("moored")) read_piece(t.table("moored"), ObstacleKind::kBuoy, g.moored, 2.5);
   if (t.has_table("lines")) read_lines(t.table("lines"), g.lines);
   if (t.has_table("barriers")) read_barriers(t.table("barriers"), g.barriers);
+  if (t.has_table("fences")) read_fences(t.table("fences"), g.fences);
+  if (t.has_table("traps")) read_traps(t.table("traps"), g.traps);
+  if (t.has_table("rows")) read_rows(t.table("rows"), g.rows);
   if (t.has_table("clusters")) read_group(t.table("clusters"), ObstacleKind::kBuoy, g.clusters);
   if (t.has_table("reef_fields")) {
     read_group(t.table("reef_fields"), ObstacleKind::kReef, g.reef_fields);

@@ -224,10 +224,21 @@ void read_drums(TomlFields t, DrumSpec& d) {
   t.finish();
 }
 
+void read_memory(TomlFields t, MemorySpec& m) {
+  m.sectors = static_cast<int>(t.integer("sectors", 4, kMaxMemorySectors));
+  m.range = t.number_or("range_m", m.range, 1.0, 100.0);
+  m.age = t.number_or("age_s", m.age, 0.0, 3600.0);
+  m.cell = t.number_or("cell_m", m.cell, 0.05, 5.0);
+  // the grid around the boat holds 2 range / cell cells a side (docs/environment.md)
+  if (m.range / m.cell > 256) t.fail("cell_m", "range_m / cell_m must not exceed 256");
+  t.finish();
+}
+
 void read_observation(TomlFields t, ObservationSpec& o) {
   o.normalize = t.boolean_or("normalize", true);
   o.goal_distance_scale = t.number_or("goal_distance_scale_m", 0.0, 1.0, 1e6);
   if (t.has_table("targets")) read_targets(t.table("targets"), o.targets);
+  if (t.has_table("memory")) read_memory(t.table("memory"), o.memory);
   t.finish();
 }
 

@@ -1,6 +1,8 @@
 #include "tasks/layout.hpp"
 
 #include "collision/shapes.hpp"
+#include "tasks/layout_structures.hpp"
+#include "tasks/layout_writer.hpp"
 
 #include "usv/assert.hpp"
 #include "usv/rng.hpp"
@@ -13,48 +15,6 @@ namespace {
 
 // The cruise speed of the reachability rule: the one `usv scenario check` reports with.
 constexpr double kCruiseSpeed = 1.0;  // [m/s]
-
-double draw(Rng& rng, const Range& r) { return r.min == r.max ? r.min : rng.uniform(r.min, r.max); }
-
-int draw(Rng& rng, const CountRange& r) {
-  if (r.min == r.max) return r.min;
-  const int n = r.min + static_cast<int>(rng.uniform() * (r.max - r.min + 1));
-  return std::min(n, r.max);
-}
-
-// Appends generated obstacles to the slots of one world.
-class SlotWriter {
- public:
-  SlotWriter(const LayoutSlots& slots, int first, int capacity)
-      : slots_(slots), count_(first), capacity_(capacity) {}
-
-  void add(ObstacleKind kind, double x, double y, double yaw, double radius, double length,
-           double width, double height) {
-    USV_ASSERT(count_ < capacity_, "SlotWriter: more obstacles than the generator's maxima");
-    slots_.shapes[count_] = generated_shape(kind, radius, length, width, height);
-    slots_.x[count_] = static_cast<Real>(x);
-    slots_.y[count_] = static_cast<Real>(y);
-    slots_.yaw[count_] = static_cast<Real>(kind == ObstacleKind::kReef ? yaw : 0.0);
-    ++count_;
-  }
-  // One obstacle of `piece`'s sizes at (x, y).
-  void add(Rng& rng, ObstacleKind kind, const PieceSpec& piece, double x, double y) {
-    if (kind == ObstacleKind::kReef) {
-      const double length = draw(rng, piece.length), width = draw(rng, piece.width);
-      const double yaw = rng.uniform(-kPi, kPi);
-      add(kind, x, y, yaw, 0, length, width, draw(rng, piece.height));
-    } else {
-      const double radius = draw(rng, piece.radius);
-      add(kind, x, y, 0, radius, 0, 0, draw(rng, piece.height));
-    }
-  }
-  int count() const { return count_; }
-
- private:
-  const LayoutSlots& slots_;
-  int count_;
-  int capacity_;
-};
 
 void add_pieces(Rng& rng, SlotWriter& out, ObstacleKind kind, const PieceSpec& p, double w,
                 double h) {
@@ -215,6 +175,12 @@ DrawnLayout draw_layout(const GeneratorModel& g, const ResetContext& base, std::
     if (s.barriers.line.count.max > 0) {
       // drawn last, so that the other obstacles of a draw are those of a generator without them
       add_barriers(rng, out, s.barriers, start);
+      view.count = out.count();
+      if (!start_goal_clear(base.rules, view, start)) continue;
+    }
+    if (has_course_structures(s)) {
+      // after the barriers, so that a generator without structures draws as it did before them
+      if (!add_course_structures(rng, out, s, start, w, h)) continue;
       view.count = out.count();
       if (!start_goal_clear(base.rules, view, start)) continue;
     }

@@ -107,6 +107,66 @@ TEST(GeneratorFile, BarriersReadTheirKeysAndRefuseBadOnes) {
   }
 }
 
+// [generator.fences], [generator.traps] and [generator.rows] read their keys and count their most
+// buoys in the largest arena (40 m x 40 m: a 56.6 m diagonal); bad ones name file, line and key.
+TEST(GeneratorFile, FencesTrapsAndRowsReadTheirKeysAndRefuseBadOnes) {
+  const std::string sections =
+      "[generator.fences]\ncount = 1\nseparation_m = [4, 8]\nspacing_m = [2, 2.5]\n"
+      "gap_m = [3, 4]\ninset_m = [0.5, 2]\nat = [0.3, 0.7]\nskew_deg = 25\n\n"
+      "[generator.traps]\ncount = 1\nwidth_m = [5, 9]\narm_m = [4, 8]\nspacing_m = [0.8, 1]\n"
+      "offset_m = [-2, 2]\nradius_m = [0.2, 0.3]\n\n"
+      "[generator.rows]\ncount = 1\nrows = [2, 2]\nrow_spacing_m = [4, 7]\nspacing_m = 2.0\n"
+      "offset_m = [3, 10]\nheight_m = [0.3, 0.8]\n\n[generator.clusters]\n";
+  const std::string text = replaced(open_sea_text(), "[generator.clusters]\n", sections);
+  const ScenarioSpec s = parse_scenario(text, "structures.toml", USV_SCENARIO_DIR);
+  const GeneratorSpec& g = *s.generator;
+  EXPECT_EQ(g.fences.separation.max, 8);
+  EXPECT_EQ(g.fences.inset.min, 0.5);
+  EXPECT_NEAR(g.fences.skew, 25 * kPi / 180, 1e-12);
+  EXPECT_EQ(g.traps.width.min, 5);
+  EXPECT_EQ(g.traps.arm.max, 8);
+  EXPECT_EQ(g.traps.offset.min, -2);
+  EXPECT_NEAR(g.traps.skew, 20 * kPi / 180, 1e-12);  // the default
+  EXPECT_EQ(g.rows.rows.max, 2);
+  EXPECT_EQ(g.rows.row_spacing.min, 4);
+  EXPECT_EQ(g.rows.spacing.min, 2.0);
+  EXPECT_EQ(g.rows.at.min, 0.4);  // the default
+  // two fences of 56.6 / 2 + 1 = 29 buoys; a trap of 9 / 0.8 + 1 = 13 across and two arms of
+  // 8 / 0.8 = 10; two rows of 29
+  EXPECT_EQ(g.capacity(),
+            load_scenario_file(resolve_scenario_path("open-sea")).generator->capacity() + 2 * 29 +
+                13 + 2 * 10 + 2 * 29);
+  struct Case {
+    std::string from, to, key, rule;
+  };
+  const Case cases[] = {
+      {"separation_m = [4, 8]", "separation_m = [8, 4]", "generator.fences.separation_m",
+       "min must not exceed max"},
+      {"inset_m = [0.5, 2]", "inset_m = [-0.5, 2]", "generator.fences.inset_m", "out of range"},
+      {"width_m = [5, 9]", "width_m = [-5, 9]", "generator.traps.width_m", "out of range"},
+      {"arm_m = [4, 8]", "arm_m = [8, 4]", "generator.traps.arm_m", "min must not exceed max"},
+      {"offset_m = [-2, 2]", "offset_m = [-2, 2]\nmouth = \"north\"", "generator.traps.mouth",
+       "unknown key"},
+      {"rows = [2, 2]", "rows = [0, 2]", "generator.rows.rows", "out of [1, 16]"},
+      {"row_spacing_m = [4, 7]", "row_spacing_m = -4", "generator.rows.row_spacing_m",
+       "out of range"},
+      {"offset_m = [3, 10]", "offset_m = [3, 10]\npitch_m = 5", "generator.rows.pitch_m",
+       "unknown key"},
+      {"count = 1\nrows", "count = 2\nrows", "generator.buoys", "obstacles per world"},
+  };
+  for (const Case& c : cases) {
+    const std::string bad = replaced(text, c.from, c.to);
+    const std::string error = error_of(bad);
+    EXPECT_NE(error.find("bad.toml:"), std::string::npos) << error;
+    EXPECT_NE(error.find(c.key), std::string::npos) << error << "\nexpected " << c.key;
+    EXPECT_NE(error.find(c.rule), std::string::npos) << error;
+    if (c.rule == "obstacles per world") continue;  // named at the section, not at a line
+    const std::string last_line = c.to.substr(c.to.rfind('\n') + 1);
+    const std::string where = "bad.toml:" + std::to_string(line_of(bad, last_line)) + ": " + c.key;
+    EXPECT_NE(error.find(where), std::string::npos) << error << "\nexpected " << where;
+  }
+}
+
 TEST(GeneratorFile, UnknownKeysAreRefused) {
   const std::string base = open_sea_text();
   std::string text = replaced(base, "attempts = 16", "attempts = 16\nislands = 3");

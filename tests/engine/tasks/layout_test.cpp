@@ -3,6 +3,7 @@
 // solvable the world falls back to the file's own layout.
 #include "tasks/layout.hpp"
 
+#include "support/layout_drawer.hpp"
 #include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -17,28 +18,7 @@ ScenarioSpec open_sea(const std::vector<std::string>& overrides = {}) {
   return load_scenario_file(resolve_scenario_path("open-sea"), overrides);
 }
 
-// A world's slots and the reset context of a scenario, outside any env.
-struct Drawer {
-  explicit Drawer(const ScenarioSpec& s)
-      : generator(detail::compile_generator(s, 0.1)), rules(detail::compile_reset_rules(s)) {
-    shapes.resize(generator.capacity);
-    x.resize(generator.capacity), y.resize(generator.capacity), yaw.resize(generator.capacity);
-    grid.reserve(generator.max_width, generator.max_height);
-  }
-  detail::DrawnLayout draw(std::uint32_t world, std::uint32_t episode) {
-    const detail::ResetContext base{rules, nullptr, nullptr, nullptr, nullptr, 0, {}};
-    return detail::draw_layout(generator, base, 11, world, episode,
-                               {shapes.data(), x.data(), y.data(), yaw.data()}, grid);
-  }
-  detail::ObstacleView view(int count) const {
-    return {shapes.data(), x.data(), y.data(), yaw.data(), count};
-  }
-  detail::GeneratorModel generator;
-  detail::ResetRules rules;
-  std::vector<detail::ObstacleShape> shapes;
-  std::vector<Real> x, y, yaw;
-  detail::FeasibilityGrid grid;
-};
+using test::Drawer;
 
 TEST(Layout, SameKeySameLayoutOtherKeyOtherLayout) {
   const ScenarioSpec s = open_sea();
