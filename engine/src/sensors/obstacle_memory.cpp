@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 namespace usv::detail {
 namespace {
@@ -117,16 +118,27 @@ void memory_pool(const MemoryModel& m, MemoryView v, Real x, Real y, Real psi, i
   const int oldest = step - m.age_steps;  // a stamp of this step or later is fresh
   const Real range_sq = m.range * m.range;
   const Real per_radian = static_cast<Real>(m.sectors) / static_cast<Real>(2 * kPi);
+  const auto read = [&](int row, int column) {
+    const std::uint16_t stamp = v.stamp[static_cast<std::size_t>(row) * m.side + column];
+    if (stamp == 0 || stamp - 1 < oldest) return;
+    const Real d_sq = dx[column] * dx[column] + dy[row] * dy[row];
+    if (d_sq >= range_sq) return;
+    const Real bearing = math::wrap_angle<Real>(math::atan2(dy[row], dx[column]) - psi);
+    const int sector =
+        std::min(m.sectors - 1, static_cast<int>((bearing + Real(kPi)) * per_radian));
+    sectors[sector] = std::min(sectors[sector], std::sqrt(d_sq));
+  };
+  // most of the grid is open water: four empty cells are skipped with one 64-bit test
   for (int row = 0; row < m.side; ++row) {
     const std::uint16_t* stamps = v.stamp + static_cast<std::size_t>(row) * m.side;
-    for (int column = 0; column < m.side; ++column) {
-      if (stamps[column] == 0 || stamps[column] - 1 < oldest) continue;
-      const Real d_sq = dx[column] * dx[column] + dy[row] * dy[row];
-      if (d_sq >= range_sq) continue;
-      const Real bearing = math::wrap_angle<Real>(math::atan2(dy[row], dx[column]) - psi);
-      const int sector = std::min(m.sectors - 1, static_cast<int>((bearing + kPi) * per_radian));
-      sectors[sector] = std::min(sectors[sector], std::sqrt(d_sq));
+    int column = 0;
+    for (; column + 4 <= m.side; column += 4) {
+      std::uint64_t four = 0;
+      std::memcpy(&four, stamps + column, sizeof four);
+      if (four == 0) continue;
+      for (int c = column; c < column + 4; ++c) read(row, c);
     }
+    for (; column < m.side; ++column) read(row, column);
   }
 }
 
