@@ -126,7 +126,7 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "| head-on |",
         "--algo dwa --dwa-config traffic --episodes 10 --seed 1",
         "| layout | traffic policy | open-sea policy | difference (points) |",
-        "--episodes 30 --seed 77 --threads 2 --set 'observation.targets.count = 4' --json"}) {
+        "--episodes 30 --seed 77 --threads 1 --set 'observation.targets.count = 4' --json"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
   // the compared methods are ranked, each once
