@@ -356,6 +356,11 @@ TEST(UsvCli, TrainRefusesBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("label_worlds (expert labels) needs --demo-mode bc"), std::string::npos)
       << r.output;
+  // a policy file cannot hold the memory channel yet: refused at the start, not after training
+  r = usv("train --steps 3000 --set 'observation.memory.sectors = 12'" + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("observation.memory: a policy file's contract"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "metrics.csv"));
 }
 

@@ -31,6 +31,12 @@ std::vector<ScenarioSpec> load_phases(const TrainRunOptions& o) {
     std::vector<std::string> overrides = o.scenario_overrides;
     overrides.insert(overrides.end(), p.overrides.begin(), p.overrides.end());
     scenarios.push_back(load_scenario_file(resolve_scenario_path(p.scenario), overrides));
+    // refused before the training, not by the policy file's writer after it
+    if (scenarios.back().observation.memory.sectors > 0) {
+      throw InputError(scenarios.back().source +
+                       ": observation.memory: a policy file's contract does not carry the "
+                       "obstacle memory channel yet (docs/learner.md#memory-and-view)");
+    }
   }
   return scenarios;
 }
