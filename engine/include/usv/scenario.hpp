@@ -114,6 +114,7 @@ struct TargetChannelSpec {
 };
 
 inline constexpr int kMaxMemorySectors = 360;
+inline constexpr int kMaxMemoryReach = 256;  // [-] range / cell at most: the grid's half side
 
 /// The obstacle memory channel (docs/environment.md#obstacle-memory): the lidar returns of the
 /// last `age` seconds, kept in the world frame on a grid of `cell` [m] around the boat, read each

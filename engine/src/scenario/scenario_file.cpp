@@ -230,7 +230,9 @@ void read_memory(TomlFields t, MemorySpec& m) {
   m.age = t.number_or("age_s", m.age, 0.0, 3600.0);
   m.cell = t.number_or("cell_m", m.cell, 0.05, 5.0);
   // the grid around the boat holds 2 range / cell cells a side (docs/environment.md)
-  if (m.range / m.cell > 256) t.fail("cell_m", "range_m / cell_m must not exceed 256");
+  if (m.range / m.cell > kMaxMemoryReach) {
+    t.fail("cell_m", "range_m / cell_m must not exceed " + std::to_string(kMaxMemoryReach));
+  }
   t.finish();
 }
 

@@ -12,7 +12,8 @@
 namespace usv::detail {
 namespace {
 
-constexpr int kMaxSide = 2 * 257 + 1;  // the reader's range / cell <= 256, plus the rounding
+// ceil(range / cell) cells to each side, range / cell at most kMaxMemoryReach (the reader's rule)
+constexpr int kMaxSide = 2 * kMaxMemoryReach + 1;
 
 std::int32_t cell_of(Real coordinate, Real cell) {
   return static_cast<std::int32_t>(std::floor(coordinate / cell));
