@@ -25,6 +25,8 @@ add_library(usv_engine
   src/colregs/score.cpp
   src/traffic/traffic_draw.cpp
   src/traffic/traffic_motion.cpp
+  src/env/env_sensors.cpp
+  src/env/env_timing.cpp
   src/env/env_traffic.cpp
   src/env/env_pilots.cpp
   src/collision/shapes.cpp

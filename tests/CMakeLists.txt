@@ -113,10 +113,13 @@ endif()
 usv_add_test(environment_test SOURCES
   engine/sensors/lidar_test.cpp
   engine/sensors/obstacle_memory_test.cpp
+  engine/sensors/lidar_faults_test.cpp
   engine/tasks/reward_test.cpp
   engine/env/batch_env_test.cpp
   engine/env/env_spec_test.cpp
   engine/env/divergence_test.cpp
+  engine/env/timing_test.cpp
+  engine/env/sensors_test.cpp
   engine/scenario/scenario_file_test.cpp
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)

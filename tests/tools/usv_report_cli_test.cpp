@@ -45,9 +45,10 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   const auto rows = read_csv(dir.file("sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 1u + 6u);  // header, then level-major cells
   EXPECT_EQ(rows[0][0], "wave_level");
-  ASSERT_EQ(rows[0].size(), 27u);
+  ASSERT_EQ(rows[0].size(), 28u);
   EXPECT_EQ(rows[0][21], "diverged");
   EXPECT_EQ(rows[0][25], "vessels");  // no traffic: 0 vessels per world
+  EXPECT_EQ(rows[0][27], "latency_s");
   const std::vector<std::pair<std::string, std::string>> cells = {
       {"calm", "0"}, {"calm", "1"}, {"I", "0"}, {"I", "1"}, {"III", "0"}, {"III", "1"}};
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -59,6 +60,7 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
     EXPECT_EQ(std::stoi(row[3]) + std::stoi(row[4]) + std::stoi(row[5]) + std::stoi(row[21]), 6)
         << "cell " << c;
     EXPECT_EQ(row[21], "0") << "cell " << c;
+    EXPECT_EQ(row[27], "0") << "cell " << c;  // the scenario's timing: none
   }
   for (const char* picture : {"outcomes_by_noise.svg", "success_heatmap.svg"}) {
     EXPECT_NE(read_text(dir.file(std::string("sweep/") + picture)).find("<svg"), std::string::npos)
@@ -75,10 +77,35 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
 }
 
+// A latency cell is the scenario written with that delay on every part of the observation.
+TEST(UsvSweepCli, ALatencyCellIsTheScenarioWithThatSensingDelay) {
+  const ScratchDir dir;
+  const CommandResult r =
+      usv("sweep --scenario phase2 --algo dwa --levels II --noise 0 --latency 0,0.3 --episodes 12 "
+          "--seed 3 --threads 2 --out " +
+          dir.file("sweep"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = read_csv(dir.file("sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][27], "0");
+  EXPECT_EQ(rows[2][27], "0.3");
+  EXPECT_NE(read_text(dir.file("sweep/outcomes_by_latency.svg")).find("<svg"), std::string::npos);
+  const CommandResult eval =
+      usv("eval --scenario phase2 --algo dwa --episodes 12 --seed 3 --threads 1 --json "
+          "--set 'water.level = \"II\"' --set 'timing.lidar_delay_s = 0.3' "
+          "--set 'timing.pose_delay_s = 0.3'",
+          false);
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const std::string counts = "\"success\":" + rows[2][3] + ",\"collision\":" + rows[2][4] +
+                             ",\"lost\":" + rows[2][5] + ",";
+  EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
+}
+
 TEST(UsvSweepCli, BadGridsAreRefusedAndWriteNothing) {
   const ScratchDir dir;
-  for (const std::string& grid : {std::string("--levels I,IV"), std::string("--noise 0,x"),
-                                  std::string("--noise 0,-1"), std::string("--levels ,I")}) {
+  for (const std::string& grid :
+       {std::string("--levels I,IV"), std::string("--noise 0,x"), std::string("--noise 0,-1"),
+        std::string("--levels ,I"), std::string("--latency 0,3"), std::string("--latency x")}) {
     const CommandResult r = usv("sweep --scenario phase1 --algo dwa --episodes 2 " + grid +
                                 " --out " + dir.file("never"));
     EXPECT_EQ(r.exit_code, 2) << grid << ": " << r.output;

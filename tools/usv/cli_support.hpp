@@ -56,11 +56,13 @@ void print_turning_table(const nlohmann::json& report);
 namespace usv::cli {
 
 /// `--set 'TABLE.KEY = VALUE'` (repeatable): TOML merged over the scenario file(s) before they are
-/// validated (load_scenario_file), e.g. `--set 'lidar.rings_deg = [1]'` for a single-line lidar.
+/// validated (load_scenario_file), e.g. `--set 'lidar.rings_deg = [1]'` for a single-line lidar,
+/// or `--set @FILE` for an overlay file such as `@realism/rtk`.
 inline void add_scenario_overrides(CLI::App* command, std::vector<std::string>& overrides) {
   command->add_option("--set", overrides,
-                      "scenario override, one TOML line such as 'lidar.rings_deg = [1]' "
-                      "(repeatable; docs/scenario-format.md)");
+                      "scenario override, one TOML line such as 'lidar.rings_deg = [1]', or @FILE "
+                      "for an overlay of tables such as @realism/rtk (repeatable; "
+                      "docs/scenario-format.md)");
 }
 
 }  // namespace usv::cli

@@ -155,6 +155,7 @@ void add_bench_env_command(CLI::App& bench) {
     double beam_spacing_deg = 0;
     bool json = false;
     std::string compare;
+    std::vector<std::string> compare_overrides;
     int repeats = 5;
   };
   auto options = std::make_shared<Options>();
@@ -179,6 +180,11 @@ void add_bench_env_command(CLI::App& bench) {
   env->add_option("--compare", options->compare,
                   "a second scenario (e.g. a generator's), measured in turn with --scenario in "
                   "the same run instead of the Box2D reference; prints the ratio");
+  env->add_option("--compare-set", options->compare_overrides,
+                  "an override of the --compare scenario only, one TOML line such as "
+                  "'timing.lidar_delay_s = 0.128' (repeatable): the cost of a feature against the "
+                  "same file without it")
+      ->needs("--compare");
   env->add_option("--repeats", options->repeats, "alternating repeats of each with --compare")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
@@ -186,9 +192,9 @@ void add_bench_env_command(CLI::App& bench) {
     const std::string path = resolve_scenario_path(options->scenario);
     if (!options->compare.empty()) {
       const std::string other = resolve_scenario_path(options->compare);
-      bench_env_pair(load_scenario_file(path), path, load_scenario_file(other), other,
-                     options->worlds, options->threads, options->steps, options->repeats,
-                     options->json);
+      bench_env_pair(load_scenario_file(path), path,
+                     load_scenario_file(other, options->compare_overrides), other, options->worlds,
+                     options->threads, options->steps, options->repeats, options->json);
       return;
     }
     ScenarioSpec scenario = load_scenario_file(path);

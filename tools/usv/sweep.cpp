@@ -91,12 +91,34 @@ std::vector<int> parse_vessel_list(const std::string& text, const std::string& o
   return vessels;
 }
 
+std::vector<double> parse_latency_list(const std::string& text, const std::string& option) {
+  std::vector<double> latency;
+  for (const std::string& item : split_items(text, option)) {
+    std::size_t used = 0;
+    double value = std::nan("");
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !std::isfinite(value) || value < 0 || value > kMaxObservationDelay) {
+      throw InputError(option + ": '" + item + "' is not a delay in [0, " +
+                       std::to_string(kMaxObservationDelay) + "] s");
+    }
+    latency.push_back(value);
+  }
+  return latency;
+}
+
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid) {
   std::vector<rl::EvalCell> cells;
   for (const int level : grid.levels) {
     for (const double variance : grid.noise) {
-      for (const int vessels : grid.vessels)
-        cells.push_back(rl::EvalCell{level, variance, vessels});
+      for (const int vessels : grid.vessels) {
+        for (const double latency : grid.latency) {
+          cells.push_back(rl::EvalCell{level, variance, vessels, latency});
+        }
+      }
     }
   }
   return cells;
@@ -115,7 +137,7 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
          "collision_ci_high,lost_rate,lost_ci_low,lost_ci_high,"
          "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return,"
          "diverged,diverged_rate,diverged_ci_low,diverged_ci_high,vessels,"
-         "collision_vessel\n";  // appended: read by name
+         "collision_vessel,latency_s\n";  // appended: read by name
   for (const rl::EvalResult& r : results) {
     const double n = r.episodes;
     csv << wave_level_name(r.cell.wave_level) << ',' << r.cell.noise_variance << ',' << r.episodes
@@ -127,7 +149,7 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
         << ',' << r.path_length_m.mean << ',' << r.mean_return << ',' << r.diverged << ','
         << r.diverged / n << ',' << r.diverged_ci.low << ',' << r.diverged_ci.high << ','
         << r.cell.vessels << ',' << r.collisions_by_kind[static_cast<int>(ObstacleKind::kVessel)]
-        << '\n';
+        << ',' << std::max(0.0, r.cell.latency) << '\n';
   }
   return csv.str();
 }
@@ -170,8 +192,9 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
   std::filesystem::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the folder: " + error.message());
   const std::size_t columns = grid.noise.size(), depth = grid.vessels.size();
-  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k) {
-    return &results[(i * columns + j) * depth + k];
+  const std::size_t delays = grid.latency.size();
+  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l = 0) {
+    return &results[((i * columns + j) * depth + k) * delays + l];
   };
   std::vector<std::string> noise_names;
   for (const double v : grid.noise) noise_names.push_back(noise_label(v));
@@ -222,6 +245,21 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
                        "traffic vessels per world", counts, row));
     }
     plot::save_figure(by_vessels, (out / "outcomes_by_vessels.svg").string());
+  }
+  if (delays > 1) {
+    plot::Figure by_latency;
+    by_latency.title = on + ": outcomes by sensing delay" + per_bar;
+    by_latency.columns = grid.levels.size() > 2 ? 2 : 0;
+    std::vector<std::string> names;
+    for (const double d : grid.latency) names.push_back(std::to_string(std::lround(1000 * d)));
+    for (std::size_t i = 0; i < grid.levels.size(); ++i) {
+      std::vector<const rl::EvalResult*> row;
+      for (std::size_t l = 0; l < delays; ++l) row.push_back(cell(i, 0, 0, l));
+      by_latency.panels.push_back(
+          outcome_bars(level_label(grid.levels[i]) + ", lidar noise " + noise_names[0] + " m^2",
+                       "sensing delay (ms)", names, row));
+    }
+    plot::save_figure(by_latency, (out / "outcomes_by_latency.svg").string());
   }
   plot::save_figure(bars, (out / "outcomes_by_noise.svg").string());
   plot::save_chart(map, (out / "success_heatmap.svg").string());

@@ -13,9 +13,10 @@
 namespace usv::cli {
 
 struct SweepGrid {
-  std::vector<int> levels;       // wave levels 0..3
-  std::vector<double> noise;     // lidar noise variances [m^2]
-  std::vector<int> vessels{-1};  // traffic vessels per world at most (-1: the scenario's)
+  std::vector<int> levels;          // wave levels 0..3
+  std::vector<double> noise;        // lidar noise variances [m^2]
+  std::vector<int> vessels{-1};     // traffic vessels per world at most (-1: the scenario's)
+  std::vector<double> latency{-1};  // [s] sensing delays of the observation (-1: the scenario's)
 };
 
 /// Parses "I,II,III" (any form parse_wave_level takes) and "0,0.05,0.5,1.0"; InputError naming
@@ -25,7 +26,11 @@ std::vector<double> parse_noise_list(const std::string& text, const std::string&
 /// Parses "0,1,2,4": vessel counts in [0, kMaxTrafficVessels].
 std::vector<int> parse_vessel_list(const std::string& text, const std::string& option);
 
-/// The grid's cells, level-major: cell (i, j, k) is levels[i] with noise[j] and vessels[k].
+/// Parses "0,0.1,0.2,0.4": sensing delays [s] in [0, kMaxObservationDelay].
+std::vector<double> parse_latency_list(const std::string& text, const std::string& option);
+
+/// The grid's cells, level-major: cell (i, j, k, l) is levels[i] with noise[j], vessels[k] and
+/// latency[l].
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid);
 
 /// Every cell of the grid, evaluated as one batch (rl::evaluate_cells), in sweep_cells order.
@@ -37,8 +42,10 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results);
 
 /// DIR/sweep.csv, DIR/outcomes_by_noise.svg (one panel of success, collision and lost bars with
 /// their 95 % intervals per wave level, like Fig. 18) and DIR/success_heatmap.svg, both at the
-/// first vessel count, and with several vessel counts DIR/outcomes_by_vessels.svg (the same bars
-/// by vessel count, at the first noise variance), each written atomically. `method` titles the
+/// first vessel count, with several vessel counts DIR/outcomes_by_vessels.svg (the same bars
+/// by vessel count, at the first noise variance) and with several latencies
+/// DIR/outcomes_by_latency.svg (by latency, at the first noise variance and vessel count), each
+/// written atomically. `method` titles the
 /// pictures.
 void write_sweep(const std::string& dir, const SweepGrid& grid,
                  const std::vector<rl::EvalResult>& results, const std::string& method);

@@ -59,6 +59,10 @@ struct EnvConfig {
   /// density axis (usv sweep --vessels). A world draws its first vessels as it would without the
   /// limit, so densities of one key nest: 2 vessels are the first 2 of 4. No traffic, no limit.
   std::vector<int> world_traffic_limit;
+  /// Sensing delay [s] of each world in place of the scenario's timing (-1: the scenario's):
+  /// the whole observation (ranges, pose and target channel) that old, a latency axis (usv sweep
+  /// --latency; docs/environment.md#timing). At most kMaxObservationDelay.
+  std::vector<double> world_observation_delay;
 };
 
 /// kDiverged: the world's state went non-finite or physically absurd, or its action was NaN/inf

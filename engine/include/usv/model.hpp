@@ -16,6 +16,9 @@ inline constexpr int kMaxWaveComponents = 16;  // lanes of the wave kernel (padd
 struct StepSpec {
   double physics_dt = 0.02;  // [s]
   int substeps = 5;          // physics steps per action
+  // physics steps at the start of each action period that the previous command still holds:
+  // the control computer's inference delay (usv/scenario.hpp TimingSpec::command_delay)
+  int command_delay_substeps = 0;
 };
 
 /// Compiled model. All arrays are sized up front; fields are read-only during a step.

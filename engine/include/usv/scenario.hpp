@@ -134,6 +134,44 @@ struct ObservationSpec {
   MemorySpec memory;
 };
 
+inline constexpr double kMaxObservationDelay = 2.0;  // [s] of any stream
+
+/// The deployed system's timing (docs/environment.md#timing): how old each part of the
+/// observation is when the policy reads it, and how long a new command waits before it acts.
+/// Each observation delay is drawn per world and episode from its range; all zero (the default):
+/// every observation fresh and every command acting at once, as the paper's simulator has it.
+struct TimingSpec {
+  Range lidar_delay;         // [s] pooled ranges and the memory channel: whole action periods
+  Range pose_delay;          // [s] goal distance and bearing, surge, yaw rate: interpolated
+  Range targets_delay;       // [s] the target channel: whole action periods
+  double command_delay = 0;  // [s] the previous command holds this long into each period
+  bool delays_observation() const {
+    return lidar_delay.max > 0 || pose_delay.max > 0 || targets_delay.max > 0;
+  }
+};
+
+/// What the boat's sensors get wrong (docs/environment.md#sensors), beside the lidar's range
+/// noise (LidarSpec::noise_variance): all 0 by default. The observation alone sees it; the reward,
+/// the collision rule and the scripted expert read the truth.
+struct SensorSpec {
+  double gnss_sigma = 0;        // [m] white noise on each position coordinate, per observation
+  double gnss_bias_sigma = 0;   // [m] standard deviation of the drifting bias, per coordinate
+  double gnss_bias_time = 60;   // [s] the bias's correlation time (first-order Gauss-Markov)
+  double heading_sigma = 0;     // [rad] compass / IMU heading noise
+  double yaw_rate_sigma = 0;    // [rad/s] gyro noise
+  double speed_sigma = 0;       // [m/s] speed-over-ground noise on the surge reading
+  double lidar_dropout = 0;     // [-] probability that a return is lost
+  double lidar_resolution = 0;  // [m] returns are rounded to whole multiples of this
+  double surface_returns = 0;   // [1/m] per downward beam, a water return per metre of Hs
+  bool noisy_pose() const {
+    return gnss_sigma > 0 || gnss_bias_sigma > 0 || heading_sigma > 0 || yaw_rate_sigma > 0 ||
+           speed_sigma > 0;
+  }
+  bool lidar_faults() const {
+    return lidar_dropout > 0 || lidar_resolution > 0 || surface_returns > 0;
+  }
+};
+
 /// A whole scenario as written in its file.
 struct ScenarioSpec {
   std::string name;
@@ -148,6 +186,8 @@ struct ScenarioSpec {
   EpisodeSpec episode;
   DrumSpec drums;
   ObservationSpec observation;
+  TimingSpec timing;
+  SensorSpec sensors;
   /// Per-world layouts and water drawn at every episode (usv/generator.hpp), beside the fixed
   /// obstacles above.
   std::optional<GeneratorSpec> generator;

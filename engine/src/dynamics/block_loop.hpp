@@ -30,12 +30,19 @@ void step_lane_blocks(const Model& model, State& state, const Action* actions, i
   for (int block_index = 0; block_index < num_blocks; ++block_index) {
     const int first = block_index * kLanes;
     const int count = std::min(kLanes, n - first);
+    LaneBlock block;
+    // the previous command acts until the control computer has the new one out
+    const int held = model.step.command_delay_substeps;
+    if (held > 0) {
+      load_block(model, state, first, count, block);
+      for (int sub = 0; sub < held; ++sub) substep_block(model, block);
+      store_block(block, state);
+    }
     for (int w = first; w < first + count; ++w) {
       apply_action(state, w, actions[2 * w], actions[2 * w + 1]);
     }
-    LaneBlock block;
     load_block(model, state, first, count, block);
-    for (int sub = 0; sub < model.substeps; ++sub) substep_block(model, block);
+    for (int sub = held; sub < model.substeps; ++sub) substep_block(model, block);
     store_block(block, state);
     after_block(block);
   }

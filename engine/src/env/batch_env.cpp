@@ -130,15 +130,16 @@ void BatchEnv::set_goal(int w, double x, double y, bool terminal) {
   m.goal_x[w] = static_cast<float>(x);
   m.goal_y[w] = static_cast<float>(y);
   m.goal_terminal[w] = terminal ? 1 : 0;
-  // the observation's goal entries as observe() writes them, and Eq. 17's previous distance
+  // Eq. 17's previous distance, and the observation's goal entries as observe() writes them (at
+  // the delayed pose where the pose is delayed)
   const Real dx = m.goal_x[w] - m.state.hull_x[w], dy = m.goal_y[w] - m.state.hull_y[w];
-  const Real distance = std::sqrt(dx * dx + dy * dy);
-  m.goal_distance[w] = static_cast<float>(distance);
+  m.goal_distance[w] = static_cast<float>(std::sqrt(dx * dx + dy * dy));
   float* out = m.obs.data() + static_cast<std::size_t>(w) * m.env.dims.obs_dim;
+  const std::array<Real, kPoseEntries> pose = m.navigation_pose(w);
+  const Real ox = m.goal_x[w] - pose[0], oy = m.goal_y[w] - pose[1];
   const ObservationScale& scale = m.env.spec.scale;
-  out[kObsGoalDistance] = distance * scale.goal_distance;
-  out[kObsGoalBearing] =
-      math::wrap_angle<Real>(math::atan2(dy, dx) - m.state.hull_psi[w]) * scale.goal_bearing;
+  out[kObsGoalDistance] = std::sqrt(ox * ox + oy * oy) * scale.goal_distance;
+  out[kObsGoalBearing] = math::wrap_angle<Real>(math::atan2(oy, ox) - pose[2]) * scale.goal_bearing;
 }
 
 int BatchEnv::num_worlds() const { return impl_->config.num_worlds; }

@@ -166,6 +166,8 @@ EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config) {
   m.dims.num_features = m.lidar.num_rings * m.lidar.sectors;
   m.dims.obs_dim = m.spec.obs_dim;
   compile_memory_channel(scenario, m);
+  compile_sensors(scenario, m);
+  compile_timing(scenario, config, m);
   return m;
 }
 
@@ -228,6 +230,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   m.state = make_state(config.num_worlds, config.seed);
   m.allocate();
   m.compile_world_variants();
+  compile_surface_rates(m.env);
   m.scratch.resize(config.num_threads);
   for (Impl::Scratch& s : m.scratch) {
     s.scan = detail::make_scan(m.env.lidar, m.env.scene ? m.env.scene->max_candidates : 0);

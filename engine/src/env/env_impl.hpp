@@ -11,6 +11,7 @@
 #include "scene/static_scene.hpp"
 #include "sensors/lidar.hpp"
 #include "sensors/lidar_box2d.hpp"
+#include "sensors/lidar_faults.hpp"
 #include "sensors/obstacle_memory.hpp"
 #include "tasks/layout.hpp"
 #include "tasks/resets.hpp"
@@ -23,6 +24,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -42,7 +44,17 @@ struct EnvDims {
   int max_traffic = 0;    // traffic vessels per world at most, after the layout's slots
   int pilot_lanes = 0;    // policy vessels per world at most (docs/traffic.md#policy-vessels)
   int memory_cells = 0;   // cells of a world's obstacle memory grid (0: no memory channel)
+  int history = 0;        // steps of fresh observations and poses a world keeps (0: no delays)
+  int gnss_bias = 0;      // entries of a world's GNSS bias (2 with a drifting bias, else 0)
 };
+
+/// The observation delays (usv/scenario.hpp TimingSpec) in action periods, drawn per episode.
+struct TimingModel {
+  Range lidar, pose, targets;  // [periods] lidar and targets round to whole periods when drawn
+};
+
+/// Hull pose entries of the pose history, per step.
+inline constexpr int kPoseEntries = 5;  // x [m], y [m], psi [rad], u [m/s], r [rad/s]
 
 /// Bounds of a sane world state, checked after each action (docs/environment.md#divergence).
 struct DivergenceLimits {
@@ -58,7 +70,12 @@ struct EnvModel {
   std::vector<Model> sea_models;  // [0] the scenario's sea, then one per overriding wave level
   int sea_of_level[4] = {-1, -1, -1, -1};  // index into sea_models of each preset level
   detail::LidarModel lidar;
-  detail::MemoryModel memory;  // the obstacle memory channel (sectors 0: none)
+  detail::MemoryModel memory;                   // the obstacle memory channel (sectors 0: none)
+  TimingModel timing;                           // observation delays (dims.history 0: none)
+  SensorSpec sensors;                           // what the boat's sensors get wrong
+  double gnss_bias_decay = 0;                   // [-] the GNSS bias kept over one action period
+  detail::EventRate dropout_rate;               // of a lidar return
+  std::vector<detail::EventRate> surface_rate;  // of a water return per sector, by sea model
   LidarBackend lidar_backend = LidarBackend::kVectorized;
   detail::CollisionShapes collision;
   std::vector<detail::ObstacleShape> shapes;   // (num_obstacles)
@@ -132,7 +149,11 @@ struct EnvModel {
   X(encounter_count, std::int32_t, 1)       /* [-] vessels of the last ended episode */  \
   X(pilot_obs, float, dims.pilot_lanes * dims.obs_dim) /* [-] policy vessels' observations */ \
   X(memory_stamp, std::uint16_t, dims.memory_cells) /* 1 + step a cell last returned, 0 never */ \
-  X(memory_centre, std::int32_t, 2)         /* [-] absolute cell the memory grid is centred on */
+  X(memory_centre, std::int32_t, 2)         /* [-] absolute cell the memory grid is centred on */ \
+  X(obs_history, float, dims.history * dims.obs_dim) /* [-] fresh observations, slot step % history */ \
+  X(pose_history, Real, dims.history * kPoseEntries) /* hull poses, the same slots */     \
+  X(observation_delay, float, dims.history > 0 ? 3 : 0) /* [periods] lidar, pose, targets */ \
+  X(gnss_bias, Real, dims.gnss_bias)        /* [m] the position fix's drifting bias, x and y */
 // clang-format on
 
 struct BatchEnv::Impl {
@@ -187,10 +208,21 @@ struct BatchEnv::Impl {
                                 obstacle_y.data() + o, obstacle_yaw.data() + o, obstacle_count[w]};
   }
 
-  void allocate();                        // compile_env.cpp
-  void compile_world_variants();          // world_variants.cpp
-  void observe(int w, Scratch& s);        // observe.cpp
-  void begin_episode(int w, Scratch& s);  // episode.cpp
+  void allocate();                                 // compile_env.cpp
+  void compile_world_variants();                   // world_variants.cpp
+  void observe(int w, Scratch& s);                 // observe.cpp
+  void draw_delays(int w, std::uint32_t episode);  // env_timing.cpp
+  // the observation the policy reads, assembled from the fresh ones of step steps[w] and before
+  void delay_observation(int w, float* out) const;  // env_timing.cpp
+  // the hull pose as the boat's sensors measure it now (env_sensors.cpp)
+  std::array<Real, kPoseEntries> measure_pose(int w);
+  // the lidar's faults: lost and quantised returns of the scan, water returns on the pooled
+  // features the policy sees (observe.cpp)
+  void lose_returns(int w, Scratch& s);
+  void add_water_returns(int w, Real* seen);
+  // the hull pose the navigation entries read: measured now, or pose_delay ago
+  std::array<Real, kPoseEntries> navigation_pose(int w) const;  // env_timing.cpp
+  void begin_episode(int w, Scratch& s);                        // episode.cpp
   detail::EpisodeStart draw_generated(int w, std::uint32_t episode, Scratch& s,
                                       WorldStart& start);  // episode.cpp
   void step_world(int w, bool valid_action, Scratch& s);   // episode.cpp
@@ -223,6 +255,11 @@ struct BatchEnv::Impl {
   // where `with_boat` (a policy vessel's view)
   void fill_targets(int w, const colregs::Ship& own, Real psi, int skip, bool with_boat, Rng& rng,
                     float* out) const;  // env_traffic.cpp
+  // the navigation entries of an observation, scaled per the spec
+  void write_navigation(float* out, Real x, Real y, Real psi, Real u, Real r, Real to_x,
+                        Real to_y) const;  // observe.cpp
+  // the pooled ranges of an observation, scaled per the spec
+  void write_ranges(float* out, const float* ranges) const;  // observe.cpp
   // the navigation entries and the pooled ranges of an observation, scaled per the spec
   void write_observation(float* out, Real x, Real y, Real psi, Real u, Real r, Real to_x, Real to_y,
                          const float* ranges) const;  // observe.cpp
@@ -233,6 +270,14 @@ inline constexpr Real kNearSkin = 3;      // [m]
 
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config);
+
+/// The observation delays of `scenario` and of the worlds' overrides into `env` (env_timing.cpp).
+void compile_timing(const ScenarioSpec& scenario, const EnvConfig& config, EnvModel& env);
+
+/// The sensors of `scenario` into `env` (env_sensors.cpp); the water returns' rates once the
+/// sea models are known (compile_surface_rates).
+void compile_sensors(const ScenarioSpec& scenario, EnvModel& env);
+void compile_surface_rates(EnvModel& env);
 
 /// Bytes [B] per world of the env compiled from `scenario` (env_memory.cpp; usv/env.hpp's
 /// env_world_bytes), and its refusal of `num_worlds` that the machine cannot hold, naming `what`.

@@ -86,6 +86,7 @@ void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
   if (env.scene) wake_drums(w);  // the drums the first observation can see
   steps[w] = 0;
   running[w] = EpisodeRecord{};
+  if (env.dims.history > 0) draw_delays(w, episode);
 }
 
 int BatchEnv::Impl::obstacle_in_contact(int w, Scratch& s) {

@@ -146,6 +146,8 @@ Model compile_model(const VesselSpec& vessel, const WaterSpec& water, const Step
   require(step.physics_dt > 0.0 && step.physics_dt <= 0.1, "step.physics_dt",
           "must be in (0, 0.1] s");
   require(step.substeps >= 1 && step.substeps <= 1000, "step.substeps", "must be in [1, 1000]");
+  require(step.command_delay_substeps >= 0 && step.command_delay_substeps < step.substeps,
+          "timing.command_delay_s", "must be shorter than the action period");
 
   Model m{};
   m.vessel = vessel;

@@ -244,6 +244,56 @@ void read_observation(TomlFields t, ObservationSpec& o) {
   t.finish();
 }
 
+Range read_delay(TomlFields& t, std::string_view key) {
+  const auto [lo, hi] = t.range_or(key, {0.0, 0.0}, 0.0, kMaxObservationDelay);
+  return Range{lo, hi};
+}
+
+// After [step] and [observation]: the command delay is a whole number of physics steps, and the
+// target channel's delay needs the channel.
+void read_timing(TomlFields t, ScenarioSpec& s) {
+  TimingSpec& timing = s.timing;
+  timing.lidar_delay = read_delay(t, "lidar_delay_s");
+  timing.pose_delay = read_delay(t, "pose_delay_s");
+  timing.targets_delay = read_delay(t, "targets_delay_s");
+  if (timing.targets_delay.max > 0 && s.observation.targets.count == 0) {
+    t.fail("targets_delay_s", "needs the target channel ([observation.targets])");
+  }
+  const double period = s.step.physics_dt * s.step.substeps;
+  timing.command_delay = t.number_or("command_delay_s", 0.0, 0.0, period);
+  const long held = std::lround(timing.command_delay / s.step.physics_dt);
+  if (held >= s.step.substeps) {
+    t.fail("command_delay_s", "rounds to " + std::to_string(held) + " physics steps of " +
+                                  std::to_string(s.step.physics_dt) +
+                                  " s: must be fewer than the action period's " +
+                                  std::to_string(s.step.substeps));
+  }
+  s.step.command_delay_substeps = static_cast<int>(held);
+  t.finish();
+}
+
+void read_sensors(TomlFields t, SensorSpec& s) {
+  constexpr double kDegree = kPi / 180;
+  s.gnss_sigma = t.number_or("gnss_sigma_m", 0.0, 0.0, 100.0);
+  s.gnss_bias_sigma = t.number_or("gnss_bias_sigma_m", 0.0, 0.0, 100.0);
+  s.gnss_bias_time = t.number_or("gnss_bias_time_s", s.gnss_bias_time, 0.1, 1e5);
+  s.heading_sigma = t.number_or("heading_sigma_deg", 0.0, 0.0, 90.0) * kDegree;
+  s.yaw_rate_sigma = t.number_or("yaw_rate_sigma_dps", 0.0, 0.0, 90.0) * kDegree;
+  s.speed_sigma = t.number_or("speed_sigma_mps", 0.0, 0.0, 10.0);
+  s.lidar_dropout = t.number_or("lidar_dropout", 0.0, 0.0, 1.0);
+  s.lidar_resolution = t.number_or("lidar_resolution_m", 0.0, 0.0, 1.0);
+  s.surface_returns = t.number_or("lidar_surface_returns_per_m", 0.0, 0.0, 100.0);
+  t.finish();
+}
+
+// One line of TOML, or `@FILE`: a TOML file of tables merged whole, named by its path in errors
+// (a shipped overlay by its short name: `@realism/rtk` is scenarios/realism/rtk.toml).
+toml::table parse_override(const std::string& line) {
+  if (!line.starts_with("@")) return parse_toml(line, "--set '" + line + "'");
+  const std::string path = resolve_scenario_path(line.substr(1));
+  return parse_toml(read_text_file(path), path);
+}
+
 // Combinations that no single key can check.
 void check_combinations(const ScenarioSpec& s, const std::string& source_name) {
   const EpisodeSpec& e = s.episode;
@@ -268,9 +318,7 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
                             const std::string& base_dir,
                             const std::vector<std::string>& overrides) {
   toml::table root = parse_toml(text, source_name);
-  for (const std::string& line : overrides) {
-    merge_table(root, parse_toml(line, "--set '" + line + "'"));
-  }
+  for (const std::string& line : overrides) merge_table(root, parse_override(line));
   TomlFields top(root, source_name, "");
   ScenarioSpec s;
   s.source = source_name;
@@ -289,6 +337,8 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   read_episode(top.table("episode"), s.episode);
   if (top.has_table("drums")) read_drums(top.table("drums"), s.drums);
   if (top.has_table("observation")) read_observation(top.table("observation"), s.observation);
+  if (top.has_table("timing")) read_timing(top.table("timing"), s);
+  if (top.has_table("sensors")) read_sensors(top.table("sensors"), s.sensors);
   if (top.has_table("generator")) {
     s.generator = detail::read_generator(top.table("generator"), s);
     // worlds of one env may differ in arena: the observation must read a distance alike in all

@@ -30,6 +30,10 @@ EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
     throw InputError("evaluate: vessels: " + std::to_string(cell.vessels) + " per world, but " +
                      scenario.source + "'s [traffic] draws at most " + std::to_string(capacity));
   }
+  if (!(cell.latency == -1 || (cell.latency >= 0 && cell.latency <= kMaxObservationDelay))) {
+    throw InputError("evaluate: latency: " + std::to_string(cell.latency) + " s is not in [0, " +
+                     std::to_string(kMaxObservationDelay) + "] s");
+  }
   EvalCell resolved = cell;
   if (cell.noise_variance < 0) resolved.noise_variance = scenario.lidar.noise_variance;
   if (cell.vessels < 0) resolved.vessels = capacity;
@@ -47,6 +51,7 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
   config.world_wave_level.resize(n);
   config.world_noise_variance.resize(n);
   config.world_traffic_limit.resize(n);
+  config.world_observation_delay.resize(n);
   for (int w = 0; w < n; ++w) {
     const int g = first + w;
     const EvalCell& cell = cells[g / spec.episodes];
@@ -54,6 +59,7 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
     config.world_wave_level[w] = cell.wave_level;
     config.world_noise_variance[w] = cell.noise_variance;
     config.world_traffic_limit[w] = cell.vessels;
+    config.world_observation_delay[w] = cell.latency;
   }
   return config;
 }

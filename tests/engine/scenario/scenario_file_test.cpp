@@ -2,11 +2,13 @@
 // refused with file, line and key named.
 #include "support/scenario_text.hpp"
 #include "support/scenes.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace usv {
@@ -190,6 +192,37 @@ TEST(ScenarioOverrides, ABadOverrideIsNamedInTheError) {
   // a check across fields still names the file
   EXPECT_EQ(message("arena.width_m = 1.5").rfind(path + ": episode.margin_m", 0), 0u)
       << message("arena.width_m = 1.5");
+}
+
+}  // namespace
+}  // namespace usv
+
+namespace usv {
+namespace {
+
+TEST(ScenarioOverrides, AnOverlayFileIsMergedWholeAndNamedInErrors) {
+  const std::string path = resolve_scenario_path("test");
+  const ScenarioSpec rtk = load_scenario_file(path, {"@realism/rtk"});
+  EXPECT_DOUBLE_EQ(rtk.timing.lidar_delay.max, 0.128);
+  EXPECT_DOUBLE_EQ(rtk.sensors.gnss_sigma, 0.01);
+  EXPECT_DOUBLE_EQ(rtk.lidar.noise_variance, 0.0009);
+  // the rest of the tables the overlay touches stands
+  EXPECT_EQ(rtk.lidar.sectors, load_scenario_file(path).lidar.sectors);
+  // a later line wins over the overlay
+  EXPECT_DOUBLE_EQ(
+      load_scenario_file(path, {"@realism/rtk", "sensors.gnss_sigma_m = 0.5"}).sensors.gnss_sigma,
+      0.5);
+  const test::ScratchDir dir;
+  const std::string bad = dir.file("bad.toml");
+  std::ofstream(bad) << "[sensors]\nlidar_dropout = 0.1\nheading_sigma_deg = 500\n";
+  try {
+    load_scenario_file(path, {"@" + bad});
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(bad + ":3:"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("sensors.heading_sigma_deg"), std::string::npos);
+  }
+  EXPECT_THROW(load_scenario_file(path, {"@" + dir.file("missing.toml")}), InputError);
 }
 
 }  // namespace

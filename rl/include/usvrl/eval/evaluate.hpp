@@ -35,6 +35,7 @@ struct EvalCell {
   int wave_level = -1;         // 0..3 (wave_level())
   double noise_variance = -1;  // [m^2] lidar noise per beam
   int vessels = -1;            // traffic vessels per world at most (EnvConfig::world_traffic_limit)
+  double latency = -1;  // [s] sensing delay of the observation (EnvConfig::world_observation_delay)
 };
 
 struct EvalResult {
