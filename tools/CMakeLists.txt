@@ -25,7 +25,7 @@ target_sources(usv PRIVATE usv/cmd_eval.cpp usv/eval_picture.cpp usv/encounters_
                            usv/cmd_policy.cpp)
 target_sources(usv PRIVATE usv/method.cpp usv/sweep.cpp usv/cmd_sweep.cpp usv/command_runner.cpp
                            usv/cmd_report.cpp usv/report_document.cpp
-                           usv/report_generalization.cpp usv/report_traffic.cpp
+                           usv/report_generalization.cpp usv/report_realism.cpp usv/report_traffic.cpp
                            usv/report_training.cpp usv/report_methods.cpp)
 target_sources(usv PRIVATE usv/cmd_teleop.cpp usv/cmd_view.cpp)
 target_link_libraries(usv PRIVATE usv::viewer)

@@ -153,7 +153,12 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "| head-on |",
         "--algo dwa --dwa-config traffic --episodes 10 --seed 1",
         "| layout | traffic policy | open-sea policy | difference (points) |",
-        "--episodes 30 --seed 77 --threads 1 --set 'observation.targets.count = 4' --json"}) {
+        "--episodes 30 --seed 77 --threads 1 --set 'observation.targets.count = 4' --json",
+        "## Sim to real: delays and sensors (issue 29)",
+        "| method | 0 ms | 100 ms | 200 ms | 300 ms | 400 ms | paper timing, RTK fix | paper "
+        "timing, standalone fix |",
+        "--set 'timing.lidar_delay_s = 0.4' --set 'timing.pose_delay_s = 0.4'",
+        "--algo dwa --set @realism/standalone"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
   // the compared methods are ranked, each once
@@ -177,7 +182,7 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
        {"curves_mean_return.svg", "curves_success_rate.svg", "lidar_curves.svg",
         "test_outcomes.svg", "trajectories_test.svg", "noise/outcomes_by_noise.svg",
         "noise/success_heatmap.svg", "generalization.svg", "traffic_outcomes.svg",
-        "traffic_encounters.svg"}) {
+        "traffic_encounters.svg", "sim_to_real.svg"}) {
     EXPECT_NE(read_text(out + "/" + picture).find("<svg"), std::string::npos) << picture;
   }
   // the paper recipe's table: both scenarios, 30 episodes each

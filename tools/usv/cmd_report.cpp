@@ -2,9 +2,10 @@
 // documented commands: Tables 1 and 2, the curriculum's reward curves of ppo, ppo-demo and sac
 // over seeds (Fig. 12, 14), the 100-episode test of every method (Fig. 15, Table 5), noise
 // robustness (Fig. 18), the single-line against the 3-ring lidar (Fig. 12(b)), trajectories
-// (Fig. 16), generalization to held-out layouts (issue 13, report_generalization.cpp), and
-// traffic under the COLREGs (issue 27, report_traffic.cpp). The trainings and tests of the
-// paper curriculum's methods are report_methods.cpp.
+// (Fig. 16), generalization to held-out layouts (issue 13, report_generalization.cpp), traffic
+// under the COLREGs (issue 27, report_traffic.cpp) and the deployed boat's delays and sensors
+// (issue 29, report_realism.cpp). The trainings and tests of the paper curriculum's methods are
+// report_methods.cpp.
 // `--quick` runs the same steps at a CI-sized budget.
 #include "cli_options.hpp"
 #include "command_runner.hpp"
@@ -13,6 +14,7 @@
 #include "report_generalization.hpp"
 #include "report_methods.hpp"
 #include "report_progress.hpp"
+#include "report_realism.hpp"
 #include "report_traffic.hpp"
 #include "usvplot/chart.hpp"
 #include "usvplot/curves.hpp"
@@ -273,9 +275,18 @@ void run_report(const ReportOptions& o) {
   const GeneralizationSection generalization = run_generalization(usv, comm, held_out, progress);
   const TrafficSection traffic =
       run_traffic(usv, comm, traffic_plan(o, plan, held_out, generalization), progress);
+  const RealismPlan realism_plan{o.out,
+                                 (fs::path(o.runs) / "open-sea-1" / "policy.usvpol").string(),
+                                 held_out.paper_policy,
+                                 held_out.episodes,
+                                 threads_option(plan),
+                                 o.jobs};
+  const RealismSection realism = run_realism(usv, comm, realism_plan, progress);
   if (!comm.root()) return;
   write_report(usv, o, plan, trained, tests, best_seed,
-               generalization_markdown(generalization) + traffic_markdown(traffic), start);
+               generalization_markdown(generalization) + traffic_markdown(traffic) +
+                   realism_markdown(realism),
+               start);
 }
 
 }  // namespace
@@ -286,7 +297,8 @@ void add_report_command(CLI::App& app) {
       "report",
       "regenerate the reproduction of the paper: Tables 1-2, curriculum curves of ppo, ppo-demo "
       "and sac over seeds, the test of every method, noise sweeps, single-line vs 3-ring "
-      "lidar, held-out layouts, traffic under the COLREGs; writes OUT/report.md with its "
+      "lidar, held-out layouts, traffic under the COLREGs, the deployed boat's delays and "
+      "sensors; writes OUT/report.md with its "
       "pictures (docs/results.md)");
   report->add_option("--out", o->out, "folder of report.md and its pictures")
       ->capture_default_str();

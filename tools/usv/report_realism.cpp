@@ -1,0 +1,140 @@
+// usv report's sim-to-real section (report_realism.hpp).
+#include "report_realism.hpp"
+
+#include "usvplot/chart.hpp"
+#include "usvrl/eval/statistics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+#include <utility>
+
+namespace usv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Sensing delays of the whole observation [ms], then the two overlays (scenarios/realism/).
+const int kDelaysMs[] = {0, 100, 200, 300, 400};
+const std::pair<const char*, const char*> kOverlays[] = {
+    {"paper timing, RTK fix", "@realism/rtk"},
+    {"paper timing, standalone fix", "@realism/standalone"}};
+
+std::string delay_condition(int ms) { return std::to_string(ms) + " ms"; }
+
+std::string delay_overrides(int ms) {
+  if (ms == 0) return "";
+  std::ostringstream s;
+  s << std::setprecision(3) << ms / 1000.0;
+  return " --set 'timing.lidar_delay_s = " + s.str() + "' --set 'timing.pose_delay_s = " + s.str() +
+         "'";
+}
+
+std::string cell(const LayoutOutcome& o) {
+  const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
+  std::ostringstream c;
+  c << std::fixed << std::setprecision(1) << 100.0 * o.success / o.episodes << " % ["
+    << 100 * ci.low << ", " << 100 * ci.high << "] (" << o.collision << " / " << o.lost << ")";
+  return c.str();
+}
+
+void save_picture(const RealismSection& s, const std::string& path) {
+  plot::BarChart chart;
+  chart.title = "Success on test against the deployed boat's delays and sensors, " +
+                std::to_string(s.episodes) + " episodes each (95 % intervals)";
+  chart.x_label = "sensing delay, or the paper's timing with its boat's sensors";
+  chart.y_label = "success (%)";
+  chart.categories = s.conditions;
+  chart.y_limits = {0.0, 100.0};
+  const plot::Color colors[3] = {{0.2, 0.45, 0.75}, {0.55, 0.7, 0.9}, {0.85, 0.55, 0.2}};
+  for (std::size_t m = 0; m < s.methods.size(); ++m) {
+    plot::BarSeries series;
+    series.label = s.methods[m];
+    series.color = colors[m % 3];
+    for (const std::string& condition : s.conditions) {
+      for (const LayoutOutcome& o : s.outcomes) {
+        if (o.method != s.methods[m] || o.layout != condition) continue;
+        const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
+        series.values.push_back(100.0 * o.success / o.episodes);
+        series.lower.push_back(100 * ci.low);
+        series.upper.push_back(100 * ci.high);
+      }
+    }
+    chart.series.push_back(series);
+  }
+  plot::save_chart(chart, path);
+}
+
+}  // namespace
+
+RealismSection run_realism(CommandRunner& usv, const rl::dist::Communicator& comm,
+                           const RealismPlan& plan, Progress& progress) {
+  RealismSection s;
+  s.episodes = plan.episodes;
+  const std::vector<std::pair<std::string, std::string>> methods = {
+      {"ppo-demo open-sea", " --policy " + plan.open_sea_policy},
+      {"ppo-demo paper curriculum", " --policy " + plan.paper_policy},
+      {"dwa", " --algo dwa"}};
+  for (const int ms : kDelaysMs) s.conditions.push_back(delay_condition(ms));
+  for (const auto& [name, overlay] : kOverlays) s.conditions.push_back(name);
+  const std::string eval = "eval --scenario test --episodes " + std::to_string(plan.episodes) +
+                           " --seed 77" + plan.threads + " --json";
+  std::vector<std::string> commands;
+  std::vector<std::pair<std::string, std::string>> labels;  // method, condition of each command
+  for (const auto& [method, option] : methods) {
+    s.methods.push_back(method);
+    for (const int ms : kDelaysMs) {
+      commands.push_back(eval + option + delay_overrides(ms));
+      labels.emplace_back(method, delay_condition(ms));
+    }
+    for (const auto& [name, overlay] : kOverlays) {
+      commands.push_back(eval + option + " --set " + overlay);
+      labels.emplace_back(method, name);
+    }
+  }
+  progress.begin_stage();
+  const std::vector<std::string> outputs =
+      usv.run_over_ranks(commands, plan.jobs, comm, [&](std::size_t done, std::size_t total) {
+        progress.stage("sim-to-real evaluations", done, total);
+      });
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const nlohmann::json j = nlohmann::json::parse(outputs[i]);
+    s.outcomes.push_back({labels[i].first, labels[i].second, j.at("episodes").get<int>(),
+                          j.at("success").get<int>(), j.at("collision").get<int>(),
+                          j.at("lost").get<int>()});
+  }
+  s.picture = "sim_to_real.svg";
+  if (comm.root()) save_picture(s, (fs::path(plan.out) / s.picture).string());
+  return s;
+}
+
+std::string realism_markdown(const RealismSection& s) {
+  std::ostringstream md;
+  md << "\n## Sim to real: delays and sensors (issue 29)\n\n"
+     << "Success on `test` with its 95 % Wilson interval, then (collisions / lost), " << s.episodes
+     << " episodes per method and condition, evaluation seed 77. A sensing delay makes the "
+     << "ranges and the pose that old (`--set 'timing.lidar_delay_s = D' --set "
+     << "'timing.pose_delay_s = D'`); the last two columns are the paper's deployed timing "
+     << "(128 ms sensing, 25 ms inference) with its boat's datasheet sensors and an RTK or a "
+     << "standalone position fix (`--set @realism/rtk`, `--set @realism/standalone`; "
+     << "docs/environment.md#sensors).\n\n| method |";
+  for (const std::string& c : s.conditions) md << " " << c << " |";
+  md << "\n| --- |";
+  for (std::size_t i = 0; i < s.conditions.size(); ++i) md << " --- |";
+  md << "\n";
+  for (const std::string& m : s.methods) {
+    md << "| " << m << " |";
+    for (const std::string& c : s.conditions) {
+      for (const LayoutOutcome& o : s.outcomes) {
+        if (o.method == m && o.layout == c) md << " " << cell(o) << " |";
+      }
+    }
+    md << "\n";
+  }
+  md << "\n![success against the delays and sensors](" << s.picture << ")\n";
+  return md.str();
+}
+
+}  // namespace usv::cli
