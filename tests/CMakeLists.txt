@@ -120,6 +120,7 @@ usv_add_test(environment_test SOURCES
   engine/env/divergence_test.cpp
   engine/env/timing_test.cpp
   engine/env/sensors_test.cpp
+  engine/env/vessel_variation_test.cpp
   engine/scenario/scenario_file_test.cpp
   engine/collision/shapes_test.cpp)
 target_link_libraries(environment_test PRIVATE fcl box2d::box2d)

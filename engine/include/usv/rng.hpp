@@ -20,11 +20,12 @@ enum class RngStream : std::uint32_t {
   kPolicy = 7,
   kTraffic = 8,
   kTargetNoise = 9,
-  kPilotSensors = 10,    // a policy traffic vessel's lidar noise and target channel
-  kTiming = 11,          // the observation delays of an episode
-  kPoseNoise = 12,       // the GNSS, compass, speed and gyro readings
-  kLidarFaults = 13,     // lost returns
-  kSurfaceReturns = 14,  // the lidar's returns from the water
+  kPilotSensors = 10,     // a policy traffic vessel's lidar noise and target channel
+  kTiming = 11,           // the observation delays of an episode
+  kPoseNoise = 12,        // the GNSS, compass, speed and gyro readings
+  kLidarFaults = 13,      // lost returns
+  kSurfaceReturns = 14,   // the lidar's returns from the water
+  kVesselVariation = 15,  // the vessel of an episode
 };
 
 /// Four 32-bit words of Philox-4x32-10 output.

@@ -172,6 +172,20 @@ struct SensorSpec {
   }
 };
 
+/// The vessel drawn per world and episode as a perturbation of the vessel file's
+/// (docs/environment.md#vessel-variation): a factor on each of its jet thrust, hull damping,
+/// mass with added mass and inertia, and nozzle deflection, uniform in its range. All 1 (the
+/// default): every world the vessel of the file.
+struct VesselVariationSpec {
+  Range thrust{1, 1}, damping{1, 1}, mass{1, 1}, nozzle{1, 1};  // [-]
+  bool varies() const {
+    for (const Range* r : {&thrust, &damping, &mass, &nozzle}) {
+      if (r->min != 1 || r->max != 1) return true;
+    }
+    return false;
+  }
+};
+
 /// A whole scenario as written in its file.
 struct ScenarioSpec {
   std::string name;
@@ -188,6 +202,7 @@ struct ScenarioSpec {
   ObservationSpec observation;
   TimingSpec timing;
   SensorSpec sensors;
+  VesselVariationSpec vessel_variation;
   /// Per-world layouts and water drawn at every episode (usv/generator.hpp), beside the fixed
   /// obstacles above.
   std::optional<GeneratorSpec> generator;

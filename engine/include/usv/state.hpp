@@ -34,34 +34,38 @@ template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 // X(name, type, width, unit/meaning). width is elements per world.
-#define USV_DYNAMICS_FIELDS(X)                                                        \
-  X(hull_x, Real, 1)                         /* [m] world position, east */           \
-  X(hull_y, Real, 1)                         /* [m] world position, north */          \
-  X(hull_psi, Real, 1)                       /* [rad] heading, CCW from +x */         \
-  X(hull_u, Real, 1)                         /* [m/s] surge, over ground */           \
-  X(hull_v, Real, 1)                         /* [m/s] sway (to port), over ground */  \
-  X(hull_r, Real, 1)                         /* [rad/s] yaw rate, CCW */              \
-  X(jet_thrust_port, Real, 1)                /* [N] lagged thrust, port jet */        \
-  X(jet_thrust_starboard, Real, 1)           /* [N] lagged thrust, starboard jet */   \
-  X(jet_nozzle_angle, Real, 1)               /* [rad] lagged nozzle angle */          \
-  X(command_push, Real, 1)                   /* [-] last valid push in [0, 1] */      \
-  X(command_turn, Real, 1)                   /* [-] last valid turn in [-1, 1] */     \
-  X(world_time, Real, 1)                     /* [s] since the episode began */        \
-  X(world_episode, std::uint32_t, 1)         /* [-] episodes begun in this world */   \
-  X(world_invalid_actions, std::uint32_t, 1) /* [-] NaN/inf actions refused */        \
-  X(wave_omega, Real, kMaxWaveComponents)    /* [rad/s] component frequency */        \
-  X(wave_number, Real, kMaxWaveComponents)   /* [rad/m] k = omega^2 / g */            \
-  X(wave_dir_cos, Real, kMaxWaveComponents)  /* [-] cos of travel direction */        \
-  X(wave_dir_sin, Real, kMaxWaveComponents)  /* [-] sin of travel direction */        \
-  X(wave_phase, Real, kMaxWaveComponents)    /* [rad] random phase */                 \
-  X(wave_force, Real, kMaxWaveComponents)    /* [N/m^2] rho g a (1 - e^-kT) / k */    \
-  X(wave_orbital, Real, kMaxWaveComponents)  /* [m/s] omega a e^(-kT/2) */            \
-  X(wave_stokes_x, Real, 1)                  /* [m/s] Stokes drift at z = -T/2 */     \
-  X(wave_stokes_y, Real, 1)                  /* [m/s] */                              \
-  X(water_current_x, Real, 1)                /* [m/s] uniform current, world frame */ \
-  X(water_current_y, Real, 1)                /* [m/s] */                              \
-  X(air_wind_x, Real, 1)                     /* [m/s] mean wind, world frame */       \
-  X(air_wind_y, Real, 1)                     /* [m/s] */
+#define USV_DYNAMICS_FIELDS(X)                                                             \
+  X(hull_x, Real, 1)                         /* [m] world position, east */                \
+  X(hull_y, Real, 1)                         /* [m] world position, north */               \
+  X(hull_psi, Real, 1)                       /* [rad] heading, CCW from +x */              \
+  X(hull_u, Real, 1)                         /* [m/s] surge, over ground */                \
+  X(hull_v, Real, 1)                         /* [m/s] sway (to port), over ground */       \
+  X(hull_r, Real, 1)                         /* [rad/s] yaw rate, CCW */                   \
+  X(jet_thrust_port, Real, 1)                /* [N] lagged thrust, port jet */             \
+  X(jet_thrust_starboard, Real, 1)           /* [N] lagged thrust, starboard jet */        \
+  X(jet_nozzle_angle, Real, 1)               /* [rad] lagged nozzle angle */               \
+  X(command_push, Real, 1)                   /* [-] last valid push in [0, 1] */           \
+  X(command_turn, Real, 1)                   /* [-] last valid turn in [-1, 1] */          \
+  X(world_time, Real, 1)                     /* [s] since the episode began */             \
+  X(world_episode, std::uint32_t, 1)         /* [-] episodes begun in this world */        \
+  X(world_invalid_actions, std::uint32_t, 1) /* [-] NaN/inf actions refused */             \
+  X(wave_omega, Real, kMaxWaveComponents)    /* [rad/s] component frequency */             \
+  X(wave_number, Real, kMaxWaveComponents)   /* [rad/m] k = omega^2 / g */                 \
+  X(wave_dir_cos, Real, kMaxWaveComponents)  /* [-] cos of travel direction */             \
+  X(wave_dir_sin, Real, kMaxWaveComponents)  /* [-] sin of travel direction */             \
+  X(wave_phase, Real, kMaxWaveComponents)    /* [rad] random phase */                      \
+  X(wave_force, Real, kMaxWaveComponents)    /* [N/m^2] rho g a (1 - e^-kT) / k */         \
+  X(wave_orbital, Real, kMaxWaveComponents)  /* [m/s] omega a e^(-kT/2) */                 \
+  X(wave_stokes_x, Real, 1)                  /* [m/s] Stokes drift at z = -T/2 */          \
+  X(wave_stokes_y, Real, 1)                  /* [m/s] */                                   \
+  X(water_current_x, Real, 1)                /* [m/s] uniform current, world frame */      \
+  X(water_current_y, Real, 1)                /* [m/s] */                                   \
+  X(air_wind_x, Real, 1)                     /* [m/s] mean wind, world frame */            \
+  X(air_wind_y, Real, 1)                     /* [m/s] */                                   \
+  X(vessel_thrust_scale, Real, 1)            /* [-] this episode's jet thrust / model's */ \
+  X(vessel_damping_scale, Real, 1)           /* [-] hull damping / the model's */          \
+  X(vessel_mass_scale, Real, 1)              /* [-] mass, added mass, inertia / model's */ \
+  X(vessel_nozzle_scale, Real, 1)            /* [-] nozzle deflection / the model's */
 
 /// The batch state of `num_worlds` vessels. Allocated once by make_state; no step allocates.
 struct State {
@@ -88,6 +92,10 @@ struct WorldStart {
   Real current_x = 0, current_y = 0;  // [m/s] world frame
   Real wind_x = 0, wind_y = 0;        // [m/s]
   double wave_direction = 0;          // [rad] mean direction the waves travel toward
+  /// The world's vessel as a perturbation of the model's (usv/scenario.hpp
+  /// VesselVariationSpec): factors on the jet thrust, the hull damping, the mass and inertia,
+  /// and the nozzle deflection; 1 is the model as compiled.
+  Real thrust_scale = 1, damping_scale = 1, mass_scale = 1, nozzle_scale = 1;
 };
 
 /// Begins a new episode in world w: increments its episode counter, samples its wave field from

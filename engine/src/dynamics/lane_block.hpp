@@ -32,7 +32,11 @@ namespace usv::detail {
   X(current_x, water_current_x)                   \
   X(current_y, water_current_y)                   \
   X(wind_x, air_wind_x)                           \
-  X(wind_y, air_wind_y)
+  X(wind_y, air_wind_y)                           \
+  X(thrust_scale, vessel_thrust_scale)            \
+  X(damping_scale, vessel_damping_scale)          \
+  X(mass_scale, vessel_mass_scale)                \
+  X(nozzle_scale, vessel_nozzle_scale)
 
 #define USV_LANE_WAVE_FIELDS(X)                   \
   X(wave_omega)                                   \

@@ -23,7 +23,7 @@ void substep_block(const Model& m, LaneBlock& b) {
   const Lanes blend_starboard = target.thrust_starboard < b.thrust_starboard ? fall : rise;
   b.thrust_port += blend_port * (target.thrust_port - b.thrust_port);
   b.thrust_starboard += blend_starboard * (target.thrust_starboard - b.thrust_starboard);
-  b.nozzle += blend * (target.nozzle_angle - b.nozzle);
+  b.nozzle += blend * (target.nozzle_angle * b.nozzle_scale - b.nozzle);
 
   Lanes sin_psi, cos_psi;
   math::sincos(b.psi, sin_psi, cos_psi);
@@ -41,15 +41,18 @@ void substep_block(const Model& m, LaneBlock& b) {
   const Lanes v_rel = b.v - current_v;
   Lanes hull_y, hull_n;
   sway_yaw_damping<Lanes>(m, v_rel - waves.orbital_v, b.r, hull_y, hull_n);
-  const Lanes hull_x = surge_damping<Lanes>(m, u_rel - waves.orbital_u);
+  hull_y *= b.damping_scale;
+  hull_n *= b.damping_scale;
+  const Lanes hull_x = surge_damping<Lanes>(m, u_rel - waves.orbital_u) * b.damping_scale;
 
   // jets: total thrust along the nozzle direction, differential thrust as a couple
   Lanes sin_nozzle, cos_nozzle;
   math::sincos(b.nozzle, sin_nozzle, cos_nozzle);
-  const Lanes thrust = b.thrust_port + b.thrust_starboard;
+  const Lanes thrust = (b.thrust_port + b.thrust_starboard) * b.thrust_scale;
   const Lanes jet_y = thrust * sin_nozzle;
   const Lanes jet_x = thrust * cos_nozzle;
-  const Lanes jet_n = m.jet_x * jet_y + m.jet_y * cos_nozzle * (b.thrust_starboard - b.thrust_port);
+  const Lanes jet_n = m.jet_x * jet_y + m.jet_y * cos_nozzle *
+                                            ((b.thrust_starboard - b.thrust_port) * b.thrust_scale);
 
   // wind on the topsides (VRX USVWind form), air velocity relative to the moving hull
   const Lanes air_x = b.wind_x - (b.u * cos_psi - b.v * sin_psi);
@@ -63,9 +66,12 @@ void substep_block(const Model& m, LaneBlock& b) {
 
   // Eq. (3) in velocities relative to the current, with the Munk moment (Fossen's C_A);
   // a constant world current rotates in the body frame: d(nu_c)/dt = (r v_c, -r u_c, 0).
-  const Lanes du = (fx + m.mass_sway * v_rel * b.r) / m.mass_surge + b.r * current_v;
-  const Lanes dv = (fy - m.mass_surge * u_rel * b.r) / m.mass_sway - b.r * current_u;
-  const Lanes dr = (fn - m.munk_coefficient * u_rel * v_rel) / m.inertia_yaw;
+  // a heavier or lighter vessel scales its rigid-body and added inertia alike
+  const Lanes mass_surge = m.mass_surge * b.mass_scale, mass_sway = m.mass_sway * b.mass_scale;
+  const Lanes du = (fx + mass_sway * v_rel * b.r) / mass_surge + b.r * current_v;
+  const Lanes dv = (fy - mass_surge * u_rel * b.r) / mass_sway - b.r * current_u;
+  const Lanes dr =
+      (fn - m.munk_coefficient * b.mass_scale * u_rel * v_rel) / (m.inertia_yaw * b.mass_scale);
 
   // semi-implicit Euler: velocities first, then the pose with the new velocities
   const Real dt = m.dt;

@@ -74,6 +74,7 @@ struct EnvModel {
   TimingModel timing;                           // observation delays (dims.history 0: none)
   SensorSpec sensors;                           // what the boat's sensors get wrong
   double gnss_bias_decay = 0;                   // [-] the GNSS bias kept over one action period
+  VesselVariationSpec vessel_variation;         // the vessel drawn per world and episode
   detail::EventRate dropout_rate;               // of a lidar return
   std::vector<detail::EventRate> surface_rate;  // of a water return per sector, by sea model
   LidarBackend lidar_backend = LidarBackend::kVectorized;
@@ -214,6 +215,8 @@ struct BatchEnv::Impl {
   void draw_delays(int w, std::uint32_t episode);  // env_timing.cpp
   // the observation the policy reads, assembled from the fresh ones of step steps[w] and before
   void delay_observation(int w, float* out) const;  // env_timing.cpp
+  // this episode's vessel into `start` (env_sensors.cpp)
+  void draw_vessel(int w, std::uint32_t episode, WorldStart& start) const;
   // the hull pose as the boat's sensors measure it now (env_sensors.cpp)
   std::array<Real, kPoseEntries> measure_pose(int w);
   // the lidar's faults: lost and quantised returns of the scan, water returns on the pooled

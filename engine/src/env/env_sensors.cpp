@@ -1,6 +1,7 @@
 // The boat's own sensors as the observation sees them (docs/environment.md#sensors): GNSS
 // position with white noise and a drifting bias, compass heading, speed over ground and gyro
-// yaw rate, each with its noise; the true pose stays the reward's and the expert's.
+// yaw rate, each with its noise; the true pose stays the reward's and the expert's. And the
+// vessel itself drawn per episode (docs/environment.md#vessel-variation).
 #include "env/env_impl.hpp"
 
 #include <cmath>
@@ -13,6 +14,7 @@ void compile_sensors(const ScenarioSpec& scenario, EnvModel& m) {
   m.gnss_bias_decay = std::exp(-m.spec.action_period / scenario.sensors.gnss_bias_time);
   m.dims.gnss_bias = scenario.sensors.gnss_bias_sigma > 0 ? 2 : 0;
   m.dropout_rate = detail::event_rate(scenario.sensors.lidar_dropout);
+  m.vessel_variation = scenario.vessel_variation;
 }
 
 void compile_surface_rates(EnvModel& m) {
@@ -50,6 +52,16 @@ std::array<Real, kPoseEntries> BatchEnv::Impl::measure_pose(int w) {
                                       s.yaw_rate_sigma};
   for (int e = 0; e < kPoseEntries; ++e) pose[e] += static_cast<Real>(sigma[e] * n[e]);
   return pose;
+}
+
+void BatchEnv::Impl::draw_vessel(int w, std::uint32_t episode, WorldStart& start) const {
+  Rng rng(env.seed, state.world_key[w], episode, 0, RngStream::kVesselVariation);
+  const auto draw = [&rng](const Range& r) { return static_cast<Real>(rng.uniform(r.min, r.max)); };
+  const VesselVariationSpec& v = env.vessel_variation;
+  start.thrust_scale = draw(v.thrust);
+  start.damping_scale = draw(v.damping);
+  start.mass_scale = draw(v.mass);
+  start.nozzle_scale = draw(v.nozzle);
 }
 
 }  // namespace usv

@@ -286,6 +286,18 @@ void read_sensors(TomlFields t, SensorSpec& s) {
   t.finish();
 }
 
+void read_vessel_variation(TomlFields t, VesselVariationSpec& v) {
+  const auto factor = [&t](std::string_view key) {
+    const auto [lo, hi] = t.range_or(key, {1.0, 1.0}, 0.25, 4.0);
+    return Range{lo, hi};
+  };
+  v.thrust = factor("thrust_scale");
+  v.damping = factor("damping_scale");
+  v.mass = factor("mass_scale");
+  v.nozzle = factor("nozzle_scale");
+  t.finish();
+}
+
 // One line of TOML, or `@FILE`: a TOML file of tables merged whole, named by its path in errors
 // (a shipped overlay by its short name: `@realism/rtk` is scenarios/realism/rtk.toml).
 toml::table parse_override(const std::string& line) {
@@ -339,6 +351,9 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   if (top.has_table("observation")) read_observation(top.table("observation"), s.observation);
   if (top.has_table("timing")) read_timing(top.table("timing"), s);
   if (top.has_table("sensors")) read_sensors(top.table("sensors"), s.sensors);
+  if (top.has_table("vessel_variation")) {
+    read_vessel_variation(top.table("vessel_variation"), s.vessel_variation);
+  }
   if (top.has_table("generator")) {
     s.generator = detail::read_generator(top.table("generator"), s);
     // worlds of one env may differ in arena: the observation must read a distance alike in all

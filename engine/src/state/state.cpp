@@ -26,6 +26,11 @@ State make_state(int num_worlds, std::uint64_t seed) {
 #undef USV_ALLOCATE_FIELD
   s.world_key.resize(n);
   for (std::size_t w = 0; w < n; ++w) s.world_key[w] = static_cast<std::uint32_t>(w);
+  // every world the model as compiled until a start says otherwise
+  for (auto* scale : {&s.vessel_thrust_scale, &s.vessel_damping_scale, &s.vessel_mass_scale,
+                      &s.vessel_nozzle_scale}) {
+    std::fill(scale->begin(), scale->end(), Real(1));
+  }
   return s;
 }
 
@@ -40,6 +45,9 @@ void begin_motion(const Model& model, State& state, int w, const WorldStart& sta
                  std::isfinite(start.current_x) && std::isfinite(start.current_y) &&
                  std::isfinite(start.wind_x) && std::isfinite(start.wind_y),
              "reset_world: non-finite start");
+  USV_ASSERT(start.thrust_scale > 0 && start.damping_scale > 0 && start.mass_scale > 0 &&
+                 start.nozzle_scale > 0,
+             "reset_world: vessel scales must be positive");
   state.world_episode[w] += 1;
   state.world_time[w] = 0;
   state.hull_x[w] = start.x;
@@ -50,10 +58,14 @@ void begin_motion(const Model& model, State& state, int w, const WorldStart& sta
   state.hull_r[w] = start.r;
   state.command_push[w] = start.push;
   state.command_turn[w] = start.turn;
+  state.vessel_thrust_scale[w] = start.thrust_scale;
+  state.vessel_damping_scale[w] = start.damping_scale;
+  state.vessel_mass_scale[w] = start.mass_scale;
+  state.vessel_nozzle_scale[w] = start.nozzle_scale;
   const JetCommand<Real> jets = jet_command<Real>(model, start.push, start.turn);
   state.jet_thrust_port[w] = jets.thrust_port;
   state.jet_thrust_starboard[w] = jets.thrust_starboard;
-  state.jet_nozzle_angle[w] = jets.nozzle_angle;
+  state.jet_nozzle_angle[w] = jets.nozzle_angle * start.nozzle_scale;
 }
 
 }  // namespace
