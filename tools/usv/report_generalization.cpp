@@ -48,14 +48,6 @@ LayoutOutcome pooled(const GeneralizationSection& s, const std::string& method) 
   return p;
 }
 
-std::string cell(const LayoutOutcome& o) {
-  const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
-  std::ostringstream c;
-  c << std::fixed << std::setprecision(1) << 100.0 * o.success / o.episodes << " % ["
-    << 100 * ci.low << ", " << 100 * ci.high << "] (" << o.collision << " / " << o.lost << ")";
-  return c.str();
-}
-
 void save_picture(const GeneralizationSection& s, const std::string& path) {
   plot::BarChart chart;
   chart.title = "Success on test and the held-out layouts, " + std::to_string(s.episodes) +
@@ -68,9 +60,6 @@ void save_picture(const GeneralizationSection& s, const std::string& path) {
   const plot::Color colors[4] = {
       {0.2, 0.45, 0.75}, {0.55, 0.7, 0.9}, {0.85, 0.55, 0.2}, {0.5, 0.5, 0.5}};
   for (std::size_t m = 0; m < s.methods.size(); ++m) {
-    plot::BarSeries series;
-    series.label = s.methods[m];
-    series.color = colors[m % 4];
     std::vector<LayoutOutcome> row;
     for (const std::string& layout : s.layouts) {
       for (const LayoutOutcome& o : s.outcomes) {
@@ -78,18 +67,34 @@ void save_picture(const GeneralizationSection& s, const std::string& path) {
       }
     }
     row.push_back(pooled(s, s.methods[m]));
-    for (const LayoutOutcome& o : row) {
-      const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
-      series.values.push_back(100.0 * o.success / o.episodes);
-      series.lower.push_back(100 * ci.low);
-      series.upper.push_back(100 * ci.high);
-    }
-    chart.series.push_back(series);
+    chart.series.push_back(success_bars(s.methods[m], colors[m % 4], row));
   }
   plot::save_chart(chart, path);
 }
 
 }  // namespace
+
+std::string success_cell(const LayoutOutcome& o) {
+  const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
+  std::ostringstream c;
+  c << std::fixed << std::setprecision(1) << 100.0 * o.success / o.episodes << " % ["
+    << 100 * ci.low << ", " << 100 * ci.high << "] (" << o.collision << " / " << o.lost << ")";
+  return c.str();
+}
+
+plot::BarSeries success_bars(const std::string& label, const plot::Color& color,
+                             const std::vector<LayoutOutcome>& outcomes) {
+  plot::BarSeries series;
+  series.label = label;
+  series.color = color;
+  for (const LayoutOutcome& o : outcomes) {
+    const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
+    series.values.push_back(100.0 * o.success / o.episodes);
+    series.lower.push_back(100 * ci.low);
+    series.upper.push_back(100 * ci.high);
+  }
+  return series;
+}
 
 std::vector<std::pair<std::string, std::string>> static_layouts() {
   std::vector<fs::path> files;
@@ -170,10 +175,10 @@ std::string generalization_markdown(const GeneralizationSection& s) {
     md << "| " << m << " |";
     for (const std::string& layout : s.layouts) {
       for (const LayoutOutcome& o : s.outcomes) {
-        if (o.method == m && o.layout == layout) md << " " << cell(o) << " |";
+        if (o.method == m && o.layout == layout) md << " " << success_cell(o) << " |";
       }
     }
-    md << " " << cell(pooled(s, m)) << " |\n";
+    md << " " << success_cell(pooled(s, m)) << " |\n";
   }
   md << "\n![success on the held-out layouts](" << s.picture << ")\n";
   return md.str();

@@ -5,6 +5,7 @@
 
 #include "command_runner.hpp"
 #include "report_progress.hpp"
+#include "usvplot/chart.hpp"
 #include "usvrl/dist/communicator.hpp"
 
 #include <nlohmann/json.hpp>
@@ -40,6 +41,13 @@ struct GeneralizationSection {
   std::string picture;  // file name in the report folder
   int episodes = 0;
 };
+
+/// A table cell: success with its 95 % Wilson interval, then (collisions / lost).
+std::string success_cell(const LayoutOutcome& o);
+
+/// Bars of the success of each outcome with its 95 % Wilson interval, in order.
+plot::BarSeries success_bars(const std::string& label, const plot::Color& color,
+                             const std::vector<LayoutOutcome>& outcomes);
 
 /// `test` and the held-out layouts of scenarios/eval/ (its README), by name: (name, scenario).
 std::vector<std::pair<std::string, std::string>> static_layouts();

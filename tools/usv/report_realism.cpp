@@ -2,7 +2,6 @@
 #include "report_realism.hpp"
 
 #include "usvplot/chart.hpp"
-#include "usvrl/eval/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -32,14 +31,6 @@ std::string delay_overrides(int ms) {
          "'";
 }
 
-std::string cell(const LayoutOutcome& o) {
-  const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
-  std::ostringstream c;
-  c << std::fixed << std::setprecision(1) << 100.0 * o.success / o.episodes << " % ["
-    << 100 * ci.low << ", " << 100 * ci.high << "] (" << o.collision << " / " << o.lost << ")";
-  return c.str();
-}
-
 void save_picture(const RealismSection& s, const std::string& path) {
   plot::BarChart chart;
   chart.title = "Success on test against the deployed boat's delays and sensors, " +
@@ -50,19 +41,13 @@ void save_picture(const RealismSection& s, const std::string& path) {
   chart.y_limits = {0.0, 100.0};
   const plot::Color colors[3] = {{0.2, 0.45, 0.75}, {0.55, 0.7, 0.9}, {0.85, 0.55, 0.2}};
   for (std::size_t m = 0; m < s.methods.size(); ++m) {
-    plot::BarSeries series;
-    series.label = s.methods[m];
-    series.color = colors[m % 3];
+    std::vector<LayoutOutcome> row;
     for (const std::string& condition : s.conditions) {
       for (const LayoutOutcome& o : s.outcomes) {
-        if (o.method != s.methods[m] || o.layout != condition) continue;
-        const rl::Interval ci = rl::wilson_interval(o.success, o.episodes);
-        series.values.push_back(100.0 * o.success / o.episodes);
-        series.lower.push_back(100 * ci.low);
-        series.upper.push_back(100 * ci.high);
+        if (o.method == s.methods[m] && o.layout == condition) row.push_back(o);
       }
     }
-    chart.series.push_back(series);
+    chart.series.push_back(success_bars(s.methods[m], colors[m % 3], row));
   }
   plot::save_chart(chart, path);
 }
@@ -128,7 +113,7 @@ std::string realism_markdown(const RealismSection& s) {
     md << "| " << m << " |";
     for (const std::string& c : s.conditions) {
       for (const LayoutOutcome& o : s.outcomes) {
-        if (o.method == m && o.layout == c) md << " " << cell(o) << " |";
+        if (o.method == m && o.layout == c) md << " " << success_cell(o) << " |";
       }
     }
     md << "\n";

@@ -40,6 +40,26 @@ std::string level_label(int level) {
   return level == 0 ? "calm" : "Level " + wave_level_name(level);
 }
 
+// "a,b,c" as numbers, each in [lo, hi]; InputError naming `option`, the item and `what`.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option, double lo,
+                                      double hi, const std::string& what) {
+  std::vector<double> values;
+  for (const std::string& item : split_items(text, option)) {
+    std::size_t used = 0;
+    double value = std::nan("");
+    try {
+      value = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || !std::isfinite(value) || value < lo || value > hi) {
+      throw InputError(option + ": '" + item + "' is not " + what);
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
 }  // namespace
 
 std::vector<int> parse_level_list(const std::string& text, const std::string& option) {
@@ -55,21 +75,7 @@ std::vector<int> parse_level_list(const std::string& text, const std::string& op
 }
 
 std::vector<double> parse_noise_list(const std::string& text, const std::string& option) {
-  std::vector<double> noise;
-  for (const std::string& item : split_items(text, option)) {
-    std::size_t used = 0;
-    double value = std::nan("");
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(value) || value < 0 || value > 100) {
-      throw InputError(option + ": '" + item + "' is not a variance in [0, 100] m^2");
-    }
-    noise.push_back(value);
-  }
-  return noise;
+  return parse_number_list(text, option, 0, 100, "a variance in [0, 100] m^2");
 }
 
 std::vector<int> parse_vessel_list(const std::string& text, const std::string& option) {
@@ -92,22 +98,9 @@ std::vector<int> parse_vessel_list(const std::string& text, const std::string& o
 }
 
 std::vector<double> parse_latency_list(const std::string& text, const std::string& option) {
-  std::vector<double> latency;
-  for (const std::string& item : split_items(text, option)) {
-    std::size_t used = 0;
-    double value = std::nan("");
-    try {
-      value = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(value) || value < 0 || value > kMaxObservationDelay) {
-      throw InputError(option + ": '" + item + "' is not a delay in [0, " +
-                       std::to_string(kMaxObservationDelay) + "] s");
-    }
-    latency.push_back(value);
-  }
-  return latency;
+  std::ostringstream what;
+  what << "a delay in [0, " << kMaxObservationDelay << "] s";
+  return parse_number_list(text, option, 0, kMaxObservationDelay, what.str());
 }
 
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid) {
