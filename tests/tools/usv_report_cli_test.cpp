@@ -45,10 +45,11 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   const auto rows = read_csv(dir.file("sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 1u + 6u);  // header, then level-major cells
   EXPECT_EQ(rows[0][0], "wave_level");
-  ASSERT_EQ(rows[0].size(), 28u);
+  ASSERT_EQ(rows[0].size(), 29u);
   EXPECT_EQ(rows[0][21], "diverged");
   EXPECT_EQ(rows[0][25], "vessels");  // no traffic: 0 vessels per world
   EXPECT_EQ(rows[0][27], "latency_s");
+  EXPECT_EQ(rows[0][28], "vessel_spread");
   const std::vector<std::pair<std::string, std::string>> cells = {
       {"calm", "0"}, {"calm", "1"}, {"I", "0"}, {"I", "1"}, {"III", "0"}, {"III", "1"}};
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -61,6 +62,7 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
         << "cell " << c;
     EXPECT_EQ(row[21], "0") << "cell " << c;
     EXPECT_EQ(row[27], "0") << "cell " << c;  // the scenario's timing: none
+    EXPECT_EQ(row[28], "0") << "cell " << c;  // and its vessel
   }
   for (const char* picture : {"outcomes_by_noise.svg", "success_heatmap.svg"}) {
     EXPECT_NE(read_text(dir.file(std::string("sweep/") + picture)).find("<svg"), std::string::npos)
@@ -95,6 +97,33 @@ TEST(UsvSweepCli, ALatencyCellIsTheScenarioWithThatSensingDelay) {
           "--set 'water.level = \"II\"' --set 'timing.lidar_delay_s = 0.3' "
           "--set 'timing.pose_delay_s = 0.3'",
           false);
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const std::string counts = "\"success\":" + rows[2][3] + ",\"collision\":" + rows[2][4] +
+                             ",\"lost\":" + rows[2][5] + ",";
+  EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
+}
+
+// A vessel-spread cell is the scenario with every vessel factor drawn within that spread.
+TEST(UsvSweepCli, AVesselSpreadCellIsTheScenarioWithThatVariation) {
+  const ScratchDir dir;
+  const CommandResult r =
+      usv("sweep --scenario phase2 --algo dwa --levels II --noise 0 --vessel-spread 0,0.3 "
+          "--episodes 12 --seed 3 --threads 2 --out " +
+          dir.file("sweep"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = read_csv(dir.file("sweep/sweep.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1][28], "0");
+  EXPECT_EQ(rows[2][28], "0.3");
+  EXPECT_NE(read_text(dir.file("sweep/outcomes_by_vessel_spread.svg")).find("<svg"),
+            std::string::npos);
+  std::string eval_command =
+      "eval --scenario phase2 --algo dwa --episodes 12 --seed 3 --threads 1 --json "
+      "--set 'water.level = \"II\"'";
+  for (const char* factor : {"thrust", "damping", "mass", "nozzle"}) {
+    eval_command += std::string(" --set 'vessel_variation.") + factor + "_scale = [0.7, 1.3]'";
+  }
+  const CommandResult eval = usv(eval_command, false);
   ASSERT_EQ(eval.exit_code, 0) << eval.output;
   const std::string counts = "\"success\":" + rows[2][3] + ",\"collision\":" + rows[2][4] +
                              ",\"lost\":" + rows[2][5] + ",";

@@ -26,6 +26,7 @@ void add_sweep_command(CLI::App& app) {
     std::string noise = "0,0.05,0.5,1.0";
     std::string vessels;
     std::string latency;
+    std::string vessel_spread;
     int episodes = 100;
     std::uint64_t seed = 1;
     int threads = 2;
@@ -51,6 +52,11 @@ void add_sweep_command(CLI::App& app) {
                     "sensing delays [s] of the whole observation, comma-separated, e.g. "
                     "0,0.1,0.2,0.4: a latency axis (docs/environment.md#timing; default the "
                     "scenario's [timing])");
+  sweep->add_option(
+      "--vessel-spread", o->vessel_spread,
+      "vessel spreads, comma-separated, e.g. 0,0.1,0.2,0.3: each cell's vessel factors "
+      "(thrust, damping, mass, nozzle) drawn per episode within 1 +- spread, in place "
+      "of the scenario's [vessel_variation] (docs/environment.md#vessel-variation)");
   add_episodes_option(sweep, o->episodes, 1000000, "episodes per cell");
   add_seed_option(sweep, o->seed);
   add_threads_option(sweep, o->threads);
@@ -62,6 +68,9 @@ void add_sweep_command(CLI::App& app) {
     grid.noise = parse_noise_list(o->noise, "--noise");
     if (!o->vessels.empty()) grid.vessels = parse_vessel_list(o->vessels, "--vessels");
     if (!o->latency.empty()) grid.latency = parse_latency_list(o->latency, "--latency");
+    if (!o->vessel_spread.empty()) {
+      grid.vessel_spread = parse_spread_list(o->vessel_spread, "--vessel-spread");
+    }
     ScenarioSpec scenario = load_scenario_file(resolve_scenario_path(o->scenario), o->overrides);
     const Method method = load_method(o->method, scenario, o->threads);
     rl::EvalSpec spec;
@@ -78,17 +87,20 @@ void add_sweep_command(CLI::App& app) {
     write_sweep(o->out, grid, results, label);
     std::printf("%s on %s, %d episodes per cell, seed %llu\n", method.description.c_str(),
                 scenario.name.c_str(), o->episodes, static_cast<unsigned long long>(o->seed));
-    std::printf("%-6s %9s %7s %8s %9s %10s %6s %8s   %s\n", "level", "noise m2", "vessels",
-                "delay ms", "success", "collision", "lost", "diverged", "success 95 % CI");
+    std::printf("%-6s %9s %7s %8s %6s %9s %10s %6s %8s   %s\n", "level", "noise m2", "vessels",
+                "delay ms", "spread", "success", "collision", "lost", "diverged",
+                "success 95 % CI");
     for (const rl::EvalResult& r : results) {
-      std::printf("%-6s %9g %7d %8ld %9d %10d %6d %8d   [%.1f, %.1f] %%\n",
+      std::printf("%-6s %9g %7d %8ld %6g %9d %10d %6d %8d   [%.1f, %.1f] %%\n",
                   wave_level_name(r.cell.wave_level).c_str(), r.cell.noise_variance, r.cell.vessels,
-                  std::lround(1000 * std::max(0.0, r.cell.latency)), r.success, r.collision, r.lost,
-                  r.diverged, 100 * r.success_ci.low, 100 * r.success_ci.high);
+                  std::lround(1000 * std::max(0.0, r.cell.latency)),
+                  std::max(0.0, r.cell.vessel_spread), r.success, r.collision, r.lost, r.diverged,
+                  100 * r.success_ci.low, 100 * r.success_ci.high);
     }
-    std::printf("wrote %s/sweep.csv, outcomes_by_noise.svg, success_heatmap.svg%s%s\n",
+    std::printf("wrote %s/sweep.csv, outcomes_by_noise.svg, success_heatmap.svg%s%s%s\n",
                 o->out.c_str(), grid.vessels.size() > 1 ? ", outcomes_by_vessels.svg" : "",
-                grid.latency.size() > 1 ? ", outcomes_by_latency.svg" : "");
+                grid.latency.size() > 1 ? ", outcomes_by_latency.svg" : "",
+                grid.vessel_spread.size() > 1 ? ", outcomes_by_vessel_spread.svg" : "");
   });
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 namespace usv::cli {
@@ -30,7 +31,7 @@ std::vector<std::string> split_items(const std::string& text, const std::string&
   return items;
 }
 
-std::string noise_label(double variance) {
+std::string number_label(double variance) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", variance);
   return text;
@@ -103,13 +104,21 @@ std::vector<double> parse_latency_list(const std::string& text, const std::strin
   return parse_number_list(text, option, 0, kMaxObservationDelay, what.str());
 }
 
+std::vector<double> parse_spread_list(const std::string& text, const std::string& option) {
+  std::ostringstream what;
+  what << "a spread in [0, " << kMaxVesselSpread << "]";
+  return parse_number_list(text, option, 0, kMaxVesselSpread, what.str());
+}
+
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid) {
   std::vector<rl::EvalCell> cells;
   for (const int level : grid.levels) {
     for (const double variance : grid.noise) {
       for (const int vessels : grid.vessels) {
         for (const double latency : grid.latency) {
-          cells.push_back(rl::EvalCell{level, variance, vessels, latency});
+          for (const double spread : grid.vessel_spread) {
+            cells.push_back(rl::EvalCell{level, variance, vessels, latency, spread});
+          }
         }
       }
     }
@@ -130,7 +139,7 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
          "collision_ci_high,lost_rate,lost_ci_low,lost_ci_high,"
          "collision_buoy,collision_drum,collision_reef,mean_time_s,mean_path_m,mean_return,"
          "diverged,diverged_rate,diverged_ci_low,diverged_ci_high,vessels,"
-         "collision_vessel,latency_s\n";  // appended: read by name
+         "collision_vessel,latency_s,vessel_spread\n";  // appended: read by name
   for (const rl::EvalResult& r : results) {
     const double n = r.episodes;
     csv << wave_level_name(r.cell.wave_level) << ',' << r.cell.noise_variance << ',' << r.episodes
@@ -142,7 +151,8 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results) {
         << ',' << r.path_length_m.mean << ',' << r.mean_return << ',' << r.diverged << ','
         << r.diverged / n << ',' << r.diverged_ci.low << ',' << r.diverged_ci.high << ','
         << r.cell.vessels << ',' << r.collisions_by_kind[static_cast<int>(ObstacleKind::kVessel)]
-        << ',' << std::max(0.0, r.cell.latency) << '\n';
+        << ',' << std::max(0.0, r.cell.latency) << ',' << std::max(0.0, r.cell.vessel_spread)
+        << '\n';
   }
   return csv.str();
 }
@@ -185,12 +195,12 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
   std::filesystem::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the folder: " + error.message());
   const std::size_t columns = grid.noise.size(), depth = grid.vessels.size();
-  const std::size_t delays = grid.latency.size();
-  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l = 0) {
-    return &results[((i * columns + j) * depth + k) * delays + l];
+  const std::size_t delays = grid.latency.size(), spreads = grid.vessel_spread.size();
+  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l, std::size_t m) {
+    return &results[(((i * columns + j) * depth + k) * delays + l) * spreads + m];
   };
   std::vector<std::string> noise_names;
-  for (const double v : grid.noise) noise_names.push_back(noise_label(v));
+  for (const double v : grid.noise) noise_names.push_back(number_label(v));
   const std::string on = method + " on " + results.front().scenario;
   const std::string per_bar =
       " (" + std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)";
@@ -200,7 +210,7 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
   bars.columns = grid.levels.size() > 2 ? 2 : 0;
   for (std::size_t i = 0; i < grid.levels.size(); ++i) {
     std::vector<const rl::EvalResult*> row;
-    for (std::size_t j = 0; j < columns; ++j) row.push_back(cell(i, j, 0));
+    for (std::size_t j = 0; j < columns; ++j) row.push_back(cell(i, j, 0, 0, 0));
     bars.panels.push_back(
         outcome_bars(level_label(grid.levels[i]), "lidar noise variance (m^2)", noise_names, row));
   }
@@ -217,42 +227,54 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
     map.row_labels.push_back(level_label(grid.levels[i]));
     std::vector<double> row;
     for (std::size_t j = 0; j < columns; ++j) {
-      row.push_back(100.0 * cell(i, j, 0)->success / cell(i, j, 0)->episodes);
+      row.push_back(100.0 * cell(i, j, 0, 0, 0)->success / cell(i, j, 0, 0, 0)->episodes);
     }
     map.values.push_back(row);
   }
 
   const std::filesystem::path out(dir);
-  if (depth > 1) {
-    plot::Figure by_vessels;
-    by_vessels.title = on + ": outcomes by traffic vessels per world" + per_bar;
-    by_vessels.columns = grid.levels.size() > 2 ? 2 : 0;
-    std::vector<std::string> counts;
-    for (std::size_t k = 0; k < depth; ++k)
-      counts.push_back(std::to_string(cell(0, 0, k)->cell.vessels));
+  // the outcomes along one more axis, at the first noise variance and the first of the others
+  const auto along = [&](const std::string& what, const std::string& x_label,
+                         const std::vector<std::string>& names,
+                         const std::function<const rl::EvalResult*(std::size_t, std::size_t)>& at,
+                         const std::string& file) {
+    plot::Figure figure;
+    figure.title = on + ": outcomes by " + what + per_bar;
+    figure.columns = grid.levels.size() > 2 ? 2 : 0;
     for (std::size_t i = 0; i < grid.levels.size(); ++i) {
       std::vector<const rl::EvalResult*> row;
-      for (std::size_t k = 0; k < depth; ++k) row.push_back(cell(i, 0, k));
-      by_vessels.panels.push_back(
+      for (std::size_t a = 0; a < names.size(); ++a) row.push_back(at(i, a));
+      figure.panels.push_back(
           outcome_bars(level_label(grid.levels[i]) + ", lidar noise " + noise_names[0] + " m^2",
-                       "traffic vessels per world", counts, row));
+                       x_label, names, row));
     }
-    plot::save_figure(by_vessels, (out / "outcomes_by_vessels.svg").string());
+    plot::save_figure(figure, (out / file).string());
+  };
+  if (depth > 1) {
+    std::vector<std::string> counts;
+    for (std::size_t k = 0; k < depth; ++k) {
+      counts.push_back(std::to_string(cell(0, 0, k, 0, 0)->cell.vessels));
+    }
+    along(
+        "traffic vessels per world", "traffic vessels per world", counts,
+        [&](std::size_t i, std::size_t k) { return cell(i, 0, k, 0, 0); },
+        "outcomes_by_vessels.svg");
   }
   if (delays > 1) {
-    plot::Figure by_latency;
-    by_latency.title = on + ": outcomes by sensing delay" + per_bar;
-    by_latency.columns = grid.levels.size() > 2 ? 2 : 0;
     std::vector<std::string> names;
     for (const double d : grid.latency) names.push_back(std::to_string(std::lround(1000 * d)));
-    for (std::size_t i = 0; i < grid.levels.size(); ++i) {
-      std::vector<const rl::EvalResult*> row;
-      for (std::size_t l = 0; l < delays; ++l) row.push_back(cell(i, 0, 0, l));
-      by_latency.panels.push_back(
-          outcome_bars(level_label(grid.levels[i]) + ", lidar noise " + noise_names[0] + " m^2",
-                       "sensing delay (ms)", names, row));
-    }
-    plot::save_figure(by_latency, (out / "outcomes_by_latency.svg").string());
+    along(
+        "sensing delay", "sensing delay (ms)", names,
+        [&](std::size_t i, std::size_t l) { return cell(i, 0, 0, l, 0); },
+        "outcomes_by_latency.svg");
+  }
+  if (spreads > 1) {
+    std::vector<std::string> names;
+    for (const double v : grid.vessel_spread) names.push_back(number_label(v));
+    along(
+        "vessel spread", "vessel factors within +- spread", names,
+        [&](std::size_t i, std::size_t m) { return cell(i, 0, 0, 0, m); },
+        "outcomes_by_vessel_spread.svg");
   }
   plot::save_figure(bars, (out / "outcomes_by_noise.svg").string());
   plot::save_chart(map, (out / "success_heatmap.svg").string());

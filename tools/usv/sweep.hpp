@@ -17,6 +17,7 @@ struct SweepGrid {
   std::vector<double> noise;        // lidar noise variances [m^2]
   std::vector<int> vessels{-1};     // traffic vessels per world at most (-1: the scenario's)
   std::vector<double> latency{-1};  // [s] sensing delays of the observation (-1: the scenario's)
+  std::vector<double> vessel_spread{-1};  // [-] of the vessel factors (-1: the scenario's)
 };
 
 /// Parses "I,II,III" (any form parse_wave_level takes) and "0,0.05,0.5,1.0"; InputError naming
@@ -28,9 +29,11 @@ std::vector<int> parse_vessel_list(const std::string& text, const std::string& o
 
 /// Parses "0,0.1,0.2,0.4": sensing delays [s] in [0, kMaxObservationDelay].
 std::vector<double> parse_latency_list(const std::string& text, const std::string& option);
+/// Parses "0,0.1,0.2,0.3": vessel spreads in [0, kMaxVesselSpread].
+std::vector<double> parse_spread_list(const std::string& text, const std::string& option);
 
-/// The grid's cells, level-major: cell (i, j, k, l) is levels[i] with noise[j], vessels[k] and
-/// latency[l].
+/// The grid's cells, level-major: cell (i, j, k, l, m) is levels[i] with noise[j], vessels[k],
+/// latency[l] and vessel_spread[m].
 std::vector<rl::EvalCell> sweep_cells(const SweepGrid& grid);
 
 /// Every cell of the grid, evaluated as one batch (rl::evaluate_cells), in sweep_cells order.
@@ -44,8 +47,8 @@ std::string sweep_csv(const std::vector<rl::EvalResult>& results);
 /// their 95 % intervals per wave level, like Fig. 18) and DIR/success_heatmap.svg, both at the
 /// first vessel count, with several vessel counts DIR/outcomes_by_vessels.svg (the same bars
 /// by vessel count, at the first noise variance) and with several latencies
-/// DIR/outcomes_by_latency.svg (by latency, at the first noise variance and vessel count), each
-/// written atomically. `method` titles the
+/// DIR/outcomes_by_latency.svg and with several spreads DIR/outcomes_by_vessel_spread.svg (each
+/// at the first value of the other axes), each written atomically. `method` titles the
 /// pictures.
 void write_sweep(const std::string& dir, const SweepGrid& grid,
                  const std::vector<rl::EvalResult>& results, const std::string& method);

@@ -63,7 +63,14 @@ struct EnvConfig {
   /// the whole observation (ranges, pose and target channel) that old, a latency axis (usv sweep
   /// --latency; docs/environment.md#timing). At most kMaxObservationDelay.
   std::vector<double> world_observation_delay;
+  /// Relative half-width of every vessel factor of each world in place of the scenario's
+  /// [vessel_variation] (-1: the scenario's): its thrust, damping, mass and nozzle factors each
+  /// drawn in [1 - s, 1 + s] per episode, a vessel-perturbation axis (usv sweep
+  /// --vessel-spread; docs/environment.md#vessel-variation). At most kMaxVesselSpread.
+  std::vector<double> world_vessel_spread;
 };
+
+inline constexpr double kMaxVesselSpread = 0.75;  // keeps every factor within [0.25, 1.75]
 
 /// kDiverged: the world's state went non-finite or physically absurd, or its action was NaN/inf
 /// (docs/environment.md#divergence); the world was reset, the other worlds are unaffected.

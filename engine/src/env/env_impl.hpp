@@ -215,7 +215,7 @@ struct BatchEnv::Impl {
   void draw_delays(int w, std::uint32_t episode);  // env_timing.cpp
   // the observation the policy reads, assembled from the fresh ones of step steps[w] and before
   void delay_observation(int w, float* out) const;  // env_timing.cpp
-  // this episode's vessel into `start` (env_sensors.cpp)
+  // this episode's vessel into `start`, the file's unless it varies (env_sensors.cpp)
   void draw_vessel(int w, std::uint32_t episode, WorldStart& start) const;
   // the hull pose as the boat's sensors measure it now (env_sensors.cpp)
   std::array<Real, kPoseEntries> measure_pose(int w);

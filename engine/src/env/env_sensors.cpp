@@ -55,9 +55,14 @@ std::array<Real, kPoseEntries> BatchEnv::Impl::measure_pose(int w) {
 }
 
 void BatchEnv::Impl::draw_vessel(int w, std::uint32_t episode, WorldStart& start) const {
+  VesselVariationSpec v = env.vessel_variation;
+  if (!config.world_vessel_spread.empty() && config.world_vessel_spread[w] >= 0) {
+    const double s = config.world_vessel_spread[w];
+    v.thrust = v.damping = v.mass = v.nozzle = Range{1 - s, 1 + s};
+  }
+  if (!v.varies()) return;
   Rng rng(env.seed, state.world_key[w], episode, 0, RngStream::kVesselVariation);
   const auto draw = [&rng](const Range& r) { return static_cast<Real>(rng.uniform(r.min, r.max)); };
-  const VesselVariationSpec& v = env.vessel_variation;
   start.thrust_scale = draw(v.thrust);
   start.damping_scale = draw(v.damping);
   start.mass_scale = draw(v.mass);

@@ -75,7 +75,7 @@ void BatchEnv::Impl::begin_episode(int w, Scratch& s) {
     start.u = static_cast<Real>(env.model.top_speed);
     start.push = 1;
   }
-  if (env.vessel_variation.varies()) draw_vessel(w, episode, start);
+  draw_vessel(w, episode, start);
   reset_world(env.sea_models[world_sea[w]], state, w, start);
   if (env.dims.pilot_lanes > 0) begin_pilots(w);
   goal_x[w] = e.goal_x;

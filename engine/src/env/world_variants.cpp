@@ -25,6 +25,16 @@ void check_world_overrides(const EnvConfig& config, int n) {
   check_per_world(config.world_wave_level, n, "world_wave_level");
   check_per_world(config.world_noise_variance, n, "world_noise_variance");
   check_per_world(config.world_traffic_limit, n, "world_traffic_limit");
+  check_per_world(config.world_observation_delay, n, "world_observation_delay");
+  check_per_world(config.world_vessel_spread, n, "world_vessel_spread");
+  for (std::size_t w = 0; w < config.world_vessel_spread.size(); ++w) {
+    const double s = config.world_vessel_spread[w];
+    if (!(s == -1 || (s >= 0 && s <= kMaxVesselSpread))) {
+      throw InputError("env: world_vessel_spread: " + std::to_string(s) + " of world " +
+                       std::to_string(w) + " is not a spread in [0, " +
+                       std::to_string(kMaxVesselSpread) + "] (or -1: the scenario's)");
+    }
+  }
   for (std::size_t w = 0; w < config.world_traffic_limit.size(); ++w) {
     if (config.world_traffic_limit[w] < -1) {
       throw InputError(

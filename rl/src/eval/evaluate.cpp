@@ -34,6 +34,11 @@ EvalCell resolve(const EvalCell& cell, const ScenarioSpec& scenario) {
     throw InputError("evaluate: latency: " + std::to_string(cell.latency) + " s is not in [0, " +
                      std::to_string(kMaxObservationDelay) + "] s");
   }
+  if (!(cell.vessel_spread == -1 ||
+        (cell.vessel_spread >= 0 && cell.vessel_spread <= kMaxVesselSpread))) {
+    throw InputError("evaluate: vessel_spread: " + std::to_string(cell.vessel_spread) +
+                     " is not in [0, " + std::to_string(kMaxVesselSpread) + "]");
+  }
   EvalCell resolved = cell;
   if (cell.noise_variance < 0) resolved.noise_variance = scenario.lidar.noise_variance;
   if (cell.vessels < 0) resolved.vessels = capacity;
@@ -52,6 +57,7 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
   config.world_noise_variance.resize(n);
   config.world_traffic_limit.resize(n);
   config.world_observation_delay.resize(n);
+  config.world_vessel_spread.resize(n);
   for (int w = 0; w < n; ++w) {
     const int g = first + w;
     const EvalCell& cell = cells[g / spec.episodes];
@@ -60,6 +66,7 @@ EnvConfig chunk_config(const std::vector<EvalCell>& cells, const EvalSpec& spec,
     config.world_noise_variance[w] = cell.noise_variance;
     config.world_traffic_limit[w] = cell.vessels;
     config.world_observation_delay[w] = cell.latency;
+    config.world_vessel_spread[w] = cell.vessel_spread;
   }
   return config;
 }

@@ -36,6 +36,7 @@ struct EvalCell {
   double noise_variance = -1;  // [m^2] lidar noise per beam
   int vessels = -1;            // traffic vessels per world at most (EnvConfig::world_traffic_limit)
   double latency = -1;  // [s] sensing delay of the observation (EnvConfig::world_observation_delay)
+  double vessel_spread = -1;  // [-] of the vessel factors (EnvConfig::world_vessel_spread)
 };
 
 struct EvalResult {
