@@ -223,6 +223,7 @@ BatchEnv::BatchEnv(const ScenarioSpec& scenario, const EnvConfig& config)
   Impl& m = *impl_;
   if (config.num_worlds < 1) throw InputError("env: num_worlds must be at least 1");
   if (config.num_threads < 1) throw InputError("env: num_threads must be at least 1");
+  check_world_overrides(config);
   m.scenario = scenario;
   m.config = config;
   m.env = compile_env(scenario, config);

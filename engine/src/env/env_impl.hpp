@@ -271,6 +271,10 @@ struct BatchEnv::Impl {
 inline constexpr int kNearCapacity = 32;  // listings of a world's near list
 inline constexpr Real kNearSkin = 3;      // [m]
 
+/// Refuses per-world overrides of EnvConfig of the wrong length or out of range, before anything
+/// is compiled from them (world_variants.cpp).
+void check_world_overrides(const EnvConfig& config);
+
 /// Compiles the immutable part of the env from a scenario (without the per-world variants).
 EnvModel compile_env(const ScenarioSpec& scenario, const EnvConfig& config);
 

@@ -5,11 +5,8 @@
 #include "env/env_impl.hpp"
 #include "util/fast_math.hpp"
 
-#include "usv/error.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 namespace usv {
 
@@ -19,15 +16,8 @@ void compile_timing(const ScenarioSpec& scenario, const EnvConfig& config, EnvMo
   const auto periods = [period](const Range& r) { return Range{r.min / period, r.max / period}; };
   m.timing = TimingModel{periods(t.lidar_delay), periods(t.pose_delay), periods(t.targets_delay)};
   double longest = std::max({t.lidar_delay.max, t.pose_delay.max, t.targets_delay.max});
-  for (std::size_t w = 0; w < config.world_observation_delay.size(); ++w) {
-    const double d = config.world_observation_delay[w];
-    if (!(d == -1 || (d >= 0 && d <= kMaxObservationDelay))) {
-      throw InputError("env: world_observation_delay: " + std::to_string(d) + " s of world " +
-                       std::to_string(w) + " is not a delay in [0, " +
-                       std::to_string(kMaxObservationDelay) + "] s (or -1: the scenario's)");
-    }
-    longest = std::max(longest, d);
-  }
+  // the worlds' own delays, checked before the env is compiled (check_world_overrides)
+  for (const double d : config.world_observation_delay) longest = std::max(longest, d);
   // the slots of the delay rounded to whole periods, and one more for the pose's interpolation;
   // a noisy pose without delays keeps this step's measurement for set_goal
   const int measured = scenario.sensors.noisy_pose() ? 1 : 0;

@@ -1,5 +1,5 @@
-// The per-world variants of EnvConfig (RNG keys, sea states, lidar noise, missions), checked
-// and compiled into the env (docs/environment.md).
+// The per-world variants of EnvConfig (RNG keys, sea states, lidar noise, missions, delays,
+// vessel spreads), checked and compiled into the env (docs/environment.md).
 #include "env/env_impl.hpp"
 
 #include "usv/error.hpp"
@@ -19,22 +19,32 @@ void check_per_world(const std::vector<T>& values, int worlds, const char* field
   }
 }
 
-// The per-world overrides' lengths, and the traffic limits' values.
-void check_world_overrides(const EnvConfig& config, int n) {
+// Each of `values` -1 (the scenario's) or in [0, max] of `unit`.
+void check_per_world_range(const std::vector<double>& values, double max, const char* field,
+                           const char* unit) {
+  for (std::size_t w = 0; w < values.size(); ++w) {
+    const double v = values[w];
+    if (!(v == -1 || (v >= 0 && v <= max))) {
+      throw InputError(std::string("env: ") + field + ": " + std::to_string(v) + unit +
+                       " of world " + std::to_string(w) + " is not in [0, " + std::to_string(max) +
+                       "]" + unit + " (or -1: the scenario's)");
+    }
+  }
+}
+
+}  // namespace
+
+void check_world_overrides(const EnvConfig& config) {
+  const int n = config.num_worlds;
   check_per_world(config.world_key, n, "world_key");
   check_per_world(config.world_wave_level, n, "world_wave_level");
   check_per_world(config.world_noise_variance, n, "world_noise_variance");
   check_per_world(config.world_traffic_limit, n, "world_traffic_limit");
   check_per_world(config.world_observation_delay, n, "world_observation_delay");
   check_per_world(config.world_vessel_spread, n, "world_vessel_spread");
-  for (std::size_t w = 0; w < config.world_vessel_spread.size(); ++w) {
-    const double s = config.world_vessel_spread[w];
-    if (!(s == -1 || (s >= 0 && s <= kMaxVesselSpread))) {
-      throw InputError("env: world_vessel_spread: " + std::to_string(s) + " of world " +
-                       std::to_string(w) + " is not a spread in [0, " +
-                       std::to_string(kMaxVesselSpread) + "] (or -1: the scenario's)");
-    }
-  }
+  check_per_world_range(config.world_observation_delay, kMaxObservationDelay,
+                        "world_observation_delay", " s");
+  check_per_world_range(config.world_vessel_spread, kMaxVesselSpread, "world_vessel_spread", "");
   for (std::size_t w = 0; w < config.world_traffic_limit.size(); ++w) {
     if (config.world_traffic_limit[w] < -1) {
       throw InputError(
@@ -43,6 +53,8 @@ void check_world_overrides(const EnvConfig& config, int n) {
     }
   }
 }
+
+namespace {
 
 // Where the generator draws a quantity, a world may only keep the scenario's own.
 void refuse_drawn_overrides(const EnvConfig& config, const GeneratorSpec* generator,
@@ -127,7 +139,6 @@ void compile_noise(const EnvConfig& config, Real sigma, AlignedVector<Real>& wor
 // the wave lanes of the largest sea; a smaller sea's unused lanes hold zero amplitude.
 void BatchEnv::Impl::compile_world_variants() {
   const int n = config.num_worlds;
-  check_world_overrides(config, n);
   for (int w = 0; w < n; ++w) {
     state.world_key[w] = config.world_key.empty()
                              ? config.first_world + static_cast<std::uint32_t>(w)

@@ -244,18 +244,13 @@ void read_observation(TomlFields t, ObservationSpec& o) {
   t.finish();
 }
 
-Range read_delay(TomlFields& t, std::string_view key) {
-  const auto [lo, hi] = t.range_or(key, {0.0, 0.0}, 0.0, kMaxObservationDelay);
-  return Range{lo, hi};
-}
-
 // After [step] and [observation]: the command delay is a whole number of physics steps, and the
 // target channel's delay needs the channel.
 void read_timing(TomlFields t, ScenarioSpec& s) {
   TimingSpec& timing = s.timing;
-  timing.lidar_delay = read_delay(t, "lidar_delay_s");
-  timing.pose_delay = read_delay(t, "pose_delay_s");
-  timing.targets_delay = read_delay(t, "targets_delay_s");
+  timing.lidar_delay = detail::read_range(t, "lidar_delay_s", {}, 0.0, kMaxObservationDelay);
+  timing.pose_delay = detail::read_range(t, "pose_delay_s", {}, 0.0, kMaxObservationDelay);
+  timing.targets_delay = detail::read_range(t, "targets_delay_s", {}, 0.0, kMaxObservationDelay);
   if (timing.targets_delay.max > 0 && s.observation.targets.count == 0) {
     t.fail("targets_delay_s", "needs the target channel ([observation.targets])");
   }
@@ -288,8 +283,7 @@ void read_sensors(TomlFields t, SensorSpec& s) {
 
 void read_vessel_variation(TomlFields t, VesselVariationSpec& v) {
   const auto factor = [&t](std::string_view key) {
-    const auto [lo, hi] = t.range_or(key, {1.0, 1.0}, 0.25, 4.0);
-    return Range{lo, hi};
+    return detail::read_range(t, key, Range{1, 1}, 0.25, 4.0);
   };
   v.thrust = factor("thrust_scale");
   v.damping = factor("damping_scale");

@@ -104,6 +104,18 @@ TEST(VesselVariationFile, FactorsOutsideTheirRangeAreRefusedByKey) {
       message("vessel_variation.thrust_scale = [1.2, 0.8]").find("vessel_variation.thrust_scale"),
       std::string::npos);
   EXPECT_NE(message("vessel_variation.lag_scale = 1").find("unknown key"), std::string::npos);
+  // a sweep's per-world spread is checked before anything is built from it
+  EnvConfig config;
+  config.num_worlds = 2;
+  config.world_vessel_spread = {0.1, 0.9};
+  try {
+    BatchEnv env(load(), config);
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("world_vessel_spread: 0.900000 of world 1"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 }  // namespace
