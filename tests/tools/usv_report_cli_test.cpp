@@ -79,23 +79,24 @@ TEST(UsvSweepCli, EveryCellOfTheGridIsEvaluatedAndDrawn) {
   EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
 }
 
-// A latency cell is the scenario written with that delay on every part of the observation.
-TEST(UsvSweepCli, ALatencyCellIsTheScenarioWithThatSensingDelay) {
+// A sweep of DWA on phase 2 at level II along one axis (`axis` "--latency 0,0.3" say), whose
+// CSV column `column` reads "0" and "0.3": its second cell equals `usv eval` of the scenario
+// written with `settings` (--set lines), episode for episode, and `picture` is drawn.
+void expect_second_cell_is(const std::string& axis, std::size_t column, const std::string& picture,
+                           const std::string& settings) {
   const ScratchDir dir;
-  const CommandResult r =
-      usv("sweep --scenario phase2 --algo dwa --levels II --noise 0 --latency 0,0.3 --episodes 12 "
-          "--seed 3 --threads 2 --out " +
-          dir.file("sweep"));
+  const CommandResult r = usv("sweep --scenario phase2 --algo dwa --levels II --noise 0 " + axis +
+                              " --episodes 12 --seed 3 --threads 2 --out " + dir.file("sweep"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rows = read_csv(dir.file("sweep/sweep.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[1][27], "0");
-  EXPECT_EQ(rows[2][27], "0.3");
-  EXPECT_NE(read_text(dir.file("sweep/outcomes_by_latency.svg")).find("<svg"), std::string::npos);
+  EXPECT_EQ(rows[1][column], "0");
+  EXPECT_EQ(rows[2][column], "0.3");
+  EXPECT_NE(read_text(dir.file("sweep/" + picture)).find("<svg"), std::string::npos);
   const CommandResult eval =
       usv("eval --scenario phase2 --algo dwa --episodes 12 --seed 3 --threads 1 --json "
-          "--set 'water.level = \"II\"' --set 'timing.lidar_delay_s = 0.3' "
-          "--set 'timing.pose_delay_s = 0.3'",
+          "--set 'water.level = \"II\"'" +
+              settings,
           false);
   ASSERT_EQ(eval.exit_code, 0) << eval.output;
   const std::string counts = "\"success\":" + rows[2][3] + ",\"collision\":" + rows[2][4] +
@@ -103,31 +104,19 @@ TEST(UsvSweepCli, ALatencyCellIsTheScenarioWithThatSensingDelay) {
   EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
 }
 
+// A latency cell is the scenario written with that delay on every part of the observation.
+TEST(UsvSweepCli, ALatencyCellIsTheScenarioWithThatSensingDelay) {
+  expect_second_cell_is("--latency 0,0.3", 27, "outcomes_by_latency.svg",
+                        " --set 'timing.lidar_delay_s = 0.3' --set 'timing.pose_delay_s = 0.3'");
+}
+
 // A vessel-spread cell is the scenario with every vessel factor drawn within that spread.
 TEST(UsvSweepCli, AVesselSpreadCellIsTheScenarioWithThatVariation) {
-  const ScratchDir dir;
-  const CommandResult r =
-      usv("sweep --scenario phase2 --algo dwa --levels II --noise 0 --vessel-spread 0,0.3 "
-          "--episodes 12 --seed 3 --threads 2 --out " +
-          dir.file("sweep"));
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto rows = read_csv(dir.file("sweep/sweep.csv"));
-  ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[1][28], "0");
-  EXPECT_EQ(rows[2][28], "0.3");
-  EXPECT_NE(read_text(dir.file("sweep/outcomes_by_vessel_spread.svg")).find("<svg"),
-            std::string::npos);
-  std::string eval_command =
-      "eval --scenario phase2 --algo dwa --episodes 12 --seed 3 --threads 1 --json "
-      "--set 'water.level = \"II\"'";
+  std::string factors;
   for (const char* factor : {"thrust", "damping", "mass", "nozzle"}) {
-    eval_command += std::string(" --set 'vessel_variation.") + factor + "_scale = [0.7, 1.3]'";
+    factors += std::string(" --set 'vessel_variation.") + factor + "_scale = [0.7, 1.3]'";
   }
-  const CommandResult eval = usv(eval_command, false);
-  ASSERT_EQ(eval.exit_code, 0) << eval.output;
-  const std::string counts = "\"success\":" + rows[2][3] + ",\"collision\":" + rows[2][4] +
-                             ",\"lost\":" + rows[2][5] + ",";
-  EXPECT_NE(eval.output.find(counts), std::string::npos) << eval.output << " against " << counts;
+  expect_second_cell_is("--vessel-spread 0,0.3", 28, "outcomes_by_vessel_spread.svg", factors);
 }
 
 TEST(UsvSweepCli, BadGridsAreRefusedAndWriteNothing) {
