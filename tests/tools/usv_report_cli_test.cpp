@@ -172,11 +172,14 @@ TEST(UsvReportCli, AQuickReportHasEveryTableAndPicture) {
         "--algo dwa --dwa-config traffic --episodes 10 --seed 1",
         "| layout | traffic policy | open-sea policy | difference (points) |",
         "--episodes 30 --seed 77 --threads 1 --set 'observation.targets.count = 4' --json",
-        "## Sim to real: delays and sensors (issue 29)",
+        "## Sim to real: delays, sensors and the vessel (issue 29)",
         "| method | 0 ms | 100 ms | 200 ms | 300 ms | 400 ms | paper timing, RTK fix | paper "
-        "timing, standalone fix |",
+        "timing, standalone fix | vessel ±15 % | vessel ±30 % |",
         "--set 'timing.lidar_delay_s = 0.4' --set 'timing.pose_delay_s = 0.4'",
-        "--algo dwa --set @realism/standalone"}) {
+        "--algo dwa --set @realism/standalone",
+        "--algo dwa --set 'vessel_variation.thrust_scale = [0.7, 1.3]' --set "
+        "'vessel_variation.damping_scale = [0.7, 1.3]'",
+        "--set 'vessel_variation.lag_scale = [0.85, 1.15]'"}) {
     EXPECT_NE(md.find(section), std::string::npos) << section;
   }
   // the compared methods are ranked, each once

@@ -55,7 +55,7 @@ void add_sweep_command(CLI::App& app) {
   sweep->add_option(
       "--vessel-spread", o->vessel_spread,
       "vessel spreads, comma-separated, e.g. 0,0.1,0.2,0.3: each cell's vessel factors "
-      "(thrust, damping, mass, nozzle) drawn per episode within 1 +- spread, in place "
+      "(thrust, damping, mass, nozzle, jet lag) drawn per episode within 1 +- spread, in place "
       "of the scenario's [vessel_variation] (docs/environment.md#vessel-variation)");
   add_episodes_option(sweep, o->episodes, 1000000, "episodes per cell");
   add_seed_option(sweep, o->seed);

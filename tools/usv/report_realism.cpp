@@ -21,7 +21,24 @@ const std::pair<const char*, const char*> kOverlays[] = {
     {"paper timing, RTK fix", "@realism/rtk"},
     {"paper timing, standalone fix", "@realism/standalone"}};
 
+// Vessel spreads [%]: every [vessel_variation] factor drawn per episode within 1 +- the spread.
+const int kSpreadsPercent[] = {15, 30};
+const char* const kFactors[] = {"thrust_scale", "damping_scale", "mass_scale", "nozzle_scale",
+                                "lag_scale"};
+
 std::string delay_condition(int ms) { return std::to_string(ms) + " ms"; }
+
+std::string spread_condition(int percent) { return "vessel ±" + std::to_string(percent) + " %"; }
+
+std::string spread_overrides(int percent) {
+  std::ostringstream range;
+  range << std::setprecision(3) << "[" << 1 - percent / 100.0 << ", " << 1 + percent / 100.0 << "]";
+  std::string lines;
+  for (const char* factor : kFactors) {
+    lines += " --set 'vessel_variation." + std::string(factor) + " = " + range.str() + "'";
+  }
+  return lines;
+}
 
 std::string delay_overrides(int ms) {
   if (ms == 0) return "";
@@ -33,9 +50,10 @@ std::string delay_overrides(int ms) {
 
 void save_picture(const RealismSection& s, const std::string& path) {
   plot::BarChart chart;
-  chart.title = "Success on test against the deployed boat's delays and sensors, " +
+  chart.title = "Success on test against the deployed boat's delays, sensors and vessel, " +
                 std::to_string(s.episodes) + " episodes each (95 % intervals)";
-  chart.x_label = "sensing delay, or the paper's timing with its boat's sensors";
+  chart.x_label =
+      "sensing delay; the paper's timing with its boat's sensors; the vessel's factors drawn";
   chart.y_label = "success (%)";
   chart.categories = s.conditions;
   chart.y_limits = {0.0, 100.0};
@@ -64,6 +82,7 @@ RealismSection run_realism(CommandRunner& usv, const rl::dist::Communicator& com
       {"dwa", " --algo dwa"}};
   for (const int ms : kDelaysMs) s.conditions.push_back(delay_condition(ms));
   for (const auto& [name, overlay] : kOverlays) s.conditions.push_back(name);
+  for (const int percent : kSpreadsPercent) s.conditions.push_back(spread_condition(percent));
   const std::string eval = "eval --scenario test --episodes " + std::to_string(plan.episodes) +
                            " --seed 77" + plan.threads + " --json";
   std::vector<std::string> commands;
@@ -77,6 +96,10 @@ RealismSection run_realism(CommandRunner& usv, const rl::dist::Communicator& com
     for (const auto& [name, overlay] : kOverlays) {
       commands.push_back(eval + option + " --set " + overlay);
       labels.emplace_back(method, name);
+    }
+    for (const int percent : kSpreadsPercent) {
+      commands.push_back(eval + option + spread_overrides(percent));
+      labels.emplace_back(method, spread_condition(percent));
     }
   }
   progress.begin_stage();
@@ -97,14 +120,17 @@ RealismSection run_realism(CommandRunner& usv, const rl::dist::Communicator& com
 
 std::string realism_markdown(const RealismSection& s) {
   std::ostringstream md;
-  md << "\n## Sim to real: delays and sensors (issue 29)\n\n"
+  md << "\n## Sim to real: delays, sensors and the vessel (issue 29)\n\n"
      << "Success on `test` with its 95 % Wilson interval, then (collisions / lost), " << s.episodes
      << " episodes per method and condition, evaluation seed 77. A sensing delay makes the "
      << "ranges and the pose that old (`--set 'timing.lidar_delay_s = D' --set "
      << "'timing.pose_delay_s = D'`); the last two columns are the paper's deployed timing "
      << "(128 ms sensing, 25 ms inference) with its boat's datasheet sensors and an RTK or a "
      << "standalone position fix (`--set @realism/rtk`, `--set @realism/standalone`; "
-     << "docs/environment.md#sensors).\n\n| method |";
+     << "docs/environment.md#sensors); under `vessel ±S %` every factor of the vessel (thrust, "
+     << "damping, mass, nozzle, jet lag) is drawn per episode within 1 ± S "
+     << "(`--set 'vessel_variation.thrust_scale = [0.85, 1.15]'` and so on; "
+     << "docs/environment.md#vessel-variation).\n\n| method |";
   for (const std::string& c : s.conditions) md << " " << c << " |";
   md << "\n| --- |";
   for (std::size_t i = 0; i < s.conditions.size(); ++i) md << " --- |";

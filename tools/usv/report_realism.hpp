@@ -1,8 +1,8 @@
 #pragma once
 // usv report's sim-to-real section (issue 29): the open-sea policy, the paper curriculum's policy
-// and DWA on `test` against the sensing delay (0-400 ms) and under the paper's deployed timing
-// with its boat's datasheet sensors (RTK and standalone position fix), with 95 % intervals, a
-// table and a picture.
+// and DWA on `test` against the sensing delay (0-400 ms), under the paper's deployed timing
+// with its boat's datasheet sensors (RTK and standalone position fix) and with the vessel drawn
+// within ±15 and ±30 % of the file's, with 95 % intervals, a table and a picture.
 
 #include "command_runner.hpp"
 #include "report_generalization.hpp"

@@ -174,12 +174,13 @@ struct SensorSpec {
 
 /// The vessel drawn per world and episode as a perturbation of the vessel file's
 /// (docs/environment.md#vessel-variation): a factor on each of its jet thrust, hull damping,
-/// mass with added mass and inertia, and nozzle deflection, uniform in its range. All 1 (the
-/// default): every world the vessel of the file.
+/// mass with added mass and inertia, nozzle deflection and the jets' time constants (command
+/// lag and spin-down), uniform in its range. All 1 (the default): every world the vessel of
+/// the file.
 struct VesselVariationSpec {
-  Range thrust{1, 1}, damping{1, 1}, mass{1, 1}, nozzle{1, 1};  // [-]
+  Range thrust{1, 1}, damping{1, 1}, mass{1, 1}, nozzle{1, 1}, lag{1, 1};  // [-]
   bool varies() const {
-    for (const Range* r : {&thrust, &damping, &mass, &nozzle}) {
+    for (const Range* r : {&thrust, &damping, &mass, &nozzle, &lag}) {
       if (r->min != 1 || r->max != 1) return true;
     }
     return false;

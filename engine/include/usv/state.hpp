@@ -65,7 +65,8 @@ using AlignedVector = std::vector<T, AlignedAllocator<T>>;
   X(vessel_thrust_scale, Real, 1)            /* [-] this episode's jet thrust / model's */ \
   X(vessel_damping_scale, Real, 1)           /* [-] hull damping / the model's */          \
   X(vessel_mass_scale, Real, 1)              /* [-] mass, added mass, inertia / model's */ \
-  X(vessel_nozzle_scale, Real, 1)            /* [-] nozzle deflection / the model's */
+  X(vessel_nozzle_scale, Real, 1)            /* [-] nozzle deflection / the model's */     \
+  X(vessel_lag_scale, Real, 1)               /* [-] jets' time constants / the model's */
 
 /// The batch state of `num_worlds` vessels. Allocated once by make_state; no step allocates.
 struct State {
@@ -94,8 +95,8 @@ struct WorldStart {
   double wave_direction = 0;          // [rad] mean direction the waves travel toward
   /// The world's vessel as a perturbation of the model's (usv/scenario.hpp
   /// VesselVariationSpec): factors on the jet thrust, the hull damping, the mass and inertia,
-  /// and the nozzle deflection; 1 is the model as compiled.
-  Real thrust_scale = 1, damping_scale = 1, mass_scale = 1, nozzle_scale = 1;
+  /// the nozzle deflection and the jets' time constants; 1 is the model as compiled.
+  Real thrust_scale = 1, damping_scale = 1, mass_scale = 1, nozzle_scale = 1, lag_scale = 1;
 };
 
 /// Begins a new episode in world w: increments its episode counter, samples its wave field from

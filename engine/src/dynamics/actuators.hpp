@@ -5,7 +5,15 @@
 
 #include "usv/model.hpp"
 
+#include <cmath>
+
 namespace usv {
+
+/// 1 - exp(-dt / tau): the exact discretisation of a first-order lag over one physics step
+/// (1: no lag).
+inline Real lag_blend(double dt, double tau) {
+  return tau > 0.0 ? static_cast<Real>(1.0 - std::exp(-dt / tau)) : Real(1);
+}
 
 template <class T>
 struct JetCommand {

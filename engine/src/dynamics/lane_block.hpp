@@ -3,6 +3,7 @@
 // every physics operation acts on all of them at once. Lanes past the last world repeat the
 // block's first world and are never stored back.
 
+#include "dynamics/actuators.hpp"
 #include "util/fast_math.hpp"
 
 #include "usv/model.hpp"
@@ -36,7 +37,8 @@ namespace usv::detail {
   X(thrust_scale, vessel_thrust_scale)            \
   X(damping_scale, vessel_damping_scale)          \
   X(mass_scale, vessel_mass_scale)                \
-  X(nozzle_scale, vessel_nozzle_scale)
+  X(nozzle_scale, vessel_nozzle_scale)            \
+  X(lag_scale, vessel_lag_scale)
 
 #define USV_LANE_WAVE_FIELDS(X)                   \
   X(wave_omega)                                   \
@@ -101,7 +103,26 @@ struct LaneBlock {
 #define USV_DECLARE_WAVE_LANE(field) Lanes field[kMaxWaveComponents];
   USV_LANE_WAVE_FIELDS(USV_DECLARE_WAVE_LANE)
 #undef USV_DECLARE_WAVE_LANE
+  Lanes rise_blend, fall_blend;  // [-] the jets' lags per physics step (usv/model.hpp)
 };
+
+/// The jets' lags of each lane's vessel: the model's, or recomputed where the episode scales
+/// its time constants (once per load, not per physics step).
+inline void load_jet_lags(const Model& model, LaneBlock& block) {
+  for (int l = 0; l < kLanes; ++l) {
+    const Real scale = block.lag_scale[l];
+    if (scale == Real(1)) {
+      block.rise_blend[l] = model.actuator_blend;
+      block.fall_blend[l] = model.thrust_fall_blend;
+      continue;
+    }
+    const double dt = model.step.physics_dt;
+    block.rise_blend[l] = lag_blend(dt, double(model.jet_time_constant) * scale);
+    block.fall_blend[l] = model.jet_spin_down_time_constant > 0
+                              ? lag_blend(dt, double(model.jet_spin_down_time_constant) * scale)
+                              : block.rise_blend[l];
+  }
+}
 
 /// Copies worlds [first, first + count) into `block`; wave components are transposed from
 /// (world x component) to (component x lane).
@@ -121,6 +142,7 @@ inline void load_block(const Model& model, const State& state, int first, int co
 #undef USV_LOAD_WAVE_LANE
     }
   }
+  load_jet_lags(model, block);
 }
 
 /// Writes the block's kinematic and actuator lanes back (waves are constant within an episode).

@@ -17,13 +17,12 @@ void substep_block(const Model& m, LaneBlock& b) {
   // first-order lag of the jets toward the held command (exact over dt); a falling thrust
   // follows the impeller's spin-down lag (the same blend when that term is off)
   const JetCommand<Lanes> target = jet_command<Lanes>(m, b.push, b.turn);
-  const Real blend = m.actuator_blend;
-  const Lanes rise = Lanes{} + blend, fall = Lanes{} + m.thrust_fall_blend;
-  const Lanes blend_port = target.thrust_port < b.thrust_port ? fall : rise;
-  const Lanes blend_starboard = target.thrust_starboard < b.thrust_starboard ? fall : rise;
+  const Lanes blend_port = target.thrust_port < b.thrust_port ? b.fall_blend : b.rise_blend;
+  const Lanes blend_starboard =
+      target.thrust_starboard < b.thrust_starboard ? b.fall_blend : b.rise_blend;
   b.thrust_port += blend_port * (target.thrust_port - b.thrust_port);
   b.thrust_starboard += blend_starboard * (target.thrust_starboard - b.thrust_starboard);
-  b.nozzle += blend * (target.nozzle_angle * b.nozzle_scale - b.nozzle);
+  b.nozzle += b.rise_blend * (target.nozzle_angle * b.nozzle_scale - b.nozzle);
 
   Lanes sin_psi, cos_psi;
   math::sincos(b.psi, sin_psi, cos_psi);

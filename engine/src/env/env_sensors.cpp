@@ -58,7 +58,7 @@ void BatchEnv::Impl::draw_vessel(int w, std::uint32_t episode, WorldStart& start
   VesselVariationSpec v = env.vessel_variation;
   if (!config.world_vessel_spread.empty() && config.world_vessel_spread[w] >= 0) {
     const double s = config.world_vessel_spread[w];
-    v.thrust = v.damping = v.mass = v.nozzle = Range{1 - s, 1 + s};
+    v.thrust = v.damping = v.mass = v.nozzle = v.lag = Range{1 - s, 1 + s};
   }
   if (!v.varies()) return;
   Rng rng(env.seed, state.world_key[w], episode, 0, RngStream::kVesselVariation);
@@ -67,6 +67,7 @@ void BatchEnv::Impl::draw_vessel(int w, std::uint32_t episode, WorldStart& start
   start.damping_scale = draw(v.damping);
   start.mass_scale = draw(v.mass);
   start.nozzle_scale = draw(v.nozzle);
+  start.lag_scale = draw(v.lag);
 }
 
 }  // namespace usv

@@ -1,4 +1,6 @@
 // Spec -> Model: validation, unit conversion and the constants a step needs.
+#include "dynamics/actuators.hpp"
+
 #include "usv/error.hpp"
 #include "usv/model.hpp"
 #include "usv/trials.hpp"
@@ -68,15 +70,14 @@ void compile_jets(const VesselSpec& vessel, const StepSpec& step, Model& m) {
   m.jet_max_thrust = static_cast<Real>(j.max_thrust);
   m.jet_max_nozzle_angle = static_cast<Real>(j.max_nozzle_angle);
   m.jet_differential_gain = static_cast<Real>(j.differential_gain);
-  // Exact discretisation of T_dot = (T_cmd - T) / tau over one physics step.
-  m.actuator_blend = j.time_constant > 0.0
-                         ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.time_constant))
-                         : Real(1);
-  // The impeller spins down more slowly than the 23 ms command lag (off: the same lag).
-  m.thrust_fall_blend =
-      j.spin_down_time_constant > 0.0
-          ? static_cast<Real>(1.0 - std::exp(-step.physics_dt / j.spin_down_time_constant))
-          : m.actuator_blend;
+  // T_dot = (T_cmd - T) / tau; the impeller spins down more slowly than the 23 ms command lag
+  // (off: the same lag).
+  m.jet_time_constant = static_cast<Real>(j.time_constant);
+  m.jet_spin_down_time_constant = static_cast<Real>(j.spin_down_time_constant);
+  m.actuator_blend = lag_blend(step.physics_dt, j.time_constant);
+  m.thrust_fall_blend = j.spin_down_time_constant > 0.0
+                            ? lag_blend(step.physics_dt, j.spin_down_time_constant)
+                            : m.actuator_blend;
 }
 
 void compile_environment(const VesselSpec& vessel, const WaterSpec& water, Model& m) {

@@ -289,6 +289,7 @@ void read_vessel_variation(TomlFields t, VesselVariationSpec& v) {
   v.damping = factor("damping_scale");
   v.mass = factor("mass_scale");
   v.nozzle = factor("nozzle_scale");
+  v.lag = factor("lag_scale");
   t.finish();
 }
 

@@ -28,7 +28,7 @@ State make_state(int num_worlds, std::uint64_t seed) {
   for (std::size_t w = 0; w < n; ++w) s.world_key[w] = static_cast<std::uint32_t>(w);
   // every world the model as compiled until a start says otherwise
   for (auto* scale : {&s.vessel_thrust_scale, &s.vessel_damping_scale, &s.vessel_mass_scale,
-                      &s.vessel_nozzle_scale}) {
+                      &s.vessel_nozzle_scale, &s.vessel_lag_scale}) {
     std::fill(scale->begin(), scale->end(), Real(1));
   }
   return s;
@@ -46,7 +46,7 @@ void begin_motion(const Model& model, State& state, int w, const WorldStart& sta
                  std::isfinite(start.wind_x) && std::isfinite(start.wind_y),
              "reset_world: non-finite start");
   USV_ASSERT(start.thrust_scale > 0 && start.damping_scale > 0 && start.mass_scale > 0 &&
-                 start.nozzle_scale > 0,
+                 start.nozzle_scale > 0 && start.lag_scale > 0,
              "reset_world: vessel scales must be positive");
   state.world_episode[w] += 1;
   state.world_time[w] = 0;
@@ -62,6 +62,7 @@ void begin_motion(const Model& model, State& state, int w, const WorldStart& sta
   state.vessel_damping_scale[w] = start.damping_scale;
   state.vessel_mass_scale[w] = start.mass_scale;
   state.vessel_nozzle_scale[w] = start.nozzle_scale;
+  state.vessel_lag_scale[w] = start.lag_scale;
   const JetCommand<Real> jets = jet_command<Real>(model, start.push, start.turn);
   state.jet_thrust_port[w] = jets.thrust_port;
   state.jet_thrust_starboard[w] = jets.thrust_starboard;

@@ -53,10 +53,34 @@ TEST(VesselVariation, EachFactorMovesTheBoatAsItsPhysicsSays) {
   // the factors at 1 are the file's vessel, bit for bit
   const std::vector<std::string> ones = {
       "vessel_variation.thrust_scale = 1", "vessel_variation.damping_scale = [1, 1]",
-      "vessel_variation.mass_scale = 1.0", "vessel_variation.nozzle_scale = 1"};
+      "vessel_variation.mass_scale = 1.0", "vessel_variation.nozzle_scale = 1",
+      "vessel_variation.lag_scale = 1"};
   const Motion same = after(load(ones), 60, 1, 0);
   EXPECT_EQ(same.u, cruise.u);
   EXPECT_EQ(same.r, cruise.r);
+}
+
+// Surge speed of world 0 after cruising at full push and then `glide` steps with the jets cut.
+float after_cut(const ScenarioSpec& s, int glide) {
+  EnvConfig config;
+  config.num_worlds = 1;
+  BatchEnv env(s, config);
+  const float full[2] = {1, 0}, cut[2] = {0, 0};
+  for (int t = 0; t < 60; ++t) env.step(full);
+  for (int t = 0; t < glide; ++t) env.step(cut);
+  return env.state().hull_u[0];
+}
+
+TEST(VesselVariation, SlowerJetsKeepPushingLongerAfterTheCut) {
+  // the lag factor scales the impeller's spin-down: slower jets leave the boat faster after the
+  // cut, quicker jets slower; the cruise before it nearly the same (a longer command lag only
+  // delays the thrust by milliseconds)
+  const ScenarioSpec plain = load();
+  const float base = after_cut(plain, 10);
+  EXPECT_GT(after_cut(load({"vessel_variation.lag_scale = 1.5"}), 10), base * 1.02f);
+  EXPECT_LT(after_cut(load({"vessel_variation.lag_scale = 0.5"}), 10), base * 0.98f);
+  const float cruise = after_cut(plain, 0);
+  EXPECT_NEAR(after_cut(load({"vessel_variation.lag_scale = 1.5"}), 0), cruise, 0.01f * cruise);
 }
 
 TEST(VesselVariation, DrawnPerWorldAndEpisodeTheSameForAnyThreadCount) {
@@ -103,7 +127,7 @@ TEST(VesselVariationFile, FactorsOutsideTheirRangeAreRefusedByKey) {
   EXPECT_NE(
       message("vessel_variation.thrust_scale = [1.2, 0.8]").find("vessel_variation.thrust_scale"),
       std::string::npos);
-  EXPECT_NE(message("vessel_variation.lag_scale = 1").find("unknown key"), std::string::npos);
+  EXPECT_NE(message("vessel_variation.drag_scale = 1").find("unknown key"), std::string::npos);
   // a sweep's per-world spread is checked before anything is built from it
   EnvConfig config;
   config.num_worlds = 2;
