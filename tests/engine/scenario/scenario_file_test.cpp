@@ -208,6 +208,12 @@ TEST(ScenarioOverrides, AnOverlayFileIsMergedWholeAndNamedInErrors) {
   EXPECT_DOUBLE_EQ(rtk.lidar.noise_variance, 0.0009);
   // the rest of the tables the overlay touches stands
   EXPECT_EQ(rtk.lidar.sectors, load_scenario_file(path).lidar.sectors);
+  // the training overlay draws its delays and every vessel factor
+  const ScenarioSpec train =
+      load_scenario_file(resolve_scenario_path("open-sea"), {"@realism/train"});
+  EXPECT_DOUBLE_EQ(train.timing.pose_delay.max, 0.3);
+  EXPECT_DOUBLE_EQ(train.vessel_variation.lag.min, 0.8);
+  EXPECT_TRUE(train.vessel_variation.varies());
   // a later line wins over the overlay
   EXPECT_DOUBLE_EQ(
       load_scenario_file(path, {"@realism/rtk", "sensors.gnss_sigma_m = 0.5"}).sensors.gnss_sigma,
