@@ -212,8 +212,10 @@ usv_add_test(vo_test SOURCES rl/vo_test.cpp rl/vo_file_test.cpp
 
 # ---- issue 15: libusvpolicy (docs/deployment.md) ----
 usv_add_test(deploy_test SOURCES deploy/policy_library_test.cpp deploy/point_cloud_test.cpp
-             deploy/targets_test.cpp
+             deploy/targets_test.cpp deploy/policy_kernel_test.cpp
              support/counting_allocator.cpp LIBS usv::rl usv::usvpolicy)
+# the forward-pass kernel the library and rl share, tested on its own
+target_include_directories(deploy_test PRIVATE ${PROJECT_SOURCE_DIR}/rl/deploy/src)
 if(USV_BUILD_TOOLS)
   # `cmake --install` of this build, then the example C program built out of tree against it
   # through pkg-config and through find_package(usv), run on a trained policy.

@@ -242,26 +242,21 @@ void read_layers(Reader& r, const float* floats, const std::vector<int>& sizes, 
   }
 }
 
-// Every layer's weights transposed, for kernel::forward_one.
-void transpose_weights(Image& image) {
-  image.transposed.resize(static_cast<std::size_t>(image.parameters));
-  float* t = image.transposed.data();
+// Every layer's weights as kernel::forward_one reads them.
+void pack_weights(Image& image) {
+  image.packed.resize(static_cast<std::size_t>(image.parameters));
+  float* t = image.packed.data();
   for (int l = 0; l < image.net.num_layers; ++l) {
     kernel::Layer& layer = image.net.layers[l];
-    for (int o = 0; o < layer.out; ++o) {
-      for (int i = 0; i < layer.in; ++i) {
-        t[static_cast<std::size_t>(i) * layer.out + o] =
-            layer.weight[static_cast<std::size_t>(o) * layer.in + i];
-      }
-    }
-    layer.weight_t = t;
+    kernel::pack_one(layer, t);
+    layer.packed = t;
     t += static_cast<std::size_t>(layer.in) * layer.out;
   }
 }
 
 // Finite weights can still overflow (3e38 x 10 is infinite, infinity minus infinity NaN), which
 // no field's own check sees: the action of a zero observation must be finite. After
-// transpose_weights, whose transposes forward_one reads.
+// pack_weights, whose layout forward_one reads.
 void require_finite_zero_action(const Reader& r, const Image& image) {
   const kernel::Network& net = image.net;
   const std::vector<float> zero(static_cast<std::size_t>(net.obs_dim), 0.0f);
@@ -299,7 +294,7 @@ Image load_image(const unsigned char* bytes, std::size_t size, const std::string
   if (version >= 3 && !image.contract.present) {
     r.fail("contract.present", "a version-3 file carries the observation contract");
   }
-  transpose_weights(image);
+  pack_weights(image);
   const std::size_t body = r.offset();
   const auto stored = r.get<std::uint64_t>("checksum");
   if (r.remaining() != 0) {

@@ -36,7 +36,7 @@ struct Image {
   // the file, copied into floats (the format keeps every float 4-byte aligned from its start),
   // so the weights are read as the float objects they are; other fields go through memcpy
   std::vector<float> words;
-  std::vector<float> transposed;  // every layer's weight_t, for kernel::forward_one
+  std::vector<float> packed;  // every layer's weights as kernel::forward_one reads them
   kernel::Network net;
   const float* log_std = nullptr;  // [action_dim]
   const float* action_scale = nullptr;

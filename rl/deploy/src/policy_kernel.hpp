@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 namespace usv::kernel {
 
@@ -22,9 +23,9 @@ struct Layer {
   const float* weight = nullptr;
   const float* bias = nullptr;
   int in = 0, out = 0;
-  /// The transpose (in x out), row i holding input i's weights to every output: forward_one
-  /// needs it (vectorised over outputs); forward_block does not.
-  const float* weight_t = nullptr;
+  /// The weights as forward_one reads them (pack_one's layout: in x out floats); forward_block
+  /// does not need them.
+  const float* packed = nullptr;
 };
 
 /// The actor as plain pointers into storage someone else owns.
@@ -112,19 +113,76 @@ inline void forward_block(const Network& p, const float* observations, int count
   }
 }
 
+// Outputs one pass of affine_one keeps in registers over all inputs (8 AVX-512 vectors).
+inline constexpr int kOneTile = 128;
+// Rows of a tile fetched ahead of the one being summed.
+inline constexpr int kPrefetchRows = 8;
+
+// The output tiles of forward_one, in order: 128 wide, then 16 wide, then the last outputs
+// together. `visit(first, width)` for each.
+template <class Visit>
+inline void for_each_tile(int out, Visit&& visit) {
+  int o = 0;
+  for (; o + kOneTile <= out; o += kOneTile) visit(o, kOneTile);
+  for (; o + 16 <= out; o += 16) visit(o, 16);
+  if (o < out) visit(o, out - o);
+}
+
+/// Writes `layer`'s weights [in x out floats] into `packed` tile by tile: the tile of outputs
+/// [first, first + width) as `in` rows of `width` floats from packed + first * in, so each
+/// tile of affine_one streams one contiguous block.
+inline void pack_one(const Layer& layer, float* packed) {
+  for_each_tile(layer.out, [&](int first, int width) {
+    float* tile = packed + static_cast<std::size_t>(first) * layer.in;
+    for (int i = 0; i < layer.in; ++i) {
+      for (int o = 0; o < width; ++o) {
+        tile[static_cast<std::size_t>(i) * width + o] =
+            layer.weight[static_cast<std::size_t>(first + o) * layer.in + i];
+      }
+    }
+  });
+}
+
+// y[o] over the tile [first, first + Width): its partial sums stay in registers over every
+// input, so each weight is loaded once, in order, and y is written once; rows a few ahead are
+// fetched into L1 while these are summed (the weights live in L2 between actions).
+template <int Width>
+inline void affine_tile(const Layer& layer, const float* x, int first, float* y) {
+  float acc[Width];
+  std::copy_n(layer.bias + first, Width, acc);
+  const float* w = layer.packed + static_cast<std::size_t>(first) * layer.in;
+  for (int i = 0; i < layer.in; ++i) {
+    const float xi = x[i];
+    const float* wi = w + static_cast<std::size_t>(i) * Width;
+    // an address past the last row is fetched harmlessly; computed as an integer, since a
+    // pointer past the array's end is undefined
+    const std::uintptr_t next = reinterpret_cast<std::uintptr_t>(wi) + kPrefetchRows * Width * 4;
+    for (int o = 0; o < Width; o += 16)
+      __builtin_prefetch(reinterpret_cast<const void*>(next + 4 * o));
+    for (int o = 0; o < Width; ++o) acc[o] += wi[o] * xi;
+  }
+  std::copy_n(acc, Width, y + first);
+}
+
 // One observation: the same sums as affine() (from the bias, in increasing i, each output on
 // its own), vectorised over the outputs instead of over samples, so it gives forward_block's
 // bits at 1/16 of its work for a single observation.
 inline void affine_one(const Layer& layer, const float* x, float* y) {
-  std::copy_n(layer.bias, layer.out, y);
-  for (int i = 0; i < layer.in; ++i) {
-    const float xi = x[i];
-    const float* w = layer.weight_t + static_cast<std::size_t>(i) * layer.out;
-    for (int o = 0; o < layer.out; ++o) y[o] += w[o] * xi;
-  }
+  for_each_tile(layer.out, [&](int first, int width) {
+    switch (width) {  // every width for_each_tile makes, each a fixed-size kernel
+      // clang-format off
+#define USV_TILE(n) case n: return affine_tile<n>(layer, x, first, y);
+      USV_TILE(kOneTile)
+      USV_TILE(1) USV_TILE(2) USV_TILE(3) USV_TILE(4) USV_TILE(5) USV_TILE(6) USV_TILE(7)
+      USV_TILE(8) USV_TILE(9) USV_TILE(10) USV_TILE(11) USV_TILE(12) USV_TILE(13) USV_TILE(14)
+      USV_TILE(15) USV_TILE(16)
+#undef USV_TILE
+      // clang-format on
+    }
+  });
 }
 
-/// forward_block for one observation, bitwise equal to it; needs every layer's weight_t.
+/// forward_block for one observation, bitwise equal to it; needs every layer's `packed`.
 /// `a` and `b`: scratch of widest() floats each.
 inline void forward_one(const Network& p, const float* observation, float* raw, float* a,
                         float* b) {
