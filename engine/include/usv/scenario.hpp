@@ -231,4 +231,9 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
 /// <scenarios>/traffic/head-on.toml; a name ending in .toml or naming a file passes through.
 std::string resolve_scenario_path(const std::string& name_or_path);
 
+/// A shipped file of one of the scenario folder's subfolders by its short name: "default" in
+/// `folder` "dwa" -> <scenarios>/dwa/default.toml; anything with a '/' or ending in ".toml" is a
+/// path and passes through.
+std::string resolve_shipped_path(const std::string& folder, const std::string& name_or_path);
+
 }  // namespace usv

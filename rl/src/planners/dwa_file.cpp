@@ -4,8 +4,6 @@
 #include "usv/scenario.hpp"
 #include "usv/toml_fields.hpp"
 
-#include <filesystem>
-
 namespace usv::rl {
 
 DwaSettings load_dwa_file(const std::string& path) {
@@ -60,11 +58,7 @@ DwaSettings load_dwa_file(const std::string& path) {
 }
 
 std::string resolve_dwa_path(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
-    return name_or_path;
-  }
-  const std::filesystem::path scenario = resolve_scenario_path(name_or_path);
-  return (scenario.parent_path() / "dwa" / scenario.filename()).string();
+  return resolve_shipped_path("dwa", name_or_path);
 }
 
 }  // namespace usv::rl

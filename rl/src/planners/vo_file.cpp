@@ -4,8 +4,6 @@
 #include "usv/scenario.hpp"
 #include "usv/toml_fields.hpp"
 
-#include <filesystem>
-
 namespace usv::rl {
 namespace {
 
@@ -74,11 +72,7 @@ VoSettings load_vo_file(const std::string& path) {
 }
 
 std::string resolve_vo_path(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
-    return name_or_path;
-  }
-  const std::filesystem::path scenario = resolve_scenario_path(name_or_path);
-  return (scenario.parent_path() / "vo" / scenario.filename()).string();
+  return resolve_shipped_path("vo", name_or_path);
 }
 
 }  // namespace usv::rl

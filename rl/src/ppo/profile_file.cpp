@@ -123,11 +123,7 @@ TrainSpec train_spec_of(const LearnerProfile& profile) {
 }
 
 std::string resolve_profile_path(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
-    return name_or_path;
-  }
-  const std::filesystem::path scenario = resolve_scenario_path(name_or_path);
-  return (scenario.parent_path() / "ppo" / scenario.filename()).string();
+  return resolve_shipped_path("ppo", name_or_path);
 }
 
 }  // namespace usv::rl

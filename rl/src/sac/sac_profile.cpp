@@ -53,11 +53,7 @@ SacSpec load_sac_profile_file(const std::string& path) {
 }
 
 std::string resolve_sac_profile_path(const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
-    return name_or_path;
-  }
-  const std::filesystem::path scenario = resolve_scenario_path(name_or_path);
-  return (scenario.parent_path() / "sac" / scenario.filename()).string();
+  return resolve_shipped_path("sac", name_or_path);
 }
 
 }  // namespace usv::rl
