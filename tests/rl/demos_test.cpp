@@ -103,6 +103,14 @@ TEST_F(Demos, MalformedOrMismatchedJsonIsRefused) {
       std::string::npos)
       << error_of(path("short_obs.json"));
   EXPECT_NE(error_of(path("none.json")).find("none.json: cannot open"), std::string::npos);
+  // a file of a later format version is refused by name, not read by today's rules
+  const std::string version = "\"version\":1";
+  ASSERT_NE(text.find(version), std::string::npos);
+  std::ofstream(path("v2.json")) << std::string(text).replace(text.find(version), version.size(),
+                                                              "\"version\":2");
+  EXPECT_NE(error_of(path("v2.json")).find("v2.json: version: 2 unsupported (expected 1)"),
+            std::string::npos)
+      << error_of(path("v2.json"));
 }
 
 TEST_F(Demos, IncompleteOrInvalidEpisodesAreNeverWritten) {

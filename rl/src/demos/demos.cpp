@@ -75,8 +75,8 @@ DemoSet from_binary(const std::string& bytes, const std::string& source) {
   r.get<std::uint64_t>("magic");
   const auto version = r.get<std::uint32_t>("version");
   if (version != kVersion) {
-    throw InputError(source + ": version: " + std::to_string(version) +
-                     " unsupported (expected 1)");
+    throw InputError(source + ": version: " + std::to_string(version) + " unsupported (expected " +
+                     std::to_string(kVersion) + ")");
   }
   DemoSet d;
   d.obs_dim = static_cast<int>(r.get<std::uint32_t>("obs_dim"));
@@ -142,6 +142,11 @@ DemoSet from_json(const std::string& text, const std::string& source) {
   try {
     if (field(root, "format", "").get<std::string>() != "usv-demos") {
       throw InputError(source + ": format: expected \"usv-demos\"");
+    }
+    const auto version = json_integer<std::uint32_t>(field(root, "version", ""), source, "version");
+    if (version != kVersion) {
+      throw InputError(source + ": version: " + std::to_string(version) +
+                       " unsupported (expected " + std::to_string(kVersion) + ")");
     }
     DemoSet d;
     d.scenario = field(root, "scenario", "").get<std::string>();
