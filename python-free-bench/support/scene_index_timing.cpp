@@ -3,8 +3,8 @@
 #include "collision/shapes.hpp"
 #include "scene/scene_contact.hpp"
 #include "scene/scene_lidar.hpp"
-#include "util/fnv.hpp"
 
+#include "usv/fnv.hpp"
 #include "usv/rng.hpp"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -78,7 +78,7 @@ IndexTiming time_index(const std::string& name, const detail::StaticScene& scene
   std::vector<double> seconds;
   long long gathered = 0;
   for (int r = 0; r < repeats; ++r) {
-    std::uint64_t h = detail::kFnvOffset;
+    std::uint64_t h = kFnvOffset;
     gathered = 0;
     const auto start = std::chrono::steady_clock::now();
     for (const Pose& p : poses) {
@@ -86,14 +86,14 @@ IndexTiming time_index(const std::string& name, const detail::StaticScene& scene
       gathered += static_cast<long long>(candidates.size());
       detail::cast_elements(lidar, scene, p.x, p.y, p.psi, candidates.data(),
                             static_cast<int>(candidates.size()), scan);
-      detail::fnv1a(h, scan.ranges.data(), scan.ranges.size() * sizeof(Real));
+      fnv1a_add(h, scan.ranges.data(), scan.ranges.size() * sizeof(Real));
       detail::clear_scan(lidar, scan);
       gather(p.x, p.y, shapes.hull_bound_radius, contact_candidates);
       // which element is found first differs with the index's order: hash whether any is
       const bool touches =
           detail::contact_elements(shapes, scene, p.x, p.y, p.psi, contact_candidates.data(),
                                    static_cast<int>(contact_candidates.size()), result) >= 0;
-      detail::fnv1a(h, &touches, sizeof touches);
+      fnv1a_add(h, &touches, sizeof touches);
     }
     seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

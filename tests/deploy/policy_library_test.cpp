@@ -4,6 +4,7 @@
 #include "support/counting_allocator.hpp"
 #include "usv_policy.h"
 
+#include "usv/fnv.hpp"
 #include "usv/rng.hpp"
 
 #include <gtest/gtest.h>
@@ -228,11 +229,7 @@ TEST(PolicyLibrary, VersionOneFilesActButCannotObserve) {
   // version 1 is version 2 without the contract's presence word before the checksum
   bytes.erase(bytes.size() - 12, 4);
   bytes[8] = 1;
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i + 8 < bytes.size(); ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
+  const std::uint64_t h = fnv1a(bytes.data(), bytes.size() - 8);
   std::memcpy(bytes.data() + bytes.size() - 8, &h, 8);
   std::ofstream(f.path, std::ios::binary | std::ios::trunc) << bytes;
   const rl::Policy reread = rl::load_policy(f.path);  // rl reads version 1 too

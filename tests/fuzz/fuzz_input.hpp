@@ -4,6 +4,7 @@
 // resealed, so mutations reach the parser behind the checksum.
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -37,11 +38,7 @@ inline std::string write_scratch(const std::string& text, const std::string& suf
 inline std::string resealed(std::string text) {
   if (text.size() < 8) return text;
   const std::size_t body = text.size() - 8;
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < body; ++i) {
-    h ^= static_cast<unsigned char>(text[i]);
-    h *= 1099511628211ull;
-  }
+  const std::uint64_t h = fnv1a(text.data(), body);
   for (int b = 0; b < 8; ++b) text[body + b] = static_cast<char>((h >> (8 * b)) & 0xff);
   return text;
 }

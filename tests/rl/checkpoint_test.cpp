@@ -5,6 +5,7 @@
 #include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -165,11 +166,7 @@ TEST_F(Checkpoint, KeepsTheExpertsLabels) {
     v = -v;
     std::memcpy(flipped.data() + at, &v, sizeof v);
   }
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < end; ++i) {
-    h ^= static_cast<unsigned char>(flipped[i]);
-    h *= 1099511628211ull;
-  }
+  const std::uint64_t h = fnv1a(flipped.data(), end);
   std::memcpy(flipped.data() + end, &h, sizeof h);
   std::ofstream(path("flipped.usvckpt"), std::ios::binary) << flipped;
   const auto resumed = [&](const std::string& name) {

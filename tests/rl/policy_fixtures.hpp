@@ -5,6 +5,7 @@
 #include "usvrl/ppo/trainer.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 #include "usv/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -41,12 +42,7 @@ inline void write_bytes(const fs::path& path, const std::string& bytes) {
 }
 
 inline std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
+  return usv::fnv1a(bytes.data(), length);
 }
 
 // A model whose actor gives actions spread over [-1, 1] (the initialiser's small output scale

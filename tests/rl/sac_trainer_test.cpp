@@ -6,6 +6,8 @@
 #include "support/scenes.hpp"
 #include "usvrl/eval/evaluate.hpp"
 
+#include "usv/fnv.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -17,16 +19,13 @@ namespace {
 ScenarioSpec phase1() { return load_scenario_file(resolve_scenario_path("phase1")); }
 
 std::uint64_t hash_floats(std::uint64_t h, const float* data, Eigen::Index n) {
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(n) * sizeof(float); ++i) {
-    h = (h ^ bytes[i]) * 1099511628211ull;
-  }
+  fnv1a_add(h, data, static_cast<std::size_t>(n) * sizeof(float));
   return h;
 }
 
 // FNV-1a over every learned parameter: the networks, the targets and log alpha.
 std::uint64_t hash_model(const SacModel& m) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = kFnvOffset;
   for (const Mlp<float>* net : {&m.actor, &m.q1, &m.q2, &m.q1_target, &m.q2_target}) {
     h = hash_floats(h, net->parameters().data(), net->parameters().size());
   }

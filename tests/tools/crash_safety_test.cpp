@@ -10,6 +10,7 @@
 #include "usvrl/policy/policy_file.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,13 +40,9 @@ std::string slurp(const std::string& path) {
 bool checkpoint_is_whole(const std::string& path) {
   const std::string bytes = slurp(path);
   if (bytes.size() < 16 || bytes.compare(0, 8, "USVCKPT1") != 0) return false;
-  std::uint64_t h = 1469598103934665603ull, stored = 0;
-  for (std::size_t i = 0; i < bytes.size() - 8; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
+  std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
-  return stored == h;
+  return stored == usv::fnv1a(bytes.data(), bytes.size() - 8);
 }
 
 // The env_steps of each metrics.csv row; fails on a partial row (other column count, or a last

@@ -4,9 +4,9 @@
 #include "dynamics/block_loop.hpp"
 #include "env/env_impl.hpp"
 #include "util/fast_math.hpp"
-#include "util/fnv.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <omp.h>
 
@@ -72,16 +72,16 @@ void BatchEnv::step(const float* actions) {
 namespace {
 
 void hash_record(std::uint64_t& h, const EpisodeRecord& r) {
-  detail::fnv1a(h, &r.episode_return, sizeof r.episode_return);
-  detail::fnv1a(h, &r.length, sizeof r.length);
-  detail::fnv1a(h, &r.outcome, sizeof r.outcome);
-  detail::fnv1a(h, r.terms, sizeof r.terms);
-  detail::fnv1a(h, &r.path_length, sizeof r.path_length);
-  detail::fnv1a(h, &r.collision_obstacle, sizeof r.collision_obstacle);
-  detail::fnv1a(h, &r.collision_kind, sizeof r.collision_kind);
-  detail::fnv1a(h, &r.collision_chart_obstacle, sizeof r.collision_chart_obstacle);
-  detail::fnv1a(h, &r.collision_chart_kind, sizeof r.collision_chart_kind);
-  detail::fnv1a(h, &r.collision_charted, sizeof r.collision_charted);
+  fnv1a_add(h, &r.episode_return, sizeof r.episode_return);
+  fnv1a_add(h, &r.length, sizeof r.length);
+  fnv1a_add(h, &r.outcome, sizeof r.outcome);
+  fnv1a_add(h, r.terms, sizeof r.terms);
+  fnv1a_add(h, &r.path_length, sizeof r.path_length);
+  fnv1a_add(h, &r.collision_obstacle, sizeof r.collision_obstacle);
+  fnv1a_add(h, &r.collision_kind, sizeof r.collision_kind);
+  fnv1a_add(h, &r.collision_chart_obstacle, sizeof r.collision_chart_obstacle);
+  fnv1a_add(h, &r.collision_chart_kind, sizeof r.collision_chart_kind);
+  fnv1a_add(h, &r.collision_charted, sizeof r.collision_charted);
 }
 
 }  // namespace
@@ -90,14 +90,14 @@ std::uint64_t BatchEnv::state_hash() const {
   const Impl& m = *impl_;
   std::uint64_t h = hash_state(m.state);
 #define USV_HASH_ENV_FIELD(name, type, width) \
-  detail::fnv1a(h, m.name.data(), m.name.size() * sizeof(type));
+  fnv1a_add(h, m.name.data(), m.name.size() * sizeof(type));
   USV_ENV_FIELDS(USV_HASH_ENV_FIELD)
 #undef USV_HASH_ENV_FIELD
   for (const EpisodeRecord& r : m.records) hash_record(h, r);
   for (const EpisodeRecord& r : m.running) hash_record(h, r);
   if (m.env.dims.pilot_lanes > 0) {
     const std::uint64_t lanes = hash_state(m.pilots);
-    detail::fnv1a(h, &lanes, sizeof lanes);
+    fnv1a_add(h, &lanes, sizeof lanes);
   }
   return h;
 }
@@ -106,16 +106,16 @@ std::uint64_t BatchEnv::world_hash(int w) const {
   const Impl& m = *impl_;
   const EnvDims& dims = m.env.dims;
   std::uint64_t h = hash_world(m.state, w);
-#define USV_HASH_ENV_WORLD(name, type, width)                             \
-  detail::fnv1a(h, m.name.data() + static_cast<std::size_t>(w) * (width), \
-                static_cast<std::size_t>(width) * sizeof(type));
+#define USV_HASH_ENV_WORLD(name, type, width)                         \
+  fnv1a_add(h, m.name.data() + static_cast<std::size_t>(w) * (width), \
+            static_cast<std::size_t>(width) * sizeof(type));
   USV_ENV_FIELDS(USV_HASH_ENV_WORLD)
 #undef USV_HASH_ENV_WORLD
   hash_record(h, m.records[w]);
   hash_record(h, m.running[w]);
   for (int j = 0; j < dims.pilot_lanes; ++j) {
     const std::uint64_t lane = hash_world(m.pilots, w * dims.pilot_lanes + j);
-    detail::fnv1a(h, &lane, sizeof lane);
+    fnv1a_add(h, &lane, sizeof lane);
   }
   return h;
 }

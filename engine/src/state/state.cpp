@@ -4,9 +4,9 @@
 
 #include "dynamics/actuators.hpp"
 #include "dynamics/wave_field.hpp"
-#include "util/fnv.hpp"
 
 #include "usv/assert.hpp"
+#include "usv/fnv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -102,15 +102,12 @@ void reset_companion(const Model& model, State& state, int a, const WorldStart& 
   copy(state.air_wind_y, world.air_wind_y, 1);
 }
 
-using detail::fnv1a;
-using detail::kFnvOffset;
-
 std::uint64_t hash_state(const State& state) {
   std::uint64_t h = kFnvOffset;
   const std::int64_t worlds = state.num_worlds;
-  fnv1a(h, &worlds, sizeof worlds);
+  fnv1a_add(h, &worlds, sizeof worlds);
 #define USV_HASH_FIELD(name, type, width) \
-  fnv1a(h, state.name.data(), state.name.size() * sizeof(type));
+  fnv1a_add(h, state.name.data(), state.name.size() * sizeof(type));
   USV_DYNAMICS_FIELDS(USV_HASH_FIELD)
 #undef USV_HASH_FIELD
   return h;
@@ -120,7 +117,7 @@ std::uint64_t hash_world(const State& state, int w) {
   USV_ASSERT(w >= 0 && w < state.num_worlds, "hash_world: world index out of range");
   std::uint64_t h = kFnvOffset;
 #define USV_HASH_WORLD_FIELD(name, type, width) \
-  fnv1a(h, state.name.data() + static_cast<std::size_t>(w) * (width), (width) * sizeof(type));
+  fnv1a_add(h, state.name.data() + static_cast<std::size_t>(w) * (width), (width) * sizeof(type));
   USV_DYNAMICS_FIELDS(USV_HASH_WORLD_FIELD)
 #undef USV_HASH_WORLD_FIELD
   return h;

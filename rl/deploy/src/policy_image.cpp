@@ -5,6 +5,7 @@
 #include "policy_image.hpp"
 
 #include "usv/env_spec.hpp"
+#include "usv/fnv.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -16,15 +17,6 @@ namespace {
 constexpr char kMagic[8] = {'U', 'S', 'V', 'P', 'O', 'L', '1', '\0'};
 constexpr std::uint32_t kMaxSize = 100000, kMaxText = 65536;
 constexpr std::uint32_t kLinear = 0, kRelu = 1, kTanh = 2;
-
-std::uint64_t fnv1a(const unsigned char* bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= bytes[i];
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 class Reader {
  public:

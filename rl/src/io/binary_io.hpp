@@ -4,6 +4,7 @@
 // any shortfall, and the FNV-1a 64 checksum each format ends with.
 
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -23,13 +24,9 @@ inline std::string read_file_bytes(const std::string& path) {
   return bytes.str();
 }
 
+/// The checksum of the first `length` bytes (usv/fnv.hpp).
 inline std::uint64_t fnv1a(const std::string& bytes, std::size_t length) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < length; ++i) {
-    h ^= static_cast<unsigned char>(bytes[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
+  return usv::fnv1a(bytes.data(), length);
 }
 
 template <class T>

@@ -8,6 +8,7 @@
 #include "usv/chart_scenario.hpp"
 #include "usv/env_spec.hpp"
 #include "usv/error.hpp"
+#include "usv/fnv.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,12 +22,10 @@ namespace {
 constexpr double kEncounterRange = 10.0;
 
 struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = kFnvOffset;
   template <class T>
   void add(const T& value) {
-    unsigned char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));
-    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+    fnv1a_add(h, &value, sizeof(T));
   }
 };
 
