@@ -1,5 +1,6 @@
 #include "support/learner_throughput.hpp"
 
+#include "support/bf16_gemm.hpp"
 #include "usvrl/nn/gaussian.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -35,6 +36,34 @@ double gemm_ceiling_gflops(int threads) {
   const double gflops = 2.0 * 512 * 512 * 3000 * reps / seconds_since(t0) / 1e9;
   Eigen::setNbThreads(1);  // the learner's setting
   return gflops;
+}
+
+double bf16_ceiling_gflops(int threads) {
+  if (!bf16_gemm_supported()) return 0;
+  constexpr int m = 512, k = 512, n = 3000, kPanel = 12;  // kPanel: the kernel's B panel width
+  const Eigen::MatrixXf a = Eigen::MatrixXf::Random(m, k), b = Eigen::MatrixXf::Random(k, n);
+  std::vector<std::uint32_t> packed_a(bf16_packed_a_words(m, k)),
+      packed_b(bf16_packed_b_words(k, n));
+  bf16_pack_a(a.data(), m, false, m, k, packed_a.data());
+  bf16_pack_b(b.data(), k, false, k, n, packed_b.data());
+  Eigen::MatrixXf c(m, n);
+  const int panels = (n + kPanel - 1) / kPanel;
+  const std::size_t panel_words = bf16_packed_b_words(k, kPanel);
+  const auto multiply = [&] {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int t = 0; t < threads; ++t) {
+      const int p0 = panels * t / threads, p1 = panels * (t + 1) / threads;
+      const int j0 = p0 * kPanel, j1 = std::min(n, p1 * kPanel);
+      if (j1 <= j0) continue;
+      bf16_gemm_packed(packed_a.data(), packed_b.data() + p0 * panel_words, m, j1 - j0, k,
+                       c.data() + static_cast<std::size_t>(j0) * m, m, false);
+    }
+  };
+  multiply();  // warm-up
+  const int reps = 40;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < reps; ++i) multiply();
+  return 2.0 * m * k * n * reps / seconds_since(t0) / 1e9;
 }
 
 namespace {
@@ -112,6 +141,7 @@ LearnerThroughput measure_learner(const std::string& profile, int threads, int s
   r.update_s = times[times.size() / 2];
   r.gflops = rl::ppo_update_flops(model, r.samples, spec.epochs) / r.update_s / 1e9;
   r.gemm_ceiling_gflops = gemm_ceiling_gflops(threads);
+  r.bf16_ceiling_gflops = bf16_ceiling_gflops(threads);
   r.samples_per_s = static_cast<double>(r.samples) * spec.epochs / r.update_s;
   return r;
 }

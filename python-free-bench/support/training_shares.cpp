@@ -61,6 +61,10 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
   r.update_share = sum.update_seconds / wall;
   r.update_gflops = flops / sum.update_seconds / 1e9;
   r.gemm_ceiling_gflops = gemm_ceiling_gflops(threads);
+  r.bf16_ceiling_gflops = bf16_ceiling_gflops(threads);
+  // ppo_update_flops counts forward + backward, three forwards, per sample and epoch
+  const double rollout_flops = rl::ppo_update_flops(trainer.model(), 1, 1) / 3.0;
+  r.flops_per_step = flops / (static_cast<double>(per_update) * updates) + rollout_flops;
   return r;
 }
 

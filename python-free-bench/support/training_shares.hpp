@@ -20,6 +20,12 @@ struct TrainingShares {
   double update_share = 0;     // returns, demonstrations and the PPO epochs
   double update_gflops = 0;    // of the update's forward and backward passes
   double gemm_ceiling_gflops = 0;
+  double bf16_ceiling_gflops = 0;  // 0 without AVX-512 BF16 (learner_throughput.hpp)
+  // [FLOP] per env step: the rollout's actor and critic passes and its share of the update
+  double flops_per_step = 0;
+  // The roofline: env-steps/s if the learner's FLOPs ran at each ceiling and nothing else took time
+  double roofline_steps_per_s() const { return gemm_ceiling_gflops * 1e9 / flops_per_step; }
+  double bf16_roofline_steps_per_s() const { return bf16_ceiling_gflops * 1e9 / flops_per_step; }
 };
 
 /// Trains `updates` + 1 updates of `profile` on `scenario` with `worlds` worlds and `threads`

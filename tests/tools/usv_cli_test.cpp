@@ -197,6 +197,17 @@ TEST(UsvCli, BenchTrainReportsItsSharesAndTheProfilesShape) {
   for (const char* key : {"steps_per_s", "update_gflops", "gemm_ceiling_gflops"}) {
     EXPECT_GT(json[key].get<double>(), 0.0) << key;
   }
+  // the paper's actor and the 256-256 critic: a few MFLOP per env step; the roofline is the
+  // ceiling over it, and the bf16 one is measured wherever the CPU has the instructions
+  const double flops = json["flops_per_step"].get<double>();
+  EXPECT_GT(flops, 1e6);
+  EXPECT_LT(flops, 1e7);
+  EXPECT_DOUBLE_EQ(json["roofline_steps_per_s"].get<double>(),
+                   json["gemm_ceiling_gflops"].get<double>() * 1e9 / flops);
+  if (__builtin_cpu_supports("avx512bf16")) {
+    EXPECT_GT(json["bf16_ceiling_gflops"].get<double>(), 0.0);
+    EXPECT_GT(json["bf16_roofline_steps_per_s"].get<double>(), 0.0);
+  }
   const usv::test::ScratchDir scratch;
   const CommandResult sac =
       usv("train --algo sac --scenario phase1 --rollout-steps 8 --out " + scratch.file("never"));

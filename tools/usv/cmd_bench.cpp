@@ -249,7 +249,8 @@ void add_bench_learner_command(CLI::App& bench) {
   CLI::App* learner = bench.add_subcommand(
       "learner",
       "time of one PPO update on phase-2 data (paper: 80 full-batch epochs over 3,000 "
-      "samples) and its GFLOP/s beside the GEMM ceiling measured in the same run");
+      "samples) and its GFLOP/s beside the float32 and bf16 GEMM ceilings measured in the same "
+      "run");
   learner->add_option("--profile", options->profile, "paper or modern")
       ->check(CLI::IsMember({"paper", "modern"}))
       ->capture_default_str();
@@ -275,16 +276,18 @@ void add_bench_learner_command(CLI::App& bench) {
                   {"gflops", r.gflops},
                   {"gemm_ceiling_gflops", r.gemm_ceiling_gflops},
                   {"ceiling_fraction", r.gflops / r.gemm_ceiling_gflops},
+                  {"bf16_ceiling_gflops", r.bf16_ceiling_gflops},
                   {"samples_per_s", r.samples_per_s},
                   {"machine", bench::machine_description()}});
       return;
     }
     std::printf(
         "%s\n%s profile, %d threads: one update of %d epochs over %d samples in %.3f s, "
-        "%.1f GFLOP/s (GEMM ceiling %.1f GFLOP/s, %.0f %%), %.3g samples/s\n",
+        "%.1f GFLOP/s (GEMM ceiling %.1f GFLOP/s, %.0f %%; bf16 ceiling %.1f GFLOP/s), %.3g "
+        "samples/s\n",
         bench::machine_description().c_str(), r.profile.c_str(), r.threads, r.epochs, r.samples,
         r.update_s, r.gflops, r.gemm_ceiling_gflops, 100 * r.gflops / r.gemm_ceiling_gflops,
-        r.samples_per_s);
+        r.bf16_ceiling_gflops, r.samples_per_s);
   });
 }
 

@@ -24,7 +24,8 @@ void add_bench_train_command(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "train",
       "a short PPO run of a profile: env-steps/s end to end and the shares of env, inference "
-      "and update, with the update's GFLOP/s beside the GEMM ceiling of the same threads");
+      "and update, with the update's GFLOP/s beside the GEMM ceilings of the same threads and "
+      "the roofline env-steps/s they allow");
   add_scenario_option(cmd, o->scenario, "scenario name or file");
   cmd->add_option("--profile", o->profile, "PPO profile name or file (scenarios/ppo/)")
       ->capture_default_str();
@@ -58,6 +59,10 @@ void add_bench_train_command(CLI::App& bench) {
                   {"update_share", r.update_share},
                   {"update_gflops", r.update_gflops},
                   {"gemm_ceiling_gflops", r.gemm_ceiling_gflops},
+                  {"bf16_ceiling_gflops", r.bf16_ceiling_gflops},
+                  {"flops_per_step", r.flops_per_step},
+                  {"roofline_steps_per_s", r.roofline_steps_per_s()},
+                  {"bf16_roofline_steps_per_s", r.bf16_roofline_steps_per_s()},
                   {"machine", bench::machine_description()}});
       return;
     }
@@ -65,11 +70,13 @@ void add_bench_train_command(CLI::App& bench) {
         "%s\n%s, profile %s: %d worlds x %d steps per update, %d epochs x %d minibatches, %d "
         "threads%s\n%.4g env-steps/s end to end over %d updates\nshares: env %.0f %%, inference "
         "%.0f %%, expert labels %.0f %%, update %.0f %% (%.1f GFLOP/s of a %.1f GFLOP/s GEMM "
-        "ceiling)\n",
+        "ceiling)\nroofline: %.3g MFLOP per env step, %.4g env-steps/s at the float32 ceiling, "
+        "%.4g at the bf16 one (%.1f GFLOP/s)\n",
         bench::machine_description().c_str(), r.scenario.c_str(), r.profile.c_str(), r.worlds,
         r.rollout_steps, r.epochs, r.minibatches, r.threads, r.demos ? ", with demonstrations" : "",
         r.steps_per_s, r.updates, 100 * r.env_share, 100 * r.inference_share, 100 * r.label_share,
-        100 * r.update_share, r.update_gflops, r.gemm_ceiling_gflops);
+        100 * r.update_share, r.update_gflops, r.gemm_ceiling_gflops, r.flops_per_step / 1e6,
+        r.roofline_steps_per_s(), r.bf16_roofline_steps_per_s(), r.bf16_ceiling_gflops);
   });
 }
 
