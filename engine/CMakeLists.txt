@@ -17,6 +17,8 @@ add_library(usv_engine
   src/trials/identifiability.cpp
   src/trials/trial_data.cpp
   src/scenario/scenario_file.cpp
+  src/scenario/realism_file.cpp
+  src/scenario/scenario_paths.cpp
   src/scenario/generator_file.cpp
   src/scenario/water_file.cpp
   src/scenario/traffic_file.cpp

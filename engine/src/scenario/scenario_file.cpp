@@ -1,6 +1,7 @@
 // Scenario files: docs/scenario-format.md. Every key is checked for type and range, unknown keys
 // are refused, and the combination is checked (start clear of obstacles, goal ranges).
 #include "scenario/generator_file.hpp"
+#include "scenario/realism_file.hpp"
 #include "scenario/traffic_file.hpp"
 #include "scenario/water_file.hpp"
 
@@ -244,55 +245,6 @@ void read_observation(TomlFields t, ObservationSpec& o) {
   t.finish();
 }
 
-// After [step] and [observation]: the command delay is a whole number of physics steps, and the
-// target channel's delay needs the channel.
-void read_timing(TomlFields t, ScenarioSpec& s) {
-  TimingSpec& timing = s.timing;
-  timing.lidar_delay = detail::read_range(t, "lidar_delay_s", {}, 0.0, kMaxObservationDelay);
-  timing.pose_delay = detail::read_range(t, "pose_delay_s", {}, 0.0, kMaxObservationDelay);
-  timing.targets_delay = detail::read_range(t, "targets_delay_s", {}, 0.0, kMaxObservationDelay);
-  if (timing.targets_delay.max > 0 && s.observation.targets.count == 0) {
-    t.fail("targets_delay_s", "needs the target channel ([observation.targets])");
-  }
-  const double period = s.step.physics_dt * s.step.substeps;
-  timing.command_delay = t.number_or("command_delay_s", 0.0, 0.0, period);
-  const long held = std::lround(timing.command_delay / s.step.physics_dt);
-  if (held >= s.step.substeps) {
-    t.fail("command_delay_s", "rounds to " + std::to_string(held) + " physics steps of " +
-                                  std::to_string(s.step.physics_dt) +
-                                  " s: must be fewer than the action period's " +
-                                  std::to_string(s.step.substeps));
-  }
-  s.step.command_delay_substeps = static_cast<int>(held);
-  t.finish();
-}
-
-void read_sensors(TomlFields t, SensorSpec& s) {
-  constexpr double kDegree = kPi / 180;
-  s.gnss_sigma = t.number_or("gnss_sigma_m", 0.0, 0.0, 100.0);
-  s.gnss_bias_sigma = t.number_or("gnss_bias_sigma_m", 0.0, 0.0, 100.0);
-  s.gnss_bias_time = t.number_or("gnss_bias_time_s", s.gnss_bias_time, 0.1, 1e5);
-  s.heading_sigma = t.number_or("heading_sigma_deg", 0.0, 0.0, 90.0) * kDegree;
-  s.yaw_rate_sigma = t.number_or("yaw_rate_sigma_dps", 0.0, 0.0, 90.0) * kDegree;
-  s.speed_sigma = t.number_or("speed_sigma_mps", 0.0, 0.0, 10.0);
-  s.lidar_dropout = t.number_or("lidar_dropout", 0.0, 0.0, 1.0);
-  s.lidar_resolution = t.number_or("lidar_resolution_m", 0.0, 0.0, 1.0);
-  s.surface_returns = t.number_or("lidar_surface_returns_per_m", 0.0, 0.0, 100.0);
-  t.finish();
-}
-
-void read_vessel_variation(TomlFields t, VesselVariationSpec& v) {
-  const auto factor = [&t](std::string_view key) {
-    return detail::read_range(t, key, Range{1, 1}, 0.25, 4.0);
-  };
-  v.thrust = factor("thrust_scale");
-  v.damping = factor("damping_scale");
-  v.mass = factor("mass_scale");
-  v.nozzle = factor("nozzle_scale");
-  v.lag = factor("lag_scale");
-  t.finish();
-}
-
 // One line of TOML, or `@FILE`: a TOML file of tables merged whole, named by its path in errors
 // (a shipped overlay by its short name: `@realism/rtk` is scenarios/realism/rtk.toml).
 toml::table parse_override(const std::string& line) {
@@ -344,10 +296,10 @@ ScenarioSpec parse_scenario(const std::string& text, const std::string& source_n
   read_episode(top.table("episode"), s.episode);
   if (top.has_table("drums")) read_drums(top.table("drums"), s.drums);
   if (top.has_table("observation")) read_observation(top.table("observation"), s.observation);
-  if (top.has_table("timing")) read_timing(top.table("timing"), s);
-  if (top.has_table("sensors")) read_sensors(top.table("sensors"), s.sensors);
+  if (top.has_table("timing")) detail::read_timing(top.table("timing"), s);
+  if (top.has_table("sensors")) detail::read_sensors(top.table("sensors"), s.sensors);
   if (top.has_table("vessel_variation")) {
-    read_vessel_variation(top.table("vessel_variation"), s.vessel_variation);
+    detail::read_vessel_variation(top.table("vessel_variation"), s.vessel_variation);
   }
   if (top.has_table("generator")) {
     s.generator = detail::read_generator(top.table("generator"), s);
@@ -382,20 +334,6 @@ ScenarioSpec load_scenario_file(const std::string& path,
                                 const std::vector<std::string>& overrides) {
   const std::string base = std::filesystem::path(path).parent_path().string();
   return parse_scenario(read_text_file(path), path, base.empty() ? "." : base, overrides);
-}
-
-std::string resolve_scenario_path(const std::string& name_or_path) {
-  if (name_or_path.ends_with(".toml") || std::filesystem::exists(name_or_path)) {
-    return name_or_path;
-  }
-  return std::string(USV_SCENARIO_DIR) + "/" + name_or_path + ".toml";
-}
-
-std::string resolve_shipped_path(const std::string& folder, const std::string& name_or_path) {
-  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".toml")) {
-    return name_or_path;
-  }
-  return std::string(USV_SCENARIO_DIR) + "/" + folder + "/" + name_or_path + ".toml";
 }
 
 }  // namespace usv
