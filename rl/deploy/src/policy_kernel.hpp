@@ -156,9 +156,11 @@ inline void affine_tile(const Layer& layer, const float* x, int first, float* y)
     const float* wi = w + static_cast<std::size_t>(i) * Width;
     // an address past the last row is fetched harmlessly; computed as an integer, since a
     // pointer past the array's end is undefined
-    const std::uintptr_t next = reinterpret_cast<std::uintptr_t>(wi) + kPrefetchRows * Width * 4;
-    for (int o = 0; o < Width; o += 16)
-      __builtin_prefetch(reinterpret_cast<const void*>(next + 4 * o));
+    const std::uintptr_t next =
+        reinterpret_cast<std::uintptr_t>(wi) + sizeof(float) * kPrefetchRows * Width;
+    for (int o = 0; o < Width; o += 16) {  // one 64-byte line per 16 floats
+      __builtin_prefetch(reinterpret_cast<const void*>(next + sizeof(float) * o));
+    }
     for (int o = 0; o < Width; ++o) acc[o] += wi[o] * xi;
   }
   std::copy_n(acc, Width, y + first);
