@@ -3,7 +3,6 @@
 // float32 accumulators, each vdpbf16ps adding two k terms of 16 rows (Intel SDM, VDPBF16PS).
 #include "support/bf16_gemm.hpp"
 
-#include <algorithm>
 #include <immintrin.h>
 
 namespace usv::bench {
@@ -16,8 +15,10 @@ constexpr int kNcPanels = 20;  // B panels per block: 240 columns x 256 pairs = 
 
 int pairs(int k) { return (k + 1) / 2; }
 int panels(int extent, int width) { return (extent + width - 1) / width; }
+// not std::min: no inline template of a shared header gets an AVX-512 copy here (bf16_gemm.hpp)
+int min_int(int a, int b) { return a < b ? a : b; }
 __mmask16 first_lanes(int count) {
-  return static_cast<__mmask16>(count >= 16 ? 0xFFFF : (1u << std::max(count, 0)) - 1u);
+  return static_cast<__mmask16>(count >= 16 ? 0xFFFF : (1u << (count > 0 ? count : 0)) - 1u);
 }
 
 // 16 words {bf16(lo[i]) | bf16(hi[i]) << 16}: vcvtne2ps2bf16 puts lo in words 0-15 and hi in
@@ -38,7 +39,7 @@ void pack_across_columns(const float* src, int ld, int extent, int k, int width,
     std::uint32_t* panel = dst + static_cast<std::size_t>(i0 / width) * kp * width;
     for (int p = 0; p < kp; ++p) {
       for (int c0 = 0; c0 < width; c0 += 16) {
-        const __mmask16 load = first_lanes(std::min(extent - i0, width) - c0);
+        const __mmask16 load = first_lanes(min_int(extent - i0, width) - c0);
         const float* lo = src + i0 + c0 + static_cast<std::size_t>(2 * p) * ld;
         const __m512 hi_values =
             2 * p + 1 < k ? _mm512_maskz_loadu_ps(load, lo + ld) : _mm512_setzero_ps();
@@ -133,13 +134,13 @@ void bf16_gemm_packed(const std::uint32_t* packed_a, const std::uint32_t* packed
   const int kp = pairs(k), m_panels = panels(m, kMr), n_panels = panels(n, kNr);
   for (int jc = 0; jc < n_panels; jc += kNcPanels) {
     for (int pc = 0; pc < kp; pc += kKcPairs) {
-      const int kc = std::min(kKcPairs, kp - pc);
+      const int kc = min_int(kKcPairs, kp - pc);
       for (int ip = 0; ip < m_panels; ++ip) {
         const std::uint32_t* a = packed_a + (static_cast<std::size_t>(ip) * kp + pc) * kMr;
-        for (int jp = jc; jp < std::min(jc + kNcPanels, n_panels); ++jp) {
+        for (int jp = jc; jp < min_int(jc + kNcPanels, n_panels); ++jp) {
           const std::uint32_t* b = packed_b + (static_cast<std::size_t>(jp) * kp + pc) * kNr;
           float* out = c + ip * kMr + static_cast<std::size_t>(jp) * kNr * ldc;
-          tile(a, b, kc, out, ldc, m - ip * kMr, std::min(kNr, n - jp * kNr), accumulate || pc > 0);
+          tile(a, b, kc, out, ldc, m - ip * kMr, min_int(kNr, n - jp * kNr), accumulate || pc > 0);
         }
       }
     }
@@ -148,7 +149,7 @@ void bf16_gemm_packed(const std::uint32_t* packed_a, const std::uint32_t* packed
 
 void bf16_convert(const float* from, std::uint16_t* to, std::size_t count) {
   for (std::size_t i = 0; i < count; i += 32) {
-    const int left = static_cast<int>(std::min<std::size_t>(count - i, 32));
+    const int left = static_cast<int>(count - i < 32 ? count - i : 32);
     const __m512 lo = _mm512_maskz_loadu_ps(first_lanes(left), from + i);
     const __m512 hi = _mm512_maskz_loadu_ps(first_lanes(left - 16), from + i + 16);
     _mm512_mask_storeu_epi16(to + i, left >= 32 ? ~0u : (1u << left) - 1u,

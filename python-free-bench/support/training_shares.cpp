@@ -7,6 +7,7 @@
 #include "usv/scenario.hpp"
 
 #include <filesystem>
+#include <vector>
 
 namespace usv::bench {
 
@@ -62,8 +63,12 @@ TrainingShares measure_training_shares(const std::string& scenario_name,
   r.update_gflops = flops / sum.update_seconds / 1e9;
   r.gemm_ceiling_gflops = gemm_ceiling_gflops(threads);
   r.bf16_ceiling_gflops = bf16_ceiling_gflops(threads);
-  // ppo_update_flops counts forward + backward, three forwards, per sample and epoch
-  const double rollout_flops = rl::ppo_update_flops(trainer.model(), 1, 1) / 3.0;
+  // the rollout's forward passes of actor and critic: 2 FLOP per weight
+  double rollout_flops = 0;
+  for (const rl::Mlp<float>* net : {&trainer.model().actor, &trainer.model().critic}) {
+    const std::vector<int>& sizes = net->spec().sizes;
+    for (std::size_t l = 1; l < sizes.size(); ++l) rollout_flops += 2.0 * sizes[l - 1] * sizes[l];
+  }
   r.flops_per_step = flops / (static_cast<double>(per_update) * updates) + rollout_flops;
   return r;
 }

@@ -45,8 +45,9 @@ struct RandomNetwork {
 };
 
 TEST(PolicyKernel, ForwardOneIsForwardBlockBitwiseForEveryTileShape) {
-  const std::vector<std::vector<int>> shapes = {
+  std::vector<std::vector<int>> shapes = {
       {94, 512, 256, 2}, {5, 16, 1}, {3, 128, 129, 15}, {7, 17, 130, 33}, {1, 1}};
+  for (int tail = 3; tail <= 14; ++tail) shapes.push_back({6, 144 + tail, tail});
   for (std::size_t k = 0; k < shapes.size(); ++k) {
     const RandomNetwork r(shapes[k], 11u + static_cast<unsigned>(k));
     const Network& net = r.net;

@@ -124,7 +124,8 @@ std::string realism_markdown(const RealismSection& s) {
      << "Success on `test` with its 95 % Wilson interval, then (collisions / lost), " << s.episodes
      << " episodes per method and condition, evaluation seed 77. A sensing delay makes the "
      << "ranges and the pose that old (`--set 'timing.lidar_delay_s = D' --set "
-     << "'timing.pose_delay_s = D'`); the last two columns are the paper's deployed timing "
+     << "'timing.pose_delay_s = D'`); the two `paper timing` columns are the paper's deployed "
+        "timing "
      << "(128 ms sensing, 25 ms inference) with its boat's datasheet sensors and an RTK or a "
      << "standalone position fix (`--set @realism/rtk`, `--set @realism/standalone`; "
      << "docs/environment.md#sensors); under `vessel ±S %` every factor of the vessel (thrust, "
@@ -144,7 +145,7 @@ std::string realism_markdown(const RealismSection& s) {
     }
     md << "\n";
   }
-  md << "\n![success against the delays and sensors](" << s.picture << ")\n";
+  md << "\n![success against the delays, sensors and vessel](" << s.picture << ")\n";
   return md.str();
 }
 

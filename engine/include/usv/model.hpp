@@ -60,9 +60,9 @@ struct Model {
   Real jet_differential_gain;  // [-]
   Real actuator_blend;         // [-] 1 - exp(-dt / tau): exact first-order lag per substep
   Real thrust_fall_blend;      // [-] the same for a falling thrust (spin-down); = actuator_blend
+                               //     when spin_down_time_constant is 0
   Real jet_time_constant;      // [s] tau of the command lag (0: none)
   Real jet_spin_down_time_constant;  // [s] tau of a falling thrust (0: the command lag's)
-                                     //     when spin_down_time_constant is 0
 
   // environment (world frame)
   Real current_x, current_y;      // [m/s]

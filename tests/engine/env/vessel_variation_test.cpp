@@ -84,9 +84,9 @@ TEST(VesselVariation, SlowerJetsKeepPushingLongerAfterTheCut) {
 }
 
 TEST(VesselVariation, DrawnPerWorldAndEpisodeTheSameForAnyThreadCount) {
-  const ScenarioSpec s =
-      load({"vessel_variation.thrust_scale = [0.8, 1.2]",
-            "vessel_variation.mass_scale = [0.9, 1.1]", "episode.max_steps = 5"});
+  const ScenarioSpec s = load({"vessel_variation.thrust_scale = [0.8, 1.2]",
+                               "vessel_variation.mass_scale = [0.9, 1.1]",
+                               "vessel_variation.lag_scale = [0.5, 2]", "episode.max_steps = 5"});
   const auto run = [&s](int threads) {
     EnvConfig config;
     config.num_worlds = 32;
