@@ -210,7 +210,7 @@ usv_add_test(traffic_rl_test SOURCES rl/encounters_test.cpp rl/expert_traffic_te
 usv_add_test(vo_test SOURCES rl/vo_test.cpp rl/vo_file_test.cpp
              LIBS usv::rl tomlplusplus::tomlplusplus)
 
-# ---- issue 15: libusvpolicy (docs/deployment.md) ----
+# libusvpolicy (docs/deployment.md)
 usv_add_test(deploy_test SOURCES deploy/policy_library_test.cpp deploy/point_cloud_test.cpp
              deploy/targets_test.cpp deploy/policy_kernel_test.cpp
              support/counting_allocator.cpp LIBS usv::rl usv::usvpolicy)
@@ -229,7 +229,19 @@ if(USV_BUILD_TOOLS)
     add_dependencies(onnx_export_test usv)
   endif()
 endif()
-# ---- end issue 15 ----
+# The ROS node and software in the loop (docs/deployment.md#ros-node), where ROS 1 is found: each
+# test process starts its own master on a free loopback port, and the node as a process.
+if(TARGET usv::sil)
+  usv_add_test(ros_node_test SOURCES deploy/ros/policy_node_test.cpp LIBS usv::rl usv::sil)
+  add_dependencies(ros_node_test usv_policy_node)
+  # ROS 1 messages (rl/deploy/ros/CMakeLists.txt): C++17, so not the suites' C++20 header
+  set_target_properties(ros_node_test PROPERTIES CXX_STANDARD 17 DISABLE_PRECOMPILE_HEADERS ON)
+  if(USV_BUILD_TOOLS)
+    usv_add_test(sil_cli_test SOURCES tools/sil/usv_sil_cli_test.cpp LIBS usv::rl
+                 nlohmann_json::nlohmann_json)
+    add_dependencies(sil_cli_test usv usv_policy_node)
+  endif()
+endif()
 
 # The Python module's pytest suite (docs/python.md), when the module is built: one CTest test per
 # file. pytest exits non-zero, a failure here, for failed tests and for none collected (5).

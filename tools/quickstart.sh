@@ -19,6 +19,12 @@ readonly packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest  # the optional Python module (docs/python.md)
   clang libclang-rt-14-dev libomp-14-dev  # the asan preset and the fuzzers (docs/reliability.md)
   openmpi-bin libopenmpi-dev  # optional: training and sweeps over MPI ranks (docs/distributed.md)
+  # optional: usv_policy_node and usv sil on Debian's ROS 1 (docs/deployment.md#ros-node); rosbag's
+  # headers reach ROS 2's pluginlib, class_loader, rcpputils, rcutils and ament_index_cpp
+  libroscpp-dev libmessage-filters-dev librosbag-storage-dev python3-rosmaster python3-roslaunch
+  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libdiagnostic-msgs-dev
+  libros-rosgraph-msgs-dev libstd-msgs-dev pluginlib-dev libclass-loader-dev librcpputils-dev
+  librcutils-dev libament-index-cpp-dev
 )
 
 install_missing() {
@@ -60,6 +66,11 @@ case "${1:-}" in
   test)
     install_missing
     build
+    # the ROS packages are installed above, so a missing node is a build that did not find them
+    [ -x build/usv_policy_node ] || {
+      echo "quickstart: build/usv_policy_node was not built (cmake found no ROS 1)" >&2
+      exit 1
+    }
     ctest --preset release -j "$(nproc)"
     build_sanitized
     ctest --preset asan -j "$(nproc)"

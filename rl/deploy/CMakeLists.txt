@@ -58,3 +58,7 @@ if(ONNX_FOUND)
 else()
   message(STATUS "ONNX not found (libonnx-dev): usv export --onnx is not built")
 endif()
+
+if(TARGET usv::ros)
+  add_subdirectory(ros)
+endif()

@@ -4,11 +4,16 @@
 # that CTest runs for USV_FUZZ_SECONDS from that corpus (fuzz_run_<name>).
 set(USV_FUZZ_HARNESSES scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos
                        checkpoint policy chart deploy key_script plot_csv mission_replay)
+# usv_policy_node's cloud reading, where ROS 1 is found (rl/deploy/ros)
+if(TARGET usv_policy_node_core)
+  list(APPEND USV_FUZZ_HARNESSES ros_cloud)
+endif()
 # what a harness links beside usv::rl: libusvpolicy's C interface, and the display-free readers
 # of the tools, which the top-level CMakeLists.txt builds with the tests even without the tools
 set(fuzz_libs_deploy usv::usvpolicy)
 set(fuzz_libs_key_script usv::viewer_keys)
 set(fuzz_libs_plot_csv usv::plot_curves)
+set(fuzz_libs_ros_cloud usv_policy_node_core)
 set(USV_FUZZ_SECONDS 3 CACHE STRING "Seconds each fuzz_run_<name> test fuzzes")
 # A whole checkpoint is 4.3 MB (the 512-256 networks and their Adam states), too large to commit:
 # the fixture fuzz_seed_checkpoint has the harness write one into the build tree
@@ -20,6 +25,10 @@ foreach(name IN LISTS USV_FUZZ_HARNESSES)
   set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   add_executable(fuzz_${name}_replay ${name}_fuzz.cpp replay_main.cpp)
   target_link_libraries(fuzz_${name}_replay PRIVATE usv::rl usv::build_flags ${fuzz_libs_${name}})
+  if(name STREQUAL "ros_cloud")
+    # ROS 1 messages are C++17 (rl/deploy/ros/CMakeLists.txt)
+    set_target_properties(fuzz_${name}_replay PROPERTIES CXX_STANDARD 17)
+  endif()
   set(corpora ${corpus})
   set(max_len "")
   if(name STREQUAL "checkpoint")
@@ -35,6 +44,9 @@ foreach(name IN LISTS USV_FUZZ_HARNESSES)
     add_executable(fuzz_${name} ${name}_fuzz.cpp)
     target_link_libraries(fuzz_${name} PRIVATE usv::rl usv::build_flags ${fuzz_libs_${name}})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    if(name STREQUAL "ros_cloud")
+      set_target_properties(fuzz_${name} PROPERTIES CXX_STANDARD 17)
+    endif()
     # new inputs go to a scratch folder in the build tree, never into the committed corpus
     set(scratch ${CMAKE_CURRENT_BINARY_DIR}/new_inputs/${name})
     file(MAKE_DIRECTORY ${scratch})

@@ -19,11 +19,11 @@ void add_sweep_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_teleop_command(CLI::App& app);
 void add_view_command(CLI::App& app);
-// issue 14: usv chart check | generate
 void add_chart_command(CLI::App& app);
-// issue 14: usv navigate
 void add_navigate_command(CLI::App& app);
-// issue 15: usv export --onnx (built with ONNX only: USV_HAVE_ONNX)
+// built with ONNX only (USV_HAVE_ONNX)
 void add_export_command(CLI::App& app);
+// built with ROS 1 only (USV_HAVE_ROS)
+void add_sil_command(CLI::App& app);
 
 }  // namespace usv::cli

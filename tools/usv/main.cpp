@@ -27,10 +27,13 @@ int main(int argc, char** argv) {
   usv::cli::add_report_command(app);
   usv::cli::add_teleop_command(app);
   usv::cli::add_view_command(app);
-  usv::cli::add_chart_command(app);  // issue 14
+  usv::cli::add_chart_command(app);
   usv::cli::add_navigate_command(app);
 #ifdef USV_HAVE_ONNX
-  usv::cli::add_export_command(app);  // issue 15
+  usv::cli::add_export_command(app);
+#endif
+#ifdef USV_HAVE_ROS
+  usv::cli::add_sil_command(app);
 #endif
   // under mpirun or srun every rank runs the same command (docs/distributed.md)
   usv::rl::dist::Communicator& comm = usv::rl::dist::Communicator::world();
