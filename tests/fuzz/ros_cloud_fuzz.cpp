@@ -169,9 +169,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (view.non_finite_points > view.cloud.count) std::abort();
     const usv_policy_navigation nav{2, 3, 0.4, 1.0, 0.1, 12, 9};
-    float observation[94], action[2];
-    if (usv_policy_observe(policy, &view.cloud, &nav, observation) != 0) std::abort();
-    if (usv_policy_act(policy, observation, action) != 0) std::abort();
+    static std::vector<float> observation(static_cast<std::size_t>(usv_policy_obs_dim(policy)));
+    float action[2];
+    if (usv_policy_observe(policy, &view.cloud, &nav, observation.data()) != 0) std::abort();
+    if (usv_policy_act(policy, observation.data(), action) != 0) std::abort();
     if (!(action[0] >= 0 && action[0] <= 1 && std::fabs(action[1]) <= 1)) std::abort();
   }
   return 0;

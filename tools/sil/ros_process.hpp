@@ -9,11 +9,11 @@
 namespace usv::sil {
 
 /// A child process with its output in a log file; stopped (SIGINT, then SIGKILL after 5 s) when
-/// destroyed.
+/// destroyed, and sent SIGTERM by the kernel if this process dies first.
 class ChildProcess {
  public:
-  /// Starts `argv` (argv[0] a path) with `environment` added to this process's ("NAME=value");
-  /// throws InputError when it cannot start.
+  /// Starts `argv` (argv[0] a path or a name on PATH) with `environment` over this process's
+  /// ("NAME=value"; "NAME" unsets it); throws InputError when it cannot start.
   ChildProcess(const std::vector<std::string>& argv, const std::vector<std::string>& environment,
                const std::string& log_path);
   ~ChildProcess();
@@ -24,6 +24,8 @@ class ChildProcess {
   bool running();
   int exit_status() const { return status_; }
   const std::string& log_path() const { return log_; }
+  /// The last non-empty line of its log (why it exited, usually).
+  std::string last_log_line() const;
   /// SIGINT, waits up to 5 s, then SIGKILL; returns its exit status.
   int stop();
 

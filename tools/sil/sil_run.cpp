@@ -12,11 +12,12 @@
 #include <map>
 #include <rosbag/view.h>
 #include <rosgraph_msgs/Clock.h>
+#include <std_msgs/Float64.h>
 
 namespace usv::sil {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using SteadyClock = std::chrono::steady_clock;
 
 // A recorded command (float32 published as float64) equals `answer` bit for bit.
 bool same_bits(double recorded, float answer) {
@@ -56,12 +57,12 @@ ros::Time sim_time(std::int64_t tick, std::int64_t dt_ns) {
   return t;
 }
 
-void count(const EpisodeRecord& record, SilResult& r) {
+void count(const EpisodeRecord& ended, SilResult& r) {
   ++r.episodes;
-  r.success += record.outcome == Outcome::kSuccess;
-  r.collision += record.outcome == Outcome::kCollision;
-  r.lost += record.outcome == Outcome::kLost;
-  r.diverged += record.outcome == Outcome::kDiverged;
+  r.success += ended.outcome == Outcome::kSuccess;
+  r.collision += ended.outcome == Outcome::kCollision;
+  r.lost += ended.outcome == Outcome::kLost;
+  r.diverged += ended.outcome == Outcome::kDiverged;
 }
 
 // Worlds [first, first + n) to the end of their first episodes; returns the ticks stepped.
@@ -105,6 +106,7 @@ std::int64_t run_batch(const ScenarioSpec& physics, const SilSpec& spec, int fir
     for (int w = 0; w < n; ++w) {
       if (done[w] || !(env.terminated()[w] || env.truncated()[w])) continue;
       count(env.episode_records()[w], r);
+      r.episode_s += static_cast<double>(k + 1) * physics.step.physics_dt;
       done[w] = 1;
       --remaining;
     }
@@ -144,8 +146,8 @@ SilResult run_sil(const ScenarioSpec& scenario, const SilSpec& spec, const SilPr
   check_spec(spec);
   const ScenarioSpec physics = per_physics_step(scenario);
   vlp16_rings(physics);  // refuse a lidar the bridge cannot publish before starting anything
-  const Clock::time_point start = Clock::now();
-  SilSession session(spec, std::min(spec.worlds, spec.episodes));
+  const SteadyClock::time_point start = SteadyClock::now();
+  SilSession session(spec, std::min(spec.worlds, spec.episodes), scenario.reward.goal_radius);
   SilResult r;
   std::int64_t tick = 0;
   for (int first = 0; first < spec.episodes; first += session.worlds()) {
@@ -154,7 +156,7 @@ SilResult run_sil(const ScenarioSpec& scenario, const SilSpec& spec, const SilPr
     if (progress) progress(r.episodes, spec.episodes);
   }
   session.collect_diagnostics(r);
-  r.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  r.wall_s = std::chrono::duration<double>(SteadyClock::now() - start).count();
   return r;
 }
 
@@ -173,11 +175,18 @@ ReplayResult replay_bag(const SilSpec& spec) {
   Recorded recorded;
   for (const rosbag::MessageInstance& m :
        rosbag::View(bag, rosbag::TopicQuery(ns + "/usv/actuators"))) {
-    if (const auto c = m.instantiate<geometry_msgs::Vector3Stamped>()) {
+    const auto c = m.instantiate<geometry_msgs::Vector3Stamped>();
+    // answers only: a watchdog's safe command has no frame
+    if (c && !c->header.frame_id.empty()) {
       recorded.emplace(c->header.stamp, std::pair{c->vector.x, c->vector.y});
     }
   }
-  SilSession session(node_spec, 1);
+  double goal_radius = -1;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(kGoalRadiusTopic))) {
+    if (const auto radius = m.instantiate<std_msgs::Float64>()) goal_radius = radius->data;
+  }
+  if (!(goal_radius > 0)) throw InputError(spec.bag + ": not a usv sil recording (no goal radius)");
+  SilSession session(node_spec, 1, goal_radius);
   ReplayResult r;
   const std::vector<std::string> inputs = {"/clock", ns + "/goal", ns + "/odom",
                                            ns + "/velodyne_points"};

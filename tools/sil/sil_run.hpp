@@ -40,7 +40,8 @@ struct SilResult {
   std::int64_t safe_commands = 0;         // the nodes' own count, their watchdogs' included
   StageLatency observe, act, publish;     // the nodes' own stages (their diagnostics, world 0's)
   ros_node::LatencyHistogram round_trip;  // cloud published to command received, wall time
-  double wall_s = 0, simulated_s = 0;
+  double wall_s = 0, simulated_s = 0;     // [s] the run's, wall and on /clock
+  double episode_s = 0;                   // [s] the episodes' simulated durations, summed
 };
 
 /// Progress after each episode: (finished, total).

@@ -6,29 +6,20 @@
 #include <fstream>
 #include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
-#include <thread>
+#include <std_msgs/Float64.h>
 #include <unistd.h>
 
 namespace usv::sil {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using SteadyClock = std::chrono::steady_clock;
 
 constexpr double kConnectTimeout = 30;  // [s] a node loads its policy and subscribes
 
-Clock::time_point after(double seconds) {
-  return Clock::now() +
-         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
-
-std::string last_line(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
+SteadyClock::time_point after(double seconds) {
+  return SteadyClock::now() +
+         std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(seconds));
 }
 
 double value_of(const std::map<std::string, std::string>& values, const std::string& key) {
@@ -43,7 +34,15 @@ StageLatency stage(const std::map<std::string, std::string>& values, const std::
 
 }  // namespace
 
-SilSession::SilSession(const SilSpec& spec, int worlds) : spec_(spec) {
+SilSession::SilSession(const SilSpec& spec, int worlds, double goal_radius) : spec_(spec) {
+  if (!spec.bag.empty()) {
+    try {
+      bag_.emplace();
+      bag_->open(spec.bag, rosbag::bagmode::Write);
+    } catch (const rosbag::BagException& e) {
+      throw InputError("--bag " + spec.bag + ": " + e.what());
+    }
+  }
   ros_home_ = spec.ros_home;
   if (ros_home_.empty()) {
     ros_home_ = (fs::temp_directory_path() / ("usv-sil-" + std::to_string(getpid()))).string();
@@ -56,11 +55,12 @@ SilSession::SilSession(const SilSpec& spec, int worlds) : spec_(spec) {
     uri = master_->uri();
   }
   connect_to_master(uri, "usv_sil_bridge", 20);
-  // before any node starts: they read it once, at ros::init
+  // before any node starts: each reads it once, as it starts
   ros::param::set("/use_sim_time", true);
   handle_ = std::make_unique<ros::NodeHandle>();
   clock_ = handle_->advertise<rosgraph_msgs::Clock>("/clock", 10);
-  diagnostics_ = handle_->subscribe("/diagnostics", 100, &SilSession::on_diagnostics, this);
+  diagnostics_ = handle_->subscribe("/diagnostics", 100, &SilSession::on_diagnostics, this,
+                                    ros::TransportHints().tcpNoDelay());
   links_.resize(static_cast<std::size_t>(worlds));
   for (int w = 0; w < worlds; ++w) {
     WorldLink& l = link(w);
@@ -74,14 +74,14 @@ SilSession::SilSession(const SilSpec& spec, int worlds) : spec_(spec) {
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     l.node = std::make_unique<ChildProcess>(
         std::vector<std::string>{spec.node, "__ns:=" + l.ns, "__name:=usv_policy_node",
-                                 "_policy:=" + spec.policy, "_diagnostics_period:=0.2"},
+                                 "_policy:=" + spec.policy, "_diagnostics_period:=0.2",
+                                 "_goal_radius:=" + std::to_string(goal_radius)},
         ros_environment(uri, ros_home_), ros_home_ + "/usv" + std::to_string(w) + "_node.log");
   }
   wait_connected(kConnectTimeout);
-  if (!spec.bag.empty()) {
-    bag_.emplace();
-    bag_->open(spec.bag, rosbag::bagmode::Write);
-  }
+  std_msgs::Float64 radius;
+  radius.data = goal_radius;
+  write_to_bag(kGoalRadiusTopic, ros::TIME_MIN, radius);
 }
 
 SilSession::~SilSession() {
@@ -97,16 +97,15 @@ SilSession::~SilSession() {
 }
 
 void SilSession::wait_connected(double timeout_s) {
-  const Clock::time_point deadline = after(timeout_s);
+  const SteadyClock::time_point deadline = after(timeout_s);
   for (WorldLink& l : links_) {
     while (l.cloud.getNumSubscribers() == 0 || l.odom.getNumSubscribers() == 0 ||
            l.goal.getNumSubscribers() == 0 || l.command.getNumPublishers() == 0) {
       if (!l.node->running()) {
         throw InputError("usv_policy_node " + l.ns + " exited with status " +
-                         std::to_string(l.node->exit_status()) + ": " +
-                         last_line(l.node->log_path()));
+                         std::to_string(l.node->exit_status()) + ": " + l.node->last_log_line());
       }
-      if (Clock::now() > deadline) {
+      if (SteadyClock::now() > deadline) {
         throw InputError("usv_policy_node " + l.ns + ": not connected within " +
                          std::to_string(static_cast<int>(timeout_s)) + " s (log " +
                          l.node->log_path() + ")");
@@ -117,7 +116,7 @@ void SilSession::wait_connected(double timeout_s) {
 }
 
 template <typename M>
-void SilSession::record(const std::string& topic, const ros::Time& t, const M& message) {
+void SilSession::write_to_bag(const std::string& topic, const ros::Time& t, const M& message) {
   if (bag_) bag_->write(topic, t, message);
 }
 
@@ -125,20 +124,29 @@ void SilSession::publish_clock(const ros::Time& t) {
   rosgraph_msgs::Clock clock;
   clock.clock = t;
   clock_.publish(clock);
-  record("/clock", t, clock);
+  write_to_bag("/clock", t, clock);
 }
 
 void SilSession::publish_goal(int w, const geometry_msgs::PoseStamped& goal) {
   link(w).goal.publish(goal);
-  record(link(w).ns + "/goal", goal.header.stamp, goal);
-  // the goal travels on its own connection: let it land before the episode's first cloud
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ros::getGlobalCallbackQueue()->callAvailable();
+  write_to_bag(link(w).ns + "/goal", goal.header.stamp, goal);
+  // the goal travels on a connection of its own: the episode's first cloud waits until the
+  // node says it has it (its diagnostics, at once)
+  const std::string stamp = std::to_string(goal.header.stamp.toNSec());
+  const std::string name = link(w).ns + "/usv_policy_node";
+  const SteadyClock::time_point deadline = after(spec_.command_timeout_s);
+  while (diagnostics_values_[name]["goal_stamp_ns"] != stamp) {
+    if (SteadyClock::now() > deadline) {
+      throw InputError("usv_policy_node " + link(w).ns + ": did not take its goal within " +
+                       std::to_string(spec_.command_timeout_s) + " s");
+    }
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
+  }
 }
 
 void SilSession::publish_odometry(int w, const nav_msgs::Odometry& odom) {
   link(w).odom.publish(odom);
-  record(link(w).ns + "/odom", odom.header.stamp, odom);
+  write_to_bag(link(w).ns + "/odom", odom.header.stamp, odom);
 }
 
 void SilSession::publish_cloud(int w, const sensor_msgs::PointCloud2& cloud) {
@@ -146,20 +154,20 @@ void SilSession::publish_cloud(int w, const sensor_msgs::PointCloud2& cloud) {
   l.expected = cloud.header.stamp;
   l.answered = false;
   l.awaited = true;
-  l.sent = Clock::now();
+  l.sent = SteadyClock::now();
   l.cloud.publish(cloud);
-  record(l.ns + "/velodyne_points", cloud.header.stamp, cloud);
+  write_to_bag(l.ns + "/velodyne_points", cloud.header.stamp, cloud);
 }
 
 void SilSession::on_command(int w, const geometry_msgs::Vector3Stamped::ConstPtr& command) {
   WorldLink& l = link(w);
-  record(l.ns + "/usv/actuators", command->header.stamp, *command);
+  write_to_bag(l.ns + "/usv/actuators", command->header.stamp, *command);
   // a watchdog's safe command has no frame; a late answer, another stamp
   if (l.answered || command->header.stamp != l.expected || command->header.frame_id.empty()) {
     return;
   }
   l.answered = true;
-  l.received = Clock::now();
+  l.received = SteadyClock::now();
   l.push = static_cast<float>(command->vector.x);
   l.turn = static_cast<float>(command->vector.y);
   ++l.answers;
@@ -167,14 +175,14 @@ void SilSession::on_command(int w, const geometry_msgs::Vector3Stamped::ConstPtr
 }
 
 int SilSession::wait_for_answers(ros_node::LatencyHistogram* round_trip) {
-  const Clock::time_point deadline = after(spec_.command_timeout_s);
+  const SteadyClock::time_point deadline = after(spec_.command_timeout_s);
   auto pending = [this] {
     for (const WorldLink& l : links_) {
       if (l.awaited && !l.answered) return true;
     }
     return false;
   };
-  while (pending() && Clock::now() < deadline) {
+  while (pending() && SteadyClock::now() < deadline) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.0005));
   }
   int timeouts = 0;
@@ -200,7 +208,7 @@ void SilSession::on_diagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr
 }
 
 void SilSession::collect_diagnostics(SilResult& result) {
-  const Clock::time_point deadline = after(3);
+  const SteadyClock::time_point deadline = after(3);
   auto covered = [this] {
     for (const WorldLink& l : links_) {
       const auto it = diagnostics_values_.find(l.ns + "/usv_policy_node");
@@ -212,7 +220,7 @@ void SilSession::collect_diagnostics(SilResult& result) {
     }
     return true;
   };
-  while (!covered() && Clock::now() < deadline) {
+  while (!covered() && SteadyClock::now() < deadline) {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
   }
   result.safe_commands = result.safe_answers = 0;

@@ -23,6 +23,9 @@
 namespace usv::sil {
 
 /// One world's node and the topics between it and the bridge.
+/// The recording's goal radius [m] (std_msgs/Float64), for its replay.
+inline constexpr const char* kGoalRadiusTopic = "/usv_sil/goal_radius";
+
 struct WorldLink {
   std::string ns;  // "/usv<w>"
   ros::Publisher cloud, odom, goal;
@@ -33,21 +36,24 @@ struct WorldLink {
   bool answered = true;
   float push = 0, turn = 0;  // the last answer
   std::int64_t answers = 0;
-  std::int64_t safe_answers = 0;  // answers of zero push and turn: the node could not act
+  std::int64_t safe_answers = 0;  // answers of zero push and turn (refused, or at the goal)
   std::chrono::steady_clock::time_point sent, received;  // the cloud, its answer
 };
 
 class SilSession {
  public:
-  /// Starts the master (unless spec.master), the nodes and the links; waits until every node
-  /// has connected. Throws InputError naming the node's log when one exits or does not connect.
-  SilSession(const SilSpec& spec, int worlds);
+  /// Opens spec.bag if set, starts the master (unless spec.master), the nodes (holding zero push
+  /// within `goal_radius` [m] of the goal, as the engine ends the episode there) and the links;
+  /// waits until every node has connected. Throws InputError for a bag it cannot write, or
+  /// naming the node's log when one exits or does not connect.
+  SilSession(const SilSpec& spec, int worlds, double goal_radius);
   ~SilSession();
 
   int worlds() const { return static_cast<int>(links_.size()); }
   WorldLink& link(int w) { return links_[static_cast<std::size_t>(w)]; }
 
   void publish_clock(const ros::Time& t);
+  /// Publishes world w's goal and waits until its node has taken it.
   void publish_goal(int w, const geometry_msgs::PoseStamped& goal);
   void publish_odometry(int w, const nav_msgs::Odometry& odom);
   /// Publishes world w's cloud and marks its answer awaited.
@@ -65,7 +71,7 @@ class SilSession {
   void on_diagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& array);
   void wait_connected(double timeout_s);
   template <typename M>
-  void record(const std::string& topic, const ros::Time& t, const M& message);
+  void write_to_bag(const std::string& topic, const ros::Time& t, const M& message);
 
   SilSpec spec_;
   std::string ros_home_;

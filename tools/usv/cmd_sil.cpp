@@ -56,6 +56,7 @@ void print_json(const sil::SilResult& r) {
         {"act", stage_json(r.act)},
         {"publish", stage_json(r.publish)},
         {"round_trip", stage_json({rt.quantile(0.5), rt.quantile(0.99), rt.max()})}}},
+      {"mean_episode_s", r.episodes > 0 ? r.episode_s / r.episodes : 0.0},
       {"simulated_s", r.simulated_s},
       {"wall_s", r.wall_s}};
   std::printf("%s\n", out.dump().c_str());

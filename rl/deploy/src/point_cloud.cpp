@@ -74,7 +74,8 @@ extern "C" int usv_policy_observe(usv_policy* p, const usv_policy_point_cloud* c
     std::memcpy(xyz, point + cloud->x_offset, sizeof xyz);
     const float x = xyz[0], y = xyz[1], z = xyz[2];
     const float rho = std::sqrt(x * x + y * y);
-    if (!(rho > 0) || c.mount_height + z < 0) continue;  // also drops NaN points
+    // also drops NaN points, and points at an infinite or NaN height
+    if (!(rho > 0) || !std::isfinite(z) || c.mount_height + z < 0) continue;
     int k = -1;
     if (by_number) {
       std::uint16_t ring;

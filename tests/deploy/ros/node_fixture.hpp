@@ -68,6 +68,32 @@ inline bool spin_until(const std::function<bool()>& done, double seconds) {
   return done();
 }
 
+/// Odometry at (x, y) heading psi with surge u and yaw rate r, in frame "map".
+inline nav_msgs::Odometry odometry(double x, double y, double psi, double u, double r,
+                                   const ros::Time& stamp) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = "map";
+  o.child_frame_id = "base_link";
+  o.pose.pose.position.x = x;
+  o.pose.pose.position.y = y;
+  o.pose.pose.orientation.z = std::sin(psi / 2);
+  o.pose.pose.orientation.w = std::cos(psi / 2);
+  o.twist.twist.linear.x = u;
+  o.twist.twist.angular.z = r;
+  return o;
+}
+
+inline geometry_msgs::PoseStamped goal_at(double x, double y, const ros::Time& stamp) {
+  geometry_msgs::PoseStamped g;
+  g.header.stamp = stamp;
+  g.header.frame_id = "map";
+  g.pose.position.x = x;
+  g.pose.position.y = y;
+  g.pose.orientation.w = 1;
+  return g;
+}
+
 /// A list parameter [v0, v1, ...] of doubles.
 inline XmlRpc::XmlRpcValue xml_list(std::initializer_list<double> values) {
   XmlRpc::XmlRpcValue list;
@@ -136,7 +162,24 @@ class NodeUnderTest {
         seconds);
     return found;
   }
-  /// Whether a diagnostic of `level` whose message contains `text` arrives within `seconds`.
+  /// Publishes the goal (x, y) and waits until the node's diagnostics say it has taken it.
+  bool set_goal(double x, double y, double seconds = 5) {
+    const ros::Time stamp = ros::Time::now();
+    goal.publish(goal_at(x, y, stamp));
+    const std::string ns = std::to_string(stamp.toNSec());
+    return spin_until(
+        [&] {
+          for (const auto& s : statuses) {
+            for (const auto& kv : s.values) {
+              if (kv.key == "goal_stamp_ns" && kv.value == ns) return true;
+            }
+          }
+          return false;
+        },
+        seconds);
+  }
+  /// Whether a diagnostic of `level` whose message contains `text` arrives within `seconds`
+  /// (clear `statuses` first to see only new ones).
   bool diagnosed(std::uint8_t level, const std::string& text, double seconds = 5) {
     return spin_until(
         [&] {
@@ -210,32 +253,6 @@ inline sensor_msgs::PointCloud2 vlp16_cloud(const std::vector<Point>& points,
     if (!without_ring) std::memcpy(p + 16, &points[i].ring, 2);
   }
   return c;
-}
-
-/// Odometry at (x, y) heading psi with surge u and yaw rate r, in frame "map".
-inline nav_msgs::Odometry odometry(double x, double y, double psi, double u, double r,
-                                   const ros::Time& stamp) {
-  nav_msgs::Odometry o;
-  o.header.stamp = stamp;
-  o.header.frame_id = "map";
-  o.child_frame_id = "base_link";
-  o.pose.pose.position.x = x;
-  o.pose.pose.position.y = y;
-  o.pose.pose.orientation.z = std::sin(psi / 2);
-  o.pose.pose.orientation.w = std::cos(psi / 2);
-  o.twist.twist.linear.x = u;
-  o.twist.twist.angular.z = r;
-  return o;
-}
-
-inline geometry_msgs::PoseStamped goal_at(double x, double y, const ros::Time& stamp) {
-  geometry_msgs::PoseStamped g;
-  g.header.stamp = stamp;
-  g.header.frame_id = "map";
-  g.pose.position.x = x;
-  g.pose.position.y = y;
-  g.pose.orientation.w = 1;
-  return g;
 }
 
 /// A phase-1 policy file (spread-out actions) in `folder`, and its path.

@@ -77,8 +77,7 @@ TEST(PolicyNode, ActsBitwiseAsTheLibraryForPublishedCloudsAndPoses) {
   int checked = 0, moving = 0;
   for (int i = 0; i < 20; ++i) {
     const double gx = 5 + 20 * u(rng), gy = 5 + 20 * u(rng);
-    node.goal.publish(goal_at(gx, gy, ros::Time::now()));
-    spin_for(0.05);
+    ASSERT_TRUE(node.set_goal(gx, gy));
     const ros::Time stamp = ros::Time::now();
     const sensor_msgs::PointCloud2 cloud = vlp16_cloud(random_points(rng, 300), stamp);
     const nav_msgs::Odometry odom =
@@ -110,6 +109,7 @@ TEST(PolicyNode, YawOfTheOdometryQuaternionIsTheHeading) {
 // Sends one pair at `stamp` and expects the safe command for it and a diagnostic saying `why`.
 void expect_safe(NodeUnderTest& node, const sensor_msgs::PointCloud2& cloud,
                  const nav_msgs::Odometry& odom, std::uint8_t level, const std::string& why) {
+  node.statuses.clear();
   node.odom.publish(odom);
   node.cloud.publish(cloud);
   const geometry_msgs::Vector3Stamped* c = node.command_at(cloud.header.stamp);
@@ -135,8 +135,7 @@ TEST(PolicyNode, NanPointsAreNoReturnsAndAreCounted) {
   NodeUnderTest node("/nan", {{"policy", f.policy}});
   ASSERT_TRUE(node.connected()) << node.log();
   Library library(f.policy);
-  node.goal.publish(goal_at(12, 9, ros::Time::now()));
-  spin_for(0.05);
+  ASSERT_TRUE(node.set_goal(12, 9));
   std::mt19937 rng(7);
   const std::vector<Point> points = random_points(rng, 200);
   std::vector<Point> with_nan = points;
@@ -215,6 +214,17 @@ TEST(PolicyNode, WithoutAGoalItHoldsTheSafeCommand) {
               Status::ERROR, "no goal");
 }
 
+TEST(PolicyNode, HoldsZeroPushWithinTheGoalRadius) {
+  Fixture f("node_at_goal");
+  NodeUnderTest node("/at_goal", {{"policy", f.policy}, {"goal_radius", 1.5}});
+  ASSERT_TRUE(node.connected()) << node.log();
+  ASSERT_TRUE(node.set_goal(10, 10));
+  std::mt19937 rng(12);
+  const ros::Time t = ros::Time::now();
+  expect_safe(node, vlp16_cloud(random_points(rng, 50), t), odometry(9, 9.5, 0.3, 1, 0, t),
+              Status::OK, "goal reached");
+}
+
 TEST(PolicyNode, StaleOrStoppedInputsGiveTheSafeCommand) {
   Fixture f("node_stale");
   NodeUnderTest node("/stale", {{"policy", f.policy}, {"goal", xml_list({10, 10})}});
@@ -230,11 +240,13 @@ TEST(PolicyNode, StaleOrStoppedInputsGiveTheSafeCommand) {
   node.cloud.publish(vlp16_cloud(random_points(rng, 50), t));
   ASSERT_NE(node.command_at(t), nullptr);
   ASSERT_TRUE(node.diagnosed(Status::OK, "acting"));
+  node.statuses.clear();
   const std::size_t before = node.commands.size();
   ASSERT_TRUE(node.diagnosed(Status::WARN, "no fresh cloud and odometry pair", 3));
-  ASSERT_GT(node.commands.size(), before);
+  ASSERT_TRUE(spin_until([&] { return node.commands.size() > before; }, 3));
   EXPECT_EQ(node.commands.back().vector.x, 0.0);
   EXPECT_GT(node.commands.back().header.stamp, t);
+  EXPECT_TRUE(node.commands.back().header.frame_id.empty());  // answers no cloud
 }
 
 // A policy file the node cannot feed, or a bad parameter: exit status 2 and the reason.

@@ -75,6 +75,9 @@ TEST(UsvSil, ReachesTheGoalsAsUsvEvalDoesAndReplaysBitwise) {
   EXPECT_EQ(e["success"], 4);
   EXPECT_EQ(r["episodes"], 4);
   EXPECT_EQ(r["success"], e["success"]) << sil.output;
+  // the same episodes (starts and goals): as long, to a few physics steps each
+  const double eval_s = e["mean_steps"].get<double>() * 0.1;
+  EXPECT_NEAR(r["mean_episode_s"].get<double>(), eval_s, 0.03 * eval_s);
   EXPECT_EQ(r["timeouts"], 0);
   EXPECT_EQ(r["safe_answers"], 0);
   EXPECT_GT(r["clouds"].get<int>(), 4 * 20);  // 10 Hz over episodes of several seconds

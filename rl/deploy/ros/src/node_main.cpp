@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   } catch (const SettingsError& e) {
     std::fprintf(stderr, "usv_policy_node: %s\n", e.what());
     return 2;
+  } catch (const ros::Exception& e) {  // a topic parameter that is not a valid ROS name, say
+    std::fprintf(stderr, "usv_policy_node: %s\n", e.what());
+    return 2;
   }
   return 0;
 }

@@ -73,7 +73,9 @@ void PolicyNode::on_goal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
   }
   goal_ = Goal{p.x, p.y};
   goal_frame_ = goal->header.frame_id;
+  goal_stamp_ = goal->header.stamp;
   has_goal_ = true;
+  publish_diagnostics();  // at once: a simulation waits for it before the episode's first cloud
 }
 
 std::string PolicyNode::observe(const sensor_msgs::PointCloud2& cloud,
@@ -139,7 +141,11 @@ void PolicyNode::on_pair(const sensor_msgs::PointCloud2::ConstPtr& cloud,
 
 void PolicyNode::on_watchdog(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
-  if (started_.isZero()) started_ = now;  // simulated time: the clock had not started
+  // simulated time: the clock had not started, or went back (a replay looped, a reset)
+  if (started_.isZero() || now < started_ || now < last_input_) {
+    started_ = now;
+    last_input_ = ros::Time();
+  }
   const ros::Time since = std::max(started_, last_input_);
   if ((now - since).toSec() <= settings_.input_timeout) return;
   // keep the reason of a refusal; otherwise nothing has come in time
@@ -194,6 +200,7 @@ void PolicyNode::publish_diagnostics() {
   status.values.push_back(entry("safe_commands", std::to_string(safe_commands_)));
   status.values.push_back(entry("refused_clouds", std::to_string(refused_clouds_)));
   status.values.push_back(entry("non_finite_points", std::to_string(last_non_finite_)));
+  status.values.push_back(entry("goal_stamp_ns", std::to_string(goal_stamp_.toNSec())));
   diagnostic_msgs::DiagnosticArray array;
   array.header.stamp = ros::Time::now();
   array.status.push_back(std::move(status));

@@ -51,6 +51,7 @@ class PolicyNode {
   usv_policy* policy_;
   std::vector<float> observation_;  // [obs_dim]
   std::string goal_frame_;
+  ros::Time goal_stamp_;  // of the goal message in use (zero: none, or the ~goal parameter)
   bool has_goal_ = false;
   Goal goal_;
 
