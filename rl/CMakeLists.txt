@@ -62,6 +62,13 @@ target_include_directories(usv_rl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/deploy/src
 if(USV_MPI AND MPI_CXX_FOUND)
   target_link_libraries(usv_rl PRIVATE MPI::MPI_CXX)
   set_source_files_properties(src/dist/communicator.cpp src/dist/shared_blocks.cpp
-                              PROPERTIES COMPILE_DEFINITIONS USV_HAVE_MPI=1)
+                              PROPERTIES COMPILE_DEFINITIONS USV_HAVE_MPI=1
+                                         SKIP_PRECOMPILE_HEADERS ON)
+endif()
+# Eigen, its AVX-512 intrinsics and the standard library parsed once per build rather than once
+# per file: four fifths of what each file of the learner compiles (docs/architecture.md#build)
+if(USV_PCH)
+  target_precompile_headers(usv_rl PRIVATE <Eigen/Dense> <algorithm> <cmath> <cstdint>
+                            <functional> <memory> <string> <vector>)
 endif()
 add_subdirectory(deploy)

@@ -4,6 +4,7 @@
 // policy then answers every query, acts (single, batch and sampled, each as usv_policy.h
 // promises) and, with a contract, observes a small point cloud and targets.
 #include "fuzz_input.hpp"
+#include "fuzz_policy.hpp"
 #include "usv_policy.h"
 #include "usvrl/policy/policy_file.hpp"
 
@@ -17,24 +18,7 @@ namespace {
 // Seeds, written by the learner's writer (save_policy): a policy without a contract, with a lidar
 // contract and with a target channel (version 3).
 void write_seeds(const std::string& dir) {
-  usv::rl::Policy p;
-  p.spec = usv::rl::MlpSpec{{10, 3, 2}, usv::rl::OutputActivation::kTanh};
-  for (int l = 0; l < 2; ++l) {
-    usv::rl::PolicyLayer layer;
-    layer.weight.setConstant(p.spec.sizes[l + 1], p.spec.sizes[l], 0.25f * (l + 1));
-    layer.bias.setConstant(p.spec.sizes[l + 1], -0.125f);
-    p.layers.push_back(layer);
-  }
-  p.normalizer.enabled = true;
-  p.normalizer.mean.setConstant(10, 0.5f);
-  p.normalizer.inv_std.setConstant(10, 2.0f);
-  p.log_std.setConstant(2, -1.0f);
-  p.action_scale = Eigen::VectorXf::Constant(2, 1.0f);  // push = (a0 + 1) / 2, turn = a1
-  p.action_scale[0] = 0.5f;
-  p.action_offset = Eigen::VectorXf::Zero(2);
-  p.action_offset[0] = 0.5f;
-  p.scenario = "phase1";
-  p.observation_layout = "fuzz seed";
+  usv::rl::Policy p = usv::fuzz::small_policy(10);
   usv::rl::save_policy(p, dir + "/no-contract.usvpol");
   // version 2: a lidar contract, two rings of 3 sectors over a 180-degree fan of 6 beams
   usv::rl::ObservationContract& c = p.contract;

@@ -2,6 +2,7 @@
 // given and resealed (fuzz_input.hpp); an accepted policy must then act on a zero observation
 // (its shapes are consistent) with finite actions.
 #include "fuzz_input.hpp"
+#include "fuzz_policy.hpp"
 #include "usvrl/policy/policy_file.hpp"
 
 #include <cmath>
@@ -12,24 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string dir = usv::fuzz::seed_folder();
     if (dir.empty()) return false;
     // a small policy of the format's every part (a hidden layer, the normaliser), in each form
-    usv::rl::Policy p;
-    p.spec = usv::rl::MlpSpec{{6, 3, 2}, usv::rl::OutputActivation::kTanh};
-    for (int l = 0; l < 2; ++l) {
-      usv::rl::PolicyLayer layer;
-      layer.weight.setConstant(p.spec.sizes[l + 1], p.spec.sizes[l], 0.25f * (l + 1));
-      layer.bias.setConstant(p.spec.sizes[l + 1], -0.125f);
-      p.layers.push_back(layer);
-    }
-    p.normalizer.enabled = true;
-    p.normalizer.mean.setConstant(6, 0.5f);
-    p.normalizer.inv_std.setConstant(6, 2.0f);
-    p.log_std.setConstant(2, -1.0f);
-    p.action_scale = Eigen::VectorXf::Constant(2, 1.0f);  // push = (a0 + 1) / 2, turn = a1
-    p.action_scale[0] = 0.5f;
-    p.action_offset = Eigen::VectorXf::Zero(2);
-    p.action_offset[0] = 0.5f;
-    p.scenario = "phase1";
-    p.observation_layout = "fuzz seed";
+    usv::rl::Policy p = usv::fuzz::small_policy(6);
     usv::rl::save_policy(p, dir + "/small.usvpol");
     usv::rl::save_policy(p, dir + "/small.json");
     // version 3: an observation contract with a target channel (one ring of 2 sectors, 1 target)

@@ -2,9 +2,11 @@
 // input the boat's network hands it. The bytes are a PointCloud2's layout (width, height,
 // point_step, row_step, byte order and up to 8 fields with name, offset, datatype and count)
 // followed by its data; read_cloud refuses with a reason, or the cloud is observed and acted on
-// by a phase-1 policy, which must succeed and never read outside the message (ASan).
+// by a small policy of phase 1's contract, which must succeed and never read outside the
+// message (ASan).
 #include "cloud_reader.hpp"
 #include "fuzz_input.hpp"
+#include "fuzz_policy.hpp"
 #include "usvrl/policy/policy_file.hpp"
 
 #include "usv/scenario.hpp"
@@ -115,28 +117,11 @@ void write_seeds(const std::string& dir) {
   write_seed(dir, "nan.bin", seed(points, true), "");
 }
 
-// A phase-1 policy (its contract: rings +1, -7, -15 degrees, 30 sectors) with small weights.
+// A small policy of phase 1's contract (rings +1, -7, -15 degrees, 30 sectors).
 usv_policy* phase1_policy() {
   const usv::ScenarioSpec s = usv::load_scenario_file(usv::resolve_scenario_path("phase1"));
-  usv::rl::Policy p;
+  usv::rl::Policy p = usv::fuzz::small_policy(4 + 3 * 30);
   p.contract = usv::rl::observation_contract(s);
-  const int obs = 4 + 3 * 30;
-  p.spec = usv::rl::MlpSpec{{obs, 4, 2}, usv::rl::OutputActivation::kTanh};
-  for (int l = 0; l < 2; ++l) {
-    usv::rl::PolicyLayer layer;
-    layer.weight.setConstant(p.spec.sizes[l + 1], p.spec.sizes[l], 0.05f);
-    layer.bias.setConstant(p.spec.sizes[l + 1], 0.1f);
-    p.layers.push_back(layer);
-  }
-  p.normalizer.mean.setZero(obs);
-  p.normalizer.inv_std.setOnes(obs);
-  p.log_std.setConstant(2, -1.0f);
-  p.action_scale = Eigen::VectorXf::Constant(2, 1.0f);  // push = (a0 + 1) / 2, turn = a1
-  p.action_scale[0] = 0.5f;
-  p.action_offset = Eigen::VectorXf::Zero(2);
-  p.action_offset[0] = 0.5f;
-  p.scenario = "phase1";
-  p.observation_layout = "fuzz";
   const std::string path = usv::fuzz::write_scratch("", ".usvpol");
   usv::rl::save_policy(p, path);
   char error[512];

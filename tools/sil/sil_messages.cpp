@@ -11,16 +11,16 @@ namespace {
 
 constexpr std::uint32_t kPointStep = 22;
 
-sensor_msgs::PointField field(const char* name, std::uint32_t offset, std::uint8_t type) {
+}  // namespace
+
+sensor_msgs::PointField point_field(const char* name, std::uint32_t offset, std::uint8_t datatype) {
   sensor_msgs::PointField f;
   f.name = name;
   f.offset = offset;
-  f.datatype = type;
+  f.datatype = datatype;
   f.count = 1;
   return f;
 }
-
-}  // namespace
 
 std::vector<std::uint16_t> vlp16_rings(const ScenarioSpec& scenario) {
   std::vector<std::uint16_t> rings;
@@ -46,12 +46,10 @@ void fill_cloud(const BatchEnv& env, int w, const std::vector<std::uint16_t>& ri
   const float max_range = static_cast<float>(env.scenario().lidar.max_range);
   cloud.header.stamp = stamp;
   cloud.header.frame_id = "velodyne";
-  cloud.fields = {field("x", 0, sensor_msgs::PointField::FLOAT32),
-                  field("y", 4, sensor_msgs::PointField::FLOAT32),
-                  field("z", 8, sensor_msgs::PointField::FLOAT32),
-                  field("intensity", 12, sensor_msgs::PointField::FLOAT32),
-                  field("ring", 16, sensor_msgs::PointField::UINT16),
-                  field("time", 18, sensor_msgs::PointField::FLOAT32)};
+  using F = sensor_msgs::PointField;
+  cloud.fields = {point_field("x", 0, F::FLOAT32),    point_field("y", 4, F::FLOAT32),
+                  point_field("z", 8, F::FLOAT32),    point_field("intensity", 12, F::FLOAT32),
+                  point_field("ring", 16, F::UINT16), point_field("time", 18, F::FLOAT32)};
   cloud.is_bigendian = false;
   cloud.point_step = kPointStep;
   cloud.height = 1;

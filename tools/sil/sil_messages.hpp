@@ -12,6 +12,9 @@
 
 namespace usv::sil {
 
+/// One value of `datatype` named `name` at `offset` bytes into each point.
+sensor_msgs::PointField point_field(const char* name, std::uint32_t offset, std::uint8_t datatype);
+
 /// The VLP-16 ring number (0..15 at -15, -13, ..., +15 degrees) of each of the scenario's lidar
 /// rings; throws InputError for a ring the VLP-16 does not have.
 std::vector<std::uint16_t> vlp16_rings(const ScenarioSpec& scenario);

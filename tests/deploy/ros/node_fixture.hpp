@@ -5,6 +5,7 @@
 
 #include "deploy/deploy_support.hpp"
 #include "ros_process.hpp"
+#include "sil_messages.hpp"
 
 #include <gtest/gtest.h>
 
@@ -227,15 +228,8 @@ inline sensor_msgs::PointCloud2 vlp16_cloud(const std::vector<Point>& points,
   sensor_msgs::PointCloud2 c;
   c.header.stamp = stamp;
   c.header.frame_id = "velodyne";
-  auto field = [](const char* name, std::uint32_t offset, std::uint8_t type) {
-    sensor_msgs::PointField f;
-    f.name = name;
-    f.offset = offset;
-    f.datatype = type;
-    f.count = 1;
-    return f;
-  };
   using F = sensor_msgs::PointField;
+  const auto field = sil::point_field;
   c.fields = {field("x", 0, F::FLOAT32), field("y", 4, F::FLOAT32), field("z", 8, F::FLOAT32),
               field("intensity", 12, F::FLOAT32)};
   if (!without_ring) c.fields.push_back(field("ring", 16, F::UINT16));
