@@ -23,10 +23,6 @@ if(PROJECT_IS_TOP_LEVEL)
     # through (tests/fuzz): tools/plot's CSV reader and tools/viewer's key scripts, no cairo or SDL
     add_subdirectory(tools/plot)
     add_subdirectory(tools/viewer)
-    # and the software-in-the-loop library the ROS tests start their processes with
-    if(TARGET usv::rosbag)
-      add_subdirectory(tools/sil)
-    endif()
   endif()
   # the optional Python module (docs/python.md); sets USV_PYTHON_FOUND for the tests
   if(USV_BUILD_PYTHON)

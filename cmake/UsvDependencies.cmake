@@ -56,7 +56,7 @@ if(USV_ROS)
     target_include_directories(usv_rosbag SYSTEM INTERFACE ${usv_bag_include_dirs})
     target_link_libraries(usv_rosbag INTERFACE usv::ros PkgConfig::ROSLZ4
                           ${USV_ROSBAG_STORAGE_LIBRARY} ${USV_CONSOLE_BRIDGE_LIBRARY})
-    message(STATUS "ROS 1 ${ROS1_roscpp_VERSION}: usv_policy_node and usv sil are built")
+    message(STATUS "ROS 1 ${ROS1_roscpp_VERSION}: usv_policy_node is built, and usv sil with the tools")
   else()
     message(STATUS "ROS 1 not found (libroscpp-dev, librosbag-storage-dev, python3-rosmaster): "
                    "usv_policy_node and usv sil are not built")

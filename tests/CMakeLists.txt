@@ -12,8 +12,9 @@ include(GoogleTest)
 if(USV_PCH)
   add_library(usv_test_pch OBJECT support/precompiled.cpp)
   target_link_libraries(usv_test_pch PRIVATE usv_engine_private usv::build_flags GTest::gtest)
+  # Eigen too: two files in five include the learner, and so Eigen and its AVX-512 intrinsics
   target_precompile_headers(usv_test_pch PRIVATE
-    <gtest/gtest.h> <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional>
+    <gtest/gtest.h> <Eigen/Dense> <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <functional>
     <map> <memory> <sstream> <string> <vector>)
 endif()
 
@@ -229,8 +230,9 @@ if(USV_BUILD_TOOLS)
     add_dependencies(onnx_export_test usv)
   endif()
 endif()
-# The ROS node and software in the loop (docs/deployment.md#ros-node), where ROS 1 is found: each
-# test process starts its own master on a free loopback port, and the node as a process.
+# The ROS node and software in the loop (docs/deployment.md#ros-node), where ROS 1 is found and
+# the tools are built (the sanitizer build fuzzes the node's cloud reading instead): each test
+# process starts its own master on a free loopback port, and the node as a process.
 if(TARGET usv::sil)
   usv_add_test(ros_node_test SOURCES deploy/ros/policy_node_test.cpp LIBS usv::rl usv::sil)
   add_dependencies(ros_node_test usv_policy_node)

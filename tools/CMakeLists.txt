@@ -21,6 +21,12 @@ add_executable(usv
 target_link_libraries(usv PRIVATE usv::engine usv::io usv::rl usv::plot usv_bench_support usv::build_flags
                                   CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(usv PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# CLI11, nlohmann/json, Eigen (with its AVX-512 intrinsics) and the standard library parsed once
+# for the program's files (docs/architecture.md#build)
+if(USV_PCH)
+  target_precompile_headers(usv PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense>
+                            <algorithm> <cmath> <cstdint> <cstdio> <memory> <string> <vector>)
+endif()
 target_sources(usv PRIVATE usv/cmd_eval.cpp usv/eval_picture.cpp usv/encounters_json.cpp
                            usv/cmd_policy.cpp)
 target_sources(usv PRIVATE usv/method.cpp usv/sweep.cpp usv/cmd_sweep.cpp usv/command_runner.cpp

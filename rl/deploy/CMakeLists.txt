@@ -44,9 +44,12 @@ install(CODE "
 
 # ONNX export (docs/deployment.md#onnx), built when Debian's libonnx-dev and libprotobuf-dev are
 # installed (tools/quickstart.sh installs them); `usv export --onnx` exists only then.
-find_package(Protobuf QUIET)
-if(Protobuf_FOUND)
-  find_package(ONNX QUIET)
+# Only `usv export` and its test use it: not built without the tools (the sanitizer build).
+if(USV_BUILD_TOOLS)
+  find_package(Protobuf QUIET)
+  if(Protobuf_FOUND)
+    find_package(ONNX QUIET)
+  endif()
 endif()
 if(ONNX_FOUND)
   add_library(usv_onnx STATIC onnx/onnx_export.cpp)
@@ -56,7 +59,7 @@ if(ONNX_FOUND)
                                  PRIVATE usv::build_flags usv::io)
   message(STATUS "ONNX ${ONNX_VERSION}: usv export --onnx is built")
 else()
-  message(STATUS "ONNX not found (libonnx-dev): usv export --onnx is not built")
+  message(STATUS "ONNX not found (libonnx-dev), or no tools: usv export --onnx is not built")
 endif()
 
 if(TARGET usv::ros)
