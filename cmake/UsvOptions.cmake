@@ -11,6 +11,7 @@ option(USV_ROS "Build the ROS 1 policy node and usv sil when Debian's ROS packag
 option(USV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(USV_FUZZ "Also build the libFuzzer harnesses (clang, with USV_SANITIZE)" OFF)
 option(USV_PCH "Precompile GoogleTest and the standard headers of the test suites" ON)
+option(USV_UNITY "Compile each target's files eight to a translation unit (docs/architecture.md#build)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +21,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# A template used by several files of a target (CLI11, JSON, GoogleTest, Eigen) is instantiated
+# and optimised once per batch instead of once per file.
+if(USV_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # Compile flags shared by every target of the project.
 add_library(usv_build_flags INTERFACE)

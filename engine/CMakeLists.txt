@@ -78,7 +78,8 @@ target_link_libraries(usv_engine_private INTERFACE usv::engine usv::io)
 # reproducible for any thread count or batch size (every world runs the same lane code of the
 # same binary); they only make results depend on the ISA, which -march=native does anyway.
 set_source_files_properties(src/dynamics/wave_forces.cpp PROPERTIES COMPILE_OPTIONS
-                            -ffp-contract=fast SKIP_PRECOMPILE_HEADERS ON)
+                            -ffp-contract=fast SKIP_PRECOMPILE_HEADERS ON
+                            SKIP_UNITY_BUILD_INCLUSION ON)
 # The standard library parsed once per build rather than once per file (docs/architecture.md#build)
 if(USV_PCH)
   target_precompile_headers(usv_engine PRIVATE <algorithm> <array> <cmath> <cstdint> <cstring>

@@ -5,7 +5,7 @@ add_library(usv_bench_support STATIC support/dynamics_throughput.cpp support/env
 # the bf16 kernel's file is compiled for AVX-512 BF16 and runs only where the CPU has it
 # (bf16_gemm_supported): the learner's bf16 ceiling and bench_gemm's candidates
 set_source_files_properties(support/bf16_gemm.cpp PROPERTIES COMPILE_OPTIONS
-                            "-mavx512f;-mavx512bw;-mavx512bf16")
+                            "-mavx512f;-mavx512bw;-mavx512bf16" SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(usv_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(usv_bench_support PUBLIC usv::engine usv::rl PRIVATE usv::build_flags)
 # The static scene's index candidates are timed on the engine's private scene code, as the tests

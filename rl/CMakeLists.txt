@@ -63,7 +63,7 @@ if(USV_MPI AND MPI_CXX_FOUND)
   target_link_libraries(usv_rl PRIVATE MPI::MPI_CXX)
   set_source_files_properties(src/dist/communicator.cpp src/dist/shared_blocks.cpp
                               PROPERTIES COMPILE_DEFINITIONS USV_HAVE_MPI=1
-                                         SKIP_PRECOMPILE_HEADERS ON)
+                                         SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 # Eigen, its AVX-512 intrinsics and the standard library parsed once per build rather than once
 # per file: four fifths of what each file of the learner compiles (docs/architecture.md#build)

@@ -1,6 +1,7 @@
 #include "support/learner_throughput.hpp"
 
 #include "support/bf16_gemm.hpp"
+#include "support/timed_repeats.hpp"
 #include "usvrl/nn/gaussian.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -16,13 +17,6 @@
 #include <vector>
 
 namespace usv::bench {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 double gemm_ceiling_gflops(int threads) {
   Eigen::setNbThreads(threads);

@@ -1,5 +1,6 @@
 #include "support/plan_timing.hpp"
 
+#include "support/timed_repeats.hpp"
 #include "usvrl/nav/global_planner.hpp"
 
 #include "usv/rng.hpp"
@@ -14,10 +15,6 @@ namespace usv::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 template <class T>
 T median(std::vector<T> v) {

@@ -7,6 +7,11 @@
 
 namespace usv::bench {
 
+/// Wall seconds from t0 to now.
+inline double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 struct Repeats {
   long long steps = 0;          // steps per repeat
   std::vector<double> seconds;  // per repeat

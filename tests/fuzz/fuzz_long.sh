@@ -11,10 +11,15 @@ shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] ||
   harnesses=(scenario vessel trial_csv ppo_profile sac_profile dwa_profile demos checkpoint policy
-    chart deploy key_script plot_csv mission_replay)
+    chart deploy key_script plot_csv mission_replay ros_cloud)
 build=build-asan/tests/fuzz
 log=$build/fuzz_long.log
 for name in "${harnesses[@]}"; do
+  # ros_cloud is built only where ROS 1 is
+  [ -x "$build/fuzz_$name" ] || {
+    echo "$name: not built, skipped" | tee -a "$log"
+    continue
+  }
   mkdir -p "$build/new_inputs/$name" "$build/findings/$name"
   out=$build/findings/$name/run.log
   start=$(date -u +%H:%M:%S)

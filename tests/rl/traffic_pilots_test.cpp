@@ -4,6 +4,7 @@
 #include "usvrl/policy/traffic_pilots.hpp"
 
 #include "support/scenario_text.hpp"
+#include "support/scenes.hpp"
 #include "support/scratch_dir.hpp"
 #include "usvrl/ppo/ppo.hpp"
 
@@ -19,10 +20,8 @@
 namespace usv::rl {
 namespace {
 
-const std::string kDir = std::string(USV_SCENARIO_DIR) + "/traffic";
-
 std::string self_play_text(const std::string& policy) {
-  std::ifstream in(kDir + "/self-play.toml");
+  std::ifstream in(test::kTrafficDir + "/self-play.toml");
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
@@ -49,7 +48,7 @@ EnvConfig config(int worlds, int threads) {
 }
 
 std::string attach_error(const std::string& text) {
-  BatchEnv env(parse_scenario(text, "self.toml", kDir), config(2, 1));
+  BatchEnv env(parse_scenario(text, "self.toml", test::kTrafficDir), config(2, 1));
   try {
     attach_traffic_pilots(env, 1);
   } catch (const InputError& error) {
@@ -62,7 +61,7 @@ TEST(TrafficPilots, APolicyOfTheScenariosContractOrItsPrefixSteersTheVessels) {
   const test::ScratchDir dir;
   for (const int obs_dim : {122, 94}) {  // with the target channel, and the paper's prefix
     const std::string text = self_play_text(write_policy(dir, obs_dim));
-    BatchEnv env(parse_scenario(text, "self.toml", kDir), config(4, 1));
+    BatchEnv env(parse_scenario(text, "self.toml", test::kTrafficDir), config(4, 1));
     ASSERT_EQ(env.obs_dim(), 122);
     attach_traffic_pilots(env, 1);
     std::vector<float> a(8, 0.5f);
@@ -90,7 +89,7 @@ TEST(TrafficPilots, APolicyOfAnotherContractIsRefusedByFileLineAndKey) {
 }
 
 TEST(TrafficPilots, AContractNamesTheFirstFieldThatDiffers) {
-  const ScenarioSpec s = parse_scenario(self_play_text("p.usvpol"), "self.toml", kDir);
+  const ScenarioSpec s = parse_scenario(self_play_text("p.usvpol"), "self.toml", test::kTrafficDir);
   const ObservationContract own = observation_contract(s);
   EXPECT_EQ(contract_mismatch(own, own), "");
   ObservationContract other = own;
@@ -108,7 +107,8 @@ TEST(TrafficPilots, AContractNamesTheFirstFieldThatDiffers) {
 
 TEST(TrafficPilots, SelfPlayIsBitwiseTheSameForAnyThreadCount) {
   const test::ScratchDir dir;
-  const ScenarioSpec s = parse_scenario(self_play_text(write_policy(dir, 122)), "self.toml", kDir);
+  const ScenarioSpec s =
+      parse_scenario(self_play_text(write_policy(dir, 122)), "self.toml", test::kTrafficDir);
   const auto run = [&](int threads) {
     BatchEnv env(s, config(16, threads));
     attach_traffic_pilots(env, threads);

@@ -40,9 +40,13 @@ inline std::vector<Real> uniform_actions(int worlds, Real push, Real turn) {
 
 namespace usv::test {
 
-/// A shipped scenario by name ("phase1", "phase2", "test").
-inline ScenarioSpec scenario(const std::string& name) {
-  return load_scenario_file(resolve_scenario_path(name));
+/// The shipped traffic scenarios' folder (scenarios/traffic/).
+inline const std::string kTrafficDir = std::string(USV_SCENARIO_DIR) + "/traffic";
+
+/// A shipped scenario by name ("phase1", "phase2", "test"), then `overrides` ("key = value").
+inline ScenarioSpec scenario(const std::string& name,
+                             const std::vector<std::string>& overrides = {}) {
+  return load_scenario_file(resolve_scenario_path(name), overrides);
 }
 
 /// Phase 1 emptied of obstacles, in calm water: a blank scene to place things in.

@@ -146,19 +146,54 @@ void bench_env_pair(const ScenarioSpec& base, const std::string& base_path,
       median(other_resets), ratio);
 }
 
+struct BenchEnvOptions {
+  std::string scenario = "phase2";
+  int worlds = 4096;
+  int threads = 2;
+  long long steps = 200;
+  double beam_spacing_deg = 0;
+  bool json = false;
+  std::string compare;
+  std::vector<std::string> compare_overrides;
+  int repeats = 5;
+};
+
+// The vectorized lidar against the Box2D reference in one run.
+void bench_env_backends(const BenchEnvOptions& o) {
+  const std::string path = resolve_scenario_path(o.scenario);
+  ScenarioSpec scenario = load_scenario_file(path);
+  if (o.beam_spacing_deg > 0) scenario.lidar.beam_spacing = o.beam_spacing_deg * kDegree;
+  EnvConfig config;
+  config.num_worlds = o.worlds;
+  config.num_threads = o.threads;
+  config.seed = 2025;
+  require_env_memory(scenario, config, "--worlds");
+  const bench::EnvThroughput fast = bench::measure_env_steps(scenario, config, o.steps);
+  config.lidar = LidarBackend::kBox2D;
+  const bench::EnvThroughput reference = bench::measure_env_steps(scenario, config, o.steps);
+  const double speedup = fast.steps_per_s / reference.steps_per_s;
+  if (o.json) {
+    print_json({{"scenario", path},
+                {"worlds", o.worlds},
+                {"threads", o.threads},
+                {"steps", o.steps},
+                {"beam_spacing_deg", scenario.lidar.beam_spacing / kDegree},
+                {"steps_per_s", fast.steps_per_s},
+                {"reference_steps_per_s", reference.steps_per_s},
+                {"speedup", speedup},
+                {"machine", bench::machine_description()}});
+    return;
+  }
+  std::printf(
+      "%s\n%s: %d worlds, %d threads, %lld steps, beams every %.2f deg\n"
+      "vectorized lidar: %.4g env-steps/s\nBox2D reference:  %.4g env-steps/s\n"
+      "speedup: %.1fx\n",
+      bench::machine_description().c_str(), path.c_str(), o.worlds, o.threads, o.steps,
+      scenario.lidar.beam_spacing / kDegree, fast.steps_per_s, reference.steps_per_s, speedup);
+}
+
 void add_bench_env_command(CLI::App& bench) {
-  struct Options {
-    std::string scenario = "phase2";
-    int worlds = 4096;
-    int threads = 2;
-    long long steps = 200;
-    double beam_spacing_deg = 0;
-    bool json = false;
-    std::string compare;
-    std::vector<std::string> compare_overrides;
-    int repeats = 5;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<BenchEnvOptions>();
   CLI::App* env = bench.add_subcommand(
       "env",
       "env-steps per second (observation, reward, resets) of the vectorized lidar and of "
@@ -189,47 +224,12 @@ void add_bench_env_command(CLI::App& bench) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   env->callback([options] {
+    if (options->compare.empty()) return bench_env_backends(*options);
     const std::string path = resolve_scenario_path(options->scenario);
-    if (!options->compare.empty()) {
-      const std::string other = resolve_scenario_path(options->compare);
-      bench_env_pair(load_scenario_file(path), path,
-                     load_scenario_file(other, options->compare_overrides), other, options->worlds,
-                     options->threads, options->steps, options->repeats, options->json);
-      return;
-    }
-    ScenarioSpec scenario = load_scenario_file(path);
-    if (options->beam_spacing_deg > 0) {
-      scenario.lidar.beam_spacing = options->beam_spacing_deg * kPi / 180;
-    }
-    EnvConfig config;
-    config.num_worlds = options->worlds;
-    config.num_threads = options->threads;
-    config.seed = 2025;
-    require_env_memory(scenario, config, "--worlds");
-    const bench::EnvThroughput fast = bench::measure_env_steps(scenario, config, options->steps);
-    config.lidar = LidarBackend::kBox2D;
-    const bench::EnvThroughput reference =
-        bench::measure_env_steps(scenario, config, options->steps);
-    const double speedup = fast.steps_per_s / reference.steps_per_s;
-    if (options->json) {
-      print_json({{"scenario", path},
-                  {"worlds", options->worlds},
-                  {"threads", options->threads},
-                  {"steps", options->steps},
-                  {"beam_spacing_deg", scenario.lidar.beam_spacing * 180 / kPi},
-                  {"steps_per_s", fast.steps_per_s},
-                  {"reference_steps_per_s", reference.steps_per_s},
-                  {"speedup", speedup},
-                  {"machine", bench::machine_description()}});
-      return;
-    }
-    std::printf(
-        "%s\n%s: %d worlds, %d threads, %lld steps, beams every %.2f deg\n"
-        "vectorized lidar: %.4g env-steps/s\nBox2D reference:  %.4g env-steps/s\n"
-        "speedup: %.1fx\n",
-        bench::machine_description().c_str(), path.c_str(), options->worlds, options->threads,
-        options->steps, scenario.lidar.beam_spacing * 180 / kPi, fast.steps_per_s,
-        reference.steps_per_s, speedup);
+    const std::string other = resolve_scenario_path(options->compare);
+    bench_env_pair(load_scenario_file(path), path,
+                   load_scenario_file(other, options->compare_overrides), other, options->worlds,
+                   options->threads, options->steps, options->repeats, options->json);
   });
 }
 

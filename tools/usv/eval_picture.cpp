@@ -10,14 +10,6 @@
 namespace usv::cli {
 namespace {
 
-const char* outcome_name(Outcome o) {
-  return o == Outcome::kSuccess     ? "success"
-         : o == Outcome::kCollision ? "collision"
-         : o == Outcome::kLost      ? "lost"
-         : o == Outcome::kDiverged  ? "diverged"
-                                    : "running";
-}
-
 // Traffic: each vessel's track (dashed), labelled with the boat's class in the encounter, and
 // both at the closest approach.
 void add_vessel_tracks(const rl::EpisodeTrace& t, double period, plot::Scene& scene) {
@@ -47,7 +39,8 @@ void add_vessel_tracks(const rl::EpisodeTrace& t, double period, plot::Scene& sc
 
 plot::Scene episode_scene(const ScenarioSpec& scenario, const rl::EpisodeTrace& t) {
   plot::Scene scene;
-  scene.title = "world " + std::to_string(t.world) + ": " + outcome_name(t.outcome);
+  scene.title = "world " + std::to_string(t.world) + ": " +
+                (t.outcome == Outcome::kNone ? "running" : outcome_name(t.outcome));
   scene.x_limits = {0.0, t.arena_width};
   scene.y_limits = {0.0, t.arena_height};
   for (std::size_t i = 0; i < t.obstacles.size(); ++i) {

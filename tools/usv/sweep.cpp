@@ -187,6 +187,109 @@ plot::BarChart outcome_bars(const std::string& title, const std::string& x_label
   return chart;
 }
 
+// The results of a grid as write_sweep lays them out: noise fastest, then vessel counts,
+// delays and vessel spreads, wave levels slowest.
+struct SweepCells {
+  const SweepGrid& grid;
+  const std::vector<rl::EvalResult>& results;
+  std::string on;       // "<method> on <scenario>"
+  std::string per_bar;  // " (<n> episodes per bar, 95 % intervals)"
+  std::vector<std::string> noise_names;
+
+  const rl::EvalResult* at(std::size_t level, std::size_t noise, std::size_t vessels,
+                           std::size_t delay, std::size_t spread) const {
+    const std::size_t index =
+        (((level * grid.noise.size() + noise) * grid.vessels.size() + vessels) *
+             grid.latency.size() +
+         delay) *
+            grid.vessel_spread.size() +
+        spread;
+    return &results[index];
+  }
+  int figure_columns() const { return grid.levels.size() > 2 ? 2 : 0; }
+};
+
+plot::Figure noise_bars(const SweepCells& c) {
+  plot::Figure bars;
+  bars.title = c.on + ": outcomes by lidar noise" + c.per_bar;
+  bars.columns = c.figure_columns();
+  for (std::size_t i = 0; i < c.grid.levels.size(); ++i) {
+    std::vector<const rl::EvalResult*> row;
+    for (std::size_t j = 0; j < c.grid.noise.size(); ++j) row.push_back(c.at(i, j, 0, 0, 0));
+    bars.panels.push_back(outcome_bars(level_label(c.grid.levels[i]), "lidar noise variance (m^2)",
+                                       c.noise_names, row));
+  }
+  return bars;
+}
+
+plot::HeatMap success_map(const SweepCells& c) {
+  plot::HeatMap map;
+  map.title = c.on + ": success rate (%)";
+  map.x_label = "lidar noise variance (m^2)";
+  map.y_label = "wave level";
+  map.colorbar_label = "success (%)";
+  map.column_labels = c.noise_names;
+  map.value_limits = {0.0, 100.0};
+  map.decimals = 0;
+  for (std::size_t i = 0; i < c.grid.levels.size(); ++i) {
+    map.row_labels.push_back(level_label(c.grid.levels[i]));
+    std::vector<double> row;
+    for (std::size_t j = 0; j < c.grid.noise.size(); ++j) {
+      const rl::EvalResult* r = c.at(i, j, 0, 0, 0);
+      row.push_back(100.0 * r->success / r->episodes);
+    }
+    map.values.push_back(row);
+  }
+  return map;
+}
+
+// The outcomes along one more axis (`names` its values), at the first noise variance and the
+// first of the other axes; `at(level, a)` is the cell of value a.
+plot::Figure axis_bars(const SweepCells& c, const std::string& what, const std::string& x_label,
+                       const std::vector<std::string>& names,
+                       const std::function<const rl::EvalResult*(std::size_t, std::size_t)>& at) {
+  plot::Figure figure;
+  figure.title = c.on + ": outcomes by " + what + c.per_bar;
+  figure.columns = c.figure_columns();
+  for (std::size_t i = 0; i < c.grid.levels.size(); ++i) {
+    std::vector<const rl::EvalResult*> row;
+    for (std::size_t a = 0; a < names.size(); ++a) row.push_back(at(i, a));
+    figure.panels.push_back(
+        outcome_bars(level_label(c.grid.levels[i]) + ", lidar noise " + c.noise_names[0] + " m^2",
+                     x_label, names, row));
+  }
+  return figure;
+}
+
+// One figure for each of the vessel count, delay and vessel spread axes that has more than one
+// value.
+void save_axis_figures(const SweepCells& c, const std::filesystem::path& out) {
+  const SweepGrid& g = c.grid;
+  if (g.vessels.size() > 1) {
+    std::vector<std::string> counts;
+    for (std::size_t k = 0; k < g.vessels.size(); ++k) {
+      counts.push_back(std::to_string(c.at(0, 0, k, 0, 0)->cell.vessels));
+    }
+    plot::save_figure(axis_bars(c, "traffic vessels per world", "traffic vessels per world", counts,
+                                [&](std::size_t i, std::size_t k) { return c.at(i, 0, k, 0, 0); }),
+                      (out / "outcomes_by_vessels.svg").string());
+  }
+  if (g.latency.size() > 1) {
+    std::vector<std::string> names;
+    for (const double d : g.latency) names.push_back(std::to_string(std::lround(1000 * d)));
+    plot::save_figure(axis_bars(c, "sensing delay", "sensing delay (ms)", names,
+                                [&](std::size_t i, std::size_t l) { return c.at(i, 0, 0, l, 0); }),
+                      (out / "outcomes_by_latency.svg").string());
+  }
+  if (g.vessel_spread.size() > 1) {
+    std::vector<std::string> names;
+    for (const double v : g.vessel_spread) names.push_back(number_label(v));
+    plot::save_figure(axis_bars(c, "vessel spread", "vessel factors within +- spread", names,
+                                [&](std::size_t i, std::size_t m) { return c.at(i, 0, 0, 0, m); }),
+                      (out / "outcomes_by_vessel_spread.svg").string());
+  }
+}
+
 }  // namespace
 
 void write_sweep(const std::string& dir, const SweepGrid& grid,
@@ -194,90 +297,17 @@ void write_sweep(const std::string& dir, const SweepGrid& grid,
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw InputError(dir + ": cannot create the folder: " + error.message());
-  const std::size_t columns = grid.noise.size(), depth = grid.vessels.size();
-  const std::size_t delays = grid.latency.size(), spreads = grid.vessel_spread.size();
-  const auto cell = [&](std::size_t i, std::size_t j, std::size_t k, std::size_t l, std::size_t m) {
-    return &results[(((i * columns + j) * depth + k) * delays + l) * spreads + m];
-  };
-  std::vector<std::string> noise_names;
-  for (const double v : grid.noise) noise_names.push_back(number_label(v));
-  const std::string on = method + " on " + results.front().scenario;
-  const std::string per_bar =
-      " (" + std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)";
-
-  plot::Figure bars;
-  bars.title = on + ": outcomes by lidar noise" + per_bar;
-  bars.columns = grid.levels.size() > 2 ? 2 : 0;
-  for (std::size_t i = 0; i < grid.levels.size(); ++i) {
-    std::vector<const rl::EvalResult*> row;
-    for (std::size_t j = 0; j < columns; ++j) row.push_back(cell(i, j, 0, 0, 0));
-    bars.panels.push_back(
-        outcome_bars(level_label(grid.levels[i]), "lidar noise variance (m^2)", noise_names, row));
-  }
-
-  plot::HeatMap map;
-  map.title = on + ": success rate (%)";
-  map.x_label = "lidar noise variance (m^2)";
-  map.y_label = "wave level";
-  map.colorbar_label = "success (%)";
-  map.column_labels = noise_names;
-  map.value_limits = {0.0, 100.0};
-  map.decimals = 0;
-  for (std::size_t i = 0; i < grid.levels.size(); ++i) {
-    map.row_labels.push_back(level_label(grid.levels[i]));
-    std::vector<double> row;
-    for (std::size_t j = 0; j < columns; ++j) {
-      row.push_back(100.0 * cell(i, j, 0, 0, 0)->success / cell(i, j, 0, 0, 0)->episodes);
-    }
-    map.values.push_back(row);
-  }
-
+  SweepCells cells{
+      grid,
+      results,
+      method + " on " + results.front().scenario,
+      " (" + std::to_string(results.front().episodes) + " episodes per bar, 95 % intervals)",
+      {}};
+  for (const double v : grid.noise) cells.noise_names.push_back(number_label(v));
   const std::filesystem::path out(dir);
-  // the outcomes along one more axis, at the first noise variance and the first of the others
-  const auto along = [&](const std::string& what, const std::string& x_label,
-                         const std::vector<std::string>& names,
-                         const std::function<const rl::EvalResult*(std::size_t, std::size_t)>& at,
-                         const std::string& file) {
-    plot::Figure figure;
-    figure.title = on + ": outcomes by " + what + per_bar;
-    figure.columns = grid.levels.size() > 2 ? 2 : 0;
-    for (std::size_t i = 0; i < grid.levels.size(); ++i) {
-      std::vector<const rl::EvalResult*> row;
-      for (std::size_t a = 0; a < names.size(); ++a) row.push_back(at(i, a));
-      figure.panels.push_back(
-          outcome_bars(level_label(grid.levels[i]) + ", lidar noise " + noise_names[0] + " m^2",
-                       x_label, names, row));
-    }
-    plot::save_figure(figure, (out / file).string());
-  };
-  if (depth > 1) {
-    std::vector<std::string> counts;
-    for (std::size_t k = 0; k < depth; ++k) {
-      counts.push_back(std::to_string(cell(0, 0, k, 0, 0)->cell.vessels));
-    }
-    along(
-        "traffic vessels per world", "traffic vessels per world", counts,
-        [&](std::size_t i, std::size_t k) { return cell(i, 0, k, 0, 0); },
-        "outcomes_by_vessels.svg");
-  }
-  if (delays > 1) {
-    std::vector<std::string> names;
-    for (const double d : grid.latency) names.push_back(std::to_string(std::lround(1000 * d)));
-    along(
-        "sensing delay", "sensing delay (ms)", names,
-        [&](std::size_t i, std::size_t l) { return cell(i, 0, 0, l, 0); },
-        "outcomes_by_latency.svg");
-  }
-  if (spreads > 1) {
-    std::vector<std::string> names;
-    for (const double v : grid.vessel_spread) names.push_back(number_label(v));
-    along(
-        "vessel spread", "vessel factors within +- spread", names,
-        [&](std::size_t i, std::size_t m) { return cell(i, 0, 0, 0, m); },
-        "outcomes_by_vessel_spread.svg");
-  }
-  plot::save_figure(bars, (out / "outcomes_by_noise.svg").string());
-  plot::save_chart(map, (out / "success_heatmap.svg").string());
+  save_axis_figures(cells, out);
+  plot::save_figure(noise_bars(cells), (out / "outcomes_by_noise.svg").string());
+  plot::save_chart(success_map(cells), (out / "success_heatmap.svg").string());
   write_file_atomic((out / "sweep.csv").string(), sweep_csv(results));
 }
 

@@ -82,6 +82,9 @@ enum class Outcome : std::uint8_t {
   kDiverged = 4
 };
 
+/// The outcome's lower-case name: "none", "success", "collision", "lost" or "diverged".
+const char* outcome_name(Outcome o);
+
 /// Reward terms of Eqs. 13-18 and the optional COLREG term (docs/traffic.md#colreg-reward; 0
 /// unless the scenario weights it), in this order everywhere (records, metrics).
 enum RewardTerm {

@@ -13,6 +13,11 @@ struct Point {
   double x = 0, y = 0;  // [m] world frame
 };
 
+/// (a - o) x (b - o) [m^2]: positive when o, a, b turn counter-clockwise, zero when collinear.
+inline double cross(Point o, Point a, Point b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
 /// Shoelace area [m^2]: positive when the vertices run counter-clockwise.
 double signed_area(const std::vector<Point>& vertices);
 

@@ -15,6 +15,7 @@ using Real = float;
 
 inline constexpr double kGravity = 9.81;  // [m/s^2]
 inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kDegree = kPi / 180;  // [rad/deg]
 inline constexpr double kAirDensity = 1.225;  // [kg/m^3]
 
 }  // namespace usv

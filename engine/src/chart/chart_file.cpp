@@ -16,7 +16,6 @@
 namespace usv {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
 constexpr double kMinSide = 1000.0;  // [m] charts are for kilometre voyages (Sec. 4.3)
 constexpr double kMaxSide = 1e5;     // [m]
 constexpr std::size_t kMaxObstacles = 1000000;

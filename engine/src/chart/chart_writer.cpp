@@ -12,8 +12,6 @@
 namespace usv {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
-
 std::string metres(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);

@@ -11,7 +11,6 @@ namespace usv {
 namespace {
 
 constexpr double kWidth = 1200, kHeight = 1000;  // [m]
-constexpr double kDegree = kPi / 180;
 // The quay: a straight shore at y = 120 m between these x, inside the two breakwater arms.
 constexpr double kQuayWest = 130, kQuayEast = 640, kQuayY = 120;
 

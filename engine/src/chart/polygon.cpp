@@ -10,10 +10,6 @@
 namespace usv::polygon {
 namespace {
 
-double cross(Point o, Point a, Point b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
 int sign(double v) { return (v > 0) - (v < 0); }
 
 // Whether q, collinear with segment ab, lies within its bounding box.

@@ -11,10 +11,6 @@
 namespace usv::polygon {
 namespace {
 
-double cross(Point o, Point a, Point b) {
-  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
 // p in the closed triangle abc (counter-clockwise).
 bool in_triangle(Point a, Point b, Point c, Point p) {
   return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;

@@ -8,7 +8,6 @@
 namespace usv::colregs::detail {
 
 inline constexpr double kTwoPi = 2 * kPi;
-inline constexpr double kDegree = kPi / 180;
 
 // [0, 2 pi). The second test catches a tiny negative angle, which rounds up to 2 pi.
 inline double wrap_two_pi(double a) {

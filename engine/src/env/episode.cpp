@@ -15,6 +15,21 @@
 
 namespace usv {
 
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::kSuccess:
+      return "success";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kLost:
+      return "lost";
+    case Outcome::kDiverged:
+      return "diverged";
+    default:
+      return "none";
+  }
+}
+
 // A generator world's episode: its water, then its layout, start and goal, redrawn until
 // solvable (tasks/layout.hpp); where the generator keeps a quantity, the world keeps its own.
 detail::EpisodeStart BatchEnv::Impl::draw_generated(int w, std::uint32_t episode, Scratch& s,

@@ -11,7 +11,6 @@
 namespace usv {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
 constexpr double kHuge = 1e9;
 
 void read_hull(TomlFields t, HullSpec& h) {

@@ -13,8 +13,6 @@
 namespace usv::detail {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
-
 std::optional<Range> optional_range(TomlFields& t, std::string_view key, double lo, double hi,
                                     double unit = 1.0) {
   if (!t.has(key)) {

@@ -34,7 +34,6 @@ void read_timing(TomlFields t, ScenarioSpec& s) {
 }
 
 void read_sensors(TomlFields t, SensorSpec& s) {
-  constexpr double kDegree = kPi / 180;
   s.gnss_sigma = t.number_or("gnss_sigma_m", 0.0, 0.0, 100.0);
   s.gnss_bias_sigma = t.number_or("gnss_bias_sigma_m", 0.0, 0.0, 100.0);
   s.gnss_bias_time = t.number_or("gnss_bias_time_s", s.gnss_bias_time, 0.1, 1e5);

@@ -17,7 +17,6 @@
 namespace usv {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
 constexpr double kFar = 1e5;  // [m] coordinate bound
 
 ObstacleSpec read_obstacle(TomlFields t, ObstacleKind kind) {

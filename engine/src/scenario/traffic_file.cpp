@@ -15,7 +15,6 @@
 namespace usv::detail {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
 constexpr double kFar = 1e5;  // [m] coordinate bound
 
 TrafficMotion read_motion(TomlFields& t) {

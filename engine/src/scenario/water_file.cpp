@@ -6,11 +6,7 @@
 #include "usv/model.hpp"
 
 namespace usv::detail {
-namespace {
-
-constexpr double kDegree = kPi / 180.0;
-
-}  // namespace
+namespace {}  // namespace
 
 int read_water(TomlFields t, WaterSpec& water) {
   const std::string level = t.string_or("level", "calm");

@@ -14,8 +14,6 @@
 namespace usv {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
-
 struct TrialResiduals {
   using Scalar = double;
   using InputType = Eigen::VectorXd;

@@ -35,8 +35,6 @@ BrakingLaw parse_braking_law(const std::string& name) {
 namespace detail {
 namespace {
 
-constexpr double kDegree = kPi / 180.0;
-
 double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
 
 FreeParameter make_free(const char* name, double lo, double hi, bool relative,

@@ -19,8 +19,8 @@
 namespace usv::rl {
 namespace {
 
-constexpr char kMagic[8] = {'U', 'S', 'V', 'D', 'E', 'M', 'O', '1'};
-constexpr std::uint32_t kVersion = 1;
+constexpr char kDemoMagic[8] = {'U', 'S', 'V', 'D', 'E', 'M', 'O', '1'};
+constexpr std::uint32_t kDemoVersion = 1;
 // obs_dim's bound, a policy's on its input (policy_codec.hpp kMaxSize)
 constexpr int kMaxObsDim = 100000;
 // [B] per number of a set while to_json writes it, beyond the set itself: the tree holds a
@@ -41,8 +41,8 @@ using binary::put_array;
 using binary::Reader;
 
 std::string to_binary(const DemoSet& d) {
-  std::string out(kMagic, sizeof kMagic);
-  put(out, kVersion);
+  std::string out(kDemoMagic, sizeof kDemoMagic);
+  put(out, kDemoVersion);
   put(out, static_cast<std::uint32_t>(d.obs_dim));
   put(out, static_cast<std::uint32_t>(d.action_dim));
   put(out, static_cast<std::uint32_t>(d.scenario.size()));
@@ -64,7 +64,8 @@ std::string to_binary(const DemoSet& d) {
 }
 
 DemoSet from_binary(const std::string& bytes, const std::string& source) {
-  if (bytes.size() < sizeof kMagic + 8) throw InputError(source + ": file truncated (no header)");
+  if (bytes.size() < sizeof kDemoMagic + 8)
+    throw InputError(source + ": file truncated (no header)");
   const std::size_t body = bytes.size() - 8;
   std::uint64_t stored;
   std::memcpy(&stored, bytes.data() + body, 8);
@@ -74,9 +75,9 @@ DemoSet from_binary(const std::string& bytes, const std::string& source) {
   Reader r(bytes, body, source);
   r.get<std::uint64_t>("magic");
   const auto version = r.get<std::uint32_t>("version");
-  if (version != kVersion) {
+  if (version != kDemoVersion) {
     throw InputError(source + ": version: " + std::to_string(version) + " unsupported (expected " +
-                     std::to_string(kVersion) + ")");
+                     std::to_string(kDemoVersion) + ")");
   }
   DemoSet d;
   d.obs_dim = static_cast<int>(r.get<std::uint32_t>("obs_dim"));
@@ -105,7 +106,7 @@ DemoSet from_binary(const std::string& bytes, const std::string& source) {
 
 std::string to_json(const DemoSet& d) {
   nlohmann::json root = {{"format", "usv-demos"},
-                         {"version", kVersion},
+                         {"version", kDemoVersion},
                          {"scenario", d.scenario},
                          {"obs_dim", d.obs_dim},
                          {"action_dim", d.action_dim}};
@@ -144,9 +145,9 @@ DemoSet from_json(const std::string& text, const std::string& source) {
       throw InputError(source + ": format: expected \"usv-demos\"");
     }
     const auto version = json_integer<std::uint32_t>(field(root, "version", ""), source, "version");
-    if (version != kVersion) {
+    if (version != kDemoVersion) {
       throw InputError(source + ": version: " + std::to_string(version) +
-                       " unsupported (expected " + std::to_string(kVersion) + ")");
+                       " unsupported (expected " + std::to_string(kDemoVersion) + ")");
     }
     DemoSet d;
     d.scenario = field(root, "scenario", "").get<std::string>();
@@ -270,8 +271,8 @@ std::uint64_t require_demo_memory(const ScenarioSpec& scenario, int episodes,
 
 DemoSet load_demos(const std::string& path, int expected_obs_dim) {
   const std::string bytes = binary::read_file_bytes(path);
-  const bool binary =
-      bytes.size() >= sizeof kMagic && std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0;
+  const bool binary = bytes.size() >= sizeof kDemoMagic &&
+                      std::memcmp(bytes.data(), kDemoMagic, sizeof kDemoMagic) == 0;
   DemoSet d = binary ? from_binary(bytes, path) : from_json(bytes, path);
   validate_demos(d, path);
   if (expected_obs_dim > 0 && d.obs_dim != expected_obs_dim) {

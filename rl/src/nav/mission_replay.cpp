@@ -20,25 +20,10 @@ namespace {
 
 constexpr const char* kFormat = "usv-mission-replay-1";
 
-const char* outcome_text(Outcome o) {
-  switch (o) {
-    case Outcome::kSuccess:
-      return "success";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kLost:
-      return "lost";
-    case Outcome::kDiverged:
-      return "diverged";
-    default:
-      return "none";
-  }
-}
-
 Outcome parse_outcome(const std::string& s, const std::string& where) {
   for (Outcome o : {Outcome::kNone, Outcome::kSuccess, Outcome::kCollision, Outcome::kLost,
                     Outcome::kDiverged}) {
-    if (s == outcome_text(o)) return o;
+    if (s == outcome_name(o)) return o;
   }
   throw InputError(where + ": outcome: unknown \"" + s + "\"");
 }
@@ -125,7 +110,7 @@ void save_replay(const MissionReplay& r, const std::string& path) {
       {"max_steps", r.max_steps},
       {"mission", {m.start_x, m.start_y, m.start_heading, m.goal_x, m.goal_y}},
       {"controller", r.controller},
-      {"outcome", outcome_text(r.outcome)},
+      {"outcome", outcome_name(r.outcome)},
       {"planned", planned},
       {"steps", steps}};
   write_file_atomic(path, out.dump() + "\n");

@@ -11,9 +11,6 @@ namespace {
 // Outline points are at most this far apart along the hull box's edges. The gap to the box
 // between two points is under the gap to them by at most spacing^2 / (8 gap): 5 mm at 1 m.
 constexpr double kOutlineSpacing = 0.2;  // [m]
-// A lidar return within this of a reported vessel's box is that vessel's: its returns lie on the
-// hull, up to the pooling's spread across a sector and the hull bound's excess.
-constexpr double kReturnTolerance = 0.3;  // [m]
 
 }  // namespace
 
@@ -53,8 +50,8 @@ void DwaPlanner::prepare_traffic(const TrafficTarget* targets, int count,
   // the lidar's returns of the reported vessels go: the roll-outs meet each vessel where it will
   // be, not a stationary copy where it is now
   BodyPoints& p = scratch.points;
-  const int kept = drop_target_returns(targets, count, kReturnTolerance, p.x.data(), p.y.data(),
-                                       static_cast<int>(p.x.size()));
+  const int kept = drop_target_returns(targets, count, kTargetReturnTolerance, p.x.data(),
+                                       p.y.data(), static_cast<int>(p.x.size()));
   p.x.resize(kept);
   p.y.resize(kept);
   // a vessel that cannot come within the clearance cap of any roll-out is left out

@@ -28,28 +28,6 @@ constexpr double kNearSlack = 2.0;      // [m] beyond what a rollout can reach
 // again (the Dijkstra pass is the expert's largest cost); the rollouts avoid every return at once.
 constexpr int kSeenRebuild = 5;
 
-// What the expert remembers about one world between steps.
-struct WorldPlan {
-  bool started = false;
-  std::uint32_t episode = 0;  // the env episode this plan belongs to
-  std::vector<expert::Footprint> obstacles;
-  std::vector<double> built_x, built_y;  // obstacle positions the field was built on
-  expert::GoalField field;
-  double turn = 0;                           // last command
-  double arena_width = 0, arena_height = 0;  // [m] of this episode
-  std::vector<expert::Footprint> near;       // scratch: the obstacles a rollout can reach
-  // traffic: the vessels' slots after the layout, and what the expert knows of each
-  int traffic_first = 0;
-  std::vector<expert::Vessel> vessels;
-  std::vector<std::uint8_t> passed;  // the encounter with the vessel is over
-  int steps = 0;                     // turns chosen this episode: the expert's clock
-  // view-limited: the returns seen so far, whether the field lags them, and since which step
-  expert::SeenMap seen;
-  std::vector<float> ranges;  // (rings x beams) [m] scratch of this world's scan
-  bool seen_dirty = false;
-  int built_step = 0;
-};
-
 expert::Footprint footprint_of(const ObstacleSpec& o) {
   expert::Footprint f;
   f.kind = o.kind;
@@ -68,6 +46,28 @@ expert::Footprint footprint_of(const ObstacleSpec& o) {
 }  // namespace
 
 struct ExpertPilot::Plans {
+  // What the expert remembers about one world between steps.
+  struct WorldPlan {
+    bool started = false;
+    std::uint32_t episode = 0;  // the env episode this plan belongs to
+    std::vector<expert::Footprint> obstacles;
+    std::vector<double> built_x, built_y;  // obstacle positions the field was built on
+    expert::GoalField field;
+    double turn = 0;                           // last command
+    double arena_width = 0, arena_height = 0;  // [m] of this episode
+    std::vector<expert::Footprint> near;       // scratch: the obstacles a rollout can reach
+    // traffic: the vessels' slots after the layout, and what the expert knows of each
+    int traffic_first = 0;
+    std::vector<expert::Vessel> vessels;
+    std::vector<std::uint8_t> passed;  // the encounter with the vessel is over
+    int steps = 0;                     // turns chosen this episode: the expert's clock
+    // view-limited: the returns seen so far, whether the field lags them, and since which step
+    expert::SeenMap seen;
+    std::vector<float> ranges;  // (rings x beams) [m] scratch of this world's scan
+    bool seen_dirty = false;
+    int built_step = 0;
+  };
+
   Plans(const BatchEnv& env, const ScenarioSpec& s, ExpertView v) : scenario(s), view(v) {
     worlds.resize(env.num_worlds());
     lidar.beam_angles = env.beam_angles();
@@ -202,7 +202,7 @@ ExpertPilot::~ExpertPilot() = default;
 double ExpertPilot::turn(const BatchEnv& env, int w) {
   Plans& all = *plans_;
   const expert::PilotSpec& spec = all.spec;
-  WorldPlan& p = all.worlds[w];
+  Plans::WorldPlan& p = all.worlds[w];
   const State& s = env.state();
   if (!p.started || p.episode != s.world_episode[w]) all.begin(env, w);
   const int n = env.num_obstacles();  // slots per world, of which the plan's are in use

@@ -10,9 +10,9 @@ namespace {
 // Gaps to a vessel's box are measured from the hull centre, where the lidar sits: Eq. 14 ends
 // the episode at 0.5 m, and a vessel closes at up to twice the boat's speed, so the expert keeps
 // more room than around a buoy (kHardGap 0.85 m there).
-constexpr double kHardGap = 1.2;     // [m]
-constexpr double kSoftGap = 3.0;     // [m]
-constexpr double kSoftWeight = 0.5;  // [m of path per m^2 and step]
+constexpr double kVesselHardGap = 1.2;     // [m]
+constexpr double kVesselSoftGap = 3.0;     // [m]
+constexpr double kVesselSoftWeight = 0.5;  // [m of path per m^2 and step]
 // Past the horizon: the approach the final course leads to within kCpaTime, charged below
 // kSafeCpa (centre to centre, the scoring's risk distance of 4 hull lengths).
 constexpr double kCpaTime = 15.0;    // [s]
@@ -112,14 +112,15 @@ VesselStep vessel_step(const std::vector<Vessel>& vessels, double x, double y, d
   for (const Vessel& v : vessels) {
     const Footprint& f = v.hull;
     const double fx = f.x + f.vx * t, fy = f.y + f.vy * t;
-    const double reach = f.bound + kSoftGap;
+    const double reach = f.bound + kVesselSoftGap;
     if ((x - fx) * (x - fx) + (y - fy) * (y - fy) > reach * reach) continue;
     const double g = footprint_gap(f, fx, fy, x, y);
-    if (g < kHardGap) {
+    if (g < kVesselHardGap) {
       out.hit = true;
       return out;
     }
-    if (g < kSoftGap) out.penalty += kSoftWeight * (kSoftGap - g) * (kSoftGap - g);
+    if (g < kVesselSoftGap)
+      out.penalty += kVesselSoftWeight * (kVesselSoftGap - g) * (kVesselSoftGap - g);
   }
   return out;
 }

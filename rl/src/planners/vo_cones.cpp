@@ -19,8 +19,6 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 // most 4 (opposite velocities at top speed) + speed_weight + change_weight (each at most 5).
 constexpr double kVoPenalty = 100.0;
 constexpr double kColregsPenalty = 20.0;
-// A lidar return within this of a reported vessel's box is that vessel's (as the DWA's traffic).
-constexpr double kReturnTolerance = 0.3;  // [m]
 
 // Whether moving at w relative to a vessel at p (the line of sight) closes to within `dcpa` of
 // it: the constant-velocity CPA test of docs/colregs.md#conventions.
@@ -134,7 +132,7 @@ VoChoice VoPlanner::choose_with(const float* observation, const TrafficTarget* t
   // the stationary obstacles: the lidar's returns less those of the reported vessels, which
   // their velocity obstacles already cover where they will be
   lidar_points(lidar_, observation, points);
-  const int kept = drop_target_returns(targets, count, kReturnTolerance, points.x.data(),
+  const int kept = drop_target_returns(targets, count, kTargetReturnTolerance, points.x.data(),
                                        points.y.data(), static_cast<int>(points.x.size()));
   points.x.resize(kept);
   points.y.resize(kept);

@@ -7,8 +7,6 @@
 namespace usv::rl {
 namespace {
 
-constexpr double kDegree = kPi / 180;
-
 bool required_boolean(TomlFields& t, std::string_view key) {
   if (!t.has(key)) t.fail(key, "missing (required true or false)");
   return t.boolean_or(key, false);

@@ -14,9 +14,9 @@
 namespace usv::rl {
 namespace {
 
-constexpr char kMagic[8] = {'U', 'S', 'V', 'C', 'K', 'P', 'T', '1'};
+constexpr char kCheckpointMagic[8] = {'U', 'S', 'V', 'C', 'K', 'P', 'T', '1'};
 // 2 adds the expert's labels; a version-1 file (none) still loads
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kCheckpointVersion = 2;
 
 template <class V>
 void put_vector(std::string& out, const V& v) {
@@ -65,8 +65,8 @@ void restore(Adam<float>& a, AdamState& s) {
 }  // namespace
 
 void Trainer::save_checkpoint(const std::string& path, const std::string& config) const {
-  std::string out(kMagic, sizeof kMagic);
-  binary::put(out, kVersion);
+  std::string out(kCheckpointMagic, sizeof kCheckpointMagic);
+  binary::put(out, kCheckpointVersion);
   binary::put_string(out, config);
   binary::put(out, static_cast<std::int32_t>(phase_));
   binary::put(out, static_cast<std::int64_t>(steps_));
@@ -97,14 +97,14 @@ void Trainer::save_checkpoint(const std::string& path, const std::string& config
 
 void Trainer::load_checkpoint(const std::string& path, const std::string& config) {
   const std::string bytes = binary::read_file_bytes(path);
-  const std::size_t body = binary::unseal(bytes, sizeof kMagic + 4, path);
-  if (bytes.compare(0, sizeof kMagic, kMagic, sizeof kMagic) != 0) {
+  const std::size_t body = binary::unseal(bytes, sizeof kCheckpointMagic + 4, path);
+  if (bytes.compare(0, sizeof kCheckpointMagic, kCheckpointMagic, sizeof kCheckpointMagic) != 0) {
     throw InputError(path + ": magic: not a usv checkpoint (expected USVCKPT1)");
   }
   binary::Reader r(bytes, body, path);
   r.get<std::uint64_t>("magic");
   const auto version = r.get<std::uint32_t>("version");
-  if (version != 1 && version != kVersion) {
+  if (version != 1 && version != kCheckpointVersion) {
     throw InputError(path + ": version: " + std::to_string(version) +
                      " unsupported (expected 1 or 2)");
   }

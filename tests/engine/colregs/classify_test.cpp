@@ -10,11 +10,9 @@
 namespace usv::colregs {
 namespace {
 
-constexpr double kDeg = kPi / 180;
-
 // A vessel at (east, north) on a nautical course [deg clockwise from north] at `speed`.
 Ship nautical(double east, double north, double course_deg, double speed) {
-  const double heading = kPi / 2 - course_deg * kDeg;
+  const double heading = kPi / 2 - course_deg * kDegree;
   return Ship{east, north, heading, speed * std::cos(heading), speed * std::sin(heading)};
 }
 
@@ -24,7 +22,7 @@ const Ship kOwn = nautical(0, 0, 0, 1);
 // A target at `range` and clockwise bearing `beta_deg` from kOwn; since own heads north, its
 // course is the course intersection angle C_T.
 Ship target_at(double beta_deg, double crossing_deg, double speed = 1, double range = 30) {
-  return nautical(range * std::sin(beta_deg * kDeg), range * std::cos(beta_deg * kDeg),
+  return nautical(range * std::sin(beta_deg * kDegree), range * std::cos(beta_deg * kDegree),
                   crossing_deg, speed);
 }
 
@@ -52,9 +50,10 @@ TEST(Colregs, RelativeBearingIsClockwiseFromTheHeading) {
 }
 
 TEST(Colregs, CourseIntersectionIsTheTargetsCourseClockwiseFromOwn) {
-  EXPECT_NEAR(course_intersection(kOwn, nautical(5, 5, 270, 1)), 270 * kDeg, 1e-12);
+  EXPECT_NEAR(course_intersection(kOwn, nautical(5, 5, 270, 1)), 270 * kDegree, 1e-12);
   EXPECT_NEAR(course_intersection(kOwn, nautical(5, 5, 180, 1)), kPi, 1e-12);
-  EXPECT_NEAR(course_intersection(nautical(0, 0, 90, 1), nautical(5, 5, 45, 1)), 315 * kDeg, 1e-12);
+  EXPECT_NEAR(course_intersection(nautical(0, 0, 90, 1), nautical(5, 5, 45, 1)), 315 * kDegree,
+              1e-12);
 }
 
 TEST(Colregs, ClosestApproachAtConstantVelocity) {
@@ -110,8 +109,8 @@ TEST(Colregs, CrossingStandOnWithTheTargetOnPort) {
 // bearing `alpha_deg`, on nautical course `course_deg` at `speed`.
 Encounter overtaking_role(double alpha_deg, double course_deg, double speed) {
   const Ship target = nautical(0, 0, 0, 0.5);
-  const Ship own =
-      nautical(20 * std::sin(alpha_deg * kDeg), 20 * std::cos(alpha_deg * kDeg), course_deg, speed);
+  const Ship own = nautical(20 * std::sin(alpha_deg * kDegree), 20 * std::cos(alpha_deg * kDegree),
+                            course_deg, speed);
   return classify(own, target);
 }
 
@@ -164,7 +163,7 @@ TEST(Colregs, ClassifyIsInvariantUnderRotatingTheScene) {
 // meets the CPA point (origin) after 30 s; the overtaken target runs at half speed.
 TEST(Colregs, ImazuSingleTargetCases) {
   const auto at_cpa_in = [](double course_deg, double speed) {
-    const double c = course_deg * kDeg;
+    const double c = course_deg * kDegree;
     return nautical(-30 * speed * std::sin(c), -30 * speed * std::cos(c), course_deg, speed);
   };
   const Ship own = at_cpa_in(0, 1);
@@ -181,7 +180,7 @@ TEST(Colregs, ImazuSingleTargetCases) {
   // case 4 converges from 67.5 deg off own's port bow on a course 45 deg from own's: C_T is
   // outside both crossing windows and neither is in the other's stern sector, so Xu's
   // thresholds leave it unclassified (docs/colregs.md#gaps)
-  EXPECT_NEAR(relative_bearing(own, cases[3]), 292.5 * kDeg, 1e-9);
+  EXPECT_NEAR(relative_bearing(own, cases[3]), 292.5 * kDegree, 1e-9);
 }
 
 TEST(Colregs, DetectNeedsRangeAndARiskOfCollision) {

@@ -16,7 +16,6 @@ namespace {
 static_assert(std::is_trivially_copyable_v<Tracker>);
 static_assert(std::is_trivially_copyable_v<Result>);
 
-constexpr double kDeg = kPi / 180;
 constexpr double kDt = 0.1;         // [s]
 constexpr double kTurnRate = 30.0;  // [deg/s] how fast a scripted boat turns
 
@@ -27,7 +26,7 @@ struct Boat {
 };
 
 Ship ship(const Boat& b) {
-  const double heading = kPi / 2 - b.course * kDeg;
+  const double heading = kPi / 2 - b.course * kDegree;
   return Ship{b.x, b.y, heading, b.speed * std::cos(heading), b.speed * std::sin(heading)};
 }
 
@@ -97,14 +96,14 @@ void expect_scores(const Result& r, std::initializer_list<int> applicable) {
 
 // Own from 30 m south of the origin heading north at 1 m/s; each target meets the origin after
 // 30 s too (the Imazu construction).
-const Boat kOwn{0, -30, 0, 1};
+const Boat kOwnBoat{0, -30, 0, 1};
 const Boat kHeadOn{0, 30, 180, 1};
 const Boat kFromStarboard{30, 0, 270, 1};
 const Boat kFromPort{-30, 0, 90, 1};
 
 TEST(Encounter, HeadOnPortToPortVersusStarboardToStarboard) {
-  const Result good = run(kOwn, kHeadOn, on_detection(30));
-  const Result bad = run(kOwn, kHeadOn, on_detection(330));
+  const Result good = run(kOwnBoat, kHeadOn, on_detection(30));
+  const Result bad = run(kOwnBoat, kHeadOn, on_detection(330));
   ASSERT_EQ(good.cls, Encounter::kHeadOn);
   ASSERT_EQ(bad.cls, Encounter::kHeadOn);
   ASSERT_TRUE(good.passed && bad.passed);
@@ -117,13 +116,13 @@ TEST(Encounter, HeadOnPortToPortVersusStarboardToStarboard) {
   EXPECT_GT(good.score[kScoreRule14], 0.9);
   EXPECT_LT(bad.score[kScoreRule14], 0.1);
   // the low-passed heading settles on the 30-degree alteration long before the pass
-  EXPECT_NEAR(good.starboard_turn, 30 * kDeg, 1e-4);
-  EXPECT_NEAR(bad.port_turn, 30 * kDeg, 1e-4);
+  EXPECT_NEAR(good.starboard_turn, 30 * kDegree, 1e-4);
+  EXPECT_NEAR(bad.port_turn, 30 * kDegree, 1e-4);
 }
 
 TEST(Encounter, GiveWayAsternVersusAhead) {
-  const Result astern = run(kOwn, kFromStarboard, on_detection(60));
-  const Result ahead = run(kOwn, kFromStarboard, on_detection(325));
+  const Result astern = run(kOwnBoat, kFromStarboard, on_detection(60));
+  const Result ahead = run(kOwnBoat, kFromStarboard, on_detection(325));
   ASSERT_EQ(astern.cls, Encounter::kCrossingGiveWay);
   ASSERT_EQ(ahead.cls, Encounter::kCrossingGiveWay);
   EXPECT_EQ(astern.violations, 0u);
@@ -135,7 +134,7 @@ TEST(Encounter, GiveWayAsternVersusAhead) {
 }
 
 TEST(Encounter, GiveWayThatHoldsOnTakesNoEarlyAction) {
-  const Result r = run(kOwn, kFromStarboard, kHold, kHold, 40);
+  const Result r = run(kOwnBoat, kFromStarboard, kHold, kHold, 40);
   EXPECT_TRUE(has(r, kRule16NoEarlyAction));
   EXPECT_TRUE(r.near_miss);
   EXPECT_LT(r.min_range, 0.1);
@@ -144,7 +143,7 @@ TEST(Encounter, GiveWayThatHoldsOnTakesNoEarlyAction) {
 
 TEST(Encounter, StandOnThatKeepsCourseIsCompliant) {
   // the target gives way to starboard at once and passes astern
-  const Result r = run(kOwn, kFromPort, kHold, at_time(0, 150));
+  const Result r = run(kOwnBoat, kFromPort, kHold, at_time(0, 150));
   ASSERT_EQ(r.cls, Encounter::kCrossingStandOn);
   ASSERT_TRUE(r.passed);
   EXPECT_EQ(r.violations, 0u);
@@ -154,12 +153,12 @@ TEST(Encounter, StandOnThatKeepsCourseIsCompliant) {
 
 TEST(Encounter, StandOnTurningPortOrStarboardWhileItMustHold) {
   // the target holds on, so the risk stays and own must keep course and speed
-  const Result port = run(kOwn, kFromPort, at_time(2, 330));
-  const Result starboard = run(kOwn, kFromPort, at_time(2, 30));
+  const Result port = run(kOwnBoat, kFromPort, at_time(2, 330));
+  const Result starboard = run(kOwnBoat, kFromPort, at_time(2, 30));
   EXPECT_TRUE(has(port, kRule17TurnedPort) && has(port, kRule17Manoeuvred));
   EXPECT_FALSE(has(starboard, kRule17TurnedPort));
   EXPECT_TRUE(has(starboard, kRule17Manoeuvred));
-  const Result kept = run(kOwn, kFromPort, kHold, at_time(0, 150));
+  const Result kept = run(kOwnBoat, kFromPort, kHold, at_time(0, 150));
   EXPECT_LE(port.score[kScoreRule17], 0.3);  // Minne's 0.7 port-turn penalty
   EXPECT_LT(starboard.score[kScoreRule17], kept.score[kScoreRule17]);
 }
@@ -169,14 +168,14 @@ TEST(Encounter, StandOnMayActInExtremisOrOnceTheRiskIsGone) {
   const Pilot late = [](double, const Tracker&, double range, Boat& b) {
     if (range < 3.5) b.want_course = 60;
   };
-  const Result extremis = run(kOwn, kFromPort, late);
+  const Result extremis = run(kOwnBoat, kFromPort, late);
   EXPECT_FALSE(has(extremis, kRule17Manoeuvred));
-  EXPECT_GT(extremis.starboard_turn, 15 * kDeg);
+  EXPECT_GT(extremis.starboard_turn, 15 * kDegree);
   // the target turned away at once: standing on would pass 21 m clear, so a later turn of
   // own's no longer counts
-  const Result resolved = run(kOwn, kFromPort, at_time(15, 40), at_time(0, 150));
+  const Result resolved = run(kOwnBoat, kFromPort, at_time(15, 40), at_time(0, 150));
   EXPECT_FALSE(has(resolved, kRule17Manoeuvred));
-  EXPECT_GT(resolved.starboard_turn, 15 * kDeg);
+  EXPECT_GT(resolved.starboard_turn, 15 * kDegree);
 }
 
 TEST(Encounter, OvertakingTooCloseVersusClear) {
@@ -214,13 +213,13 @@ TEST(Encounter, OvertakenHoldsCourseAndSpeed) {
 }
 
 TEST(Encounter, NearMissAndMinimumRange) {
-  const Result r = run(kOwn, Boat{1.5, 30, 180, 1}, kHold);  // both hold on, 1.5 L abeam
+  const Result r = run(kOwnBoat, Boat{1.5, 30, 180, 1}, kHold);  // both hold on, 1.5 L abeam
   EXPECT_NEAR(r.min_range, 1.5, 1e-6);
   EXPECT_NEAR(r.cpa_range, 1.5, 1e-6);
   EXPECT_NEAR(r.cpa_time, 30, 1e-9);
   EXPECT_TRUE(r.near_miss);
   EXPECT_TRUE(has(r, kRule14NotPortToPort));  // passed starboard to starboard
-  EXPECT_FALSE(run(kOwn, kHeadOn, on_detection(30)).near_miss);
+  EXPECT_FALSE(run(kOwnBoat, kHeadOn, on_detection(30)).near_miss);
 }
 
 TEST(Encounter, ClassLatchesWhileTheGeometryChanges) {
@@ -230,7 +229,7 @@ TEST(Encounter, ClassLatchesWhileTheGeometryChanges) {
     EXPECT_EQ(t.cls, Encounter::kCrossingGiveWay);
     changed = changed || classify(own, target) != t.cls;
   };
-  simulate(kOwn, kFromStarboard, on_detection(60), kHold, 80, watch);
+  simulate(kOwnBoat, kFromStarboard, on_detection(60), kHold, 80, watch);
   EXPECT_TRUE(changed);  // after the turn the geometry alone would say otherwise
 }
 
@@ -239,7 +238,7 @@ TEST(Encounter, PassedEncounterIsFinished) {
   const Watch watch = [&](const Tracker& t, const Ship&, const Ship&) {
     if (t.phase == Phase::kPassed && at_pass.phase != Phase::kPassed) at_pass = t;
   };
-  const Tracker end = simulate(kOwn, kHeadOn, on_detection(30), kHold, 80, watch);
+  const Tracker end = simulate(kOwnBoat, kHeadOn, on_detection(30), kHold, 80, watch);
   ASSERT_EQ(at_pass.phase, Phase::kPassed);
   EXPECT_GT(at_pass.pass_time, at_pass.cpa_time);
   EXPECT_GT(at_pass.cpa_time, at_pass.detect_time);
@@ -250,7 +249,7 @@ TEST(Encounter, PassedEncounterIsFinished) {
 }
 
 TEST(Encounter, EpisodeEndBeforeThePass) {
-  const Result cut = run(kOwn, kHeadOn, on_detection(330), kHold, 20);
+  const Result cut = run(kOwnBoat, kHeadOn, on_detection(330), kHold, 20);
   EXPECT_TRUE(cut.detected);
   EXPECT_FALSE(cut.passed);
   EXPECT_TRUE(std::isnan(cut.pass_time));
@@ -268,15 +267,15 @@ TEST(Encounter, IdleTrackerAndUnclassifiedRisk) {
   EXPECT_TRUE(std::isinf(none.min_range));
   expect_scores(none, {});
   // Imazu case 4: a collision course no class of Xu et al. covers is tracked for range only
-  const Result imazu4 = run(kOwn, Boat{-21.2132, -21.2132, 45, 1}, kHold, kHold, 40);
+  const Result imazu4 = run(kOwnBoat, Boat{-21.2132, -21.2132, 45, 1}, kHold, kHold, 40);
   EXPECT_FALSE(imazu4.detected);
   EXPECT_TRUE(imazu4.near_miss);
   EXPECT_LT(imazu4.min_range, 0.01);
 }
 
 TEST(Encounter, TrackingIsBitwiseRepeatable) {
-  const Tracker a = simulate(kOwn, kFromStarboard, on_detection(60), kHold, 50);
-  const Tracker b = simulate(kOwn, kFromStarboard, on_detection(60), kHold, 50);
+  const Tracker a = simulate(kOwnBoat, kFromStarboard, on_detection(60), kHold, 50);
+  const Tracker b = simulate(kOwnBoat, kFromStarboard, on_detection(60), kHold, 50);
   EXPECT_EQ(std::memcmp(&a, &b, sizeof(Tracker)), 0);
   const Result ra = finish(a, Params{}), rb = finish(b, Params{});
   EXPECT_EQ(std::memcmp(&ra, &rb, sizeof(Result)), 0);

@@ -16,7 +16,7 @@
 namespace usv {
 namespace {
 
-constexpr int kWorlds = 37;                 // not a multiple of the lane width: a partial block too
+constexpr int kAbsurdWorlds = 37;           // not a multiple of the lane width: a partial block too
 const std::set<int> kRunaway = {3, 8, 33};  // full push on a 10 MN jet
 const std::set<int> kNaN = {12, 20};        // NaN push or turn
 const std::set<int> kInfinite = {21};       // infinite turn
@@ -31,9 +31,9 @@ ScenarioSpec absurd_scenario() {
   return s;
 }
 
-EnvConfig config(int threads) {
+EnvConfig absurd_config(int threads) {
   EnvConfig c;
-  c.num_worlds = kWorlds;
+  c.num_worlds = kAbsurdWorlds;
   c.num_threads = threads;
   c.seed = 11;
   return c;
@@ -42,7 +42,7 @@ EnvConfig config(int threads) {
 // Ordinary actions for every world, keyed by (world, step); the dirty run replaces the bad
 // worlds' ones.
 void actions(int t, bool dirty, std::vector<float>& a) {
-  for (int w = 0; w < kWorlds; ++w) {
+  for (int w = 0; w < kAbsurdWorlds; ++w) {
     a[2 * w] = static_cast<float>(5e-7 * (0.6 + 0.4 * std::sin(0.05 * t + w)));
     a[2 * w + 1] = static_cast<float>(std::cos(0.03 * t * (w % 5)));
     if (!dirty) continue;
@@ -65,8 +65,8 @@ TEST(Divergence, BadWorldsEndAsDivergedAndTheOthersAreBitwiseUnaffected) {
   const ScenarioSpec s = absurd_scenario();
   std::uint64_t dirty_hash[2] = {};
   for (const int threads : {1, 2}) {
-    BatchEnv clean(s, config(threads)), dirty(s, config(threads));
-    std::vector<float> a(2 * kWorlds), b(2 * kWorlds);
+    BatchEnv clean(s, absurd_config(threads)), dirty(s, absurd_config(threads));
+    std::vector<float> a(2 * kAbsurdWorlds), b(2 * kAbsurdWorlds);
     int ordinary_ends = 0;
     for (int t = 0; t < 120; ++t) {
       actions(t, false, a);
@@ -74,7 +74,7 @@ TEST(Divergence, BadWorldsEndAsDivergedAndTheOthersAreBitwiseUnaffected) {
       clean.step(a.data());
       dirty.step(b.data());
       expect_all_finite(dirty);
-      for (int w = 0; w < kWorlds; ++w) {
+      for (int w = 0; w < kAbsurdWorlds; ++w) {
         const EpisodeRecord& r = dirty.episode_records()[w];
         if (!bad(w)) {
           ordinary_ends += dirty.terminated()[w] || dirty.truncated()[w];
@@ -98,7 +98,7 @@ TEST(Divergence, BadWorldsEndAsDivergedAndTheOthersAreBitwiseUnaffected) {
       }
     }
     EXPECT_GT(ordinary_ends, 0);  // the ordinary worlds' own episodes ended and reset too
-    for (int w = 0; w < kWorlds; ++w) {
+    for (int w = 0; w < kAbsurdWorlds; ++w) {
       if (!bad(w)) {
         ASSERT_EQ(clean.world_hash(w), dirty.world_hash(w)) << "world " << w;
       }
@@ -115,8 +115,8 @@ TEST(Divergence, BadWorldsEndAsDivergedAndTheOthersAreBitwiseUnaffected) {
 
 TEST(Divergence, FinalObservationIsThePreviousFiniteOne) {
   const ScenarioSpec s = absurd_scenario();
-  BatchEnv env(s, config(1));
-  std::vector<float> a(2 * kWorlds);
+  BatchEnv env(s, absurd_config(1));
+  std::vector<float> a(2 * kAbsurdWorlds);
   actions(0, false, a);
   for (int t = 0; t < 5; ++t) env.step(a.data());
   const int dim = env.obs_dim();
@@ -131,17 +131,17 @@ TEST(Divergence, FinalObservationIsThePreviousFiniteOne) {
 TEST(Divergence, OrdinaryScenariosNeverDiverge) {
   for (const char* name : {"phase1", "phase2", "test"}) {
     const ScenarioSpec s = test::scenario(name);
-    EnvConfig c = config(2);
+    EnvConfig c = absurd_config(2);
     BatchEnv env(s, c);
-    std::vector<float> a(2 * kWorlds);
+    std::vector<float> a(2 * kAbsurdWorlds);
     double fastest = 0, fastest_turn = 0;
     for (int t = 0; t < 150; ++t) {
-      for (int w = 0; w < kWorlds; ++w) {
+      for (int w = 0; w < kAbsurdWorlds; ++w) {
         a[2 * w] = 1.0f;  // full push and hard turns: the fastest an ordinary boat goes
         a[2 * w + 1] = (w + t / 40) % 2 ? 1.0f : -1.0f;
       }
       env.step(a.data());
-      for (int w = 0; w < kWorlds; ++w) {
+      for (int w = 0; w < kAbsurdWorlds; ++w) {
         if (env.terminated()[w]) {
           ASSERT_NE(env.episode_records()[w].outcome, Outcome::kDiverged);
         }

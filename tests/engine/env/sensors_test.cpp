@@ -2,6 +2,8 @@
 // (docs/environment.md#sensors): each sensor's error lands on its own entries of the observation
 // with the spread it is given, never on the truth the reward reads, and the same for any thread
 // count.
+#include "support/scenes.hpp"
+
 #include "usv/env.hpp"
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
@@ -15,12 +17,8 @@
 namespace usv {
 namespace {
 
-constexpr int kWorlds = 16;
-constexpr int kSteps = 30;
-
-ScenarioSpec load(const std::string& name, std::vector<std::string> overrides = {}) {
-  return load_scenario_file(resolve_scenario_path(name), overrides);
-}
+constexpr int kSensorWorlds = 16;
+constexpr int kSensorSteps = 30;
 
 // Observations, true pooled ranges and rewards of every step under a fixed action.
 struct Record {
@@ -30,19 +28,19 @@ struct Record {
 
 Record record(const ScenarioSpec& scenario, int threads = 1) {
   EnvConfig config;
-  config.num_worlds = kWorlds;
+  config.num_worlds = kSensorWorlds;
   config.num_threads = threads;
   config.seed = 9;
   BatchEnv env(scenario, config);
   const std::size_t features = env.obs_dim() - kObsLidar;
   Record r;
-  std::vector<float> actions(2 * kWorlds);
-  for (int w = 0; w < kWorlds; ++w) actions[2 * w] = 0.7f, actions[2 * w + 1] = 0.2f;
-  for (int t = 0; t < kSteps; ++t) {
+  std::vector<float> actions(2 * kSensorWorlds);
+  for (int w = 0; w < kSensorWorlds; ++w) actions[2 * w] = 0.7f, actions[2 * w + 1] = 0.2f;
+  for (int t = 0; t < kSensorSteps; ++t) {
     env.step(actions.data());
-    r.obs.emplace_back(env.observations(), env.observations() + kWorlds * env.obs_dim());
-    r.truth.emplace_back(env.true_features(), env.true_features() + kWorlds * features);
-    r.reward.emplace_back(env.rewards(), env.rewards() + kWorlds);
+    r.obs.emplace_back(env.observations(), env.observations() + kSensorWorlds * env.obs_dim());
+    r.truth.emplace_back(env.true_features(), env.true_features() + kSensorWorlds * features);
+    r.reward.emplace_back(env.rewards(), env.rewards() + kSensorWorlds);
   }
   r.hash = env.state_hash();
   return r;
@@ -51,8 +49,8 @@ Record record(const ScenarioSpec& scenario, int threads = 1) {
 // Entry `i` of every world and step, `got` minus `want`.
 std::vector<double> differences(const Record& got, const Record& want, int obs_dim, int i) {
   std::vector<double> d;
-  for (int t = 0; t < kSteps; ++t) {
-    for (int w = 0; w < kWorlds; ++w)
+  for (int t = 0; t < kSensorSteps; ++t) {
+    for (int w = 0; w < kSensorWorlds; ++w)
       d.push_back(got.obs[t][w * obs_dim + i] - want.obs[t][w * obs_dim + i]);
   }
   return d;
@@ -65,16 +63,16 @@ double rms(const std::vector<double>& v) {
 }
 
 TEST(Sensors, PoseNoiseIsOnTheNavigationEntriesOnly) {
-  const ScenarioSpec plain = load("phase2");
+  const ScenarioSpec plain = test::scenario("phase2");
   const EnvSpec spec = describe(plain);
   const Record truth = record(plain);
-  const Record noisy =
-      record(load("phase2", {"sensors.speed_sigma_mps = 0.1", "sensors.yaw_rate_sigma_dps = 5.0",
-                             "sensors.gnss_sigma_m = 0.3"}));
+  const Record noisy = record(
+      test::scenario("phase2", {"sensors.speed_sigma_mps = 0.1", "sensors.yaw_rate_sigma_dps = 5.0",
+                                "sensors.gnss_sigma_m = 0.3"}));
   EXPECT_EQ(noisy.reward, truth.reward);  // the boat moved as it did, rewarded on the truth
   EXPECT_EQ(noisy.truth, truth.truth);
-  for (int t = 0; t < kSteps; ++t) {
-    for (int w = 0; w < kWorlds; ++w) {
+  for (int t = 0; t < kSensorSteps; ++t) {
+    for (int w = 0; w < kSensorWorlds; ++w) {
       for (int i = kObsLidar; i < spec.obs_dim; ++i) {
         ASSERT_EQ(noisy.obs[t][w * spec.obs_dim + i], truth.obs[t][w * spec.obs_dim + i]);
       }
@@ -92,38 +90,39 @@ TEST(Sensors, PoseNoiseIsOnTheNavigationEntriesOnly) {
 }
 
 TEST(Sensors, TheGnssBiasDriftsSlowlyAroundItsSpread) {
-  const ScenarioSpec plain = load("phase2");
+  const ScenarioSpec plain = test::scenario("phase2");
   const EnvSpec spec = describe(plain);
   const Record truth = record(plain);
-  const Record biased =
-      record(load("phase2", {"sensors.gnss_bias_sigma_m = 1.0", "sensors.gnss_bias_time_s = 60"}));
+  const Record biased = record(test::scenario(
+      "phase2", {"sensors.gnss_bias_sigma_m = 1.0", "sensors.gnss_bias_time_s = 60"}));
   const std::vector<double> e = differences(biased, truth, spec.obs_dim, kObsGoalDistance);
   // a bias of 1 m per coordinate moves the goal distance by about 1 m, nearly the same from one
   // step to the next: its innovation per 0.1 s step is sqrt(1 - exp(-0.2 / 60)) = 5.8 % of its
   // spread (white noise of the same spread would change by 113 % on average)
   EXPECT_NEAR(rms(e) / spec.scale.goal_distance, 1.0, 0.4);
   double step_change = 0;
-  for (std::size_t k = kWorlds; k < e.size(); ++k) step_change += std::fabs(e[k] - e[k - kWorlds]);
-  step_change /= e.size() - kWorlds;
+  for (std::size_t k = kSensorWorlds; k < e.size(); ++k)
+    step_change += std::fabs(e[k] - e[k - kSensorWorlds]);
+  step_change /= e.size() - kSensorWorlds;
   EXPECT_LT(step_change, 0.15 * rms(e));
 }
 
 TEST(Sensors, ALostReturnSeesNothingAndReturnsAreQuantised) {
-  const ScenarioSpec plain = load("test");
+  const ScenarioSpec plain = test::scenario("test");
   const EnvSpec spec = describe(plain);
   const Record truth = record(plain);
   int near = 0;
   for (const auto& step : truth.obs) {
-    for (int w = 0; w < kWorlds; ++w) {
+    for (int w = 0; w < kSensorWorlds; ++w) {
       for (int i = kObsLidar; i < spec.obs_dim; ++i) near += step[w * spec.obs_dim + i] < 1.0f;
     }
   }
   ASSERT_GT(near, 0);
-  const Record lost = record(load("test", {"sensors.lidar_dropout = 1.0"}));
-  const Record coarse = record(load("test", {"sensors.lidar_resolution_m = 0.5"}));
+  const Record lost = record(test::scenario("test", {"sensors.lidar_dropout = 1.0"}));
+  const Record coarse = record(test::scenario("test", {"sensors.lidar_resolution_m = 0.5"}));
   const double max_range = plain.lidar.max_range;
-  for (int t = 0; t < kSteps; ++t) {
-    for (int w = 0; w < kWorlds; ++w) {
+  for (int t = 0; t < kSensorSteps; ++t) {
+    for (int w = 0; w < kSensorWorlds; ++w) {
       for (int i = kObsLidar; i < spec.obs_dim; ++i) {
         ASSERT_EQ(lost.obs[t][w * spec.obs_dim + i], 1.0f);
         const double range = coarse.obs[t][w * spec.obs_dim + i] * max_range;
@@ -137,12 +136,12 @@ TEST(Sensors, ALostReturnSeesNothingAndReturnsAreQuantised) {
 int water_returns(const std::string& level) {
   const std::vector<std::string> sea = {"water.level = \"" + level + "\"",
                                         "sensors.lidar_surface_returns_per_m = 0.05"};
-  const ScenarioSpec s = load("phase2", sea);
+  const ScenarioSpec s = test::scenario("phase2", sea);
   const EnvSpec spec = describe(s);
   const Record r = record(s);
   int count = 0;
-  for (int t = 0; t < kSteps; ++t) {
-    for (int w = 0; w < kWorlds; ++w) {
+  for (int t = 0; t < kSensorSteps; ++t) {
+    for (int w = 0; w < kSensorWorlds; ++w) {
       for (int f = 0; f < spec.obs_dim - kObsLidar; ++f) {
         const float seen = r.obs[t][w * spec.obs_dim + kObsLidar + f] / spec.scale.range;
         count += seen < r.truth[t][w * (spec.obs_dim - kObsLidar) + f] - 1e-3f;
@@ -160,11 +159,11 @@ TEST(Sensors, WaterReturnsGrowWithTheWaves) {
 }
 
 TEST(Sensors, TheSameForAnyThreadCount) {
-  const ScenarioSpec s =
-      load("test", {"sensors.gnss_sigma_m = 0.5", "sensors.gnss_bias_sigma_m = 1",
-                    "sensors.heading_sigma_deg = 2", "sensors.lidar_dropout = 0.1",
-                    "sensors.lidar_resolution_m = 0.03",
-                    "sensors.lidar_surface_returns_per_m = 0.02", "timing.pose_delay_s = 0.128"});
+  const ScenarioSpec s = test::scenario(
+      "test", {"sensors.gnss_sigma_m = 0.5", "sensors.gnss_bias_sigma_m = 1",
+               "sensors.heading_sigma_deg = 2", "sensors.lidar_dropout = 0.1",
+               "sensors.lidar_resolution_m = 0.03", "sensors.lidar_surface_returns_per_m = 0.02",
+               "timing.pose_delay_s = 0.128"});
   const Record one = record(s, 1), two = record(s, 2);
   EXPECT_EQ(one.hash, two.hash);
   EXPECT_EQ(one.obs, two.obs);
@@ -173,7 +172,7 @@ TEST(Sensors, TheSameForAnyThreadCount) {
 TEST(SensorsFile, BadSensorsAreRefusedByKey) {
   const auto message = [](const std::string& line) {
     try {
-      load("phase2", {line});
+      test::scenario("phase2", {line});
     } catch (const InputError& error) {
       return std::string(error.what());
     }

@@ -1,6 +1,8 @@
 // Tests engine/src/env/env_timing.cpp, the [timing] table and the command delay of the step
 // (docs/environment.md#timing): each part of the observation is the fresh one of its delay ago,
 // drawn delays are reproducible for any thread count, and bad timing input is refused by key.
+#include "support/scenes.hpp"
+
 #include "usv/env.hpp"
 #include "usv/error.hpp"
 #include "usv/scenario.hpp"
@@ -16,10 +18,6 @@ namespace {
 
 constexpr int kWorlds = 8;
 constexpr int kSteps = 40;
-
-ScenarioSpec load(const std::string& name, std::vector<std::string> overrides = {}) {
-  return load_scenario_file(resolve_scenario_path(name), overrides);
-}
 
 // The observations of every step of `scenario` under a fixed turning action, (steps + 1) x
 // worlds x obs_dim, and the episode step of each.
@@ -66,8 +64,8 @@ void expect_lagged(const Observed& fresh, const Observed& delayed, int obs_dim, 
 }
 
 TEST(Timing, TheRangesAreTheFreshOnesOfTheirDelayAgo) {
-  const ScenarioSpec plain = load("phase2");
-  const ScenarioSpec late = load("phase2", {"timing.lidar_delay_s = 0.2"});
+  const ScenarioSpec plain = test::scenario("phase2");
+  const ScenarioSpec late = test::scenario("phase2", {"timing.lidar_delay_s = 0.2"});
   const EnvSpec spec = describe(plain);
   const Observed fresh = observe_run(plain), delayed = observe_run(late);
   // the boat moves as it did (the delay is only in what it observes)
@@ -79,14 +77,14 @@ TEST(Timing, TheRangesAreTheFreshOnesOfTheirDelayAgo) {
 }
 
 TEST(Timing, ThePoseIsThePoseOfItsDelayAgo) {
-  const ScenarioSpec plain = load("phase2");
+  const ScenarioSpec plain = test::scenario("phase2");
   const EnvSpec spec = describe(plain);
   const Observed fresh = observe_run(plain);
-  const Observed whole = observe_run(load("phase2", {"timing.pose_delay_s = 0.1"}));
+  const Observed whole = observe_run(test::scenario("phase2", {"timing.pose_delay_s = 0.1"}));
   expect_lagged(fresh, whole, spec.obs_dim, 0, kObsLidar, 1);
   expect_lagged(fresh, whole, spec.obs_dim, kObsLidar, spec.obs_dim - kObsLidar, 0);
   // half a period: the surge reading lies between the two samples it is interpolated from
-  const Observed half = observe_run(load("phase2", {"timing.pose_delay_s = 0.05"}));
+  const Observed half = observe_run(test::scenario("phase2", {"timing.pose_delay_s = 0.05"}));
   int between = 0;
   for (int t = 2; t <= kSteps; ++t) {
     for (int w = 0; w < kWorlds; ++w) {
@@ -103,24 +101,25 @@ TEST(Timing, ThePoseIsThePoseOfItsDelayAgo) {
 }
 
 TEST(Timing, TheTargetChannelHasADelayOfItsOwn) {
-  const ScenarioSpec plain = load("traffic/random");
+  const ScenarioSpec plain = test::scenario("traffic/random");
   const EnvSpec spec = describe(plain);
   ASSERT_GT(spec.targets, 0);
   const Observed fresh = observe_run(plain);
-  const Observed late = observe_run(load("traffic/random", {"timing.targets_delay_s = 0.3"}));
+  const Observed late =
+      observe_run(test::scenario("traffic/random", {"timing.targets_delay_s = 0.3"}));
   expect_lagged(fresh, late, spec.obs_dim, spec.target_offset, spec.obs_dim - spec.target_offset,
                 3);
   expect_lagged(fresh, late, spec.obs_dim, 0, spec.target_offset, 0);
 }
 
 TEST(Timing, AWorldsSensingDelayIsTheScenariosForTheWholeObservation) {
-  const ScenarioSpec plain = load("traffic/random");
+  const ScenarioSpec plain = test::scenario("traffic/random");
   EnvConfig config;
   config.world_observation_delay.assign(kWorlds, 0.2);
   const Observed swept = observe_run(plain, config);
-  const Observed written =
-      observe_run(load("traffic/random", {"timing.lidar_delay_s = 0.2", "timing.pose_delay_s = 0.2",
-                                          "timing.targets_delay_s = 0.2"}));
+  const Observed written = observe_run(test::scenario(
+      "traffic/random",
+      {"timing.lidar_delay_s = 0.2", "timing.pose_delay_s = 0.2", "timing.targets_delay_s = 0.2"}));
   EXPECT_EQ(swept.obs, written.obs);
   config.world_observation_delay.assign(kWorlds, -1);
   EXPECT_EQ(observe_run(plain, config).obs, observe_run(plain).obs);
@@ -129,15 +128,15 @@ TEST(Timing, AWorldsSensingDelayIsTheScenariosForTheWholeObservation) {
 }
 
 TEST(Timing, DrawnDelaysAreTheSameForAnyThreadCount) {
-  const ScenarioSpec s =
-      load("phase2", {"timing.lidar_delay_s = [0.0, 0.4]", "timing.pose_delay_s = [0.0, 0.2]"});
+  const ScenarioSpec s = test::scenario(
+      "phase2", {"timing.lidar_delay_s = [0.0, 0.4]", "timing.pose_delay_s = [0.0, 0.2]"});
   EnvConfig one, two;
   two.num_threads = 2;
   const Observed a = observe_run(s, one), b = observe_run(s, two);
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.obs, b.obs);
   // the worlds drew different delays: not every world lags like world 0
-  const Observed fixed = observe_run(load("phase2", {"timing.lidar_delay_s = 0.2"}));
+  const Observed fixed = observe_run(test::scenario("phase2", {"timing.lidar_delay_s = 0.2"}));
   EXPECT_NE(a.obs, fixed.obs);
 }
 
@@ -155,7 +154,8 @@ TEST(Timing, TheCommandDelayHoldsThePreviousCommand) {
     for (int t = 0; t < 3; ++t) env.step(actions.data());
     return std::vector<float>(env.state().hull_r.begin(), env.state().hull_r.begin() + 4);
   };
-  const ScenarioSpec now = load("phase2", underway), late = load("phase2", held);
+  const ScenarioSpec now = test::scenario("phase2", underway),
+                     late = test::scenario("phase2", held);
   EXPECT_EQ(late.step.command_delay_substeps, 2);
   // an underway start holds full push and a centred helm: the same command, the same boat
   EXPECT_EQ(after(now, 1.0f, 0.0f), after(late, 1.0f, 0.0f));
@@ -170,7 +170,7 @@ TEST(Timing, TheCommandDelayHoldsThePreviousCommand) {
 TEST(TimingFile, BadTimingIsRefusedByKey) {
   const auto message = [](const std::string& name, const std::string& line) {
     try {
-      load(name, {line});
+      test::scenario(name, {line});
     } catch (const InputError& error) {
       return std::string(error.what());
     }

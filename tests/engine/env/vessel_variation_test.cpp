@@ -17,7 +17,7 @@ namespace usv {
 namespace {
 
 // Phase 1 in calm, still water, then `overrides`.
-ScenarioSpec load(const std::vector<std::string>& overrides = {}) {
+ScenarioSpec calm_phase1(const std::vector<std::string>& overrides = {}) {
   std::vector<std::string> lines = {"water.level = \"calm\"", "water.current_speed_mps = 0",
                                     "water.wind_speed_mps = 0"};
   lines.insert(lines.end(), overrides.begin(), overrides.end());
@@ -39,23 +39,27 @@ Motion after(const ScenarioSpec& s, int steps, float push, float turn) {
 }
 
 TEST(VesselVariation, EachFactorMovesTheBoatAsItsPhysicsSays) {
-  const ScenarioSpec plain = load();
+  const ScenarioSpec plain = calm_phase1();
   const Motion cruise = after(plain, 60, 1, 0), turning = after(plain, 20, 1, 1);
   const Motion early = after(plain, 5, 1, 0);
   // more thrust or less damping: faster; more damping: slower
-  EXPECT_GT(after(load({"vessel_variation.thrust_scale = 1.3"}), 60, 1, 0).u, cruise.u * 1.05f);
-  EXPECT_GT(after(load({"vessel_variation.damping_scale = 0.7"}), 60, 1, 0).u, cruise.u * 1.05f);
-  EXPECT_LT(after(load({"vessel_variation.damping_scale = 1.3"}), 60, 1, 0).u, cruise.u * 0.95f);
+  EXPECT_GT(after(calm_phase1({"vessel_variation.thrust_scale = 1.3"}), 60, 1, 0).u,
+            cruise.u * 1.05f);
+  EXPECT_GT(after(calm_phase1({"vessel_variation.damping_scale = 0.7"}), 60, 1, 0).u,
+            cruise.u * 1.05f);
+  EXPECT_LT(after(calm_phase1({"vessel_variation.damping_scale = 1.3"}), 60, 1, 0).u,
+            cruise.u * 0.95f);
   // a heavier boat gathers way more slowly
-  EXPECT_LT(after(load({"vessel_variation.mass_scale = 1.5"}), 5, 1, 0).u, early.u * 0.9f);
+  EXPECT_LT(after(calm_phase1({"vessel_variation.mass_scale = 1.5"}), 5, 1, 0).u, early.u * 0.9f);
   // a larger nozzle deflection turns it faster
-  EXPECT_GT(after(load({"vessel_variation.nozzle_scale = 1.3"}), 20, 1, 1).r, turning.r * 1.02f);
+  EXPECT_GT(after(calm_phase1({"vessel_variation.nozzle_scale = 1.3"}), 20, 1, 1).r,
+            turning.r * 1.02f);
   // the factors at 1 are the file's vessel, bit for bit
   const std::vector<std::string> ones = {
       "vessel_variation.thrust_scale = 1", "vessel_variation.damping_scale = [1, 1]",
       "vessel_variation.mass_scale = 1.0", "vessel_variation.nozzle_scale = 1",
       "vessel_variation.lag_scale = 1"};
-  const Motion same = after(load(ones), 60, 1, 0);
+  const Motion same = after(calm_phase1(ones), 60, 1, 0);
   EXPECT_EQ(same.u, cruise.u);
   EXPECT_EQ(same.r, cruise.r);
 }
@@ -75,18 +79,19 @@ TEST(VesselVariation, SlowerJetsKeepPushingLongerAfterTheCut) {
   // the lag factor scales the impeller's spin-down: slower jets leave the boat faster after the
   // cut, quicker jets slower; the cruise before it nearly the same (a longer command lag only
   // delays the thrust by milliseconds)
-  const ScenarioSpec plain = load();
+  const ScenarioSpec plain = calm_phase1();
   const float base = after_cut(plain, 10);
-  EXPECT_GT(after_cut(load({"vessel_variation.lag_scale = 1.5"}), 10), base * 1.02f);
-  EXPECT_LT(after_cut(load({"vessel_variation.lag_scale = 0.5"}), 10), base * 0.98f);
+  EXPECT_GT(after_cut(calm_phase1({"vessel_variation.lag_scale = 1.5"}), 10), base * 1.02f);
+  EXPECT_LT(after_cut(calm_phase1({"vessel_variation.lag_scale = 0.5"}), 10), base * 0.98f);
   const float cruise = after_cut(plain, 0);
-  EXPECT_NEAR(after_cut(load({"vessel_variation.lag_scale = 1.5"}), 0), cruise, 0.01f * cruise);
+  EXPECT_NEAR(after_cut(calm_phase1({"vessel_variation.lag_scale = 1.5"}), 0), cruise,
+              0.01f * cruise);
 }
 
 TEST(VesselVariation, DrawnPerWorldAndEpisodeTheSameForAnyThreadCount) {
-  const ScenarioSpec s = load({"vessel_variation.thrust_scale = [0.8, 1.2]",
-                               "vessel_variation.mass_scale = [0.9, 1.1]",
-                               "vessel_variation.lag_scale = [0.5, 2]", "episode.max_steps = 5"});
+  const ScenarioSpec s = calm_phase1(
+      {"vessel_variation.thrust_scale = [0.8, 1.2]", "vessel_variation.mass_scale = [0.9, 1.1]",
+       "vessel_variation.lag_scale = [0.5, 2]", "episode.max_steps = 5"});
   const auto run = [&s](int threads) {
     EnvConfig config;
     config.num_worlds = 32;
@@ -116,7 +121,7 @@ TEST(VesselVariation, DrawnPerWorldAndEpisodeTheSameForAnyThreadCount) {
 TEST(VesselVariationFile, FactorsOutsideTheirRangeAreRefusedByKey) {
   const auto message = [](const std::string& line) {
     try {
-      load({line});
+      calm_phase1({line});
     } catch (const InputError& error) {
       return std::string(error.what());
     }
@@ -133,7 +138,7 @@ TEST(VesselVariationFile, FactorsOutsideTheirRangeAreRefusedByKey) {
   config.num_worlds = 2;
   config.world_vessel_spread = {0.1, 0.9};
   try {
-    BatchEnv env(load(), config);
+    BatchEnv env(calm_phase1(), config);
     FAIL() << "accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("world_vessel_spread: 0.900000 of world 1"),

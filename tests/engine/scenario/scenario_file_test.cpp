@@ -222,13 +222,14 @@ TEST(ScenarioOverrides, AnOverlayFileIsMergedWholeAndNamedInErrors) {
   const std::string bad = dir.file("bad.toml");
   std::ofstream(bad) << "[sensors]\nlidar_dropout = 0.1\nheading_sigma_deg = 500\n";
   try {
-    load_scenario_file(path, {"@" + bad});
+    load_scenario_file(path, {std::string("@").append(bad)});
     FAIL() << "accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find(bad + ":3:"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("sensors.heading_sigma_deg"), std::string::npos);
   }
-  EXPECT_THROW(load_scenario_file(path, {"@" + dir.file("missing.toml")}), InputError);
+  EXPECT_THROW(load_scenario_file(path, {std::string("@").append(dir.file("missing.toml"))}),
+               InputError);
 }
 
 }  // namespace

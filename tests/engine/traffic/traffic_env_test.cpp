@@ -18,8 +18,6 @@
 namespace usv {
 namespace {
 
-const std::string kDir = std::string(USV_SCENARIO_DIR) + "/traffic";
-
 EnvConfig config(int worlds, int threads = 1) {
   EnvConfig c;
   c.num_worlds = worlds;
@@ -31,7 +29,7 @@ EnvConfig config(int worlds, int threads = 1) {
 // The head-on file's sea, arena and rules with one fixed-pose vessel in place of its encounter,
 // the boat starting at (20, 5) heading north for a goal at (20, 33).
 ScenarioSpec with_vessel(const TrafficVesselSpec& v) {
-  ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");
+  ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/head-on.toml");
   s.water.waves = wave_level(0);
   s.water.current_speed = 0;
   s.water.wind_speed = 0;
@@ -201,7 +199,7 @@ TEST(TrafficEnv, ACommonMeetingTimeBringsEveryEncounterToTheBoatTogether) {
 
 TEST(TrafficEnv, EncountersAreScoredWhenTheEpisodeEnds) {
   // calm water, so that the boat holds its course and every draw classifies as head-on
-  ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");
+  ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/head-on.toml");
   s.water.waves = wave_level(0);
   s.water.wind_speed = 0;
   s.water.current_speed = 0;
@@ -233,7 +231,7 @@ TEST(TrafficEnv, EncountersAreScoredWhenTheEpisodeEnds) {
 // The COLREG reward term: each violation flag once, as it is committed, so that an episode's
 // term is the reward times the flags its encounters end with; closeness only while approaching.
 TEST(TrafficEnv, TheColregsRewardCountsEachViolationOnceAndCloseness) {
-  ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");
+  ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/head-on.toml");
   s.reward.colregs_violation_reward = -7;
   BatchEnv env(s, config(16, 2));
   ScenarioSpec near = s;
@@ -310,7 +308,7 @@ TEST(TrafficEnv, TargetDropoutAndNoiseChangeOnlyTheChannel) {
 
 // A density limit keeps the first vessels of the world's own draw (usv sweep --vessels).
 TEST(TrafficEnv, ATrafficLimitKeepsTheFirstVesselsOfTheDraw) {
-  const ScenarioSpec s = load_scenario_file(kDir + "/random.toml");
+  const ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/random.toml");
   EnvConfig full = config(8), some = config(8);
   some.world_traffic_limit.assign(8, 2);
   some.world_traffic_limit[3] = 0;
@@ -449,7 +447,7 @@ TEST(TrafficEnv, StepWithoutAPilotIsRefusedNamingTheKey) {
 // All three motions at once, stepped through resets: bitwise the same on 1 and 2 threads, and
 // each world the same alone as in the batch.
 TEST(TrafficEnv, PolicyTrafficIsBitwiseTheSameForAnyThreadCount) {
-  ScenarioSpec s = load_scenario_file(kDir + "/random.toml");
+  ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/random.toml");
   TrafficVesselSpec p = piloted(0, 0, 0, 1.0, 0);
   p.placement = TrafficPlacement::kEncounter;
   p.count = CountRange{1, 2};

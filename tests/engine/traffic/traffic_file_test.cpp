@@ -1,6 +1,7 @@
 // Tests engine/src/scenario/traffic_file.cpp: the [traffic] section's placements, and every bad
 // vessel refused by file, line and key.
 #include "support/scenario_text.hpp"
+#include "support/scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +11,7 @@
 namespace usv {
 namespace {
 
-const std::string kDir = std::string(USV_SCENARIO_DIR) + "/traffic";
-
-std::string head_on_text() { return test::shipped_text(kDir + "/head-on.toml"); }
+std::string head_on_text() { return test::shipped_text(test::kTrafficDir + "/head-on.toml"); }
 
 // The head-on file with its vessel entry replaced by `vessel` (keys after [[traffic.vessels]]).
 std::string with_vessel(const std::string& vessel) {
@@ -22,7 +21,7 @@ std::string with_vessel(const std::string& vessel) {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_scenario(text, "bad.toml", kDir);
+    parse_scenario(text, "bad.toml", test::kTrafficDir);
   } catch (const InputError& error) {
     return error.what();
   }
@@ -30,7 +29,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(TrafficFile, ReadsEncounterAbsoluteAndWaypointPlacements) {
-  const ScenarioSpec s = load_scenario_file(kDir + "/head-on.toml");
+  const ScenarioSpec s = load_scenario_file(test::kTrafficDir + "/head-on.toml");
   ASSERT_TRUE(s.traffic);
   ASSERT_EQ(s.traffic->vessels.size(), 1u);
   const TrafficVesselSpec& v = s.traffic->vessels[0];
@@ -40,14 +39,16 @@ TEST(TrafficFile, ReadsEncounterAbsoluteAndWaypointPlacements) {
   EXPECT_NEAR(v.relative_course.max, 182 * kPi / 180, 1e-12);
   EXPECT_EQ(s.traffic->detection_range, 20.0);
 
-  const ScenarioSpec a = parse_scenario(
-      with_vessel("x_m = 30\ny_m = 10\nheading_deg = 90\nspeed_mps = 0.5\n"), "a.toml", kDir);
+  const ScenarioSpec a =
+      parse_scenario(with_vessel("x_m = 30\ny_m = 10\nheading_deg = 90\nspeed_mps = 0.5\n"),
+                     "a.toml", test::kTrafficDir);
   EXPECT_EQ(a.traffic->vessels[0].placement, TrafficPlacement::kAbsolute);
   EXPECT_EQ(a.traffic->vessels[0].motion, TrafficMotion::kTrack);
   EXPECT_NEAR(a.traffic->vessels[0].heading, kPi / 2, 1e-12);
 
-  const ScenarioSpec p = parse_scenario(
-      with_vessel("waypoints = [[0, 5, 5], [10, 15, 5], [20, 15, 15]]\n"), "p.toml", kDir);
+  const ScenarioSpec p =
+      parse_scenario(with_vessel("waypoints = [[0, 5, 5], [10, 15, 5], [20, 15, 15]]\n"), "p.toml",
+                     test::kTrafficDir);
   const TrafficVesselSpec& w = p.traffic->vessels[0];
   EXPECT_EQ(w.placement, TrafficPlacement::kWaypoints);
   ASSERT_EQ(w.waypoints.size(), 3u);
@@ -94,7 +95,7 @@ TEST(TrafficFile, RefusesBadVesselsByLineAndKey) {
 }
 
 TEST(TrafficFile, ACommonMeetingTimeIsEveryEncountersAndRefusesTheirOwn) {
-  EXPECT_FALSE(load_scenario_file(kDir + "/head-on.toml").traffic->common_meet_time);
+  EXPECT_FALSE(load_scenario_file(test::kTrafficDir + "/head-on.toml").traffic->common_meet_time);
   const std::string common = test::replaced(head_on_text(), "[[traffic.vessels]]",
                                             "meet_time_s = [8, 15]\n\n[[traffic.vessels]]");
   // the head-on vessel keeps its own meet_time_s: refused beside the section's, by line
@@ -105,8 +106,8 @@ TEST(TrafficFile, ACommonMeetingTimeIsEveryEncountersAndRefusesTheirOwn) {
   EXPECT_NE(error.find("bad.toml:" + line + ": traffic.vessels[0].meet_time_s"), std::string::npos)
       << error;
   EXPECT_NE(error.find("every encounter's meeting time"), std::string::npos) << error;
-  const ScenarioSpec s =
-      parse_scenario(common.substr(0, own) + "# " + common.substr(own), "good.toml", kDir);
+  const ScenarioSpec s = parse_scenario(common.substr(0, own) + "# " + common.substr(own),
+                                        "good.toml", test::kTrafficDir);
   EXPECT_TRUE(s.traffic->common_meet_time);
   EXPECT_EQ(s.traffic->meet_time.min, 8.0);
   EXPECT_EQ(s.traffic->meet_time.max, 15.0);
@@ -130,7 +131,7 @@ TEST(TrafficFile, RefusesAColregsRewardWithoutTrafficByLineAndKey) {
 TEST(TrafficFile, APolicyVesselRemembersWhereItsPolicyKeyIs) {
   const std::string text =
       with_vessel("motion = \"policy\"\npolicy = \"pilots/p.usvpol\"\nrelative_course_deg = 180\n");
-  const ScenarioSpec s = parse_scenario(text, "good.toml", kDir);
+  const ScenarioSpec s = parse_scenario(text, "good.toml", test::kTrafficDir);
   const TrafficVesselSpec& v = s.traffic->vessels[0];
   EXPECT_EQ(v.motion, TrafficMotion::kPolicy);
   EXPECT_EQ(v.policy_where, "good.toml:" + std::to_string(test::line_of(text, "policy = ")) +

@@ -64,15 +64,9 @@ std::vector<PlannedMission> lane_missions(const OccupancyGrid& grid, int count) 
   return missions;
 }
 
-GridSettings coarse() {
-  GridSettings g;
-  g.cell = 1.0;
-  return g;
-}
-
 TEST(NavRunner, SwitchingHandsTheHelmToThePolicyNearAnObstacleAndBack) {
   const ChartSpec chart = one_buoy_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   RunOptions options;
   options.settings.controller = ControllerKind::kSwitching;
   options.record_mission = 0;
@@ -102,7 +96,7 @@ TEST(NavRunner, SwitchingHandsTheHelmToThePolicyNearAnObstacleAndBack) {
 
 TEST(NavRunner, PursuitAloneHitsTheUnchartedBuoyOnItsPath) {
   const ChartSpec chart = one_buoy_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   RunOptions options;
   options.settings.controller = ControllerKind::kPursuit;
   const NavigationRun run =
@@ -118,7 +112,7 @@ TEST(NavRunner, PursuitAloneHitsTheUnchartedBuoyOnItsPath) {
 
 TEST(NavRunner, SameResultsForAnyThreadCountAndAnExactReplay) {
   ChartSpec chart = one_buoy_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   std::vector<PlannedMission> missions = lane_missions(grid, 3);
   GlobalPlanner planner(grid);
   missions[1].mission = ChartMission{100, 300, 0.5, 300, 420};

@@ -22,19 +22,13 @@ ChartSpec test_chart() {
   return c;
 }
 
-GridSettings coarse() {
-  GridSettings g;
-  g.cell = 1.0;
-  return g;
-}
-
 int cell_of(const OccupancyGrid& g, double x, double y) {
   return static_cast<int>(y / g.cell()) * g.nx() + static_cast<int>(x / g.cell());
 }
 
 TEST(NavMissions, RandomMissionsAreFarApartFreeReachableAndDeterministic) {
   const ChartSpec chart = test_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   GlobalPlanner planner(grid);
   for (std::uint32_t m = 0; m < 6; ++m) {
     const PlannedMission a = draw_mission(chart, grid, planner, 7, m);
@@ -65,7 +59,7 @@ TEST(NavMissions, RandomMissionsAreFarApartFreeReachableAndDeterministic) {
 
 TEST(NavMissions, RefusesAChartWithoutSuchPairs) {
   const ChartSpec chart = test_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   GlobalPlanner planner(grid);
   MissionSettings far;
   far.min_distance = 2000;  // longer than the 1 km chart's diagonal
@@ -82,7 +76,7 @@ TEST(NavMissions, RefusesAChartWithoutSuchPairs) {
 
 TEST(NavMissions, ChartMissionsInTurnAndTheirRefusals) {
   ChartSpec chart = test_chart();
-  const OccupancyGrid grid(chart, coarse());
+  const OccupancyGrid grid(chart, GridSettings{.cell = 1.0});
   GlobalPlanner planner(grid);
   EXPECT_THROW(chart_mission(chart, planner, 1, 0), InputError);  // none in the file
   const PlannedMission drawn = draw_mission(chart, grid, planner, 1, 0);

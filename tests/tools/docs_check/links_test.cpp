@@ -14,7 +14,7 @@ using test::FixtureTree;
 using test::formatted;
 
 // A tree whose every link resolves, which each test below breaks in one place.
-std::map<std::string, std::string> good_tree() {
+std::map<std::string, std::string> linked_tree() {
   return {
       {"README.md",
        "# Project\nSee [the CLI](docs/cli.md), [its flags](docs/cli.md#the-usv-program),\n"
@@ -26,7 +26,7 @@ std::map<std::string, std::string> good_tree() {
 }
 
 TEST(DocsLinks, AGoodTreeHasNoProblem) {
-  const FixtureTree fixture(good_tree());
+  const FixtureTree fixture(linked_tree());
   const Report report = check_links(fixture.tree());
   EXPECT_TRUE(report.problems.empty()) << formatted(report)[0];
   EXPECT_EQ(report.links, 5);  // the URL and the bare anchor name no file
@@ -34,7 +34,7 @@ TEST(DocsLinks, AGoodTreeHasNoProblem) {
 }
 
 TEST(DocsLinks, ALinkToAMissingFileIsReported) {
-  auto files = good_tree();
+  auto files = linked_tree();
   files["docs/guide.md"] = "# Guide\n\nRead [the format](format.md) first.\n";
   const FixtureTree fixture(files);
   EXPECT_EQ(formatted(check_links(fixture.tree())),
@@ -42,7 +42,7 @@ TEST(DocsLinks, ALinkToAMissingFileIsReported) {
 }
 
 TEST(DocsLinks, AnAnchorWithNoHeadingIsReported) {
-  auto files = good_tree();
+  auto files = linked_tree();
   files["docs/guide.md"] = "# Guide\n[runs](cli.md#runs-2) and [here](#guide), [not here](#gide)\n";
   const FixtureTree fixture(files);
   EXPECT_EQ(formatted(check_links(fixture.tree())),
@@ -54,7 +54,7 @@ TEST(DocsLinks, AnAnchorWithNoHeadingIsReported) {
 }
 
 TEST(DocsLinks, ALinkOutOfTheRepositoryIsReported) {
-  auto files = good_tree();
+  auto files = linked_tree();
   files["docs/guide.md"] = "[notes](../../notes.md)\n";
   const FixtureTree fixture(files);
   EXPECT_EQ(formatted(check_links(fixture.tree())),
@@ -63,7 +63,7 @@ TEST(DocsLinks, ALinkOutOfTheRepositoryIsReported) {
 }
 
 TEST(DocsLinks, LinksInCodeAreNotLinks) {
-  auto files = good_tree();
+  auto files = linked_tree();
   files["docs/guide.md"] = "`[a](gone.md)`\n```\n[b](gone.md)\n```\n";
   const FixtureTree fixture(files);
   EXPECT_TRUE(check_links(fixture.tree()).problems.empty());

@@ -15,7 +15,7 @@ namespace {
 using test::FixtureTree;
 using test::formatted;
 
-std::map<std::string, std::string> good_tree() {
+std::map<std::string, std::string> pathed_tree() {
   return {
       {"docs/guide.md",
        "# Guide\nThe step is `engine/src/step.cpp`, its tests in `tests/engine/` and\n"
@@ -35,7 +35,7 @@ std::map<std::string, std::string> good_tree() {
 }
 
 TEST(DocsPaths, AGoodTreeHasNoProblem) {
-  const FixtureTree fixture(good_tree());
+  const FixtureTree fixture(pathed_tree());
   const Report report = check_paths(fixture.tree());
   EXPECT_TRUE(report.problems.empty()) << formatted(report)[0];
   EXPECT_EQ(report.paths, 18);
@@ -43,7 +43,7 @@ TEST(DocsPaths, AGoodTreeHasNoProblem) {
 }
 
 TEST(DocsPaths, AMissingPathInTheDocsIsReported) {
-  auto files = good_tree();
+  auto files = pathed_tree();
   files["docs/more.md"] =
       "\nThe reset is in `engine/src/reset.cpp` (`tests/engine/{reset,x}_test.cpp`).\n";
   const FixtureTree fixture(files);
@@ -54,7 +54,7 @@ TEST(DocsPaths, AMissingPathInTheDocsIsReported) {
 }
 
 TEST(DocsPaths, APlaceholdersFolderMustExist) {
-  auto files = good_tree();
+  auto files = pathed_tree();
   files["docs/more.md"] = "`engine/include/<name>.hpp` and `tests/fuzz/*.cpp`, `engine/gone/…`\n";
   const FixtureTree fixture(files);
   EXPECT_EQ(formatted(check_paths(fixture.tree())),
@@ -64,7 +64,7 @@ TEST(DocsPaths, APlaceholdersFolderMustExist) {
 }
 
 TEST(DocsPaths, AMissingPathOrAnchorInASourceCommentIsReported) {
-  auto files = good_tree();
+  auto files = pathed_tree();
   files["engine/src/reset.cpp"] =
       "// Resets (docs/guide.md#resets), after engine/src/step.cpp.\n"
       "int x;  /* see\n   tests/engine/gone_test.cpp */\n";

@@ -11,8 +11,6 @@
 namespace usv::plot::detail {
 namespace {
 
-constexpr double kTickLength = 3.5;
-constexpr double kTickPad = 3.5;
 constexpr double kLabelPad = 4;
 constexpr double kTitlePad = 6;
 constexpr double kOuterPad = 6;

@@ -12,6 +12,9 @@
 
 namespace usv::plot::detail {
 
+inline constexpr double kTickLength = 3.5;  // [pt] of a tick mark, on axes and colour bars
+inline constexpr double kTickPad = 3.5;     // [pt] between a tick mark and its label
+
 /// One axis: its view limits and labelled ticks.
 struct AxisSpec {
   double lo = 0, hi = 1;

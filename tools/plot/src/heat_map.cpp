@@ -14,8 +14,6 @@ namespace {
 
 constexpr double kBarGap = 14;    // between the map and the colour bar
 constexpr double kBarWidth = 14;  // of the colour bar
-constexpr double kTickLength = 3.5;
-constexpr double kTickPad = 3.5;
 
 // Relative luminance (sRGB, without the gamma step: enough to pick black or white text).
 double luminance(const Color& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }

@@ -9,14 +9,12 @@
 namespace usv::plot::detail {
 namespace {
 
-bool finite(double v) { return std::isfinite(v); }
-
 // Traces y(x) with a new sub-path after every gap, so one series is one stroke (one SVG path).
 void trace(cairo_t* cr, const Axes& axes, const std::vector<double>& x,
            const std::vector<double>& y) {
   bool drawing = false;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!finite(x[i]) || !finite(y[i])) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
       drawing = false;
       continue;
     }
@@ -34,7 +32,7 @@ void trace_band(cairo_t* cr, const Axes& axes, const Series& s) {
   std::size_t i = 0;
   while (i < s.x.size()) {
     auto ok = [&](std::size_t k) {
-      return finite(s.x[k]) && finite(s.lower[k]) && finite(s.upper[k]);
+      return std::isfinite(s.x[k]) && std::isfinite(s.lower[k]) && std::isfinite(s.upper[k]);
     };
     if (!ok(i)) {
       ++i;
@@ -78,7 +76,7 @@ void draw(const Canvas& canvas, const Box& area, const LineChart& chart) {
   DataRange xr, yr;
   for (const Series& s : chart.series) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      if (!finite(s.y[i])) continue;
+      if (!std::isfinite(s.y[i])) continue;
       xr.add(s.x[i]);
       yr.add(s.y[i]);
     }

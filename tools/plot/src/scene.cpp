@@ -15,8 +15,6 @@ namespace {
 
 const Color kObstacle{0.45, 0.45, 0.45, 1};
 
-bool finite(double v) { return std::isfinite(v); }
-
 // The corners of a rotated rectangle, counter-clockwise from the bow's port side.
 std::array<std::pair<double, double>, 4> corners(const RotatedRect& r) {
   const double c = std::cos(r.heading), s = std::sin(r.heading);
@@ -55,7 +53,7 @@ void add_extent(const Scene& chart, DataRange& xr, DataRange& yr) {
   }
   for (const Polyline& p : chart.paths) {
     for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (!finite(p.x[i]) || !finite(p.y[i])) continue;
+      if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) continue;
       xr.add(p.x[i]);
       yr.add(p.y[i]);
     }
@@ -148,7 +146,7 @@ void draw_paths(const Canvas& canvas, const Axes& axes, const Scene& chart, std:
     cairo_new_path(cr);
     bool drawing = false;
     for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (!finite(p.x[i]) || !finite(p.y[i])) {
+      if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) {
         drawing = false;
         continue;
       }
@@ -192,15 +190,15 @@ void validate(const Scene& chart) {
   const std::string name = describe("scene", chart.title);
   for (std::size_t i = 0; i < chart.circles.size(); ++i) {
     const Circle& c = chart.circles[i];
-    if (!finite(c.x) || !finite(c.y) || !(c.radius > 0) || !finite(c.radius)) {
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !(c.radius > 0) || !std::isfinite(c.radius)) {
       throw InputError(name + ": circle " + std::to_string(i) +
                        ": needs a finite centre and a radius > 0");
     }
   }
   for (std::size_t i = 0; i < chart.rects.size(); ++i) {
     const RotatedRect& r = chart.rects[i];
-    if (!finite(r.x) || !finite(r.y) || !finite(r.heading) || !(r.length > 0) || !(r.width > 0) ||
-        !finite(r.length) || !finite(r.width)) {
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.heading) ||
+        !(r.length > 0) || !(r.width > 0) || !std::isfinite(r.length) || !std::isfinite(r.width)) {
       throw InputError(name + ": rect " + std::to_string(i) +
                        ": needs a finite centre and heading, and length and width > 0");
     }
@@ -218,7 +216,7 @@ void validate(const Scene& chart) {
   }
   for (std::size_t i = 0; i < chart.markers.size(); ++i) {
     const Marker& m = chart.markers[i];
-    if (!finite(m.x) || !finite(m.y) || !(m.size > 0)) {
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !(m.size > 0)) {
       throw InputError(name + ": marker " + std::to_string(i) +
                        ": needs a finite position and a size > 0");
     }

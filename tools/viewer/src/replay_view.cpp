@@ -15,7 +15,7 @@
 namespace usv::viewer {
 namespace {
 
-constexpr const char* kHelp =
+constexpr const char* kReplayHelp =
     "space: pause   .: one step   + / -: faster / slower\n"
     "r: restart the mission   q / esc: quit";
 
@@ -46,9 +46,7 @@ ReplayViewSummary run_replay_view(const ReplayViewOptions& options) {
     char line[160];
     std::snprintf(line, sizeof line, "%s: mission of world %u, %s controller, recorded: %s",
                   name.c_str(), replay.world_key, replay.controller.c_str(),
-                  replay.outcome == Outcome::kSuccess     ? "success"
-                  : replay.outcome == Outcome::kCollision ? "collision"
-                                                          : "lost");
+                  outcome_name(replay.outcome));
     char where[160];
     std::snprintf(where, sizeof where, "action %d of %zu at (%.0f, %.0f) m, %s at the helm", k,
                   replay.steps.size(), frame.hull_x + frame.origin_x, frame.hull_y + frame.origin_y,
@@ -57,7 +55,7 @@ ReplayViewSummary run_replay_view(const ReplayViewOptions& options) {
     if (player->max_pose_error() > 1e-6) {
       frame.status.push_back("REPLAY LEFT THE RECORDING (another engine build?)");
     }
-    frame.help = kHelp;
+    frame.help = kReplayHelp;
     session.present(frame);
   };
   show();

@@ -12,14 +12,7 @@
 namespace usv::viewer {
 namespace {
 
-const char* outcome_name(Outcome o) {
-  return o == Outcome::kSuccess     ? "success"
-         : o == Outcome::kCollision ? "collision"
-         : o == Outcome::kDiverged  ? "diverged"
-                                    : "lost";
-}
-
-constexpr const char* kHelp =
+constexpr const char* kTeleopHelp =
     "up: push (held: ramps up; released: returns)\n"
     "down: brake   left / right: turn to port / starboard\n"
     "space: pause   .: one step   r: discard, new episode\n"
@@ -71,7 +64,7 @@ TeleopSummary run_teleop(const TeleopOptions& options) {
                     "saved " + std::to_string(recorder.saved_episodes()) + " this session, " +
                         std::to_string(recorder.demos().episodes.size()) + " in the file",
                     last_line};
-    frame.help = kHelp;
+    frame.help = kTeleopHelp;
     session.present(frame);
   };
   show();

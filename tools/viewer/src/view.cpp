@@ -17,16 +17,9 @@
 namespace usv::viewer {
 namespace {
 
-constexpr const char* kHelp =
+constexpr const char* kViewHelp =
     "space: pause   .: one step   + / -: faster / slower\n"
     "r: restart the episode   n: next episode   q / esc: quit";
-
-const char* outcome_name(Outcome o) {
-  return o == Outcome::kSuccess     ? "success"
-         : o == Outcome::kCollision ? "collision"
-         : o == Outcome::kDiverged  ? "diverged"
-                                    : "lost";
-}
 
 // Where the actions come from: the policy's deterministic action, or a demo episode's record.
 class ActionSource {
@@ -156,7 +149,7 @@ ViewSummary run_view(const ViewOptions& options) {
     frame.episode_return = episode_return;
     frame.status = {source->describe(), last_line};
     if (diverged) frame.status.push_back("REPLAY LEFT THE RECORDING (another engine build?)");
-    frame.help = kHelp;
+    frame.help = kViewHelp;
     session.present(frame);
   };
   const auto restart = [&] {

@@ -35,6 +35,10 @@ TrafficHull largest_traffic_hull(const ScenarioSpec& scenario);
 int gather_traffic(const BatchEnv& env, int w, double range, const TrafficHull& hull,
                    TrafficTarget* out);
 
+/// A lidar return within this [m] of a reported vessel's box is that vessel's: its returns lie on
+/// the hull, up to the pooling's spread across a sector and the hull bound's excess.
+inline constexpr double kTargetReturnTolerance = 0.3;
+
 /// Drops the points of `x`, `y` (body frame, `count` of them) that lie within `tolerance` [m]
 /// of a target's hull box: lidar returns of a vessel the target list already reports, which a
 /// planner that predicts the vessel must not keep as a stationary copy. Keeps the order of the
