@@ -1,6 +1,7 @@
 # libusvpolicy: the trained actor as a plain-C shared library for a boat (docs/deployment.md).
 # Its forward pass is rl's (src/policy_kernel.hpp); it reads policy files itself and needs
-# neither Eigen nor the engine library at run time, only the engine's header-only RNG and maths.
+# neither Eigen nor the engine library at run time, only the engine's header-only RNG and maths
+# (the public usv/rng.hpp, usv/fast_math.hpp and usv/target_channel.hpp).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -14,8 +15,7 @@ set_target_properties(usvpolicy PROPERTIES
 target_include_directories(usvpolicy
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/engine/include
-          ${PROJECT_SOURCE_DIR}/engine/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/engine/include)
 # the project's flags: -ffp-contract=off (the bitwise rule), warnings, and -march=native unless
 # USV_NATIVE_ISA is off (the library then runs on the machine that built it: a Jetson builds its own)
 target_link_libraries(usvpolicy PRIVATE $<BUILD_INTERFACE:usv::build_flags>)

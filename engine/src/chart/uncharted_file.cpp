@@ -2,12 +2,16 @@
 // counts and sizes as one number or a range [min, max], as in scenario generators.
 #include "chart/uncharted_file.hpp"
 
+#include <string>
 #include <tuple>
 
 namespace usv::detail {
 namespace {
 
 constexpr long long kMaxCount = 100000;
+// Each placement try checks every obstacle of the file: so many tries of a mission's draw take
+// seconds on a large chart, and a full one would try each obstacle `attempts` times.
+constexpr long long kMaxTries = 10000000;
 
 void read_count(TomlFields& t, UnchartedPieceSpec& p) {
   const auto [lo, hi] = t.integer_range_or("count", {0, 0}, 0, kMaxCount);
@@ -49,6 +53,13 @@ UnchartedRandomSpec read_uncharted_random(TomlFields t) {
   if (t.has("drums")) u.drums = read_cylinders(t.table("drums"), {0.25, 0.35}, {0.3, 0.6});
   if (t.has("buoys")) u.buoys = read_cylinders(t.table("buoys"), {0.2, 0.5}, {0.3, 1.0});
   if (t.has("boats")) u.boats = read_boxes(t.table("boats"));
+  const long long most =
+      static_cast<long long>(u.drums.count_max) + u.buoys.count_max + u.boats.count_max;
+  if (most * u.attempts > kMaxTries) {
+    t.fail("attempts", std::to_string(most) + " obstacles at most x " + std::to_string(u.attempts) +
+                           " tries each is over " + std::to_string(kMaxTries) +
+                           " placement tries: lower a count or attempts");
+  }
   t.finish();
   return u;
 }

@@ -1,8 +1,7 @@
 #pragma once
 // Action -> water-jet commands (docs/physics.md#actuators-twin-stern-water-jets).
 
-#include "util/fast_math.hpp"
-
+#include "usv/fast_math.hpp"
 #include "usv/model.hpp"
 
 #include <cmath>

@@ -4,7 +4,8 @@
 // Stepped per lane block, one drum of 16 worlds at a time, once per action period.
 
 #include "dynamics/lane_block.hpp"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 namespace usv::detail {
 

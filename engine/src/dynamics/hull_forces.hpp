@@ -2,8 +2,7 @@
 // Calm-water hull forces: surge resistance, linear manoeuvring derivatives and strip-wise
 // cross-flow drag (docs/physics.md#hull-forces-simplified-strip-theory).
 
-#include "util/fast_math.hpp"
-
+#include "usv/fast_math.hpp"
 #include "usv/model.hpp"
 
 namespace usv {

@@ -4,8 +4,8 @@
 // block's first world and are never stored back.
 
 #include "dynamics/actuators.hpp"
-#include "util/fast_math.hpp"
 
+#include "usv/fast_math.hpp"
 #include "usv/model.hpp"
 #include "usv/state.hpp"
 

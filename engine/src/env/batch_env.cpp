@@ -3,9 +3,9 @@
 // (docs/environment.md); the accessors and the env state hash.
 #include "dynamics/block_loop.hpp"
 #include "env/env_impl.hpp"
-#include "util/fast_math.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fast_math.hpp"
 #include "usv/fnv.hpp"
 
 #include <omp.h>

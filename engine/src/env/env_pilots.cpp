@@ -5,10 +5,10 @@
 // within the collision range of anything stops where it is, as an anchored boat.
 #include "env/env_impl.hpp"
 #include "sensors/lidar.hpp"
-#include "util/fast_math.hpp"
 
 #include "usv/dynamics.hpp"
 #include "usv/error.hpp"
+#include "usv/fast_math.hpp"
 
 #include <omp.h>
 

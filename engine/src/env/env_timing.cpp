@@ -3,7 +3,8 @@
 // and the target channel of the step their delay ago, and the navigation entries of the pose
 // interpolated at the pose delay (the pose comes at 50 Hz, between the action periods' samples).
 #include "env/env_impl.hpp"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>

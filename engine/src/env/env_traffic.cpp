@@ -2,10 +2,10 @@
 // world's obstacle slots, moved before each observation, the boat's encounter with each scored
 // every step (usv/colregs.hpp), and the target channel of the observation.
 #include "env/env_impl.hpp"
-#include "traffic/target_channel.hpp"
-#include "util/fast_math.hpp"
 
+#include "usv/fast_math.hpp"
 #include "usv/rng.hpp"
+#include "usv/target_channel.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -4,7 +4,8 @@
 #include "env/env_impl.hpp"
 #include "scene/scene_contact.hpp"
 #include "tasks/reward.hpp"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 #include <omp.h>
 

@@ -4,8 +4,8 @@
 #include "env/env_impl.hpp"
 #include "scene/scene_lidar.hpp"
 #include "sensors/lidar_faults.hpp"
-#include "util/fast_math.hpp"
 
+#include "usv/fast_math.hpp"
 #include "usv/rng.hpp"
 
 #include <algorithm>

@@ -6,7 +6,8 @@
 #include "scene/scene_lidar.hpp"
 
 #include "geometry/ray.hpp"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 #include <cmath>
 

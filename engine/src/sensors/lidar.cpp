@@ -1,6 +1,6 @@
 #include "sensors/lidar.hpp"
 
-#include "util/fast_math.hpp"
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // The obstacle memory channel (obstacle_memory.hpp).
 #include "sensors/obstacle_memory.hpp"
 
-#include "util/fast_math.hpp"
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <array>

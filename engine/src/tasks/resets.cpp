@@ -1,8 +1,7 @@
 #include "tasks/resets.hpp"
 
-#include "util/fast_math.hpp"
-
 #include "usv/error.hpp"
+#include "usv/fast_math.hpp"
 #include "usv/rng.hpp"
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 // Drawing a world's traffic at an episode's start (docs/traffic.md#placement): sizes, speeds and
 // placements from the (seed, world, episode) key, each vessel clear of the layout and the boat.
 #include "traffic/traffic.hpp"
-#include "util/fast_math.hpp"
 
 #include "usv/error.hpp"
+#include "usv/fast_math.hpp"
 #include "usv/rng.hpp"
 
 #include <cmath>

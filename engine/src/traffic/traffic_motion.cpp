@@ -2,7 +2,8 @@
 // their line or waypoints exactly in time; rule-following vessels decide their role by the same
 // classifier the scoring uses (usv/colregs.hpp) and steer at a bounded rate of turn.
 #include "traffic/traffic.hpp"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>

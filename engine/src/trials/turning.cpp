@@ -2,8 +2,8 @@
 // degrees of heading change and the tactical diameter at 180 (MSS turncircle.m); the steady
 // diameter is the extent of the track over the third full revolution.
 #include "trials/trial_runner.hpp"
-#include "util/fast_math.hpp"
 
+#include "usv/fast_math.hpp"
 #include "usv/trials.hpp"
 
 #include <algorithm>

@@ -10,7 +10,8 @@
 // surface and points at or beyond the ring's reach.
 #include "handle.hpp"
 #include "usv_policy.h"
-#include "util/fast_math.hpp"
+
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,10 @@
 // usv_policy_observe_targets: the boat's AIS/ARPA targets to a traffic policy's target channel,
-// by the engine's own arithmetic (engine/src/traffic/target_channel.hpp), so that what a boat
+// by the engine's own arithmetic (engine/include/usv/target_channel.hpp), so that what a boat
 // observes is bitwise what the env observed in training for the same vessels, without noise.
 #include "handle.hpp"
-#include "traffic/target_channel.hpp"
 #include "usv_policy.h"
+
+#include "usv/target_channel.hpp"
 
 #include <algorithm>
 #include <cmath>

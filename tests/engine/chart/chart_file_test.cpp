@@ -156,6 +156,15 @@ TEST(ChartFile, RefusesMissionsInsideObstacles) {
                  "uncharted_random.drums.count", "min must not exceed max");
 }
 
+// 6,000 drums at most x 2,000 tries: a full chart would take minutes per mission.
+TEST(ChartFile, RefusesMorePlacementTriesThanAMissionsDrawCanMake) {
+  const std::string many = replaced(replaced(kChart, "count = [3, 6]", "count = [3, 6000]"),
+                                    "clearance_m = 2", "clearance_m = 2\nattempts = 2000");
+  expect_refused(many, "attempts = 2000", "uncharted_random.attempts",
+                 "6000 obstacles at most x 2000 tries each is over 10000000 placement tries");
+  EXPECT_NO_THROW(parse_chart(replaced(many, "attempts = 2000", "attempts = 1000"), "ok.toml"));
+}
+
 TEST(ChartFile, RoundTripsThroughWriteChart) {
   const ChartSpec c = parse_chart(kChart, "small.toml");
   const ChartSpec back = parse_chart(write_chart(c), "written.toml");

@@ -2,6 +2,8 @@
 // random maps of a size and density, and the per-mission uncharted draws.
 #include "usv/chart_generator.hpp"
 
+#include "chart/placement.hpp"
+
 #include "usv/chart.hpp"
 #include "usv/error.hpp"
 
@@ -138,6 +140,28 @@ TEST(ChartUncharted, DrawsArePureFunctionsOfSeedAndMission) {
       EXPECT_GE(chart_footprint_gap(f, o.x, o.y), u.clearance) << chart_kind_name(f.kind);
     }
   }
+}
+
+// A crowded draw (drums and boats at 10 m clearance on the harbour's water, so that many tries
+// fail) keeps every obstacle clear of every earlier one, as a scan of all of them checks: the
+// draw's cells must not miss a neighbour.
+TEST(ChartUncharted, CrowdedDrawsKeepClearOfEveryEarlierDraw) {
+  ChartSpec c = load_chart_file(kHarbour);
+  UnchartedRandomSpec& u = *c.uncharted_random;
+  u.clearance = 10;
+  u.drums.count_min = u.drums.count_max = 3000;
+  u.boats.count_min = u.boats.count_max = 200;
+  const std::vector<ChartObstacle> drawn = draw_uncharted(c, 5, 1);
+  EXPECT_LT(drawn.size(), 3200u);  // some were left out: the water is full
+  EXPECT_GT(drawn.size(), 1000u);
+  std::vector<ChartObstacle> earlier;
+  int boats = 0;
+  for (const ChartObstacle& o : drawn) {
+    ASSERT_TRUE(detail::keeps_clear(o, earlier, u.clearance)) << earlier.size();
+    earlier.push_back(o);
+    boats += o.kind == ChartKind::kBoat;
+  }
+  EXPECT_GT(boats, 0);
 }
 
 }  // namespace

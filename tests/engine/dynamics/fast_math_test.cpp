@@ -1,5 +1,5 @@
-// Tests engine/src/util/fast_math.hpp: accuracy, and lanes equal to the scalar path bit for bit.
-#include "util/fast_math.hpp"
+// Tests engine/include/usv/fast_math.hpp: accuracy, and lanes equal to the scalar path bit for bit.
+#include "usv/fast_math.hpp"
 
 #include <gtest/gtest.h>
 

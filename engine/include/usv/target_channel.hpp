@@ -1,12 +1,12 @@
 #pragma once
-// The target channel's arithmetic (docs/traffic.md#target-channel), header-only so that the env
-// and libusvpolicy build the same floats from the same vessels: which targets are listed, and
-// each one's entries.
-
-#include "util/fast_math.hpp"
+/// @file target_channel.hpp
+/// The target channel's arithmetic (docs/traffic.md#target-channel), header-only so that the env
+/// and libusvpolicy build the same floats from the same vessels: which targets are listed, and
+/// each one's entries. Not an API of its own (namespace detail).
 
 #include "usv/colregs.hpp"
 #include "usv/env_spec.hpp"
+#include "usv/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>

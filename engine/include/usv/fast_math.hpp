@@ -1,7 +1,9 @@
 #pragma once
-// Branch-free maths written once for a scalar Real and for Lanes (kLanes worlds in lockstep).
-// Built only from +, -, *, / and selects, so every lane, and the scalar path, computes bitwise
-// the same result (std::sin would not: libmvec and libm differ, and neither is ours to pin).
+/// @file fast_math.hpp
+/// Branch-free maths written once for a scalar Real and for Lanes (kLanes worlds in lockstep).
+/// Built only from +, -, *, / and selects, so every lane, and the scalar path, computes bitwise
+/// the same result (std::sin would not: libmvec and libm differ, and neither is ours to pin).
+/// Public so that libusvpolicy pools a point cloud with the engine's own arithmetic.
 
 #include "usv/real.hpp"
 
