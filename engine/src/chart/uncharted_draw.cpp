@@ -75,7 +75,8 @@ std::vector<ChartObstacle> draw_uncharted(const ChartSpec& chart, std::uint64_t 
   Rng counts(seed, mission, 0, 0, RngStream::kObstacles);
   double bound = 0;
   for (const auto& [kind, piece] : kinds) bound = std::max(bound, largest_bound(*piece, kind));
-  DrawnCells cells(std::max(2 * bound + u.clearance, 0.04));  // nothing is drawn below 0.04 m
+  // a file's smallest radius is 0.02 m, so only a draw of nothing has narrower cells
+  DrawnCells cells(std::max(2 * bound + u.clearance, 0.04));
   std::uint32_t slot = 0;
   for (const auto& [kind, piece] : kinds) {
     const int count = draw_count(counts, *piece);
