@@ -146,6 +146,8 @@ void bench_env_pair(const ScenarioSpec& base, const std::string& base_path,
       median(other_resets), ratio);
 }
 
+namespace {
+
 struct BenchEnvOptions {
   std::string scenario = "phase2";
   int worlds = 4096;
@@ -191,6 +193,8 @@ void bench_env_backends(const BenchEnvOptions& o) {
       bench::machine_description().c_str(), path.c_str(), o.worlds, o.threads, o.steps,
       scenario.lidar.beam_spacing / kDegree, fast.steps_per_s, reference.steps_per_s, speedup);
 }
+
+}  // namespace
 
 void add_bench_env_command(CLI::App& bench) {
   auto options = std::make_shared<BenchEnvOptions>();
